@@ -1,0 +1,235 @@
+"""Coupled Hopf oscillators (one per leg) and their map to foot positions, pure numpy.
+
+Polar model (course slides)::
+
+    ṙ_i = α (μ − r_i²) r_i
+    θ̇_i = ω_i + Σ_j r_j w_ij sin(θ_j − θ_i − φ_ij)
+
+with ω_i = ω_swing while sin θ_i > 0 (swing) and ω_stance otherwise. The amplitude
+has a closed-form solution (r² follows a logistic curve), used for exact steps of
+any length; the phase is integrated with explicit Euler.
+
+Cartesian model (seed note 001)::
+
+    ż_i = α (μ − r_i²) z_i + ω_i J z_i + Σ_j w_ij (R(−φ_ij) z_j − z_i),  z_i = (x_i, y_i)
+
+J rotates by +90°. The rotation R(−φ_ij) generalises the note's ±1 weights (which only
+express in-phase and anti-phase pairs) to any phase offset, and the −z_i term makes
+the coupling vanish once locked, so both models keep the limit-cycle radius √μ and
+have the same phase dynamics near it.
+
+Foot targets in the leg frame::
+
+    x = −d_step r cos θ + x_offset,   y = ±(0.0838 m + y_offset),
+    z = −h + g_c sin θ if sin θ > 0 else −h + g_p sin θ
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from cpg.gaits import coupling_phase_matrix, gait_phases
+
+HIP_TO_THIGH_M = 0.0838
+SIDE_SIGN = np.array([-1.0, 1.0, -1.0, 1.0])
+MODELS = ("polar", "cartesian")
+
+
+@dataclass(frozen=True)
+class CPGParams:
+    """Oscillator and foot-trajectory parameters.
+
+    gait: phase table name (see :data:`cpg.gaits.GAIT_PHASES`).
+    mu: target squared amplitude; r converges to √μ (dimensionless).
+    alpha: amplitude convergence rate (1/s).
+    omega_swing_rad_s / omega_stance_rad_s: phase speed during swing / stance (rad/s);
+        swing lasts π/ω_swing s, stance π/ω_stance s, commanded duty factor
+        ω_swing / (ω_swing + ω_stance).
+    coupling_strength: w_ij for i ≠ j (1/s per unit amplitude).
+    d_step_m: half stride length at r = 1 (m).
+    h_m: nominal foot depth below the hip (m).
+    g_c_m: swing foot clearance (m); g_p_m: stance penetration depth (m).
+    x_offset_m: forward shift of the stride centre (m).
+    y_offset_m: extra outward foot placement (m).
+    dt_s: integration step (s).
+    model: "polar" or "cartesian".
+    """
+
+    gait: str = "trot"
+    mu: float = 1.0
+    alpha: float = 50.0
+    omega_swing_rad_s: float = 8.0 * 2 * np.pi
+    omega_stance_rad_s: float = 2.0 * 2 * np.pi
+    coupling_strength: float = 1.0
+    d_step_m: float = 0.05
+    h_m: float = 0.25
+    g_c_m: float = 0.07
+    g_p_m: float = 0.01
+    x_offset_m: float = 0.0
+    y_offset_m: float = 0.0
+    dt_s: float = 0.001
+    model: str = "polar"
+
+    def __post_init__(self) -> None:
+        gait_phases(self.gait)
+        if self.model not in MODELS:
+            raise ValueError(f"unknown CPG model {self.model!r}; known: {', '.join(MODELS)}")
+        for name, value in asdict(self).items():
+            if name in ("gait", "model"):
+                continue
+            if not np.isfinite(value):
+                raise ValueError(f"CPG parameter {name} must be finite, got {value}")
+        positive = ("mu", "alpha", "omega_swing_rad_s", "omega_stance_rad_s", "h_m", "dt_s")
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise ValueError(f"CPG parameter {name} must be positive, got {getattr(self, name)}")
+        for name in ("coupling_strength", "d_step_m", "g_c_m", "g_p_m"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"CPG parameter {name} must be non-negative, got {getattr(self, name)}")
+        if self.dt_s > 0.01:
+            raise ValueError(f"dt_s must be at most 0.01 s for a stable phase integration, got {self.dt_s}")
+
+    @property
+    def duty_factor(self) -> float:
+        """Commanded duty factor: stance time / cycle time."""
+        return self.omega_swing_rad_s / (self.omega_swing_rad_s + self.omega_stance_rad_s)
+
+    @property
+    def frequency_hz(self) -> float:
+        """Gait cycle frequency (Hz)."""
+        period = np.pi / self.omega_swing_rad_s + np.pi / self.omega_stance_rad_s
+        return 1.0 / period
+
+
+def foot_targets(r, theta, params: CPGParams) -> np.ndarray:
+    """Foot positions (m), (4, 3), in the leg frames for oscillator states r, θ."""
+    r = np.asarray(r, dtype=float)
+    theta = np.asarray(theta, dtype=float)
+    sin_t = np.sin(theta)
+    x = -params.d_step_m * r * np.cos(theta) + params.x_offset_m
+    ground = np.where(sin_t > 0, params.g_c_m, params.g_p_m)
+    z = -params.h_m + ground * sin_t
+    y = np.broadcast_to(SIDE_SIGN * (HIP_TO_THIGH_M + params.y_offset_m), x.shape)
+    return np.stack([x, y, z], axis=-1)
+
+
+class HopfNetwork:
+    """Four coupled Hopf oscillators (FR, FL, RR, RL) in the polar or Cartesian model.
+
+    ``step()`` advances by ``params.dt_s``. ``mu`` and ``omega`` may be given per leg
+    (4,) to modulate the oscillators (the CPG-RL action); a given ``omega`` replaces
+    both the swing and the stance frequency.
+    """
+
+    def __init__(self, params: CPGParams | None = None, rng: np.random.Generator | None = None):
+        self.params = params or CPGParams()
+        self._phi = coupling_phase_matrix(self.params.gait)
+        self._weights = self.params.coupling_strength * (1.0 - np.eye(4))
+        self.reset(rng=rng)
+
+    def reset(self, theta=None, r=None, rng: np.random.Generator | None = None) -> None:
+        """Set the state. Default: small amplitude, phases from the gait table, or random with ``rng``."""
+        if theta is None:
+            if rng is not None:
+                theta = rng.uniform(0, 2 * np.pi, 4)
+            else:
+                theta = (-2 * np.pi * gait_phases(self.params.gait)) % (2 * np.pi)
+        r = np.full(4, 0.1) if r is None else np.asarray(r, dtype=float)
+        theta = np.asarray(theta, dtype=float)
+        if theta.shape != (4,) or r.shape != (4,) or not (np.all(np.isfinite(theta)) and np.all(np.isfinite(r))):
+            raise ValueError("theta and r must be 4 finite values")
+        if np.any(r < 0):
+            raise ValueError(f"amplitudes must be non-negative, got {r}")
+        self._r = r.copy()
+        self._theta = theta % (2 * np.pi)
+        self._mu = np.full(4, self.params.mu)
+        self._omega = None
+        self._dr, self._dtheta = self._derivatives(self._r, self._theta)
+
+    @property
+    def r(self) -> np.ndarray:
+        return self._r.copy()
+
+    @property
+    def theta(self) -> np.ndarray:
+        return self._theta.copy()
+
+    @property
+    def dr(self) -> np.ndarray:
+        """ṙ at the current state."""
+        return self._dr.copy()
+
+    @property
+    def dtheta(self) -> np.ndarray:
+        """θ̇ at the current state."""
+        return self._dtheta.copy()
+
+    def _frequencies(self, theta: np.ndarray) -> np.ndarray:
+        if self._omega is not None:
+            return self._omega
+        p = self.params
+        return np.where(np.sin(theta) > 0, p.omega_swing_rad_s, p.omega_stance_rad_s)
+
+    def _phase_coupling(self, r: np.ndarray, theta: np.ndarray) -> np.ndarray:
+        diff = theta[None, :] - theta[:, None] - self._phi
+        return np.sum(self._weights * r[None, :] * np.sin(diff), axis=1)
+
+    def _derivatives(self, r: np.ndarray, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        dr = self.params.alpha * (self._mu - r * r) * r
+        dtheta = self._frequencies(theta) + self._phase_coupling(r, theta)
+        return dr, dtheta
+
+    def _set_inputs(self, mu, omega) -> None:
+        if mu is not None:
+            mu = np.broadcast_to(np.asarray(mu, dtype=float), (4,))
+            if not np.all(np.isfinite(mu)) or np.any(mu <= 0):
+                raise ValueError(f"mu must be positive and finite, got {mu}")
+            self._mu = mu.copy()
+        if omega is not None:
+            omega = np.broadcast_to(np.asarray(omega, dtype=float), (4,))
+            if not np.all(np.isfinite(omega)):
+                raise ValueError(f"omega must be finite, got {omega}")
+            self._omega = omega.copy()
+
+    def step(self, mu=None, omega=None) -> None:
+        """Advance the network by one ``dt_s``."""
+        self._set_inputs(mu, omega)
+        if self.params.model == "polar":
+            self._step_polar(self.params.dt_s)
+        else:
+            self._step_cartesian(self.params.dt_s)
+        self._dr, self._dtheta = self._derivatives(self._r, self._theta)
+
+    def _step_polar(self, dt: float) -> None:
+        _, dtheta = self._derivatives(self._r, self._theta)
+        self._r = logistic_amplitude(self._r, self._mu, self.params.alpha, dt)
+        self._theta = (self._theta + dtheta * dt) % (2 * np.pi)
+
+    def _step_cartesian(self, dt: float) -> None:
+        z = np.stack([self._r * np.cos(self._theta), self._r * np.sin(self._theta)], axis=1)
+        omega = self._frequencies(self._theta)
+        radial = self.params.alpha * (self._mu - self._r**2)
+        dz = radial[:, None] * z + omega[:, None] * np.stack([-z[:, 1], z[:, 0]], axis=1)
+        cos_p, sin_p = np.cos(self._phi), np.sin(self._phi)
+        # R(−φ_ij) z_j for every pair (i, j).
+        rot_x = cos_p * z[None, :, 0] + sin_p * z[None, :, 1]
+        rot_y = -sin_p * z[None, :, 0] + cos_p * z[None, :, 1]
+        dz[:, 0] += np.sum(self._weights * (rot_x - z[:, None, 0]), axis=1)
+        dz[:, 1] += np.sum(self._weights * (rot_y - z[:, None, 1]), axis=1)
+        z = z + dz * dt
+        self._r = np.hypot(z[:, 0], z[:, 1])
+        self._theta = np.arctan2(z[:, 1], z[:, 0]) % (2 * np.pi)
+
+    def foot_targets(self) -> np.ndarray:
+        """Foot positions (m), (4, 3), in the leg frames."""
+        return foot_targets(self._r, self._theta, self.params)
+
+
+def logistic_amplitude(r, mu, alpha: float, dt: float) -> np.ndarray:
+    """Exact solution of ṙ = α (μ − r²) r after ``dt`` seconds (r² is logistic)."""
+    u0 = np.square(r)
+    decay = np.exp(-2.0 * alpha * mu * dt)
+    u = mu * u0 / (u0 + (mu - u0) * decay)
+    return np.sqrt(np.where(u0 > 0, u, 0.0))

@@ -1,0 +1,148 @@
+"""Forward/inverse kinematics and Jacobian of one A1 leg, pure numpy.
+
+Positions are in the leg frame: origin at the hip joint, axes parallel to the
+trunk's (x forward, y left, z up). The chain is hip (about x) -> lateral offset
+``±HIP_TO_THIGH_M`` -> thigh (about y) -> ``THIGH_LENGTH_M`` down -> calf (about y)
+-> ``CALF_LENGTH_M`` down to the foot centre.
+
+Every function accepts one leg (``q`` of shape (3,), ``leg`` an int) or a batch
+(``q`` of shape (..., 3) with ``leg`` an int or an integer array broadcastable to
+``q.shape[:-1]``), so the four legs are handled in one call with ``leg=LEGS``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from env.a1 import CALF_LENGTH_M, HIP_TO_THIGH_M, JOINT_LOWER_RAD, LEG_SIDE_SIGN, THIGH_LENGTH_M
+
+#: Leg indices FR, FL, RR, RL for batched calls over the four legs.
+LEGS = np.arange(4)
+
+_L1, _L2, _L3 = HIP_TO_THIGH_M, THIGH_LENGTH_M, CALF_LENGTH_M
+
+
+def _side(leg) -> np.ndarray:
+    leg_arr = np.asarray(leg)
+    if not np.issubdtype(leg_arr.dtype, np.integer):
+        raise ValueError(f"leg must be an integer in 0..3 (FR, FL, RR, RL), got {leg!r}")
+    if np.any((leg_arr < 0) | (leg_arr > 3)):
+        raise ValueError(f"leg must be in 0..3 (FR, FL, RR, RL), got {leg!r}")
+    return LEG_SIDE_SIGN[leg_arr]
+
+
+def _vec3(name: str, value) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0 or arr.shape[-1] != 3:
+        raise ValueError(f"{name} must have shape (3,) or (..., 3), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr}")
+    return arr
+
+
+def forward_kinematics(q, leg) -> np.ndarray:
+    """Foot position (m) in the leg frame for joint angles ``q`` (rad)."""
+    q = _vec3("q", q)
+    s = _side(leg)
+    q0, q1, q2 = q[..., 0], q[..., 1], q[..., 2]
+    x = -_L2 * np.sin(q1) - _L3 * np.sin(q1 + q2)
+    z_thigh = -_L2 * np.cos(q1) - _L3 * np.cos(q1 + q2)
+    y_thigh = s * _L1
+    c0, s0 = np.cos(q0), np.sin(q0)
+    y = c0 * y_thigh - s0 * z_thigh
+    z = s0 * y_thigh + c0 * z_thigh
+    return np.stack(np.broadcast_arrays(x, y, z), axis=-1)
+
+
+def jacobian(q, leg) -> np.ndarray:
+    """d(foot position)/dq, shape (..., 3, 3): rows x, y, z; columns hip, thigh, calf."""
+    q = _vec3("q", q)
+    s = _side(leg)
+    q0, q1, q2 = q[..., 0], q[..., 1], q[..., 2]
+    s1, c1 = np.sin(q1), np.cos(q1)
+    s12, c12 = np.sin(q1 + q2), np.cos(q1 + q2)
+    c0, s0 = np.cos(q0), np.sin(q0)
+    y_thigh = s * _L1
+    z_thigh = -_L2 * c1 - _L3 * c12
+    # Derivatives of the sagittal-plane point (x, z_thigh) before the hip rotation.
+    dx_dq1 = -_L2 * c1 - _L3 * c12
+    dx_dq2 = -_L3 * c12
+    dz_dq1 = _L2 * s1 + _L3 * s12
+    dz_dq2 = _L3 * s12
+    zero = np.zeros_like(dx_dq1)
+    rows = [
+        [zero, dx_dq1, dx_dq2],
+        [-s0 * y_thigh - c0 * z_thigh, -s0 * dz_dq1, -s0 * dz_dq2],
+        [c0 * y_thigh - s0 * z_thigh, c0 * dz_dq1, c0 * dz_dq2],
+    ]
+    rows = [np.stack(np.broadcast_arrays(*row), axis=-1) for row in rows]
+    return np.stack(rows, axis=-2)
+
+
+def inverse_kinematics(p, leg, clamp: bool = False) -> np.ndarray:
+    """Joint angles (rad) that put the foot at ``p`` (m, leg frame) on the robot's branch.
+
+    The branch the robot uses has the knee bent backwards (calf angle ≤ 0) and the
+    foot below the thigh axis in the leg plane (the other hip solution, with the foot
+    above the hip, is never returned).
+
+    Closed form: the hip angle comes from the leg's projection on the y-z plane, the
+    knee from the law of cosines, the thigh from the planar two-link geometry.
+
+    An unreachable target raises ``ValueError``. With ``clamp=True`` it is instead
+    moved onto the workspace boundary: the y-z distance is raised to the hip offset
+    and the hip-to-foot distance in the leg plane is clipped to [0.04 m, 0.4 m] (10 % to 100 % of full reach).
+    The hip angle is wrapped to (−π, π] and the thigh angle to
+    [thigh lower limit, thigh lower limit + 2π), which holds its whole joint range.
+    Joint limits are not applied here: see :func:`within_joint_limits`.
+    """
+    p = _vec3("p", p)
+    s = _side(leg)
+    x, y, z = p[..., 0], p[..., 1], p[..., 2]
+    yz_sq = y * y + z * z
+    plane_sq = yz_sq - _L1 * _L1
+    reach_max = _L2 + _L3
+    reach_min = 0.1 * reach_max if clamp else abs(_L2 - _L3)
+    if clamp:
+        plane_sq = np.maximum(plane_sq, 0.0)
+    elif np.any(plane_sq < -1e-12):
+        raise ValueError(
+            f"foot target {p} is unreachable: closer than {_L1} m to the hip axis in the y-z plane"
+        )
+    z_plane = -np.sqrt(np.maximum(plane_sq, 0.0))
+    q0 = np.arctan2(z, y) - np.arctan2(z_plane, s * _L1)
+    q0 = (q0 + np.pi) % (2 * np.pi) - np.pi
+    dist_sq = x * x + z_plane * z_plane
+    if clamp:
+        dist = np.sqrt(dist_sq)
+        scale = np.clip(dist, reach_min, reach_max) / np.maximum(dist, 1e-12)
+        x = x * scale
+        z_plane = np.where(dist > 1e-12, z_plane * scale, -reach_min)
+        dist_sq = x * x + z_plane * z_plane
+    elif np.any(dist_sq > reach_max**2 * (1 + 1e-12)):
+        raise ValueError(
+            f"foot target {p} is unreachable: farther than {reach_max} m from the thigh joint"
+        )
+    cos_knee = np.clip((dist_sq - _L2**2 - _L3**2) / (2 * _L2 * _L3), -1.0, 1.0)
+    q2 = -np.arccos(cos_knee)
+    q1 = np.arctan2(-x, -z_plane) - np.arctan2(_L3 * np.sin(q2), _L2 + _L3 * np.cos(q2))
+    q1 = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
+    return np.stack(np.broadcast_arrays(q0, q1, q2), axis=-1)
+
+
+def foot_velocity(q, dq, leg) -> np.ndarray:
+    """Foot linear velocity v = J(q) q̇ (m/s) in the leg frame."""
+    dq = _vec3("dq", dq)
+    return np.einsum("...ij,...j->...i", jacobian(q, leg), dq)
+
+
+def joint_torques_from_force(q, force, leg) -> np.ndarray:
+    """Joint torques τ = J(q)ᵀ F (N·m) that make the foot push with force F (N)."""
+    force = _vec3("force", force)
+    return np.einsum("...ji,...j->...i", jacobian(q, leg), force)
+
+
+def within_joint_limits(q, lower, upper) -> np.ndarray:
+    """True where every joint of ``q`` lies inside [lower, upper]."""
+    q = np.asarray(q, dtype=float)
+    return np.all((q >= lower) & (q <= upper), axis=-1)

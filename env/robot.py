@@ -1,0 +1,218 @@
+"""The simulated A1: the one place that talks to PyBullet about the robot.
+
+``Quadruped`` loads the project's URDF into a given PyBullet client, turns the
+default velocity motors off so joints are torque-driven, applies torques, and
+reads the state. Reset puts the robot back without reloading the URDF.
+
+Base position conventions: ``base_position`` is the origin of the trunk's URDF
+frame (the geometric centre the hip offsets are measured from), not PyBullet's
+base centre of mass; base velocities are those PyBullet reports for the base
+centre of mass (they differ from the frame origin's by ω × 13 mm).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from env import a1
+
+
+@dataclass
+class RobotState:
+    """A snapshot of the robot, arrays in FR, FL, RR, RL order.
+
+    base_position: trunk frame origin in world (m), (3,).
+    base_orientation: quaternion x, y, z, w, (4,).
+    base_rpy: roll, pitch, yaw (rad), (3,).
+    base_linear_velocity / base_angular_velocity: world frame (m/s, rad/s), (3,).
+    base_linear_velocity_body / base_angular_velocity_body: trunk frame, (3,).
+    joint_position (rad), joint_velocity (rad/s), joint_torque (N·m, last applied): (12,).
+    foot_contact: bool (4,); foot_normal_force: N (4,).
+    """
+
+    base_position: np.ndarray
+    base_orientation: np.ndarray
+    base_rpy: np.ndarray
+    base_linear_velocity: np.ndarray
+    base_angular_velocity: np.ndarray
+    base_linear_velocity_body: np.ndarray
+    base_angular_velocity_body: np.ndarray
+    joint_position: np.ndarray
+    joint_velocity: np.ndarray
+    joint_torque: np.ndarray
+    foot_contact: np.ndarray
+    foot_normal_force: np.ndarray
+
+
+class Quadruped:
+    """The A1 in one PyBullet client (``client_id`` from ``pybullet.connect``)."""
+
+    def __init__(self, client_id: int, config: a1.RobotConfig | None = None):
+        self.config = config or a1.RobotConfig()
+        self.client_id = client_id
+        if not a1.URDF_PATH.is_file():
+            raise FileNotFoundError(f"A1 model not found at {a1.URDF_PATH}")
+        start = self._start_position()
+        self.uid = pb.loadURDF(
+            str(a1.URDF_PATH),
+            start,
+            useFixedBase=self.config.on_rack,
+            flags=pb.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=client_id,
+        )
+        self._map_joints()
+        self._base_com_offset = np.array(pb.getDynamicsInfo(self.uid, -1, physicsClientId=client_id)[3])
+        pb.setJointMotorControlArray(
+            self.uid,
+            self.joint_ids,
+            pb.VELOCITY_CONTROL,
+            forces=[0.0] * a1.NUM_JOINTS,
+            physicsClientId=client_id,
+        )
+        for foot in self.foot_ids:
+            pb.changeDynamics(
+                self.uid, foot, lateralFriction=self.config.foot_lateral_friction, physicsClientId=client_id
+            )
+        for joint in self.joint_ids:
+            pb.changeDynamics(self.uid, joint, linearDamping=0.0, angularDamping=0.0, physicsClientId=client_id)
+        pb.changeDynamics(self.uid, -1, linearDamping=0.0, angularDamping=0.0, physicsClientId=client_id)
+        self._last_torque = np.zeros(a1.NUM_JOINTS)
+        self.reset()
+
+    def _start_position(self) -> list[float]:
+        height = self.config.rack_height_m if self.config.on_rack else self.config.start_height_m
+        return [0.0, 0.0, height]
+
+    def _map_joints(self) -> None:
+        by_name: dict[str, int] = {}
+        for j in range(pb.getNumJoints(self.uid, physicsClientId=self.client_id)):
+            info = pb.getJointInfo(self.uid, j, physicsClientId=self.client_id)
+            by_name[info[1].decode()] = j
+            by_name[info[12].decode()] = j
+        missing = [n for n in a1.JOINT_NAMES + a1.FOOT_NAMES if n not in by_name]
+        if missing:
+            raise ValueError(f"URDF {a1.URDF_PATH} lacks the joints/links {missing}")
+        self.joint_ids = [by_name[n] for n in a1.JOINT_NAMES]
+        self.foot_ids = [by_name[n] for n in a1.FOOT_NAMES]
+        self._foot_slot = {link: i for i, link in enumerate(self.foot_ids)}
+
+    @property
+    def total_mass_kg(self) -> float:
+        """Sum of the link masses PyBullet simulates."""
+        links = [-1] + list(range(pb.getNumJoints(self.uid, physicsClientId=self.client_id)))
+        return float(sum(pb.getDynamicsInfo(self.uid, j, physicsClientId=self.client_id)[0] for j in links))
+
+    def reset(
+        self,
+        joint_position: np.ndarray | None = None,
+        base_position: np.ndarray | None = None,
+        base_orientation: np.ndarray | None = None,
+    ) -> None:
+        """Put the robot back in a pose with zero velocity, without reloading the URDF."""
+        q = a1.NOMINAL_Q_RAD if joint_position is None else _checked("joint_position", joint_position, (12,))
+        pos = np.array(self._start_position()) if base_position is None else _checked("base_position", base_position, (3,))
+        orn = np.array([0.0, 0.0, 0.0, 1.0]) if base_orientation is None else _checked("base_orientation", base_orientation, (4,))
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        com = pos + rot @ self._base_com_offset
+        pb.resetBasePositionAndOrientation(self.uid, com.tolist(), orn.tolist(), physicsClientId=self.client_id)
+        pb.resetBaseVelocity(self.uid, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=self.client_id)
+        for joint, angle in zip(self.joint_ids, q):
+            pb.resetJointState(self.uid, joint, float(angle), 0.0, physicsClientId=self.client_id)
+        self._last_torque = np.zeros(a1.NUM_JOINTS)
+
+    def apply_torques(self, torque: np.ndarray) -> np.ndarray:
+        """Clip to the motor limit, send to the joints, and return what was applied."""
+        tau = _checked("torque", torque, (12,))
+        limit = self.config.torque_limit_nm
+        tau = np.clip(tau, -limit, limit)
+        pb.setJointMotorControlArray(
+            self.uid, self.joint_ids, pb.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=self.client_id
+        )
+        self._last_torque = tau
+        return tau
+
+    def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
+        """Joint angles (rad) and velocities (rad/s), (12,) each."""
+        states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=self.client_id)
+        return np.array([s[0] for s in states]), np.array([s[1] for s in states])
+
+    def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Trunk frame origin (m) and orientation quaternion (x, y, z, w) in world."""
+        com, orn = pb.getBasePositionAndOrientation(self.uid, physicsClientId=self.client_id)
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return np.array(com) - rot @ self._base_com_offset, np.array(orn)
+
+    def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per-foot contact flag and summed normal force (N) against any other body."""
+        force = np.zeros(a1.NUM_LEGS)
+        contact = np.zeros(a1.NUM_LEGS, dtype=bool)
+        for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id):
+            slot = self._foot_slot.get(point[3])
+            if slot is not None and point[2] != self.uid:
+                contact[slot] = True
+                force[slot] += point[9]
+        return contact, force
+
+    def non_foot_ground_contact(self) -> bool:
+        """True when any link other than a foot touches another body (e.g. the trunk on the floor)."""
+        return any(
+            point[3] not in self._foot_slot and point[2] != self.uid
+            for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id)
+        )
+
+    def foot_positions_world(self) -> np.ndarray:
+        """World positions (m) of the four foot centres, (4, 3), from PyBullet's link states."""
+        states = pb.getLinkStates(
+            self.uid, self.foot_ids, computeForwardKinematics=True, physicsClientId=self.client_id
+        )
+        return np.array([s[4] for s in states])
+
+    def read_state(self) -> RobotState:
+        """Everything the controllers, observations and logs need, read once."""
+        pos, orn = self.base_pose()
+        lin, ang = pb.getBaseVelocity(self.uid, physicsClientId=self.client_id)
+        lin, ang = np.array(lin), np.array(ang)
+        rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        q, dq = self.joint_states()
+        contact, force = self.foot_contacts()
+        return RobotState(
+            base_position=pos,
+            base_orientation=orn,
+            base_rpy=np.array(pb.getEulerFromQuaternion(orn)),
+            base_linear_velocity=lin,
+            base_angular_velocity=ang,
+            base_linear_velocity_body=rot.T @ lin,
+            base_angular_velocity_body=rot.T @ ang,
+            joint_position=q,
+            joint_velocity=dq,
+            joint_torque=self._last_torque.copy(),
+            foot_contact=contact,
+            foot_normal_force=force,
+        )
+
+
+def _checked(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr}")
+    return arr
+
+
+def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True) -> int:
+    """Connect a PyBullet client with gravity, the time step and (optionally) a ground plane."""
+    import pybullet_data
+
+    client = pb.connect(pb.GUI if gui else pb.DIRECT)
+    pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=client)
+    pb.setTimeStep(time_step_s, physicsClientId=client)
+    if plane:
+        plane_id = pb.loadURDF(
+            str(pybullet_data.getDataPath() + "/plane.urdf"), physicsClientId=client
+        )
+        pb.changeDynamics(plane_id, -1, lateralFriction=1.0, physicsClientId=client)
+    return client

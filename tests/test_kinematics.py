@@ -1,0 +1,139 @@
+"""Kinematics against PyBullet's own link states and Jacobians, and against finite differences."""
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from env import a1, kinematics
+from env.robot import Quadruped
+
+RNG_SEED = 1234
+
+
+def random_joint_angles(rng, n):
+    lo, hi = a1.JOINT_LOWER_RAD, a1.JOINT_UPPER_RAD
+    return rng.uniform(lo, hi, size=(n, 4, 3))
+
+
+def random_quaternion(rng):
+    q = rng.normal(size=4)
+    return q / np.linalg.norm(q)
+
+
+@pytest.fixture
+def rack_robot(empty_world):
+    return Quadruped(empty_world, a1.RobotConfig(on_rack=True))
+
+
+def test_forward_kinematics_matches_pybullet_links(rack_robot):
+    rng = np.random.default_rng(RNG_SEED)
+    errors = []
+    for q in random_joint_angles(rng, 500):
+        rack_robot.reset(joint_position=q.reshape(12), base_orientation=random_quaternion(rng))
+        base_pos, base_orn = rack_robot.base_pose()
+        rot = np.array(pb.getMatrixFromQuaternion(base_orn)).reshape(3, 3)
+        feet_trunk = (rack_robot.foot_positions_world() - base_pos) @ rot
+        feet_leg = feet_trunk - a1.HIP_OFFSETS_M
+        errors.append(np.abs(kinematics.forward_kinematics(q, kinematics.LEGS) - feet_leg).max())
+    assert max(errors) < 1e-3
+    assert max(errors) < 1e-6, f"FK error {max(errors)} m is larger than float noise"
+
+
+def test_jacobian_matches_finite_differences():
+    rng = np.random.default_rng(RNG_SEED)
+    eps = 1e-6
+    for q in random_joint_angles(rng, 200):
+        jac = kinematics.jacobian(q, kinematics.LEGS)
+        for k in range(3):
+            dq = np.zeros(3)
+            dq[k] = eps
+            fd = (kinematics.forward_kinematics(q + dq, kinematics.LEGS) - kinematics.forward_kinematics(q - dq, kinematics.LEGS)) / (2 * eps)
+            np.testing.assert_allclose(jac[:, :, k], fd, atol=1e-8)
+
+
+def test_jacobian_matches_pybullet(rack_robot, empty_world):
+    rng = np.random.default_rng(RNG_SEED)
+    worst = 0.0
+    for q in random_joint_angles(rng, 100):
+        rack_robot.reset(joint_position=q.reshape(12))
+        zeros = [0.0] * 12
+        for leg in range(4):
+            lin, _ = pb.calculateJacobian(
+                rack_robot.uid, rack_robot.foot_ids[leg], [0, 0, 0], q.reshape(12).tolist(), zeros, zeros,
+                physicsClientId=empty_world,
+            )
+            pb_jac = np.array(lin)[:, 3 * leg : 3 * leg + 3]
+            worst = max(worst, np.abs(pb_jac - kinematics.jacobian(q[leg], leg)).max())
+    assert worst < 1e-4
+
+
+def test_ik_round_trip_over_workspace_grid():
+    xs = np.linspace(-0.3, 0.3, 25)
+    ys = np.linspace(-0.25, 0.25, 21)
+    zs = np.linspace(-0.39, 0.1, 25)
+    grid = np.stack(np.meshgrid(xs, ys, zs, indexing="ij"), axis=-1).reshape(-1, 3)
+    tested = 0
+    for leg in range(4):
+        plane_sq = grid[:, 1] ** 2 + grid[:, 2] ** 2 - a1.HIP_TO_THIGH_M**2
+        reach_sq = grid[:, 0] ** 2 + np.maximum(plane_sq, 0)
+        ok = (plane_sq > 1e-4) & (reach_sq < 0.399**2) & (reach_sq > 0.01**2)
+        p = grid[ok]
+        q = kinematics.inverse_kinematics(p, leg)
+        np.testing.assert_allclose(kinematics.forward_kinematics(q, leg), p, atol=1e-6)
+        assert np.all(q[:, 2] <= 0), "knee must bend backwards"
+        tested += len(p)
+    assert tested > 10000
+
+
+def test_ik_inverts_fk_on_the_knee_backwards_branch():
+    rng = np.random.default_rng(RNG_SEED)
+    q = random_joint_angles(rng, 1000).reshape(-1, 3)
+    legs = np.tile(kinematics.LEGS, 1000)
+    below_thigh_axis = -np.cos(q[:, 1]) - np.cos(q[:, 1] + q[:, 2]) < -0.05
+    q, legs = q[below_thigh_axis], legs[below_thigh_axis]
+    assert len(q) > 1000
+    p = kinematics.forward_kinematics(q, legs)
+    np.testing.assert_allclose(kinematics.inverse_kinematics(p, legs), q, atol=1e-6)
+
+
+def test_nominal_pose_foot_position():
+    p = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), kinematics.LEGS)
+    np.testing.assert_allclose(p[:, 1], a1.LEG_SIDE_SIGN * 0.0838)
+    np.testing.assert_allclose(p[:, 2], -0.4 * np.cos(np.pi / 4))
+
+
+def test_unreachable_targets_raise_or_clamp():
+    with pytest.raises(ValueError, match="unreachable"):
+        kinematics.inverse_kinematics([0.0, -0.0838, -0.45], 0)
+    with pytest.raises(ValueError, match="unreachable"):
+        kinematics.inverse_kinematics([0.0, 0.0, 0.0], 0)
+    q = kinematics.inverse_kinematics([0.0, -0.0838, -0.45], 0, clamp=True)
+    p = kinematics.forward_kinematics(q, 0)
+    assert np.linalg.norm(p - [0, -0.0838, 0]) == pytest.approx(0.4, abs=1e-9)
+
+
+def test_velocity_and_force_maps_use_the_jacobian():
+    rng = np.random.default_rng(RNG_SEED)
+    q, dq, force = rng.normal(size=(3, 3))
+    q = np.clip(q, a1.JOINT_LOWER_RAD, a1.JOINT_UPPER_RAD)
+    jac = kinematics.jacobian(q, 2)
+    np.testing.assert_allclose(kinematics.foot_velocity(q, dq, 2), jac @ dq)
+    np.testing.assert_allclose(kinematics.joint_torques_from_force(q, force, 2), jac.T @ force)
+    # Power balance: F·v = τ·q̇.
+    assert force @ kinematics.foot_velocity(q, dq, 2) == pytest.approx(kinematics.joint_torques_from_force(q, force, 2) @ dq)
+
+
+@pytest.mark.parametrize("bad_leg", [-1, 4, 1.5, "FR"])
+def test_bad_leg_index(bad_leg):
+    with pytest.raises(ValueError, match="leg"):
+        kinematics.forward_kinematics([0, 0.7, -1.4], bad_leg)
+
+
+@pytest.mark.parametrize("bad_q", [[0, 1], [[0, 1]], [0, np.nan, -1], [np.inf, 0, -1]])
+def test_bad_joint_arrays(bad_q):
+    with pytest.raises(ValueError):
+        kinematics.forward_kinematics(bad_q, 0)
+    with pytest.raises(ValueError):
+        kinematics.jacobian(bad_q, 0)
+    with pytest.raises(ValueError):
+        kinematics.inverse_kinematics(bad_q, 0)
