@@ -103,12 +103,16 @@ class CPGParams:
         return 1.0 / period
 
 
-def foot_targets(r, theta, params: CPGParams) -> np.ndarray:
-    """Foot positions (m), (4, 3), in the leg frames for oscillator states r, θ."""
+def foot_targets(r, theta, params: CPGParams, step_scale=1.0) -> np.ndarray:
+    """Foot positions (m), (..., 4, 3), in the leg frames for oscillator states r, θ.
+
+    ``step_scale`` (scalar or per leg) multiplies d_step; unequal left and right
+    values steer (used only by the closed-loop heading correction).
+    """
     r = np.asarray(r, dtype=float)
     theta = np.asarray(theta, dtype=float)
     sin_t = np.sin(theta)
-    x = -params.d_step_m * r * np.cos(theta) + params.x_offset_m
+    x = -params.d_step_m * np.asarray(step_scale) * r * np.cos(theta) + params.x_offset_m
     ground = np.where(sin_t > 0, params.g_c_m, params.g_p_m)
     z = -params.h_m + ground * sin_t
     y = np.broadcast_to(SIDE_SIGN * (HIP_TO_THIGH_M + params.y_offset_m), x.shape)
@@ -208,23 +212,26 @@ class HopfNetwork:
         self._theta = (self._theta + dtheta * dt) % (2 * np.pi)
 
     def _step_cartesian(self, dt: float) -> None:
+        # The rotation ω J z is applied exactly (a rotation by ω dt); explicit Euler on a
+        # pure rotation would inflate the radius by a factor sqrt(1 + (ω dt)²) every step.
         z = np.stack([self._r * np.cos(self._theta), self._r * np.sin(self._theta)], axis=1)
         omega = self._frequencies(self._theta)
         radial = self.params.alpha * (self._mu - self._r**2)
-        dz = radial[:, None] * z + omega[:, None] * np.stack([-z[:, 1], z[:, 0]], axis=1)
+        dz = radial[:, None] * z
         cos_p, sin_p = np.cos(self._phi), np.sin(self._phi)
         # R(−φ_ij) z_j for every pair (i, j).
         rot_x = cos_p * z[None, :, 0] + sin_p * z[None, :, 1]
         rot_y = -sin_p * z[None, :, 0] + cos_p * z[None, :, 1]
         dz[:, 0] += np.sum(self._weights * (rot_x - z[:, None, 0]), axis=1)
         dz[:, 1] += np.sum(self._weights * (rot_y - z[:, None, 1]), axis=1)
-        z = z + dz * dt
+        c, s = np.cos(omega * dt), np.sin(omega * dt)
+        z = np.stack([c * z[:, 0] - s * z[:, 1], s * z[:, 0] + c * z[:, 1]], axis=1) + dz * dt
         self._r = np.hypot(z[:, 0], z[:, 1])
         self._theta = np.arctan2(z[:, 1], z[:, 0]) % (2 * np.pi)
 
-    def foot_targets(self) -> np.ndarray:
+    def foot_targets(self, step_scale=1.0) -> np.ndarray:
         """Foot positions (m), (4, 3), in the leg frames."""
-        return foot_targets(self._r, self._theta, self.params)
+        return foot_targets(self._r, self._theta, self.params, step_scale)
 
 
 def logistic_amplitude(r, mu, alpha: float, dt: float) -> np.ndarray:

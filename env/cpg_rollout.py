@@ -7,14 +7,41 @@ on the same foot targets), and the state is logged at that rate.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 import pybullet as pb
 
+from cpg.gaits import gait_phases
 from cpg.hopf import CPGParams, HopfNetwork
 from env import a1, control, kinematics
 from env.robot import Quadruped, make_world
+from utils.gait_analysis import locomotion_metrics
+
+
+@dataclass(frozen=True)
+class HeadingCorrection:
+    """Closed-loop straightening, off unless a preset or flag asks for it.
+
+    The robot steers back to its start line by lengthening the strides on one side:
+    yaw setpoint = −clip(lateral_gain_rad_per_m · y, ±max_yaw_setpoint_rad), and the
+    left legs' step length is scaled by 1 + k, the right legs' by 1 − k, with
+    k = clip(yaw_gain_per_rad · (yaw − setpoint), ±max_step_change).
+    """
+
+    enabled: bool = False
+    yaw_gain_per_rad: float = 2.0
+    lateral_gain_rad_per_m: float = 2.0
+    max_yaw_setpoint_rad: float = 0.3
+    max_step_change: float = 0.5
+
+    def step_scale(self, lateral_m: float, yaw_rad: float) -> np.ndarray:
+        """Per-leg step-length multipliers (FR, FL, RR, RL)."""
+        if not self.enabled:
+            return np.ones(4)
+        setpoint = -np.clip(self.lateral_gain_rad_per_m * lateral_m, -self.max_yaw_setpoint_rad, self.max_yaw_setpoint_rad)
+        k = float(np.clip(self.yaw_gain_per_rad * (yaw_rad - setpoint), -self.max_step_change, self.max_step_change))
+        return 1.0 + k * np.array([-1.0, 1.0, -1.0, 1.0])
 
 
 @dataclass(frozen=True)
@@ -25,7 +52,8 @@ class RolloutConfig:
     seed: perturbs the oscillators' initial phases and the ground friction.
     cartesian_pd: add Cartesian PD on the foot targets to the joint PD.
     friction_range: ground/foot friction coefficient drawn uniformly per seed.
-    warmup_s: the robot stands under joint PD while the CPG amplitude rises.
+    ramp_s: the step length rises linearly from 0 to its full value over this time,
+        so fast gaits start from a stand instead of a lurch.
     fall_height_m / fall_tilt_rad: a fall is a trunk below this height, or tilted
         beyond this roll/pitch, or any non-foot link touching the ground.
     """
@@ -34,8 +62,10 @@ class RolloutConfig:
     seed: int = 0
     cartesian_pd: bool = False
     friction_range: tuple[float, float] = (0.8, 1.0)
+    ramp_s: float = 0.5
     fall_height_m: float = 0.12
     fall_tilt_rad: float = 1.0
+    heading: HeadingCorrection = field(default_factory=HeadingCorrection)
     robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
 
     def __post_init__(self) -> None:
@@ -83,9 +113,12 @@ def _simulate(client, robot: Quadruped, network: HopfNetwork, config: RolloutCon
     )
     log = {key: [] for key in LOG_KEYS}
     fell_at = None
+    state = robot.read_state()
+    yaw = state.base_rpy[2]
     for i in range(steps):
         network.step()
-        p_des = network.foot_targets()
+        ramp = min(1.0, (i * dt) / config.ramp_s) if config.ramp_s > 0 else 1.0
+        p_des = network.foot_targets(ramp * config.heading.step_scale(state.base_position[1], yaw))
         q_des = kinematics.inverse_kinematics(p_des, kinematics.LEGS, clamp=True).reshape(12)
         q, dq = robot.joint_states()
         tau = control.combined_pd(
@@ -95,6 +128,7 @@ def _simulate(client, robot: Quadruped, network: HopfNetwork, config: RolloutCon
         robot.apply_torques(tau)
         pb.stepSimulation(physicsClientId=client)
         state = robot.read_state()
+        yaw = yaw + float(np.angle(np.exp(1j * (state.base_rpy[2] - yaw))))
         links = pb.getLinkStates(robot.uid, link_ids, physicsClientId=client)
         com = pb.getBasePositionAndOrientation(robot.uid, physicsClientId=client)[0]
         _append(log, i * dt + dt, state, q_des, p_des, network, robot, links, com)
@@ -140,3 +174,29 @@ def _fallen(state, robot: Quadruped, config: RolloutConfig) -> bool:
         or abs(pitch) > config.fall_tilt_rad
         or robot.non_foot_ground_contact()
     )
+
+
+def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_s: float = 1.0) -> dict:
+    """The metrics of a CPG rollout (see :func:`utils.gait_analysis.locomotion_metrics`) and what was commanded."""
+    metrics = locomotion_metrics(log, config.robot.time_step_s, settle_s=settle_s, table_phases=gait_phases(params.gait))
+    fell_at = float(log["fell_at"])
+    metrics.update(
+        fell=bool(np.isfinite(fell_at)),
+        fell_at_s=fell_at if np.isfinite(fell_at) else None,
+        gait_table_phases=gait_phases(params.gait).tolist(),
+        commanded_duty_factor=params.duty_factor,
+        commanded_frequency_hz=params.frequency_hz,
+        commanded=asdict(params),
+        heading_correction=config.heading.enabled,
+        cartesian_pd=config.cartesian_pd,
+        seed=config.seed,
+        ground_friction=float(log["friction"]),
+        stability_margin_note=(
+            "zmp_margin_mean_m: signed distance (m, + inside) from the ZMP of the multi-body formula "
+            "(all link masses, link accelerations from smoothed finite differences) to the support polygon "
+            "of the feet in contact, averaged over samples with at least one foot down; with one or two feet "
+            "down the polygon is a point or segment and the margin is never positive. com_margin_mean_m: the "
+            "same for the centre-of-mass projection (quasi-static)."
+        ),
+    )
+    return metrics
