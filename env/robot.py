@@ -31,6 +31,7 @@ class RobotState:
     base_linear_velocity_body / base_angular_velocity_body: trunk frame, (3,).
     joint_position (rad), joint_velocity (rad/s), joint_torque (N·m, last applied): (12,).
     foot_contact: bool (4,); foot_normal_force: N (4,).
+    trunk_contact: the trunk touches another body (a fall).
     """
 
     base_position: np.ndarray
@@ -45,6 +46,7 @@ class RobotState:
     joint_torque: np.ndarray
     foot_contact: np.ndarray
     foot_normal_force: np.ndarray
+    trunk_contact: bool = False
 
 
 class Quadruped:
@@ -134,6 +136,51 @@ class Quadruped:
         self._last_torque = tau
         return tau
 
+    def run_joint_pd(self, q_des_rows, kp: float, kd: float, torque_scale: float = 1.0) -> tuple[float, float]:
+        """Joint PD at every physics step, one step per row of ``q_des_rows`` (lists of 12 floats).
+
+        This is the hot loop of the Gymnasium env: one batched state read, plain-Python
+        PD on the 12 tuples (faster than numpy at this size), one batched torque write
+        and one physics step per row. ``torque_scale`` models motor strength.
+        Returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps).
+        """
+        uid, ids, cid = self.uid, self.joint_ids, self.client_id
+        limit = self.config.torque_limit_nm * torque_scale
+        get_states, set_motors, step = pb.getJointStates, pb.setJointMotorControlArray, pb.stepSimulation
+        torque_mode = pb.TORQUE_CONTROL
+        applied, velocities = [], []
+        for row in q_des_rows:
+            states = get_states(uid, ids, physicsClientId=cid)
+            tau = [torque_scale * (kp * (qd - st[0]) - kd * st[1]) for qd, st in zip(row, states)]
+            tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
+            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
+            step(physicsClientId=cid)
+            applied.append(tau)
+            velocities.append([st[1] for st in states])
+        return self._finish_substeps(applied, velocities)
+
+    def run_torque_function(self, torque_fn, steps: int, torque_scale: float = 1.0) -> tuple[float, float]:
+        """Apply ``torque_fn(q, dq) -> (12,)`` (numpy) at every physics step for ``steps`` steps."""
+        limit = self.config.torque_limit_nm * torque_scale
+        applied, velocities = [], []
+        for _ in range(steps):
+            q, dq = self.joint_states()
+            tau = np.clip(torque_scale * torque_fn(q, dq), -limit, limit)
+            pb.setJointMotorControlArray(
+                self.uid, self.joint_ids, pb.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=self.client_id
+            )
+            pb.stepSimulation(physicsClientId=self.client_id)
+            applied.append(tau)
+            velocities.append(dq)
+        return self._finish_substeps(applied, velocities)
+
+    def _finish_substeps(self, applied, velocities) -> tuple[float, float]:
+        tau = np.asarray(applied, dtype=float)
+        dq = np.asarray(velocities, dtype=float)
+        self._last_torque = tau[-1]
+        energy = float(np.sum(np.abs(tau * dq)) * self.config.time_step_s)
+        return energy, float(np.mean(np.sum(tau * tau, axis=1)))
+
     def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (rad) and velocities (rad/s), (12,) each."""
         states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=self.client_id)
@@ -145,15 +192,28 @@ class Quadruped:
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         return np.array(com) - rot @ self._base_com_offset, np.array(orn)
 
-    def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per-foot contact flag and summed normal force (N) against any other body."""
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool]:
+        """Per-foot contact flag, summed foot normal force (N), and whether the trunk touches anything.
+
+        One PyBullet contact query; self-contacts are ignored.
+        """
         force = np.zeros(a1.NUM_LEGS)
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
+        trunk = False
         for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id):
+            if point[2] == self.uid:
+                continue
             slot = self._foot_slot.get(point[3])
-            if slot is not None and point[2] != self.uid:
+            if slot is not None:
                 contact[slot] = True
                 force[slot] += point[9]
+            elif point[3] == -1:
+                trunk = True
+        return contact, force, trunk
+
+    def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per-foot contact flag and summed normal force (N) against any other body."""
+        contact, force, _ = self.contacts()
         return contact, force
 
     def non_foot_ground_contact(self) -> bool:
@@ -177,7 +237,7 @@ class Quadruped:
         lin, ang = np.array(lin), np.array(ang)
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         q, dq = self.joint_states()
-        contact, force = self.foot_contacts()
+        contact, force, trunk = self.contacts()
         return RobotState(
             base_position=pos,
             base_orientation=orn,
@@ -191,6 +251,7 @@ class Quadruped:
             joint_torque=self._last_torque.copy(),
             foot_contact=contact,
             foot_normal_force=force,
+            trunk_contact=trunk,
         )
 
 

@@ -1,0 +1,144 @@
+"""Action modes: how a policy's action in [−1, 1]ⁿ becomes the targets of one control step.
+
+- ``PD`` (12): joint targets q_d = q_nominal + a · ``joint_range_rad`` (per joint
+  hip, thigh, calf; default ±0.3, ±0.8, ±0.8 rad), then clipped to the joint limits.
+- ``CARTESIAN_PD`` (12): foot targets p_d = p_nominal + a · ``foot_box_m`` in each leg
+  frame (default ±0.10 m in x, ±0.05 m in y, ±0.08 m in z); torques are Cartesian PD
+  on p_d plus joint PD on IK(p_d) (IK clamped to the workspace).
+- ``CPG`` (8): per leg μ_i = mu_range mapped from a[i] (default 1 … 4, amplitude
+  r → √μ) and ω_i from a[4 + i] (default 0 … 12π rad/s, i.e. 0 … 6 Hz, the same in
+  swing and stance, as in CPG-RL). The oscillators are integrated at every physics
+  step (r in closed form, θ exactly for uncoupled oscillators), their foot targets go
+  through IK into joint PD. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
+
+Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cpg.hopf import CPGParams, HopfNetwork, foot_targets, logistic_amplitude
+from env import a1, kinematics
+
+
+class MotorControlMode(str, enum.Enum):
+    PD = "PD"
+    CARTESIAN_PD = "CARTESIAN_PD"
+    CPG = "CPG"
+
+    @classmethod
+    def parse(cls, value) -> "MotorControlMode":
+        if isinstance(value, cls):
+            return value
+        try:
+            return cls(str(value).upper())
+        except ValueError:
+            raise ValueError(
+                f"unknown motor_control_mode {value!r}; known modes: {', '.join(m.value for m in cls)}"
+            ) from None
+
+
+@dataclass(frozen=True)
+class ActionConfig:
+    """Ranges of the three action modes (see the module docstring)."""
+
+    joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
+    foot_box_m: tuple[float, float, float] = (0.10, 0.05, 0.08)
+    mu_range: tuple[float, float] = (1.0, 4.0)
+    omega_range_rad_s: tuple[float, float] = (0.0, 12 * np.pi)
+    cpg: CPGParams = field(
+        default_factory=lambda: CPGParams(
+            gait="trot", coupling_strength=0.0, d_step_m=0.06, h_m=0.26, g_c_m=0.07, g_p_m=0.01
+        )
+    )
+
+    def __post_init__(self) -> None:
+        lo, hi = self.mu_range
+        if not (0 < lo <= hi):
+            raise ValueError(f"mu_range must satisfy 0 < low <= high, got {self.mu_range}")
+        lo, hi = self.omega_range_rad_s
+        if not (0 <= lo <= hi):
+            raise ValueError(f"omega_range_rad_s must satisfy 0 <= low <= high, got {self.omega_range_rad_s}")
+
+
+ACTION_SIZES = {MotorControlMode.PD: 12, MotorControlMode.CARTESIAN_PD: 12, MotorControlMode.CPG: 8}
+
+NOMINAL_FEET_M = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), kinematics.LEGS)
+_LOWER, _UPPER = a1.limits_for_all_joints()
+
+
+def _scale(a: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    return lo + (a + 1.0) * 0.5 * (hi - lo)
+
+
+class ActionMapper:
+    """Turns actions into per-substep joint (and foot) targets for one control step."""
+
+    def __init__(self, mode: MotorControlMode, config: ActionConfig, substeps: int, dt: float):
+        self.mode = mode
+        self.config = config
+        self.substeps = substeps
+        self.dt = dt
+        self.size = ACTION_SIZES[mode]
+        self.network = HopfNetwork(config.cpg) if mode is MotorControlMode.CPG else None
+        self._joint_range = np.tile(np.asarray(config.joint_range_rad), 4)
+        self._foot_box = np.asarray(config.foot_box_m)
+
+    def validate(self, action) -> np.ndarray:
+        """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
+        arr = np.asarray(action, dtype=np.float64)
+        if arr.shape != (self.size,):
+            raise ValueError(f"{self.mode.value} actions have shape ({self.size},), got {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"action contains NaN or inf: {arr}")
+        if np.any(np.abs(arr) > 1.0 + 1e-6):
+            raise ValueError(f"actions must lie in [-1, 1], got min {arr.min():.3f}, max {arr.max():.3f}")
+        return np.clip(arr, -1.0, 1.0)
+
+    def reset(self, rng: np.random.Generator | None) -> None:
+        if self.network is not None:
+            theta = None if rng is None else rng.uniform(0, 2 * np.pi, 4)
+            self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
+
+    def joint_targets(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """(substeps, 12) joint targets and, for Cartesian PD, the (4, 3) foot targets."""
+        if self.mode is MotorControlMode.PD:
+            q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
+            return np.broadcast_to(q, (self.substeps, 12)), None
+        if self.mode is MotorControlMode.CARTESIAN_PD:
+            p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
+            q = kinematics.inverse_kinematics(p, kinematics.LEGS, clamp=True).reshape(12)
+            return np.broadcast_to(q, (self.substeps, 12)), p
+        return self._cpg_targets(action), None
+
+    def _cpg_targets(self, action: np.ndarray) -> np.ndarray:
+        mu = _scale(action[:4], *self.config.mu_range)
+        omega = _scale(action[4:], *self.config.omega_range_rad_s)
+        r, theta = self.integrate_cpg(mu, omega)
+        feet = foot_targets(r, theta, self.config.cpg)
+        q = kinematics.inverse_kinematics(feet.reshape(-1, 3), np.tile(kinematics.LEGS, self.substeps), clamp=True)
+        return q.reshape(self.substeps, 12)
+
+    def integrate_cpg(self, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """r and θ at each of the next ``substeps`` physics steps, (substeps, 4) each.
+
+        Uncoupled oscillators with a given ω have exact solutions (r logistic, θ linear),
+        so all substeps are computed in one vectorised call; coupled ones step one by one.
+        """
+        net = self.network
+        if net.params.coupling_strength == 0.0:
+            k = np.arange(1, self.substeps + 1)[:, None] * self.dt
+            r = logistic_amplitude(net.r[None, :], mu[None, :], net.params.alpha, k)
+            theta = (net.theta[None, :] + omega[None, :] * k) % (2 * np.pi)
+            net.set_state(r[-1], theta[-1], mu, omega)
+            return r, theta
+        rs, thetas = [], []
+        for _ in range(self.substeps):
+            net.step(mu=mu, omega=omega)
+            rs.append(net.r)
+            thetas.append(net.theta)
+        return np.array(rs), np.array(thetas)

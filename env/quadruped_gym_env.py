@@ -1,0 +1,390 @@
+"""The A1 Gymnasium environment: composes robot, action mode, controller, terrain, observation and task.
+
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="flat")
+    gymnasium.make("QuadrupedA1-v0", motor_control_mode="CPG", terrain="gaps")
+
+One ``step`` is ``action_repeat`` physics steps of ``time_step`` s (default 10 × 1 ms,
+a 100 Hz policy). The episode time limit comes from ``max_episode_steps`` (the
+registered id uses 1000 steps = 10 s), never from ``step`` itself.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import deque
+from dataclasses import dataclass, field
+
+import gymnasium as gym
+import numpy as np
+import pybullet as pb
+
+from env import a1, control
+from env.actions import ActionConfig, ActionMapper, MotorControlMode
+from env.observations import ObservationConfig, observation_bounds
+from env.robot import Quadruped
+from env.tasks import StepInfo, TaskConfig, compute_reward
+from env.terrain import BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
+
+
+@dataclass(frozen=True)
+class RandomizationConfig:
+    """Optional domain randomisation, drawn at every reset when ``enabled``.
+
+    friction_range: ground friction coefficient.
+    added_mass_kg_range: payload fixed to the trunk (kg).
+    payload_offset_m_range: payload position offset along trunk x and y (m).
+    motor_strength_range: scale on every motor torque (and its limit).
+    """
+
+    enabled: bool = False
+    friction_range: tuple[float, float] = (0.5, 1.25)
+    added_mass_kg_range: tuple[float, float] = (0.0, 3.0)
+    payload_offset_m_range: tuple[float, float] = (-0.05, 0.05)
+    motor_strength_range: tuple[float, float] = (0.85, 1.1)
+
+    def __post_init__(self) -> None:
+        for name in ("friction_range", "added_mass_kg_range", "payload_offset_m_range", "motor_strength_range"):
+            lo, hi = getattr(self, name)
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
+                raise ValueError(f"{name} must be (low, high) with low <= high, got {(lo, hi)}")
+        if self.friction_range[0] <= 0 or self.motor_strength_range[0] <= 0 or self.added_mass_kg_range[0] < 0:
+            raise ValueError("friction and motor strength must be positive, added mass non-negative")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything that defines the MDP; the keyword arguments of the env fill it."""
+
+    motor_control_mode: MotorControlMode = MotorControlMode.PD
+    task: TaskConfig = field(default_factory=TaskConfig)
+    observation: ObservationConfig = field(default_factory=ObservationConfig)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)
+    action: ActionConfig = field(default_factory=ActionConfig)
+    randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
+    robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
+    action_repeat: int = 10
+    action_latency_steps: int = 0
+    initial_joint_noise_rad: float = 0.02
+    render_width: int = 480
+    render_height: int = 320
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.action_repeat, (int, np.integer)) and self.action_repeat >= 1):
+            raise ValueError(f"action_repeat must be a positive integer, got {self.action_repeat}")
+        if not (isinstance(self.action_latency_steps, (int, np.integer)) and self.action_latency_steps >= 0):
+            raise ValueError(f"action_latency_steps must be a non-negative integer, got {self.action_latency_steps}")
+
+    @property
+    def control_dt(self) -> float:
+        return self.robot.time_step_s * self.action_repeat
+
+
+def _with_options(cls, value, options, what: str):
+    if isinstance(value, cls):
+        base = value
+    elif isinstance(value, str):
+        base = cls(**{"preset" if cls is ObservationConfig else "name": value})
+    elif value is None:
+        base = cls()
+    else:
+        raise ValueError(f"{what} must be a name or a {cls.__name__}, got {value!r}")
+    if options:
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(options) - names
+        if unknown:
+            raise ValueError(f"unknown {what} options {sorted(unknown)}; known: {', '.join(sorted(names))}")
+        base = dataclasses.replace(base, **options)
+    return base
+
+
+class QuadrupedGymEnv(gym.Env):
+    """Unitree A1 in PyBullet with PD, Cartesian PD or CPG actions (see the README for the MDP)."""
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}
+
+    def __init__(
+        self,
+        motor_control_mode: str | MotorControlMode = "PD",
+        task: str | TaskConfig = "forward",
+        observation: str | ObservationConfig = "default",
+        terrain: str | TerrainConfig = "flat",
+        render_mode: str | None = None,
+        time_step: float = 0.001,
+        action_repeat: int = 10,
+        terrain_options: dict | None = None,
+        task_options: dict | None = None,
+        observation_options: dict | None = None,
+        action_options: dict | None = None,
+        randomization: bool | RandomizationConfig | dict = False,
+        action_latency_steps: int = 0,
+        robot_options: dict | None = None,
+    ):
+        if render_mode not in (None, "human", "rgb_array"):
+            raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
+        if isinstance(randomization, bool):
+            randomization = RandomizationConfig(enabled=randomization)
+        elif isinstance(randomization, dict):
+            randomization = RandomizationConfig(**{"enabled": True, **randomization})
+        robot = a1.RobotConfig(time_step_s=time_step, **(robot_options or {}))
+        self.config = EnvConfig(
+            motor_control_mode=MotorControlMode.parse(motor_control_mode),
+            task=_with_options(TaskConfig, task, task_options, "task"),
+            observation=_with_options(ObservationConfig, observation, observation_options, "observation"),
+            terrain=_with_options(TerrainConfig, terrain, terrain_options, "terrain"),
+            action=_with_options(ActionConfig, None, action_options, "action"),
+            randomization=randomization,
+            robot=robot,
+            action_repeat=action_repeat,
+            action_latency_steps=action_latency_steps,
+        )
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.config.control_dt))}
+        cfg = self.config
+        self._mode = cfg.motor_control_mode
+        self._weights = cfg.task.resolved_weights()
+        self._client = pb.connect(pb.GUI if render_mode == "human" else pb.DIRECT)
+        pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=self._client)
+        pb.setTimeStep(cfg.robot.time_step_s, physicsClientId=self._client)
+        self.robot = Quadruped(self._client, cfg.robot)
+        self._mapper = ActionMapper(self._mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
+        self._use_command = cfg.task.name == "velocity"
+        low, high, self._noise_scale = observation_bounds(
+            cfg.observation, self._mapper.size, self._mode is MotorControlMode.CPG, self._use_command,
+            mu_max=cfg.action.mu_range[1], omega_max=cfg.action.omega_range_rad_s[1],
+        )
+        self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(self._mapper.size,), dtype=np.float32)
+        self._obs_low, self._obs_high = low.astype(np.float64), high.astype(np.float64)
+        self._terrain: BuiltTerrain | None = None
+        self._layout_seed = 0
+        self._payload = None
+        self._motor_strength = 1.0
+        self._command = cfg.task.command_range()[0]
+        self._needs_foot_velocity = "foot_slip" in self._weights
+        self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
+        self.raw_observation = np.zeros(len(low))
+
+    # ----------------------------------------------------------------- episode
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        rng = self.np_random
+        if seed is not None or self._terrain is None:
+            self._layout_seed = int(rng.integers(2**31))
+        instance = self.config.terrain.sample(rng)
+        redraw_layout = self.config.terrain.name == "random" and seed is not None
+        if self._terrain is None or self._terrain.instance != instance or redraw_layout:
+            self._rebuild_terrain(instance)
+        self._apply_randomization(rng)
+        noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
+        self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
+        self._mapper.reset(rng)
+        lo, hi = self.config.task.command_range()
+        self._command = float(rng.uniform(lo, hi)) if hi > lo else lo
+        if options and "command" in options:
+            self.set_command(options["command"])
+        self._previous_action = np.zeros(self._mapper.size)
+        self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
+        self._state = self.robot.read_state()
+        self._start_x = float(self._state.base_position[0])
+        self._succeeded = False
+        self._steps = 0
+        obs = self._observation()
+        return obs, self._reset_info()
+
+    def set_command(self, speed_m_s: float) -> None:
+        """Set the commanded forward speed (m/s) of the velocity task for this episode."""
+        speed = float(speed_m_s)
+        if not np.isfinite(speed):
+            raise ValueError(f"command must be finite, got {speed_m_s}")
+        self._command = speed
+
+    def _rebuild_terrain(self, instance: TerrainInstance) -> None:
+        if self._terrain is not None:
+            for body in self._terrain.body_ids:
+                pb.removeBody(body, physicsClientId=self._client)
+        self._terrain = build_terrain(self._client, instance, np.random.default_rng(self._layout_seed))
+
+    def _apply_randomization(self, rng: np.random.Generator) -> None:
+        rand = self.config.randomization
+        if not rand.enabled:
+            return
+        friction = rng.uniform(*rand.friction_range)
+        for body in self._terrain.body_ids:
+            pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self._client)
+        self._motor_strength = float(rng.uniform(*rand.motor_strength_range))
+        mass = float(rng.uniform(*rand.added_mass_kg_range))
+        offset = rng.uniform(*rand.payload_offset_m_range, size=2)
+        self._set_payload(mass, offset)
+
+    def _set_payload(self, mass: float, offset_xy: np.ndarray) -> None:
+        """A collision-free box fixed on top of the trunk (mass kg, offset m in trunk x, y)."""
+        cid = self._client
+        if self._payload is None:
+            shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.05, 0.05, 0.02], physicsClientId=cid)
+            body = pb.createMultiBody(1.0, shape, -1, [0, 0, 1], physicsClientId=cid)
+            pb.setCollisionFilterGroupMask(body, -1, 0, 0, physicsClientId=cid)
+            self._payload = (body, None)
+        body, constraint = self._payload
+        if constraint is not None:
+            pb.removeConstraint(constraint, physicsClientId=cid)
+        pb.changeDynamics(body, -1, mass=max(mass, 1e-3), physicsClientId=cid)
+        pivot = [float(offset_xy[0]), float(offset_xy[1]), 0.08]
+        start = np.array([0.0, 0.0, self.config.robot.start_height_m]) + pivot
+        pb.resetBasePositionAndOrientation(body, start.tolist(), [0, 0, 0, 1], physicsClientId=cid)
+        constraint = pb.createConstraint(self.robot.uid, -1, body, -1, pb.JOINT_FIXED, [0, 0, 0], pivot, [0, 0, 0],
+                                         physicsClientId=cid)
+        pb.changeConstraint(constraint, maxForce=1e5, physicsClientId=cid)
+        self._payload = (body, constraint)
+
+    # -------------------------------------------------------------------- step
+    def step(self, action):
+        action = self._mapper.validate(action)
+        if self.config.action_latency_steps:
+            self._latency.append(action)
+            applied = self._latency.popleft()
+        else:
+            applied = action
+        q_rows, p_des = self._mapper.joint_targets(applied)
+        gains = self.config.robot.joint_gains
+        if p_des is None:
+            energy, torque_sq = self.robot.run_joint_pd(
+                q_rows.tolist(), gains.kp_nm_per_rad, gains.kd_nm_s_per_rad, self._motor_strength
+            )
+        else:
+            cart = self.config.robot.cartesian_gains
+            q_des = q_rows[0]
+
+            def torques(q, dq):
+                return control.joint_pd(q, dq, q_des, gains) + control.cartesian_pd(q, dq, p_des, cart)
+
+            energy, torque_sq = self.robot.run_torque_function(torques, self.config.action_repeat, self._motor_strength)
+        previous_position = self._state.base_position
+        self._state = state = self.robot.read_state()
+        self._steps += 1
+        terrain_z = self._terrain_height(state.base_position)
+        step_info = StepInfo(
+            dt=self.config.control_dt,
+            base_position=state.base_position,
+            previous_base_position=previous_position,
+            base_rpy=state.base_rpy,
+            base_velocity=state.base_linear_velocity,
+            base_velocity_body=state.base_linear_velocity_body,
+            base_angular_velocity_body=state.base_angular_velocity_body,
+            energy_j=energy,
+            torque_sq_sum=torque_sq,
+            action=action,
+            previous_action=self._previous_action,
+            foot_contact=state.foot_contact,
+            foot_velocity_xy=self._foot_velocity_xy() if self._needs_foot_velocity else np.zeros((4, 2)),
+            command_m_s=self._command,
+            terrain_height_m=terrain_z,
+            base_height_target_m=self.config.task.base_height_target_m,
+        )
+        reward, terms = compute_reward(self._weights, step_info)
+        fell = self._fallen(state, terrain_z)
+        reached = self.config.task.name == "traverse" and state.base_position[0] >= self._terrain.instance.finish_x + 0.2
+        if reached and not self._succeeded:
+            reward += self.config.task.success_bonus
+            self._succeeded = True
+        self._previous_action = action
+        obs = self._observation()
+        info = {
+            "reward_terms": terms,
+            "reward_weights": dict(self._weights),
+            "fell": fell,
+            "is_success": bool(self._succeeded if self.config.task.name == "traverse" else not fell),
+            "base_position": state.base_position.copy(),
+            "base_velocity": state.base_linear_velocity.copy(),
+            "distance": float(state.base_position[0] - self._start_x),
+            "command": self._command,
+            "energy_j": energy,
+            "foot_contact": state.foot_contact.copy(),
+        }
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(reward), bool(fell or reached), False, info
+
+    def _fallen(self, state, terrain_z: float) -> bool:
+        task = self.config.task
+        roll, pitch, _ = state.base_rpy
+        return bool(
+            state.base_position[2] - terrain_z < task.fall_height_m
+            or state.base_position[2] < -0.3
+            or abs(roll) > task.fall_tilt_rad
+            or abs(pitch) > task.fall_tilt_rad
+            or state.trunk_contact
+        )
+
+    def _terrain_height(self, position: np.ndarray) -> float:
+        if self.config.terrain.name == "flat":
+            return 0.0
+        hit = pb.rayTest([position[0], position[1], position[2] + 0.5], [position[0], position[1], -2.0],
+                         physicsClientId=self._client)[0]
+        return float(hit[3][2]) if hit[0] >= 0 and hit[0] != self.robot.uid else -1.0
+
+    def _foot_velocity_xy(self) -> np.ndarray:
+        states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
+                                  physicsClientId=self._client)
+        return np.array([s[6][:2] for s in states])
+
+    # ------------------------------------------------------------- observation
+    def _observation(self) -> np.ndarray:
+        s = self._state
+        parts = [
+            s.joint_position, s.joint_velocity, s.base_rpy, s.base_linear_velocity_body,
+            s.base_angular_velocity_body, s.foot_contact.astype(float), self._previous_action,
+        ]
+        if self._mode is MotorControlMode.CPG:
+            net = self._mapper.network
+            parts += [net.r, net.theta, net.dr, net.dtheta]
+        if self._use_command:
+            parts.append([self._command])
+        if self._grid is not None:
+            parts.append(self.heightmap())
+        obs = np.concatenate(parts)
+        self.raw_observation = obs
+        if self.config.observation.noise_std > 0:
+            obs = obs + self.np_random.normal(0.0, 1.0, obs.shape) * self._noise_scale * self.config.observation.noise_std
+        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+
+    def heightmap(self) -> np.ndarray:
+        """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
+        pos, yaw = self._state.base_position, self._state.base_rpy[2]
+        c, s = np.cos(yaw), np.sin(yaw)
+        xy = pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
+        starts = np.column_stack([xy, np.full(len(xy), pos[2] + 1.0)])
+        ends = np.column_stack([xy, np.full(len(xy), -2.0)])
+        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
+                               collisionFilterMask=-1)
+        heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
+        return np.clip(heights - pos[2], -3.0, 3.0)
+
+    def _reset_info(self) -> dict:
+        inst = self._terrain.instance
+        return {"terrain": dataclasses.asdict(inst), "finish_x": inst.finish_x, "command": self._command}
+
+    # ------------------------------------------------------------------ render
+    def render(self):
+        if self.render_mode == "rgb_array":
+            from utils.video import FollowCamera
+
+            cam = FollowCamera("unused.mp4", width=self.config.render_width, height=self.config.render_height)
+            return cam.capture(self._client, self._state.base_position)
+        if self.render_mode == "human":
+            pos = self._state.base_position
+            pb.resetDebugVisualizerCamera(1.0, 30, -20, [pos[0], pos[1], 0.2], physicsClientId=self._client)
+        return None
+
+    def close(self):
+        if self._client is not None and pb.isConnected(self._client):
+            pb.disconnect(self._client)
+        self._client = None
+
+    # --------------------------------------------------------------- helpers
+    @property
+    def terrain(self) -> BuiltTerrain | None:
+        return self._terrain
+
+    @property
+    def client_id(self) -> int:
+        return self._client

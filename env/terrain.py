@@ -1,0 +1,296 @@
+"""Terrains built into a PyBullet client from a seeded config: flat, gaps, stairs, slopes, random.
+
+The robot starts at x = 0 on flat ground (the start platform, top at z = 0); the
+course begins ``start_length_m`` ahead along +x and ends with a finish platform.
+Every numeric field may be a single value or a ``(low, high)`` range that is
+sampled once per episode (so a curriculum can widen it).
+
+Fields (units in the names): ``gap_width`` (m), ``gap_spacing`` (m, platform length
+between gaps), ``num_gaps``, ``stair_height`` (m), ``stair_depth`` (m),
+``num_stairs`` (per flight: up, a landing, then down), ``slope_deg`` (degrees),
+``ramp_length_m`` (m, along the slope's horizontal run), ``box_height_max_m`` and
+``box_size_m`` (random rough boxes), ``start_length_m``, ``finish_length_m``,
+``course_width_m``, ``friction``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as pb
+
+TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random")
+PIT_DEPTH_M = 1.0
+"""Depth of the floor below the gaps (a foot that misses falls)."""
+
+Number = float | int | tuple
+
+
+@dataclass(frozen=True)
+class TerrainConfig:
+    """What terrain to build; see the module docstring for the fields and units."""
+
+    name: str = "flat"
+    gap_width: Number = 0.15
+    gap_spacing: Number = 0.6
+    num_gaps: Number = 4
+    stair_height: Number = 0.05
+    stair_depth: Number = 0.3
+    num_stairs: Number = 4
+    slope_deg: Number = 10.0
+    ramp_length_m: Number = 2.0
+    box_height_max_m: Number = 0.04
+    box_size_m: Number = 0.3
+    start_length_m: Number = 1.5
+    finish_length_m: Number = 3.0
+    course_width_m: float = 3.0
+    friction: Number = 1.0
+    max_course_length_m: float = 40.0
+
+    def __post_init__(self) -> None:
+        if self.name not in TERRAIN_NAMES:
+            raise ValueError(f"unknown terrain {self.name!r}; known terrains: {', '.join(TERRAIN_NAMES)}")
+        for f in dataclasses.fields(self):
+            if f.name == "name":
+                continue
+            lo, hi = _bounds(getattr(self, f.name), f.name)
+            _check_value(f.name, lo)
+            _check_value(f.name, hi)
+        if not 0 < self.course_width_m <= 50:
+            raise ValueError(f"course_width_m must be in (0, 50] m, got {self.course_width_m}")
+        worst = self.sample(np.random.default_rng(0), extreme=True)
+        if worst.course_length_m() > self.max_course_length_m:
+            raise ValueError(
+                f"the {self.name} course is {worst.course_length_m():.1f} m long, more than max_course_length_m="
+                f"{self.max_course_length_m} m: reduce the number or size of gaps/stairs/ramps"
+            )
+
+    def sample(self, rng: np.random.Generator, extreme: bool = False) -> "TerrainInstance":
+        """Draw every range once; ``extreme`` takes the upper bounds (for validation)."""
+        values = {}
+        for f in dataclasses.fields(self):
+            if f.name in ("name", "course_width_m", "max_course_length_m"):
+                continue
+            lo, hi = _bounds(getattr(self, f.name), f.name)
+            value = hi if extreme else (lo if lo == hi else rng.uniform(lo, hi))
+            if f.name in ("num_gaps", "num_stairs"):
+                value = int(round(value))
+            values[f.name] = float(value) if not isinstance(value, int) else value
+        return TerrainInstance(name=self.name, course_width_m=self.course_width_m, **values)
+
+
+def _bounds(value, name: str) -> tuple[float, float]:
+    if isinstance(value, (tuple, list)):
+        if len(value) != 2:
+            raise ValueError(f"terrain option {name} range must be (low, high), got {value}")
+        lo, hi = float(value[0]), float(value[1])
+        if lo > hi:
+            raise ValueError(f"terrain option {name} range has low > high: {value}")
+        return lo, hi
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"terrain option {name} must be a number or (low, high), got {value!r}") from None
+    return v, v
+
+
+_LIMITS = {
+    "gap_width": (0.0, 1.0),
+    "gap_spacing": (0.2, 5.0),
+    "num_gaps": (0, 20),
+    "stair_height": (0.0, 0.25),
+    "stair_depth": (0.15, 2.0),
+    "num_stairs": (0, 20),
+    "slope_deg": (0.0, 35.0),
+    "ramp_length_m": (0.5, 10.0),
+    "box_height_max_m": (0.0, 0.15),
+    "box_size_m": (0.1, 2.0),
+    "start_length_m": (0.8, 10.0),
+    "finish_length_m": (0.5, 20.0),
+    "friction": (0.05, 3.0),
+}
+
+
+def _check_value(name: str, value: float) -> None:
+    if name not in _LIMITS:
+        return
+    lo, hi = _LIMITS[name]
+    if not np.isfinite(value) or value < lo or value > hi:
+        raise ValueError(f"terrain option {name}={value} is outside the buildable range [{lo}, {hi}]")
+
+
+@dataclass(frozen=True)
+class TerrainInstance:
+    """One sampled terrain: concrete numbers, and where the course starts and ends along x."""
+
+    name: str
+    gap_width: float
+    gap_spacing: float
+    num_gaps: int
+    stair_height: float
+    stair_depth: float
+    num_stairs: int
+    slope_deg: float
+    ramp_length_m: float
+    box_height_max_m: float
+    box_size_m: float
+    start_length_m: float
+    finish_length_m: float
+    course_width_m: float
+    friction: float
+
+    def obstacle_length_m(self) -> float:
+        """Length along x of the obstacle section between start and finish platforms."""
+        if self.name == "gaps":
+            return self.num_gaps * self.gap_width + max(self.num_gaps - 1, 0) * self.gap_spacing
+        if self.name == "stairs":
+            return (2 * self.num_stairs) * self.stair_depth + (self.stair_depth * 2 if self.num_stairs else 0)
+        if self.name == "slopes":
+            return 2 * self.ramp_length_m + 1.0
+        if self.name == "random":
+            return 6.0
+        return 0.0
+
+    def course_length_m(self) -> float:
+        return self.start_length_m + self.obstacle_length_m() + self.finish_length_m
+
+    @property
+    def course_start_x(self) -> float:
+        """x where the obstacles begin."""
+        return self.start_length_m
+
+    @property
+    def finish_x(self) -> float:
+        """x where the finish platform begins: reaching it is success."""
+        return self.start_length_m + self.obstacle_length_m()
+
+
+@dataclass
+class BuiltTerrain:
+    """The bodies of a built terrain and the instance they came from."""
+
+    instance: TerrainInstance
+    body_ids: list[int] = field(default_factory=list)
+    ground_id: int = -1
+
+
+def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generator) -> BuiltTerrain:
+    """Create the terrain bodies in ``client``; the robot stands on z = 0 at x = 0."""
+    built = BuiltTerrain(instance)
+    builder = _Builder(client, instance, built)
+    if instance.name == "flat":
+        builder.box(-5.0, 5.0 + 40.0, 0.0)
+    elif instance.name == "gaps":
+        _gaps(builder, instance)
+    elif instance.name == "stairs":
+        _stairs(builder, instance)
+    elif instance.name == "slopes":
+        _slopes(builder, instance)
+    else:
+        _random(builder, instance, rng)
+    return built
+
+
+class _Builder:
+    """Static boxes, top surface given, extending down to the pit floor."""
+
+    def __init__(self, client: int, instance: TerrainInstance, built: BuiltTerrain):
+        self.client = client
+        self.instance = instance
+        self.built = built
+        floor = self.box(-5.0, instance.course_length_m() + 5.0, -PIT_DEPTH_M, width=instance.course_width_m + 4)
+        built.ground_id = floor
+
+    def box(self, x0: float, x1: float, top_z: float, width: float | None = None, y_center: float = 0.0,
+            y_width: float | None = None, pitch_rad: float = 0.0, bottom_z: float | None = None) -> int:
+        width = y_width or width or self.instance.course_width_m
+        bottom = -PIT_DEPTH_M - 0.1 if bottom_z is None else bottom_z
+        half = [(x1 - x0) / 2, width / 2, (top_z - bottom) / 2]
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=_colour(len(self.built.body_ids)),
+                                      physicsClientId=self.client)
+        centre = [(x0 + x1) / 2, y_center, (top_z + bottom) / 2]
+        orn = pb.getQuaternionFromEuler([0.0, pitch_rad, 0.0])
+        body = pb.createMultiBody(0, shape, visual, centre, orn, physicsClientId=self.client)
+        pb.changeDynamics(body, -1, lateralFriction=self.instance.friction, physicsClientId=self.client)
+        self.built.body_ids.append(body)
+        return body
+
+
+def _colour(i: int) -> list[float]:
+    shade = 0.55 + 0.15 * (i % 2)
+    return [shade, shade, shade + 0.05, 1.0]
+
+
+def _gaps(b: _Builder, t: TerrainInstance) -> None:
+    x = t.start_length_m
+    b.box(-5.0, x, 0.0)
+    for k in range(t.num_gaps):
+        x += t.gap_width
+        length = t.gap_spacing if k < t.num_gaps - 1 else t.finish_length_m + 5.0
+        b.box(x, x + length, 0.0)
+        x += length
+    if t.num_gaps == 0:
+        b.box(x, x + t.finish_length_m + 5.0, 0.0)
+
+
+def _stairs(b: _Builder, t: TerrainInstance) -> None:
+    x = t.start_length_m
+    b.box(-5.0, x, 0.0)
+    for k in range(t.num_stairs):
+        b.box(x, x + t.stair_depth, (k + 1) * t.stair_height)
+        x += t.stair_depth
+    if t.num_stairs:
+        b.box(x, x + 2 * t.stair_depth, t.num_stairs * t.stair_height)
+        x += 2 * t.stair_depth
+    for k in range(t.num_stairs):
+        b.box(x, x + t.stair_depth, (t.num_stairs - 1 - k) * t.stair_height)
+        x += t.stair_depth
+    b.box(x, x + t.finish_length_m + 5.0, 0.0)
+
+
+def _slopes(b: _Builder, t: TerrainInstance) -> None:
+    """Up ramp, 1 m flat top, down ramp. Ramps are thick boxes rotated about y."""
+    x = t.start_length_m
+    b.box(-5.0, x, 0.0)
+    angle = np.radians(t.slope_deg)
+    rise = t.ramp_length_m * np.tan(angle)
+    thickness = 0.2
+    for direction, x_start, z_start in ((1, x, 0.0), (-1, x + t.ramp_length_m + 1.0, rise)):
+        length = t.ramp_length_m / np.cos(angle)
+        # Box of the ramp length, its top face passing through (x_start, z_start) and the far end.
+        cx = x_start + t.ramp_length_m / 2
+        cz = z_start + direction * rise / 2
+        normal = np.array([-direction * np.sin(angle), np.cos(angle)])
+        centre = np.array([cx, cz]) - normal * thickness / 2
+        half = [length / 2, t.course_width_m / 2, thickness / 2]
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=b.client)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.5, 1], physicsClientId=b.client)
+        orn = pb.getQuaternionFromEuler([0.0, -direction * angle, 0.0])
+        body = pb.createMultiBody(0, shape, visual, [centre[0], 0.0, centre[1]], orn, physicsClientId=b.client)
+        pb.changeDynamics(body, -1, lateralFriction=t.friction, physicsClientId=b.client)
+        b.built.body_ids.append(body)
+    top_x0 = x + t.ramp_length_m
+    b.box(top_x0, top_x0 + 1.0, rise)
+    end = top_x0 + 1.0 + t.ramp_length_m
+    b.box(end, end + t.finish_length_m + 5.0, 0.0)
+
+
+def _random(b: _Builder, t: TerrainInstance, rng: np.random.Generator) -> None:
+    x = t.start_length_m
+    b.box(-5.0, x, 0.0)
+    end = x + t.obstacle_length_m()
+    b.box(x, end, 0.0)
+    n_x = int(np.ceil((end - x) / t.box_size_m))
+    n_y = int(np.ceil(t.course_width_m / t.box_size_m))
+    for i in range(n_x):
+        for j in range(n_y):
+            height = rng.uniform(0.0, t.box_height_max_m)
+            if height < 0.003:
+                continue
+            y = -t.course_width_m / 2 + (j + 0.5) * t.box_size_m
+            b.box(x + i * t.box_size_m, x + (i + 1) * t.box_size_m, height, y_center=y, y_width=t.box_size_m,
+                  bottom_z=-0.05)
+    b.box(end, end + t.finish_length_m + 5.0, 0.0)
