@@ -184,6 +184,8 @@ class HopfNetwork:
         return np.where(np.sin(theta) > 0, p.omega_swing_rad_s, p.omega_stance_rad_s)
 
     def _phase_coupling(self, r: np.ndarray, theta: np.ndarray) -> np.ndarray:
+        if self.params.coupling_strength == 0.0:
+            return np.zeros(4)
         diff = theta[None, :] - theta[:, None] - self._phi
         return np.sum(self._weights * r[None, :] * np.sin(diff), axis=1)
 

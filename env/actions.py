@@ -9,7 +9,8 @@
   r → √μ) and ω_i from a[4 + i] (default 0 … 12π rad/s, i.e. 0 … 6 Hz, the same in
   swing and stance, as in CPG-RL). The oscillators are integrated at every physics
   step (r in closed form, θ exactly for uncoupled oscillators), their foot targets go
-  through IK into joint PD. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
+  through IK into joint PD. The oscillators are uncoupled by default (the policy
+  coordinates them, as in CPG-RL) and start on the trot table. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -21,6 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cpg.gaits import gait_phases
 from cpg.hopf import CPGParams, HopfNetwork, foot_targets, logistic_amplitude
 from env import a1, kinematics
 
@@ -87,6 +89,7 @@ class ActionMapper:
         self.network = HopfNetwork(config.cpg) if mode is MotorControlMode.CPG else None
         self._joint_range = np.tile(np.asarray(config.joint_range_rad), 4)
         self._foot_box = np.asarray(config.foot_box_m)
+        self._sides = np.tile(a1.LEG_SIDE_SIGN, substeps)
 
     def validate(self, action) -> np.ndarray:
         """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
@@ -100,8 +103,11 @@ class ActionMapper:
         return np.clip(arr, -1.0, 1.0)
 
     def reset(self, rng: np.random.Generator | None) -> None:
+        """CPG mode: phases start on the configured gait's table (± 0.1 rad), amplitude √μ_min."""
         if self.network is not None:
-            theta = None if rng is None else rng.uniform(0, 2 * np.pi, 4)
+            theta = (-2 * np.pi * gait_phases(self.config.cpg.gait)) % (2 * np.pi)
+            if rng is not None:
+                theta = theta + rng.uniform(-0.1, 0.1, 4)
             self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
 
     def joint_targets(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
@@ -120,7 +126,7 @@ class ActionMapper:
         omega = _scale(action[4:], *self.config.omega_range_rad_s)
         r, theta = self.integrate_cpg(mu, omega)
         feet = foot_targets(r, theta, self.config.cpg)
-        q = kinematics.inverse_kinematics(feet.reshape(-1, 3), np.tile(kinematics.LEGS, self.substeps), clamp=True)
+        q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return q.reshape(self.substeps, 12)
 
     def integrate_cpg(self, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -96,8 +96,18 @@ def inverse_kinematics(p, leg, clamp: bool = False) -> np.ndarray:
     [thigh lower limit, thigh lower limit + 2π), which holds its whole joint range.
     Joint limits are not applied here: see :func:`within_joint_limits`.
     """
-    p = _vec3("p", p)
-    s = _side(leg)
+    return _inverse_kinematics(_vec3("p", p), _side(leg), clamp)
+
+
+def inverse_kinematics_unchecked(p: np.ndarray, side: np.ndarray, clamp: bool = True) -> np.ndarray:
+    """:func:`inverse_kinematics` for trusted float arrays, with ``side`` = LEG_SIDE_SIGN[leg] given.
+
+    Skips input validation: for hot loops that build ``p`` themselves.
+    """
+    return _inverse_kinematics(p, side, clamp)
+
+
+def _inverse_kinematics(p: np.ndarray, s: np.ndarray, clamp: bool) -> np.ndarray:
     x, y, z = p[..., 0], p[..., 1], p[..., 2]
     yz_sq = y * y + z * z
     plane_sq = yz_sq - _L1 * _L1

@@ -23,7 +23,11 @@ from env.actions import ActionConfig, ActionMapper, MotorControlMode
 from env.observations import ObservationConfig, observation_bounds
 from env.robot import Quadruped
 from env.tasks import StepInfo, TaskConfig, compute_reward
-from env.terrain import BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
+from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
+
+
+ROBOT_COLLISION_GROUP = 2
+"""The robot's collision group bit, outside the terrain's, so terrain ray casts pass through it."""
 
 
 @dataclass(frozen=True)
@@ -143,9 +147,7 @@ class QuadrupedGymEnv(gym.Env):
         self._mode = cfg.motor_control_mode
         self._weights = cfg.task.resolved_weights()
         self._client = pb.connect(pb.GUI if render_mode == "human" else pb.DIRECT)
-        pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=self._client)
-        pb.setTimeStep(cfg.robot.time_step_s, physicsClientId=self._client)
-        self.robot = Quadruped(self._client, cfg.robot)
+        self.robot: Quadruped | None = None
         self._mapper = ActionMapper(self._mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
         self._use_command = cfg.task.name == "velocity"
         low, high, self._noise_scale = observation_bounds(
@@ -173,7 +175,7 @@ class QuadrupedGymEnv(gym.Env):
         instance = self.config.terrain.sample(rng)
         redraw_layout = self.config.terrain.name == "random" and seed is not None
         if self._terrain is None or self._terrain.instance != instance or redraw_layout:
-            self._rebuild_terrain(instance)
+            self._rebuild_world(instance)
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
         self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
@@ -191,6 +193,12 @@ class QuadrupedGymEnv(gym.Env):
         obs = self._observation()
         return obs, self._reset_info()
 
+    def set_terrain(self, terrain: TerrainConfig) -> None:
+        """Use a new terrain config from the next reset on (e.g. from a curriculum)."""
+        if not isinstance(terrain, TerrainConfig):
+            raise ValueError(f"set_terrain needs a TerrainConfig, got {terrain!r}")
+        self.config = dataclasses.replace(self.config, terrain=terrain)
+
     def set_command(self, speed_m_s: float) -> None:
         """Set the commanded forward speed (m/s) of the velocity task for this episode."""
         speed = float(speed_m_s)
@@ -198,11 +206,21 @@ class QuadrupedGymEnv(gym.Env):
             raise ValueError(f"command must be finite, got {speed_m_s}")
         self._command = speed
 
-    def _rebuild_terrain(self, instance: TerrainInstance) -> None:
-        if self._terrain is not None:
-            for body in self._terrain.body_ids:
-                pb.removeBody(body, physicsClientId=self._client)
-        self._terrain = build_terrain(self._client, instance, np.random.default_rng(self._layout_seed))
+    def _rebuild_world(self, instance: TerrainInstance) -> None:
+        """A fresh simulation with the robot and the new terrain.
+
+        Resetting the whole simulation (rather than removing and adding bodies) keeps
+        seeded episodes bit-for-bit reproducible; it happens only when the terrain changes.
+        """
+        cid = self._client
+        pb.resetSimulation(physicsClientId=cid)
+        pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=cid)
+        pb.setTimeStep(self.config.robot.time_step_s, physicsClientId=cid)
+        self._terrain = build_terrain(cid, instance, np.random.default_rng(self._layout_seed))
+        self.robot = Quadruped(cid, self.config.robot)
+        for link in [-1] + list(range(pb.getNumJoints(self.robot.uid, physicsClientId=cid))):
+            pb.setCollisionFilterGroupMask(self.robot.uid, link, ROBOT_COLLISION_GROUP, -1, physicsClientId=cid)
+        self._payload = None
 
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
@@ -319,8 +337,8 @@ class QuadrupedGymEnv(gym.Env):
         if self.config.terrain.name == "flat":
             return 0.0
         hit = pb.rayTest([position[0], position[1], position[2] + 0.5], [position[0], position[1], -2.0],
-                         physicsClientId=self._client)[0]
-        return float(hit[3][2]) if hit[0] >= 0 and hit[0] != self.robot.uid else -1.0
+                         collisionFilterMask=TERRAIN_COLLISION_GROUP, physicsClientId=self._client)[0]
+        return float(hit[3][2]) if hit[0] >= 0 else -2.0
 
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
@@ -355,7 +373,7 @@ class QuadrupedGymEnv(gym.Env):
         starts = np.column_stack([xy, np.full(len(xy), pos[2] + 1.0)])
         ends = np.column_stack([xy, np.full(len(xy), -2.0)])
         hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
-                               collisionFilterMask=-1)
+                               collisionFilterMask=TERRAIN_COLLISION_GROUP)
         heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
         return np.clip(heights - pos[2], -3.0, 3.0)
 

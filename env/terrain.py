@@ -22,6 +22,8 @@ import numpy as np
 import pybullet as pb
 
 TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random")
+TERRAIN_COLLISION_GROUP = 1
+"""Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
 PIT_DEPTH_M = 1.0
 """Depth of the floor below the gaps (a foot that misses falls)."""
 
@@ -214,9 +216,13 @@ class _Builder:
         centre = [(x0 + x1) / 2, y_center, (top_z + bottom) / 2]
         orn = pb.getQuaternionFromEuler([0.0, pitch_rad, 0.0])
         body = pb.createMultiBody(0, shape, visual, centre, orn, physicsClientId=self.client)
-        pb.changeDynamics(body, -1, lateralFriction=self.instance.friction, physicsClientId=self.client)
-        self.built.body_ids.append(body)
+        self.register(body)
         return body
+
+    def register(self, body: int) -> None:
+        pb.changeDynamics(body, -1, lateralFriction=self.instance.friction, physicsClientId=self.client)
+        pb.setCollisionFilterGroupMask(body, -1, TERRAIN_COLLISION_GROUP, -1, physicsClientId=self.client)
+        self.built.body_ids.append(body)
 
 
 def _colour(i: int) -> list[float]:
@@ -270,8 +276,7 @@ def _slopes(b: _Builder, t: TerrainInstance) -> None:
         visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.5, 1], physicsClientId=b.client)
         orn = pb.getQuaternionFromEuler([0.0, -direction * angle, 0.0])
         body = pb.createMultiBody(0, shape, visual, [centre[0], 0.0, centre[1]], orn, physicsClientId=b.client)
-        pb.changeDynamics(body, -1, lateralFriction=t.friction, physicsClientId=b.client)
-        b.built.body_ids.append(body)
+        b.register(body)
     top_x0 = x + t.ramp_length_m
     b.box(top_x0, top_x0 + 1.0, rise)
     end = top_x0 + 1.0 + t.ramp_length_m

@@ -1,0 +1,96 @@
+"""Env steps/s per action mode, side by side with a bare PyBullet PD loop, and reset time.
+
+The bare loop loads the same URDF on a flat ground, applies the same joint PD
+(plain Python on the getJointStates tuples, torques clipped) at the same time step
+and action repeat, and reads nothing else. Each measurement alternates between the
+bare loop and the env in short rounds so machine noise hits both alike; the ratio
+is env / bare. Run::
+
+    python benchmarks/env_throughput.py --steps 2000 --rounds 5
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import pybullet as pb
+
+from env import a1
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.robot import Quadruped
+from env.terrain import TerrainConfig, build_terrain
+
+
+class BareLoop:
+    """The minimum a PD-controlled A1 simulation needs per control step."""
+
+    def __init__(self, action_repeat: int = 10):
+        self.client = pb.connect(pb.DIRECT)
+        pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=self.client)
+        pb.setTimeStep(0.001, physicsClientId=self.client)
+        build_terrain(self.client, TerrainConfig().sample(np.random.default_rng(0)), np.random.default_rng(0))
+        self.robot = Quadruped(self.client)
+        self.repeat = action_repeat
+        self.rng = np.random.default_rng(0)
+
+    def run(self, steps: int) -> float:
+        uid, ids, cid = self.robot.uid, self.robot.joint_ids, self.client
+        kp, kd, limit = 100.0, 2.0, a1.TORQUE_LIMIT_NM
+        start = time.perf_counter()
+        for i in range(steps):
+            if i % 200 == 0:
+                self.robot.reset()
+            target = (a1.NOMINAL_Q_RAD + 0.1 * self.rng.uniform(-1, 1, 12)).tolist()
+            for _ in range(self.repeat):
+                states = pb.getJointStates(uid, ids, physicsClientId=cid)
+                tau = [kp * (qd - s[0]) - kd * s[1] for qd, s in zip(target, states)]
+                tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
+                pb.setJointMotorControlArray(uid, ids, pb.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
+                pb.stepSimulation(physicsClientId=cid)
+        return steps / (time.perf_counter() - start)
+
+
+def env_rate(env: QuadrupedGymEnv, steps: int, rng: np.random.Generator) -> float:
+    n = env.action_space.shape[0]
+    actions = rng.uniform(-1, 1, size=(steps, n)) * 0.3
+    if env.config.motor_control_mode.value == "CPG":
+        actions[:, :4] = -1.0
+    start = time.perf_counter()
+    for i in range(steps):
+        if i % 200 == 0:
+            env.reset()
+        env.step(actions[i])
+    return steps / (time.perf_counter() - start)
+
+
+def reset_ms(env: QuadrupedGymEnv, n: int = 200) -> float:
+    start = time.perf_counter()
+    for _ in range(n):
+        env.reset()
+    return (time.perf_counter() - start) / n * 1000
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=2000, help="control steps per round and contender")
+    parser.add_argument("--rounds", type=int, default=5)
+    args = parser.parse_args()
+    bare = BareLoop()
+    rng = np.random.default_rng(0)
+    print(f"{'mode':<14}{'env steps/s':>12}{'bare steps/s':>14}{'ratio':>8}{'reset ms':>10}")
+    for mode in ("PD", "CPG", "CARTESIAN_PD"):
+        env = QuadrupedGymEnv(motor_control_mode=mode)
+        env.reset(seed=0)
+        env_rates, bare_rates = [], []
+        for _ in range(args.rounds):
+            bare_rates.append(bare.run(args.steps))
+            env_rates.append(env_rate(env, args.steps, rng))
+        ratio = np.median(np.array(env_rates) / np.array(bare_rates))
+        print(f"{mode:<14}{np.median(env_rates):>12.0f}{np.median(bare_rates):>14.0f}{ratio:>8.2f}{reset_ms(env):>10.2f}")
+        env.close()
+
+
+if __name__ == "__main__":
+    main()

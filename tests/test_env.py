@@ -1,0 +1,230 @@
+"""The Gymnasium env: API conformance, reproducibility, bad input, rewards, bounds, termination."""
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pybullet as pb
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import env as env_pkg
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import TASK_NAMES
+from env.terrain import TERRAIN_NAMES
+
+MODES = ("PD", "CARTESIAN_PD", "CPG")
+
+
+@pytest.mark.parametrize("terrain", TERRAIN_NAMES)
+@pytest.mark.parametrize("mode", MODES)
+def test_check_env_passes_without_warnings(mode, terrain):
+    e = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(e, skip_render_check=True)
+    e.close()
+
+
+def test_registered_id_and_time_limit():
+    e = gym.make(env_pkg.ENV_ID, motor_control_mode="CPG", terrain="gaps", max_episode_steps=5)
+    e.reset(seed=0)
+    for i in range(5):
+        _, _, terminated, truncated, _ = e.step(np.zeros(8, dtype=np.float32))
+        assert not terminated
+    assert truncated
+    assert gym.spec(env_pkg.ENV_ID).max_episode_steps == 1000
+    e.close()
+
+
+@pytest.mark.parametrize("mode, terrain", [("PD", "random"), ("CARTESIAN_PD", "stairs"), ("CPG", "gaps")])
+def test_same_seed_same_actions_same_observations(mode, terrain):
+    options = {"gap_width": (0.1, 0.3)} if terrain == "gaps" else None
+    envs = [QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain, terrain_options=options,
+                            observation_options={"noise_std": 1.0}, randomization=True) for _ in range(2)]
+    actions = np.random.default_rng(5).uniform(-1, 1, size=(30, envs[0].action_space.shape[0]))
+    traces = []
+    for e in envs:
+        obs, info = e.reset(seed=42)
+        trace = [obs]
+        for a in actions:
+            trace.append(e.step(a)[0])
+        traces.append((np.array(trace), info["terrain"]))
+        e.close()
+    np.testing.assert_array_equal(traces[0][0], traces[1][0])
+    assert traces[0][1] == traces[1][1]
+
+
+def test_reset_reuses_the_world_unless_the_terrain_changes():
+    e = QuadrupedGymEnv(terrain="stairs")
+    e.reset(seed=0)
+    bodies = pb.getNumBodies(physicsClientId=e.client_id)
+    ids = list(e.terrain.body_ids)
+    for _ in range(5):
+        for _ in range(20):
+            e.step(e.action_space.sample())
+        e.reset()
+    assert pb.getNumBodies(physicsClientId=e.client_id) == bodies
+    assert e.terrain.body_ids == ids
+    ranged = QuadrupedGymEnv(terrain="gaps", terrain_options={"gap_width": (0.1, 0.2)})
+    ranged.reset(seed=0)
+    first = ranged.terrain.instance.gap_width
+    ranged.reset()
+    assert ranged.terrain.instance.gap_width != first
+    e.close()
+    ranged.close()
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_bad_actions_raise(mode):
+    e = QuadrupedGymEnv(motor_control_mode=mode)
+    e.reset(seed=0)
+    n = e.action_space.shape[0]
+    for bad in (np.zeros(n + 1), np.zeros((1, n)), np.full(n, np.nan), np.full(n, np.inf), np.full(n, 1.5)):
+        with pytest.raises(ValueError):
+            e.step(bad)
+    e.close()
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"motor_control_mode": "TORQUE"}, "known modes"),
+        ({"task": "dance"}, "known tasks"),
+        ({"observation": "lidar"}, "known"),
+        ({"terrain": "lava"}, "known terrains"),
+        ({"terrain": "gaps", "terrain_options": {"gap_width": -1}}, "gap_width"),
+        ({"terrain": "gaps", "terrain_options": {"gap_wdth": 0.1}}, "unknown terrain options"),
+        ({"render_mode": "video"}, "render_mode"),
+        ({"action_repeat": 0}, "action_repeat"),
+        ({"task_options": {"weights": {"speed": 1.0}}}, "unknown reward terms"),
+    ],
+)
+def test_bad_configuration_raises(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        QuadrupedGymEnv(**kwargs)
+
+
+@pytest.mark.parametrize("task", TASK_NAMES)
+@pytest.mark.parametrize("mode", MODES)
+def test_reward_is_the_weighted_sum_of_its_terms(task, mode):
+    terrain = "gaps" if task == "traverse" else "flat"
+    e = QuadrupedGymEnv(motor_control_mode=mode, task=task, terrain=terrain)
+    e.reset(seed=1)
+    for _ in range(20):
+        _, reward, terminated, _, info = e.step(e.action_space.sample())
+        terms, weights = info["reward_terms"], info["reward_weights"]
+        assert set(terms) == set(weights)
+        assert reward == pytest.approx(sum(weights[k] * terms[k] for k in terms))
+        if terminated:
+            break
+    e.close()
+
+
+@pytest.mark.parametrize("mode, terrain, observation", [
+    ("PD", "flat", "default"), ("CARTESIAN_PD", "random", "default"), ("CPG", "stairs", "heightmap"),
+    ("CPG", "gaps", "default"), ("PD", "slopes", "heightmap"),
+])
+def test_raw_observations_stay_inside_the_bounds(mode, terrain, observation):
+    e = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain, observation=observation, task="velocity")
+    space = e.observation_space
+    rng = np.random.default_rng(0)
+    e.reset(seed=0)
+    for _ in range(300):
+        _, _, terminated, _, _ = e.step(rng.uniform(-1, 1, e.action_space.shape[0]))
+        raw = e.raw_observation
+        assert np.all(raw >= space.low) and np.all(raw <= space.high), np.flatnonzero((raw < space.low) | (raw > space.high))
+        if terminated:
+            e.reset()
+    e.close()
+
+
+def test_heightmap_sees_the_stairs_ahead():
+    e = QuadrupedGymEnv(terrain="stairs", observation="heightmap", terrain_options={"stair_height": 0.1, "start_length_m": 1.0})
+    e.reset(seed=0)
+    grid = e.config.observation.grid_points
+    e.robot.reset(base_position=np.array([0.6, 0.0, 0.305]))
+    e._state = e.robot.read_state()
+    heights = e.heightmap() + e._state.base_position[2]
+    ahead = grid[:, 0] + 0.6
+    np.testing.assert_allclose(heights[ahead < 0.99], 0.0, atol=1e-6)
+    np.testing.assert_allclose(heights[(ahead > 1.01) & (ahead < 1.29)], 0.1, atol=1e-6)
+    e.close()
+
+
+def test_fall_terminates_and_traverse_success_terminates():
+    e = QuadrupedGymEnv(motor_control_mode="PD")
+    e.reset(seed=0)
+    e.robot.reset(base_orientation=pb.getQuaternionFromEuler([1.2, 0, 0]))
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert terminated and info["fell"] and not info["is_success"]
+    t = QuadrupedGymEnv(task="traverse", terrain="gaps", terrain_options={"num_gaps": 1})
+    _, reset_info = t.reset(seed=0)
+    finish = reset_info["finish_x"]
+    t.robot.reset(base_position=np.array([finish + 0.5, 0.0, 0.305]))
+    t._state = t.robot.read_state()
+    _, reward, terminated, _, info = t.step(np.zeros(12))
+    assert terminated and info["is_success"] and not info["fell"]
+    assert reward > t.config.task.success_bonus - 100
+    e.close()
+    t.close()
+
+
+def test_standing_still_does_not_terminate():
+    e = QuadrupedGymEnv(motor_control_mode="PD")
+    e.reset(seed=0)
+    for _ in range(300):
+        _, _, terminated, _, info = e.step(np.zeros(12))
+        assert not terminated
+    assert 0.25 < info["base_position"][2] < 0.32
+    e.close()
+
+
+def test_cpg_mode_walks_with_a_constant_action():
+    """The open-loop baseline of the CPG action space moves forward without falling."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity")
+    e.reset(seed=0)
+    action = np.array([-1.0] * 4 + [0.0] * 4)  # mu = 1, omega = 6 pi rad/s (3 Hz)
+    for _ in range(500):
+        _, _, terminated, _, info = e.step(action)
+        assert not terminated
+    assert info["distance"] / 5.0 > 0.3
+    e.close()
+
+
+def test_randomisation_changes_friction_mass_and_strength():
+    e = QuadrupedGymEnv(randomization={"added_mass_kg_range": (2.0, 3.0)})
+    seen = set()
+    for seed in range(3):
+        e.reset(seed=seed)
+        friction = pb.getDynamicsInfo(e.terrain.body_ids[1], -1, physicsClientId=e.client_id)[1]
+        payload_mass = pb.getDynamicsInfo(e._payload[0], -1, physicsClientId=e.client_id)[0]
+        assert 2.0 <= payload_mass <= 3.0
+        seen.add((round(friction, 6), round(payload_mass, 6), round(e._motor_strength, 6)))
+    assert len(seen) == 3
+    for _ in range(200):
+        _, _, terminated, _, info = e.step(np.zeros(12))
+    assert not terminated
+    e.close()
+
+
+def test_action_latency_delays_actions():
+    e = QuadrupedGymEnv(motor_control_mode="PD", action_latency_steps=2)
+    e.reset(seed=0)
+    q0 = e.robot.joint_states()[0].copy()
+    e.step(np.ones(12))
+    e.step(np.ones(12))
+    moved_late = np.abs(e.robot.joint_states()[0] - q0).max()
+    e.step(np.ones(12))
+    e.step(np.ones(12))
+    moved = np.abs(e.robot.joint_states()[0] - q0).max()
+    assert moved > 5 * moved_late
+    e.close()
+
+
+def test_rgb_render():
+    e = QuadrupedGymEnv(render_mode="rgb_array")
+    e.reset(seed=0)
+    frame = e.render()
+    assert frame.shape == (320, 480, 3) and frame.dtype == np.uint8 and frame.std() > 5
+    e.close()

@@ -1,0 +1,126 @@
+"""Built terrain geometry measured with PyBullet ray casts, and impossible parameters."""
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from env.curriculum import TerrainCurriculum
+from env.terrain import TerrainConfig, build_terrain
+
+
+@pytest.fixture
+def client():
+    cid = pb.connect(pb.DIRECT)
+    yield cid
+    pb.disconnect(cid)
+
+
+def heights_along_x(client, xs, y=0.0):
+    hits = pb.rayTestBatch([[x, y, 3.0] for x in xs], [[x, y, -3.0] for x in xs], physicsClientId=client)
+    return np.array([h[3][2] if h[0] >= 0 else np.nan for h in hits])
+
+
+def build(client, seed, **options):
+    config = TerrainConfig(**options)
+    rng = np.random.default_rng(seed)
+    inst = config.sample(rng)
+    build_terrain(client, inst, rng)
+    return inst
+
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_gap_widths(client, seed):
+    rng = np.random.default_rng(100 + seed)
+    width, spacing, n = rng.uniform(0.05, 0.4), rng.uniform(0.3, 1.0), int(rng.integers(1, 5))
+    inst = build(client, seed, name="gaps", gap_width=width, gap_spacing=spacing, num_gaps=n)
+    xs = np.arange(0.0, inst.finish_x + 1.0, 0.001)
+    z = heights_along_x(client, xs)
+    in_gap = z < -0.5
+    edges = np.flatnonzero(np.diff(in_gap.astype(int)))
+    assert len(edges) == 2 * n
+    widths = (edges[1::2] - edges[::2]) * 0.001
+    np.testing.assert_allclose(widths, width, atol=0.01)
+    platforms = (edges[2::2] - edges[1:-1:2]) * 0.001
+    np.testing.assert_allclose(platforms, spacing, atol=0.01)
+    assert xs[edges[0]] == pytest.approx(inst.start_length_m, abs=0.01)
+    np.testing.assert_allclose(z[~in_gap], 0.0, atol=1e-6)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_stair_heights_and_depths(client, seed):
+    rng = np.random.default_rng(200 + seed)
+    height, depth, n = rng.uniform(0.02, 0.15), rng.uniform(0.2, 0.5), int(rng.integers(2, 6))
+    inst = build(client, seed, name="stairs", stair_height=height, stair_depth=depth, num_stairs=n)
+    xs = np.arange(0.0, inst.finish_x + 1.0, 0.002)
+    z = heights_along_x(client, xs)
+    levels = np.round(z / 1e-4) * 1e-4
+    steps = np.diff(levels)
+    risers = steps[np.abs(steps) > 1e-3]
+    assert len(risers) == 2 * n
+    np.testing.assert_allclose(np.abs(risers), height, atol=0.01)
+    assert np.all(risers[:n] > 0) and np.all(risers[n:] < 0)
+    assert z.max() == pytest.approx(n * height, abs=0.01)
+    riser_x = xs[1:][np.abs(steps) > 1e-3]
+    np.testing.assert_allclose(np.diff(riser_x[:n]), depth, atol=0.01)
+
+
+@pytest.mark.parametrize("slope", [5.0, 12.5, 20.0, 30.0])
+def test_slope_angles(client, slope):
+    inst = build(client, 0, name="slopes", slope_deg=slope, ramp_length_m=1.5)
+    up = np.linspace(inst.start_length_m + 0.2, inst.start_length_m + 1.3, 50)
+    z = heights_along_x(client, up)
+    measured = np.degrees(np.arctan(np.polyfit(up, z, 1)[0]))
+    assert measured == pytest.approx(slope, abs=0.5)
+    down = np.linspace(inst.start_length_m + 2.7, inst.start_length_m + 3.8, 50)
+    measured_down = np.degrees(np.arctan(-np.polyfit(down, heights_along_x(client, down), 1)[0]))
+    assert measured_down == pytest.approx(slope, abs=0.5)
+    top = heights_along_x(client, [inst.start_length_m + 2.0])[0]
+    assert top == pytest.approx(1.5 * np.tan(np.radians(slope)), abs=0.01)
+
+
+def test_random_boxes_are_rough_but_bounded(client):
+    inst = build(client, 1, name="random", box_height_max_m=0.05)
+    xs = np.arange(inst.start_length_m, inst.finish_x, 0.01)
+    z = heights_along_x(client, xs, y=0.3)
+    assert z.max() <= 0.05 + 1e-6 and z.min() >= -1e-6
+    assert np.std(z) > 0.005
+    np.testing.assert_allclose(heights_along_x(client, np.linspace(-1, inst.start_length_m - 0.1, 20)), 0, atol=1e-9)
+
+
+def test_ranges_are_sampled_per_episode():
+    config = TerrainConfig(name="gaps", gap_width=(0.05, 0.3))
+    rng = np.random.default_rng(0)
+    widths = {config.sample(rng).gap_width for _ in range(10)}
+    assert len(widths) == 10 and all(0.05 <= w <= 0.3 for w in widths)
+
+
+@pytest.mark.parametrize(
+    "options, message",
+    [
+        ({"name": "gaps", "gap_width": -0.1}, "gap_width"),
+        ({"name": "slopes", "slope_deg": 90}, "slope_deg"),
+        ({"name": "stairs", "stair_height": -0.05}, "stair_height"),
+        ({"name": "gaps", "gap_width": 0.9, "num_gaps": 20, "gap_spacing": 5.0}, "longer|long"),
+        ({"name": "gaps", "gap_width": (0.3, 0.1)}, "low > high"),
+        ({"name": "lava"}, "known terrains"),
+        ({"name": "gaps", "gap_width": "wide"}, "number"),
+    ],
+)
+def test_impossible_parameters(options, message):
+    with pytest.raises(ValueError, match=message):
+        TerrainConfig(**options)
+
+
+def test_curriculum_widens_and_narrows():
+    cur = TerrainCurriculum("gaps", easy={"gap_width": 0.05}, hard={"gap_width": 0.35}, step=0.5, window=4)
+    assert cur.terrain_config().gap_width == (0.05, 0.05)
+    for _ in range(4):
+        changed = cur.record(True)
+    assert changed and cur.level == 0.5
+    assert cur.terrain_config().gap_width == pytest.approx((0.05, 0.2))
+    for _ in range(4):
+        cur.record(False)
+    assert cur.level == 0.0
+    with pytest.raises(ValueError):
+        TerrainCurriculum("slopes", easy={"slope_deg": 5.0}, hard={"slope_deg": 95.0}, level=1.0)
