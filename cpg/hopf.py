@@ -152,6 +152,22 @@ class HopfNetwork:
         self._omega = None
         self._dr, self._dtheta = self._derivatives(self._r, self._theta)
 
+    def advance_uncoupled(self, times_s: np.ndarray, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Exact r and θ at the given times (s, shape (n, 1)) ahead for uncoupled oscillators
+        with per-leg μ and ω held constant; the state moves to the last time.
+
+        r² is logistic and θ linear in time, so n physics steps cost one vectorised call.
+        For trusted inputs (the env validates its actions); requires zero coupling.
+        """
+        if self.params.coupling_strength != 0.0:
+            raise ValueError("advance_uncoupled needs coupling_strength = 0")
+        r = logistic_amplitude(self._r, mu, self.params.alpha, times_s)
+        theta = np.remainder(self._theta + omega * times_s, 2 * np.pi)
+        self._r, self._theta, self._mu, self._omega = r[-1], theta[-1], mu, omega
+        self._dr = self.params.alpha * (mu - self._r * self._r) * self._r
+        self._dtheta = omega
+        return r, theta
+
     def set_state(self, r, theta, mu, omega=None) -> None:
         """Overwrite the state (after an exact multi-step integration done elsewhere)."""
         self._set_inputs(mu, omega)
@@ -245,7 +261,6 @@ class HopfNetwork:
 
 def logistic_amplitude(r, mu, alpha: float, dt: float) -> np.ndarray:
     """Exact solution of ṙ = α (μ − r²) r after ``dt`` seconds (r² is logistic)."""
-    u0 = np.square(r)
-    decay = np.exp(-2.0 * alpha * mu * dt)
-    u = mu * u0 / (u0 + (mu - u0) * decay)
-    return np.sqrt(np.where(u0 > 0, u, 0.0))
+    u0 = r * r
+    decay = np.exp((-2.0 * alpha) * mu * dt)
+    return np.sqrt(mu * u0 / (u0 + (mu - u0) * decay + 1e-300))

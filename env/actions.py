@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cpg.gaits import gait_phases
-from cpg.hopf import CPGParams, HopfNetwork, foot_targets, logistic_amplitude
+from cpg.hopf import CPGParams, HopfNetwork, foot_targets
 from env import a1, kinematics
 
 
@@ -90,17 +90,19 @@ class ActionMapper:
         self._joint_range = np.tile(np.asarray(config.joint_range_rad), 4)
         self._foot_box = np.asarray(config.foot_box_m)
         self._sides = np.tile(a1.LEG_SIDE_SIGN, substeps)
+        self._substep_times = np.arange(1, substeps + 1)[:, None] * dt
 
     def validate(self, action) -> np.ndarray:
         """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
         arr = np.asarray(action, dtype=np.float64)
         if arr.shape != (self.size,):
             raise ValueError(f"{self.mode.value} actions have shape ({self.size},), got {arr.shape}")
-        if not np.all(np.isfinite(arr)):
-            raise ValueError(f"action contains NaN or inf: {arr}")
-        if np.any(np.abs(arr) > 1.0 + 1e-6):
+        largest = np.abs(arr).max()
+        if not largest <= 1.0 + 1e-6:
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"action contains NaN or inf: {arr}")
             raise ValueError(f"actions must lie in [-1, 1], got min {arr.min():.3f}, max {arr.max():.3f}")
-        return np.clip(arr, -1.0, 1.0)
+        return arr
 
     def reset(self, rng: np.random.Generator | None) -> None:
         """CPG mode: phases start on the configured gait's table (± 0.1 rad), amplitude √μ_min."""
@@ -110,16 +112,17 @@ class ActionMapper:
                 theta = theta + rng.uniform(-0.1, 0.1, 4)
             self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
 
-    def joint_targets(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
-        """(substeps, 12) joint targets and, for Cartesian PD, the (4, 3) foot targets."""
+    def joint_targets(self, action: np.ndarray) -> tuple[list, np.ndarray | None]:
+        """Per-substep joint targets (a list of ``substeps`` rows of 12 floats) and, for
+        Cartesian PD, the (4, 3) foot targets."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
-            return np.broadcast_to(q, (self.substeps, 12)), None
+            return [q.tolist()] * self.substeps, None
         if self.mode is MotorControlMode.CARTESIAN_PD:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics(p, kinematics.LEGS, clamp=True).reshape(12)
-            return np.broadcast_to(q, (self.substeps, 12)), p
-        return self._cpg_targets(action), None
+            return [q.tolist()] * self.substeps, p
+        return self._cpg_targets(action).tolist(), None
 
     def _cpg_targets(self, action: np.ndarray) -> np.ndarray:
         mu = _scale(action[:4], *self.config.mu_range)
@@ -137,11 +140,7 @@ class ActionMapper:
         """
         net = self.network
         if net.params.coupling_strength == 0.0:
-            k = np.arange(1, self.substeps + 1)[:, None] * self.dt
-            r = logistic_amplitude(net.r[None, :], mu[None, :], net.params.alpha, k)
-            theta = (net.theta[None, :] + omega[None, :] * k) % (2 * np.pi)
-            net.set_state(r[-1], theta[-1], mu, omega)
-            return r, theta
+            return net.advance_uncoupled(self._substep_times, mu, omega)
         rs, thetas = [], []
         for _ in range(self.substeps):
             net.step(mu=mu, omega=omega)

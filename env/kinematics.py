@@ -56,8 +56,11 @@ def forward_kinematics(q, leg) -> np.ndarray:
 
 def jacobian(q, leg) -> np.ndarray:
     """d(foot position)/dq, shape (..., 3, 3): rows x, y, z; columns hip, thigh, calf."""
-    q = _vec3("q", q)
-    s = _side(leg)
+    return fk_and_jacobian_unchecked(_vec3("q", q), _side(leg))[1]
+
+
+def fk_and_jacobian_unchecked(q: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Foot positions and Jacobians sharing one set of sines (trusted input, ``s`` the side signs)."""
     q0, q1, q2 = q[..., 0], q[..., 1], q[..., 2]
     s1, c1 = np.sin(q1), np.cos(q1)
     s12, c12 = np.sin(q1 + q2), np.cos(q1 + q2)
@@ -76,7 +79,9 @@ def jacobian(q, leg) -> np.ndarray:
         [c0 * y_thigh - s0 * z_thigh, c0 * dz_dq1, c0 * dz_dq2],
     ]
     rows = [np.stack(np.broadcast_arrays(*row), axis=-1) for row in rows]
-    return np.stack(rows, axis=-2)
+    x = -_L2 * s1 - _L3 * s12
+    foot = np.stack(np.broadcast_arrays(x, c0 * y_thigh - s0 * z_thigh, s0 * y_thigh + c0 * z_thigh), axis=-1)
+    return foot, np.stack(rows, axis=-2)
 
 
 def inverse_kinematics(p, leg, clamp: bool = False) -> np.ndarray:
@@ -109,35 +114,36 @@ def inverse_kinematics_unchecked(p: np.ndarray, side: np.ndarray, clamp: bool = 
 
 def _inverse_kinematics(p: np.ndarray, s: np.ndarray, clamp: bool) -> np.ndarray:
     x, y, z = p[..., 0], p[..., 1], p[..., 2]
-    yz_sq = y * y + z * z
-    plane_sq = yz_sq - _L1 * _L1
+    plane_sq = y * y + z * z - _L1 * _L1
     reach_max = _L2 + _L3
-    reach_min = 0.1 * reach_max if clamp else abs(_L2 - _L3)
-    if clamp:
+    reach_min = 0.1 * reach_max
+    if plane_sq.min() < 0.0:
+        if not clamp and plane_sq.min() < -1e-12:
+            raise ValueError(
+                f"foot target {p} is unreachable: closer than {_L1} m to the hip axis in the y-z plane"
+            )
         plane_sq = np.maximum(plane_sq, 0.0)
-    elif np.any(plane_sq < -1e-12):
-        raise ValueError(
-            f"foot target {p} is unreachable: closer than {_L1} m to the hip axis in the y-z plane"
-        )
-    z_plane = -np.sqrt(np.maximum(plane_sq, 0.0))
+    z_plane = -np.sqrt(plane_sq)
     q0 = np.arctan2(z, y) - np.arctan2(z_plane, s * _L1)
-    q0 = (q0 + np.pi) % (2 * np.pi) - np.pi
     dist_sq = x * x + z_plane * z_plane
-    if clamp:
+    if clamp and (dist_sq.max() > reach_max**2 or dist_sq.min() < reach_min**2):
         dist = np.sqrt(dist_sq)
         scale = np.clip(dist, reach_min, reach_max) / np.maximum(dist, 1e-12)
         x = x * scale
         z_plane = np.where(dist > 1e-12, z_plane * scale, -reach_min)
         dist_sq = x * x + z_plane * z_plane
-    elif np.any(dist_sq > reach_max**2 * (1 + 1e-12)):
+    elif not clamp and dist_sq.max() > reach_max**2 * (1 + 1e-12):
         raise ValueError(
             f"foot target {p} is unreachable: farther than {reach_max} m from the thigh joint"
         )
     cos_knee = np.clip((dist_sq - _L2**2 - _L3**2) / (2 * _L2 * _L3), -1.0, 1.0)
-    q2 = -np.arccos(cos_knee)
-    q1 = np.arctan2(-x, -z_plane) - np.arctan2(_L3 * np.sin(q2), _L2 + _L3 * np.cos(q2))
-    q1 = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
-    return np.stack(np.broadcast_arrays(q0, q1, q2), axis=-1)
+    sin_knee = -np.sqrt(1.0 - cos_knee * cos_knee)  # the knee bends backwards: q2 in [−π, 0]
+    out = np.empty(np.broadcast(x, s).shape + (3,))
+    out[..., 0] = (q0 + np.pi) % (2 * np.pi) - np.pi
+    q1 = np.arctan2(-x, -z_plane) - np.arctan2(_L3 * sin_knee, _L2 + _L3 * cos_knee)
+    out[..., 1] = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
+    out[..., 2] = -np.arccos(cos_knee)
+    return out
 
 
 def foot_velocity(q, dq, leg) -> np.ndarray:

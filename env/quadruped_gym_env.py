@@ -266,14 +266,14 @@ class QuadrupedGymEnv(gym.Env):
         gains = self.config.robot.joint_gains
         if p_des is None:
             energy, torque_sq = self.robot.run_joint_pd(
-                q_rows.tolist(), gains.kp_nm_per_rad, gains.kd_nm_s_per_rad, self._motor_strength
+                q_rows, gains.kp_nm_per_rad, gains.kd_nm_s_per_rad, self._motor_strength
             )
         else:
             cart = self.config.robot.cartesian_gains
-            q_des = q_rows[0]
+            q_des = np.array(q_rows[0])
 
             def torques(q, dq):
-                return control.joint_pd(q, dq, q_des, gains) + control.cartesian_pd(q, dq, p_des, cart)
+                return control.joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, gains, cart)
 
             energy, torque_sq = self.robot.run_torque_function(torques, self.config.action_repeat, self._motor_strength)
         previous_position = self._state.base_position

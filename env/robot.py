@@ -82,6 +82,7 @@ class Quadruped:
             pb.changeDynamics(self.uid, joint, linearDamping=0.0, angularDamping=0.0, physicsClientId=client_id)
         pb.changeDynamics(self.uid, -1, linearDamping=0.0, angularDamping=0.0, physicsClientId=client_id)
         self._last_torque = np.zeros(a1.NUM_JOINTS)
+        self._carried_states = None
         self.reset()
 
     def _start_position(self) -> list[float]:
@@ -124,6 +125,7 @@ class Quadruped:
         for joint, angle in zip(self.joint_ids, q):
             pb.resetJointState(self.uid, joint, float(angle), 0.0, physicsClientId=self.client_id)
         self._last_torque = np.zeros(a1.NUM_JOINTS)
+        self._carried_states = None
 
     def apply_torques(self, torque: np.ndarray) -> np.ndarray:
         """Clip to the motor limit, send to the joints, and return what was applied."""
@@ -137,27 +139,40 @@ class Quadruped:
         return tau
 
     def run_joint_pd(self, q_des_rows, kp: float, kd: float, torque_scale: float = 1.0) -> tuple[float, float]:
-        """Joint PD at every physics step, one step per row of ``q_des_rows`` (lists of 12 floats).
+        """Joint PD at every physics step, one step per row of ``q_des_rows`` (sequences of 12 floats).
 
         This is the hot loop of the Gymnasium env: one batched state read, plain-Python
         PD on the 12 tuples (faster than numpy at this size), one batched torque write
-        and one physics step per row. ``torque_scale`` models motor strength.
-        Returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps).
+        and one physics step per row. The state read after the last step (by
+        :meth:`read_state`) serves the first step of the next call. ``torque_scale``
+        models motor strength. Returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps).
         """
         uid, ids, cid = self.uid, self.joint_ids, self.client_id
         limit = self.config.torque_limit_nm * torque_scale
+        kp, kd = kp * torque_scale, kd * torque_scale
         get_states, set_motors, step = pb.getJointStates, pb.setJointMotorControlArray, pb.stepSimulation
         torque_mode = pb.TORQUE_CONTROL
-        applied, velocities = [], []
+        states = self._carried_states
+        energy = 0.0
+        torque_sq = 0.0
+        tau = None
         for row in q_des_rows:
-            states = get_states(uid, ids, physicsClientId=cid)
-            tau = [torque_scale * (kp * (qd - st[0]) - kd * st[1]) for qd, st in zip(row, states)]
+            if states is None:
+                states = get_states(uid, ids, physicsClientId=cid)
+            tau = [kp * (qd - st[0]) - kd * st[1] for qd, st in zip(row, states)]
             tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
             set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
             step(physicsClientId=cid)
-            applied.append(tau)
-            velocities.append([st[1] for st in states])
-        return self._finish_substeps(applied, velocities)
+            for t, st in zip(tau, states):
+                power = t * st[1]
+                energy += power if power > 0 else -power
+                torque_sq += t * t
+            states = None
+        self._carried_states = None
+        if tau is not None:
+            self._last_torque = np.array(tau)
+        n = max(len(q_des_rows), 1)
+        return energy * self.config.time_step_s, torque_sq / n
 
     def run_torque_function(self, torque_fn, steps: int, torque_scale: float = 1.0) -> tuple[float, float]:
         """Apply ``torque_fn(q, dq) -> (12,)`` (numpy) at every physics step for ``steps`` steps."""
@@ -175,6 +190,7 @@ class Quadruped:
         return self._finish_substeps(applied, velocities)
 
     def _finish_substeps(self, applied, velocities) -> tuple[float, float]:
+        self._carried_states = None
         tau = np.asarray(applied, dtype=float)
         dq = np.asarray(velocities, dtype=float)
         self._last_torque = tau[-1]
@@ -231,23 +247,29 @@ class Quadruped:
         return np.array([s[4] for s in states])
 
     def read_state(self) -> RobotState:
-        """Everything the controllers, observations and logs need, read once."""
-        pos, orn = self.base_pose()
-        lin, ang = pb.getBaseVelocity(self.uid, physicsClientId=self.client_id)
-        lin, ang = np.array(lin), np.array(ang)
+        """Everything the controllers, observations and logs need, read once.
+
+        The joint states read here are kept for the first PD step of the next
+        :meth:`run_joint_pd` call (nothing moves in between).
+        """
+        cid = self.client_id
+        com, orn = pb.getBasePositionAndOrientation(self.uid, physicsClientId=cid)
+        lin, ang = pb.getBaseVelocity(self.uid, physicsClientId=cid)
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
-        q, dq = self.joint_states()
+        states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=cid)
+        self._carried_states = states
+        lin, ang = np.array(lin), np.array(ang)
         contact, force, trunk = self.contacts()
         return RobotState(
-            base_position=pos,
-            base_orientation=orn,
+            base_position=np.array(com) - rot @ self._base_com_offset,
+            base_orientation=np.array(orn),
             base_rpy=np.array(pb.getEulerFromQuaternion(orn)),
             base_linear_velocity=lin,
             base_angular_velocity=ang,
-            base_linear_velocity_body=rot.T @ lin,
-            base_angular_velocity_body=rot.T @ ang,
-            joint_position=q,
-            joint_velocity=dq,
+            base_linear_velocity_body=lin @ rot,
+            base_angular_velocity_body=ang @ rot,
+            joint_position=np.array([st[0] for st in states]),
+            joint_velocity=np.array([st[1] for st in states]),
             joint_torque=self._last_torque.copy(),
             foot_contact=contact,
             foot_normal_force=force,

@@ -153,3 +153,15 @@ def test_state_frames_are_consistent(world):
     np.testing.assert_allclose(state.base_rpy, [0, 0, yaw], atol=1e-9)
     np.testing.assert_allclose(state.base_linear_velocity_body, [np.cos(yaw), -np.sin(yaw), 0], atol=1e-9)
     np.testing.assert_allclose(state.base_angular_velocity_body, [0, 0, 0.5], atol=1e-9)
+
+
+def test_fast_combined_pd_matches_the_checked_one():
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        q = a1.NOMINAL_Q_RAD + rng.normal(scale=0.3, size=12)
+        dq = rng.normal(size=12)
+        q_des = a1.NOMINAL_Q_RAD + rng.normal(scale=0.1, size=12)
+        p_des = NOMINAL_FEET + rng.normal(scale=0.02, size=(4, 3))
+        fast = control.joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, GAINS, CART)
+        slow = control.joint_pd(q, dq, q_des, GAINS) + control.cartesian_pd(q, dq, p_des, CART)
+        np.testing.assert_allclose(fast, slow, atol=1e-9)
