@@ -1,6 +1,244 @@
-"""Placeholder until the training/replay issue lands: see README."""
+"""Train PPO or SAC on the A1 env; every run folder holds what replay needs.
 
+    python run_sb3.py --algo ppo --mode CPG --task velocity --timesteps 1000000 --seed 0
+    python run_sb3.py --resume runs/20261213-170000-ppo-CPG --timesteps 500000
+
+Defaults come from configs/<algo>.yaml, then --config FILE, then the flags. Ctrl-C or
+SIGTERM stops training and saves the model and its VecNormalize statistics first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import shlex
+import signal
 import sys
+import time
+from pathlib import Path
+
+import yaml
+
+from utils.training import (
+    ALGOS,
+    RunFolderError,
+    check_run_folder,
+    deep_merge,
+    default_config,
+    load_yaml,
+    make_env_fn,
+)
+
+MODES = ("PD", "CARTESIAN_PD", "CPG")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--algo", choices=ALGOS, help="default ppo (a resumed run keeps its own)")
+    p.add_argument("--mode", type=str.upper, choices=MODES, help="motor control mode")
+    p.add_argument("--task", help="forward | velocity | traverse")
+    p.add_argument("--terrain", help="flat | gaps | stairs | slopes | random")
+    p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
+                   help="terrain config field, e.g. gap_width=0.2 or gap_width=0.1,0.3 for a range")
+    p.add_argument("--observation", help="default | heightmap")
+    p.add_argument("--command", type=float, nargs="+", metavar="V",
+                   help="velocity task: commanded speed (m/s), one value or LOW HIGH")
+    p.add_argument("--timesteps", type=int, help="env steps to train (more steps when resuming)")
+    p.add_argument("--n-envs", type=int, help="parallel envs")
+    p.add_argument("--vec", choices=("dummy", "subproc"), help="dummy: all envs in this process")
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--out", type=Path, help="run folder (default runs/<time>-<algo>-<mode>)")
+    p.add_argument("--resume", type=Path, help="continue training this run folder")
+    p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams")
+    p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
+    p.add_argument("--device", help="torch device (default cpu)")
+    p.add_argument("--torch-threads", type=int, help="torch threads (default 1: fastest here)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def parse_key_values(items: list[str], what: str, parser) -> dict:
+    out = {}
+    for item in items:
+        if "=" not in item:
+            parser.error(f"{what} must be KEY=VALUE, got {item!r}")
+        key, value = item.split("=", 1)
+        parsed = yaml.safe_load(value)
+        if isinstance(parsed, str) and "," in parsed:
+            parsed = [yaml.safe_load(v) for v in parsed.split(",")]
+        out[key.strip()] = tuple(parsed) if isinstance(parsed, list) else parsed
+    return out
+
+
+def cli_overrides(args, parser) -> dict:
+    env, training = {}, {}
+    if args.mode:
+        env["motor_control_mode"] = args.mode
+    for key in ("task", "terrain", "observation"):
+        if getattr(args, key):
+            env[key] = getattr(args, key)
+    if args.terrain_option:
+        env["terrain_options"] = parse_key_values(args.terrain_option, "--terrain-option", parser)
+    if args.command:
+        if len(args.command) > 2:
+            parser.error("--command takes one speed or LOW HIGH")
+        env["task_options"] = {"command_m_s": args.command[0] if len(args.command) == 1 else list(args.command)}
+    for key, name in (("timesteps", "timesteps"), ("n_envs", "n_envs"), ("vec", "vec"), ("seed", "seed"),
+                      ("device", "device"), ("torch_threads", "torch_threads")):
+        if getattr(args, key) is not None:
+            training[name] = getattr(args, key)
+    out = {"env": env, "training": training}
+    if args.hp:
+        out["hyperparams"] = parse_key_values(args.hp, "--hp", parser)
+    return out
+
+
+def resolve(args, parser) -> tuple[dict, Path, bool]:
+    """(config, run folder, resuming) or exit 2 with a clear message, before anything is written."""
+    overrides = cli_overrides(args, parser)
+    if args.resume:
+        try:
+            run = check_run_folder(args.resume)
+        except RunFolderError as err:
+            parser.error(str(err))
+        saved = load_yaml(run / "config.yaml")
+        if args.algo and args.algo != saved["algo"]:
+            parser.error(f"--resume {run} was trained with {saved['algo']}, not {args.algo}")
+        for key in ("motor_control_mode", "observation", "task", "terrain"):
+            wanted = overrides["env"].get(key)
+            if wanted is not None and str(wanted) != str(saved["env"].get(key)):
+                parser.error(
+                    f"--resume {run} was trained with {key}={saved['env'].get(key)}, not {wanted}: "
+                    "its observation/action space would not match"
+                )
+        config = deep_merge(saved, {"training": overrides["training"], "hyperparams": overrides.get("hyperparams", {})})
+        if "timesteps" not in overrides["training"]:
+            parser.error("--resume needs --timesteps (how many more env steps to train)")
+        return config, run, True
+    algo = args.algo or "ppo"
+    config = default_config(algo)
+    if args.config:
+        try:
+            config = deep_merge(config, load_yaml(args.config))
+        except ValueError as err:
+            parser.error(str(err))
+        if config.get("algo", algo) != algo:
+            parser.error(f"--config {args.config} is for {config['algo']}, not {algo}")
+    config = deep_merge(config, overrides)
+    config["algo"] = algo
+    config["training"].setdefault("seed", 0)
+    if args.out:
+        out = args.out
+        if out.exists() and any(out.iterdir()):
+            parser.error(f"--out {out} exists and is not empty: nothing is overwritten (use --resume to continue)")
+    else:
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+        out = Path("runs") / f"{stamp}-{algo}-{config['env']['motor_control_mode']}"
+    _validate(config, parser)
+    return config, out, False
+
+
+def _validate(config: dict, parser) -> None:
+    """Build one env from the config so bad env settings fail before training starts."""
+    try:
+        make_env_fn(config, 0, 0, None)().close()
+    except (ValueError, TypeError) as err:
+        parser.error(f"invalid env settings: {err}")
+    t = config["training"]
+    if int(t["timesteps"]) <= 0 or int(t["n_envs"]) <= 0:
+        parser.error("--timesteps and --n-envs must be positive")
+
+
+class _Stop(Exception):
+    """Raised by the SIGTERM handler to stop training cleanly."""
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    config, run, resuming = resolve(args, parser)
+
+    import torch
+    from stable_baselines3 import PPO, SAC
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+
+    from utils.callbacks import ProgressBar, SaveVecNormalize
+
+    t = config["training"]
+    torch.set_num_threads(int(t.get("torch_threads", 1)))
+    seed = int(t["seed"])
+    run.mkdir(parents=True, exist_ok=True)
+    starts = len((run / "command.txt").read_text().splitlines()) if (run / "command.txt").exists() else 0
+    with open(run / "command.txt", "a") as f:
+        f.write(shlex.join([sys.executable, *sys.argv]) + "\n")
+    (run / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+    n_envs = int(t["n_envs"])
+    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
+    prefix = f"start{starts}-"
+    train_seed = seed + 1000 * starts
+    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=prefix) for i in range(n_envs)])
+    eval_venv = DummyVecEnv([make_env_fn(config, 0, seed + 10_000 + starts, None)])
+    algo_cls = {"ppo": PPO, "sac": SAC}[config["algo"]]
+    norm = config.get("normalize", {})
+    if resuming:
+        venv = VecNormalize.load(str(run / "vecnormalize.pkl"), venv)
+        venv.training = True
+        model = algo_cls.load(str(run / "model.zip"), env=venv, device=t.get("device", "cpu"),
+                              tensorboard_log=str(run / "tb"))
+        if model.observation_space.shape != venv.observation_space.shape or model.action_space.shape != venv.action_space.shape:
+            print(f"error: {run}/model.zip does not match its config's spaces", file=sys.stderr)
+            return 2
+    else:
+        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
+                            clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
+        hp = dict(config["hyperparams"])
+        policy = hp.pop("policy", "MlpPolicy")
+        model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
+                         tensorboard_log=str(run / "tb"), **hp)
+    eval_venv = VecNormalize(eval_venv, training=False, norm_reward=False, norm_obs=norm.get("norm_obs", True))
+
+    every = max(1, int(t["checkpoint_freq"]) // n_envs)
+    callbacks = [
+        CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
+        EvalCallback(eval_venv, callback_on_new_best=SaveVecNormalize(run / "best" / "vecnormalize.pkl"),
+                     n_eval_episodes=int(t["eval_episodes"]), eval_freq=max(1, int(t["eval_freq"]) // n_envs),
+                     log_path=str(run / "eval"), best_model_save_path=str(run / "best"), deterministic=True,
+                     verbose=0),
+    ]
+    if not args.no_progress:
+        callbacks.append(ProgressBar(int(t["timesteps"])))
+
+    def on_sigterm(signum, frame):
+        raise _Stop()
+
+    previous = signal.signal(signal.SIGTERM, on_sigterm)
+    started = time.time()
+    steps_before = model.num_timesteps
+    status = "finished"
+    try:
+        model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
+                    reset_num_timesteps=not resuming, tb_log_name="run")
+    except (KeyboardInterrupt, _Stop):
+        status = "interrupted"
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        model.save(str(run / "model.zip"))
+        venv.save(str(run / "vecnormalize.pkl"))
+        venv.close()
+        eval_venv.close()
+    elapsed = time.time() - started
+    trained = model.num_timesteps - steps_before
+    print(f"{status}: {trained} steps in {elapsed / 60:.1f} min ({trained / max(elapsed, 1e-9):.0f} steps/s), "
+          f"total {model.num_timesteps}; saved {run}/model.zip and vecnormalize.pkl")
+    log_path = run / "training_log.yaml"
+    history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
+    history.append({"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
+                    "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)})
+    log_path.write_text(yaml.safe_dump(history, sort_keys=False))
+    return 0
+
 
 if __name__ == "__main__":
-    sys.exit("run_sb3.py is not implemented yet (tracked as an open issue)")
+    sys.exit(main())

@@ -221,7 +221,8 @@ def locomotion_metrics(log: dict, dt: float, settle_s: float = 1.0, table_phases
     """Speed, drift, gait, energy and stability metrics of a logged rollout.
 
     ``log`` holds at least ``base_position``, ``base_orientation``, ``foot_contact``,
-    ``joint_torque``, ``joint_velocity`` and, for the stability margins,
+    ``joint_torque`` and ``joint_velocity`` (or ``energy_j``, the work Σ|τ·q̇|dt of each
+    sample's interval, which then gives the cost of transport) and, for the stability margins,
     ``link_com_position``, ``link_mass`` and ``foot_position_world``. Everything is
     measured after ``settle_s``; speed is base displacement / time.
     """
@@ -250,9 +251,14 @@ def locomotion_metrics(log: dict, dt: float, settle_s: float = 1.0, table_phases
         metrics["phase_error_rad"] = errors.tolist()
         metrics["phase_error_max_rad"] = float(np.max(errors))
     mass = float(np.sum(log["link_mass"])) if "link_mass" in log else float("nan")
-    metrics["cost_of_transport"] = cost_of_transport(
-        np.asarray(log["joint_torque"])[start:], np.asarray(log["joint_velocity"])[start:], dt, mass, abs(forward)
-    )
+    if "energy_j" in log:
+        # Exact work per control step, summed over its physics substeps by the env.
+        work = float(np.sum(np.asarray(log["energy_j"])[start + 1 :]))
+        metrics["cost_of_transport"] = work / (mass * GRAVITY_M_S2 * abs(forward)) if abs(forward) > 1e-6 else float("nan")
+    else:
+        metrics["cost_of_transport"] = cost_of_transport(
+            np.asarray(log["joint_torque"])[start:], np.asarray(log["joint_velocity"])[start:], dt, mass, abs(forward)
+        )
     if "link_com_position" in log and "foot_position_world" in log:
         feet_xy = np.asarray(log["foot_position_world"])[start:, :, :2]
         zmp = zero_moment_point(log["link_com_position"], log["link_mass"], dt)[start:]

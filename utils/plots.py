@@ -108,3 +108,45 @@ def base_velocity(t, velocity, path, command: float | None = None) -> Path:
     ax.grid(alpha=0.3)
     ax.legend()
     return _save(fig, path)
+
+
+def training_curves(steps, returns, lengths, path, window: int = 20) -> Path:
+    """Episode return and length against env steps (moving average over ``window`` episodes)."""
+    fig = Figure(figsize=(10, 6))
+    for k, (values, label) in enumerate(((returns, "episode return"), (lengths, "episode length (steps)"))):
+        ax = fig.add_subplot(2, 1, k + 1)
+        if len(values):
+            ax.plot(steps, values, ".", alpha=0.2, markersize=3)
+            w = min(window, len(values))
+            ax.plot(steps[w - 1 :], np.convolve(values, np.ones(w) / w, mode="valid"), lw=2)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    ax.set_xlabel("env steps")
+    fig.axes[0].set_title("training curves (Monitor CSVs)")
+    return _save(fig, path)
+
+
+def foot_trajectories(log: dict, path, seconds: float = 1.0, start_s: float = 1.0) -> Path:
+    """Each foot's path in the x-z plane of its leg frame, and foot height in world over time."""
+    t = np.asarray(log["t"])
+    sel = (t >= start_s) & (t <= start_s + seconds)
+    if not sel.any():
+        sel = np.ones_like(t, dtype=bool)
+    foot = np.asarray(log["foot_position"])
+    world = np.asarray(log["foot_position_world"])
+    fig = Figure(figsize=(11, 4.5))
+    ax = fig.add_subplot(1, 2, 1)
+    for leg in range(4):
+        ax.plot(foot[sel, leg, 0], foot[sel, leg, 2], label=LEG_NAMES[leg])
+    ax.set_xlabel("x in leg frame (m)")
+    ax.set_ylabel("z in leg frame (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    ax = fig.add_subplot(1, 2, 2)
+    for leg in range(4):
+        ax.plot(t[sel], world[sel, leg, 2], label=LEG_NAMES[leg])
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("foot height in world (m)")
+    ax.grid(alpha=0.3)
+    return _save(fig, path)

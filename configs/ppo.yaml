@@ -1,0 +1,40 @@
+# PPO defaults for QuadrupedA1-v0 (run_sb3.py --algo ppo). Every key can be overridden with
+# --config FILE or, for hyperparameters, --hp KEY=VALUE.
+algo: ppo
+env:
+  motor_control_mode: CPG        # PD | CARTESIAN_PD | CPG
+  task: velocity                 # forward | velocity | traverse
+  task_options:
+    command_m_s: [0.5, 2.0]      # commanded forward speed, sampled per episode (m/s)
+  terrain: flat
+  terrain_options: {}
+  observation: default
+  max_episode_steps: 1000        # 10 s at 100 Hz
+training:
+  timesteps: 1000000
+  n_envs: 8                      # envs stepped in one process (fastest on 2 cores)
+  vec: dummy                     # dummy | subproc
+  torch_threads: 1
+  device: cpu
+  checkpoint_freq: 100000        # env steps between checkpoints (model + VecNormalize)
+  eval_freq: 50000               # env steps between evaluations on a separate env
+  eval_episodes: 4
+normalize:
+  norm_obs: true
+  norm_reward: true
+  clip_obs: 10.0
+hyperparams:
+  policy: MlpPolicy
+  n_steps: 512                   # per env: 8 x 512 = 4096 steps per update
+  batch_size: 1024
+  n_epochs: 10
+  learning_rate: 3.0e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch: {pi: [256, 256], vf: [256, 256]}
+    log_std_init: -1.0

@@ -1,0 +1,36 @@
+# SAC defaults for QuadrupedA1-v0 (run_sb3.py --algo sac).
+algo: sac
+env:
+  motor_control_mode: CPG
+  task: velocity
+  task_options:
+    command_m_s: [0.5, 2.0]
+  terrain: flat
+  terrain_options: {}
+  observation: default
+  max_episode_steps: 1000
+training:
+  timesteps: 300000
+  n_envs: 4
+  vec: dummy
+  torch_threads: 1
+  device: cpu
+  checkpoint_freq: 50000
+  eval_freq: 25000
+  eval_episodes: 4
+normalize:
+  norm_obs: true
+  norm_reward: false
+  clip_obs: 10.0
+hyperparams:
+  policy: MlpPolicy
+  learning_rate: 3.0e-4
+  buffer_size: 1000000
+  learning_starts: 10000
+  batch_size: 256
+  tau: 0.005
+  gamma: 0.99
+  train_freq: 4
+  gradient_steps: 4
+  policy_kwargs:
+    net_arch: [256, 256]

@@ -1,0 +1,135 @@
+"""Shared pieces of run_sb3.py and load_sb3.py: configs, env factories, run folders.
+
+A run folder holds everything replay needs::
+
+    config.yaml        the full resolved config (algo, env, training, normalize, hyperparams)
+    command.txt        the command lines that trained it (one per start or resume)
+    model.zip          the latest model          vecnormalize.pkl   its VecNormalize statistics
+    checkpoints/       model_<steps>_steps.zip + vecnormalize_<steps>_steps.pkl
+    best/              best_model.zip + vecnormalize.pkl (periodic evaluation on a separate env)
+    monitor/           Monitor CSVs (one per env and start)      tb/   TensorBoard logs
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import yaml
+
+ALGOS = ("ppo", "sac")
+CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
+REQUIRED_RUN_FILES = ("config.yaml", "model.zip", "vecnormalize.pkl")
+
+
+class RunFolderError(ValueError):
+    """A run folder that is missing, incomplete or does not match what was asked for."""
+
+
+def deep_merge(base: dict, override: dict) -> dict:
+    """Recursively merge ``override`` into a copy of ``base``."""
+    out = copy.deepcopy(base)
+    for key, value in (override or {}).items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def default_config(algo: str) -> dict:
+    if algo not in ALGOS:
+        raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGOS)}")
+    return yaml.safe_load((CONFIG_DIR / f"{algo}.yaml").read_text())
+
+
+def load_yaml(path: Path) -> dict:
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ValueError(f"cannot read config {path}: {err}") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"config {path} must hold a mapping at the top level")
+    return data
+
+
+def env_kwargs(config: dict) -> dict:
+    """Keyword arguments of ``QuadrupedGymEnv`` from the ``env`` section (without the time limit)."""
+    env = dict(config["env"])
+    env.pop("max_episode_steps", None)
+    return {k: v for k, v in env.items() if v is not None and v != {}}
+
+
+def make_env_fn(config: dict, rank: int, seed: int, monitor_dir: Path | None, overrides: dict | None = None,
+                prefix: str = ""):
+    """A picklable factory of one monitored, time-limited env (for Dummy/SubprocVecEnv).
+
+    Monitor files are ``<monitor_dir>/<prefix>env<rank>.monitor.csv``; a new prefix per
+    training start keeps resumed runs' CSVs apart (each with its own start time).
+    """
+    return _EnvFactory(config, rank, seed, None if monitor_dir is None else str(monitor_dir), overrides or {}, prefix)
+
+
+class _EnvFactory:
+    def __init__(self, config, rank, seed, monitor_dir, overrides, prefix):
+        self.config, self.rank, self.seed, self.monitor_dir, self.overrides = config, rank, seed, monitor_dir, overrides
+        self.prefix = prefix
+
+    def __call__(self):
+        import gymnasium as gym
+        from stable_baselines3.common.monitor import Monitor
+
+        import env  # noqa: F401  (registers the id)
+
+        kwargs = deep_merge(env_kwargs(self.config), self.overrides)
+        e = gym.make(env.ENV_ID, max_episode_steps=int(self.config["env"].get("max_episode_steps", 1000)), **kwargs)
+        filename = None
+        if self.monitor_dir is not None:
+            Path(self.monitor_dir).mkdir(parents=True, exist_ok=True)
+            filename = str(Path(self.monitor_dir) / f"{self.prefix}env{self.rank}")
+        e = Monitor(e, filename, info_keywords=("is_success",))
+        e.reset(seed=self.seed + self.rank)
+        e.action_space.seed(self.seed + self.rank)
+        return e
+
+
+def check_run_folder(path: Path) -> Path:
+    """The run folder if it holds a config, a model and its statistics; else RunFolderError."""
+    path = Path(path)
+    if not path.is_dir():
+        raise RunFolderError(f"run folder {path} does not exist")
+    missing = [name for name in REQUIRED_RUN_FILES if not (path / name).is_file()]
+    if missing:
+        raise RunFolderError(f"run folder {path} is incomplete: missing {', '.join(missing)}")
+    return path
+
+
+def latest_run(root: Path = Path("runs")) -> Path:
+    """The most recently modified complete run folder under ``root``."""
+    candidates = [p for p in Path(root).glob("*") if p.is_dir() and all((p / n).is_file() for n in REQUIRED_RUN_FILES)]
+    if not candidates:
+        raise RunFolderError(f"no complete run folder under {root}/")
+    return max(candidates, key=lambda p: (p / "model.zip").stat().st_mtime)
+
+
+def read_monitor_curves(monitor_dir: Path):
+    """Episodes of all Monitor CSVs sorted by wall time: (cumulative env steps, returns, lengths)."""
+    import numpy as np
+
+    rows = []
+    for csv in sorted(Path(monitor_dir).glob("*.monitor.csv")):
+        lines = csv.read_text().splitlines()
+        if len(lines) < 2 or not lines[0].startswith("#"):
+            continue
+        t_start = json.loads(lines[0][1:]).get("t_start", 0.0)
+        header = lines[1].split(",")
+        i_r, i_l, i_t = header.index("r"), header.index("l"), header.index("t")
+        for line in lines[2:]:
+            parts = line.split(",")
+            rows.append((t_start + float(parts[i_t]), float(parts[i_r]), int(parts[i_l])))
+    rows.sort()
+    if not rows:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    _, returns, lengths = map(np.array, zip(*rows))
+    return np.cumsum(lengths), returns, lengths
