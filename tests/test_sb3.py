@@ -1,0 +1,157 @@
+"""Training and replay end to end: run_sb3.py / load_sb3.py smoke tests, resume, signals, bad input."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+EVAL_KEYS = ("episodes", "return_mean", "return_std", "episode_length_mean", "forward_speed_mean", "distance_mean",
+             "falls", "success_rate", "cost_of_transport_mean", "command", "duty_factor_mean",
+             "touchdown_phase_offsets_mean", "zmp_margin_mean_m", "per_episode")
+
+
+def tiny_config(tmp_path: Path, algo: str) -> Path:
+    hp = {"n_steps": 64, "batch_size": 64, "n_epochs": 2} if algo == "ppo" else {
+        "learning_starts": 50, "batch_size": 32, "buffer_size": 5000, "train_freq": 1, "gradient_steps": 1}
+    cfg = {"env": {"max_episode_steps": 60},
+           "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
+           "hyperparams": {**hp, "policy_kwargs": {"net_arch": [32, 32]}}}
+    path = tmp_path / f"{algo}.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+def run(script: str, *args, timeout=300):
+    return subprocess.run([sys.executable, script, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_train_resume_replay(tmp_path, algo):
+    out = tmp_path / "run"
+    cfg = tiny_config(tmp_path, algo)
+    first = run("run_sb3.py", "--algo", algo, "--config", cfg, "--timesteps", 256, "--out", out, "--seed", 1,
+                "--no-progress")
+    assert first.returncode == 0, first.stderr
+    for name in ("model.zip", "vecnormalize.pkl", "config.yaml", "command.txt", "training_log.yaml"):
+        assert (out / name).is_file()
+    assert list((out / "checkpoints").glob("model_*_steps.zip"))
+    assert list((out / "checkpoints").glob("model_vecnormalize_*_steps.pkl"))
+    assert list((out / "tb").iterdir())
+    resumed = run("run_sb3.py", "--resume", out, "--timesteps", 128, "--no-progress")
+    assert resumed.returncode == 0, resumed.stderr
+    log = yaml.safe_load((out / "training_log.yaml").read_text())
+    assert [entry["start"] for entry in log] == [0, 1]
+    assert log[1]["total_steps"] >= 256 + 128
+    assert len((out / "command.txt").read_text().splitlines()) == 2
+    assert {p.name.split("-")[0] for p in (out / "monitor").glob("*.csv")} == {"start0", "start1"}
+    replay = run("load_sb3.py", out, "--episodes", 2, "--seed", 3)
+    assert replay.returncode == 0, replay.stderr
+    result = json.loads((out / "eval" / "eval.json").read_text())
+    for key in EVAL_KEYS:
+        assert key in result
+    assert result["episodes"] == 2 and len(result["per_episode"]) == 2
+    for png in ("training_curves.png", "base_velocity.png", "foot_trajectories.png", "footfall.png"):
+        assert (out / "eval" / png).stat().st_size > 5000
+
+
+def test_reloaded_policy_acts_the_same(tmp_path):
+    """Model and VecNormalize statistics saved and loaded the way the run folder does give the same actions."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from utils.training import default_config, deep_merge, make_env_fn
+
+    torch.set_num_threads(1)
+    config = deep_merge(default_config("ppo"), {"env": {"max_episode_steps": 50}})
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, 0, None) for i in range(2)]))
+    model = PPO("MlpPolicy", venv, n_steps=64, batch_size=64, n_epochs=1, seed=0, policy_kwargs={"net_arch": [32]})
+    model.learn(128)
+    raw = np.stack([make_env_fn(config, 5, 9, None)().reset(seed=s)[0] for s in range(4)])
+    before = model.predict(venv.normalize_obs(raw), deterministic=True)[0]
+    model.save(tmp_path / "model.zip")
+    venv.save(str(tmp_path / "vecnormalize.pkl"))
+    loaded_norm = VecNormalize.load(str(tmp_path / "vecnormalize.pkl"), DummyVecEnv([make_env_fn(config, 0, 0, None)]))
+    loaded_norm.training = False
+    loaded = PPO.load(tmp_path / "model.zip", device="cpu")
+    after = loaded.predict(loaded_norm.normalize_obs(raw), deterministic=True)[0]
+    np.testing.assert_allclose(after, before, atol=1e-6)
+    np.testing.assert_allclose(loaded_norm.obs_rms.mean, venv.obs_rms.mean)
+
+
+@pytest.mark.slow
+def test_sigint_saves_a_usable_model(tmp_path):
+    out = tmp_path / "run"
+    cfg = tiny_config(tmp_path, "ppo")
+    proc = subprocess.Popen([sys.executable, "run_sb3.py", "--config", str(cfg), "--timesteps", "1000000",
+                             "--out", str(out), "--no-progress"], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((out / "checkpoints").glob("model_*_steps.zip")):
+        time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 0, stderr
+    assert "interrupted" in stdout
+    assert (out / "model.zip").is_file() and (out / "vecnormalize.pkl").is_file()
+    assert yaml.safe_load((out / "training_log.yaml").read_text())[0]["status"] == "interrupted"
+    replay = run("load_sb3.py", out, "--episodes", 1)
+    assert replay.returncode == 0, replay.stderr
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--algo", "dqn"], "invalid choice"),
+        (["--mode", "TORQUE"], "invalid choice"),
+        (["--resume", "/nonexistent/run"], "does not exist"),
+        (["--task", "dance", "--timesteps", "10"], "known tasks"),
+        (["--terrain", "gaps", "--terrain-option", "gap_width=-1"], "gap_width"),
+    ],
+)
+def test_run_sb3_bad_input_exits_2(args, message):
+    result = run("run_sb3.py", *args)
+    assert result.returncode == 2
+    assert message in result.stderr
+
+
+def test_resume_rejects_incomplete_or_mismatched_folders(tmp_path):
+    incomplete = tmp_path / "incomplete"
+    incomplete.mkdir()
+    (incomplete / "config.yaml").write_text("algo: ppo\n")
+    result = run("run_sb3.py", "--resume", incomplete, "--timesteps", 10)
+    assert result.returncode == 2 and "incomplete" in result.stderr
+    fake = tmp_path / "fake"
+    fake.mkdir()
+    (fake / "config.yaml").write_text(yaml.safe_dump({"algo": "ppo", "env": {"motor_control_mode": "CPG"}}))
+    (fake / "model.zip").write_text("x")
+    (fake / "vecnormalize.pkl").write_text("x")
+    result = run("run_sb3.py", "--resume", fake, "--mode", "PD", "--timesteps", 10)
+    assert result.returncode == 2 and "observation/action space" in result.stderr
+    assert (fake / "model.zip").read_text() == "x"
+
+
+def test_out_folder_is_never_overwritten(tmp_path):
+    out = tmp_path / "existing"
+    out.mkdir()
+    (out / "model.zip").write_text("precious")
+    result = run("run_sb3.py", "--out", out, "--timesteps", 10)
+    assert result.returncode == 2 and "nothing is overwritten" in result.stderr
+    assert (out / "model.zip").read_text() == "precious"
+
+
+def test_load_sb3_bad_input_exits_2(tmp_path):
+    assert run("load_sb3.py", tmp_path / "missing").returncode == 2
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    result = run("load_sb3.py", empty)
+    assert result.returncode == 2 and "incomplete" in result.stderr
