@@ -90,10 +90,9 @@ def run_cpg_rollout(params: CPGParams, config: RolloutConfig, gui: bool = False,
     ``frame_callback(client, robot, t)`` is called after every physics step (for video).
     """
     rng = np.random.default_rng(config.seed)
-    client = make_world(gui=gui, time_step_s=config.robot.time_step_s)
+    friction = rng.uniform(*config.friction_range)
+    client = make_world(gui=gui, time_step_s=config.robot.time_step_s, ground_friction=friction)
     try:
-        friction = rng.uniform(*config.friction_range)
-        pb.changeDynamics(0, -1, lateralFriction=friction, physicsClientId=client)
         robot = Quadruped(client, config.robot)
         network = HopfNetwork(params)
         # The seed perturbs the initial phases around the gait table.

@@ -286,8 +286,8 @@ def _checked(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
     return arr
 
 
-def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True) -> int:
-    """Connect a PyBullet client with gravity, the time step and (optionally) a ground plane."""
+def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True, ground_friction: float = 1.0) -> int:
+    """Connect a PyBullet client with gravity, the time step and (optionally) the ground plane of pybullet_data."""
     import pybullet_data
 
     client = pb.connect(pb.GUI if gui else pb.DIRECT)
@@ -297,5 +297,5 @@ def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True
         plane_id = pb.loadURDF(
             str(pybullet_data.getDataPath() + "/plane.urdf"), physicsClientId=client
         )
-        pb.changeDynamics(plane_id, -1, lateralFriction=1.0, physicsClientId=client)
+        pb.changeDynamics(plane_id, -1, lateralFriction=ground_friction, physicsClientId=client)
     return client

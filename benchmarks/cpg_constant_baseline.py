@@ -1,0 +1,67 @@
+"""The open-loop baseline of the CPG action space: constant actions, no policy.
+
+Every learned CPG policy should beat this. For a grid of constant actions (the same μ
+and ω for all legs) it runs 10 s episodes on flat ground over several seeds, then
+reports the fastest action that never fell and, for each commanded speed, the
+constant action whose speed is closest (its tracking error)::
+
+    python benchmarks/cpg_constant_baseline.py --seeds 3
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+from pathlib import Path
+
+import numpy as np
+
+from env.quadruped_gym_env import QuadrupedGymEnv
+
+
+def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 1000) -> tuple[float, bool]:
+    env.reset(seed=seed)
+    x0 = env._state.base_position[0]
+    for k in range(steps):
+        _, _, terminated, _, info = env.step(action)
+        if terminated:
+            return float((info["base_position"][0] - x0) / ((k + 1) * env.config.control_dt)), True
+    return float((info["base_position"][0] - x0) / (steps * env.config.control_dt)), False
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5, 2.0])
+    parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
+    args = parser.parse_args()
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity")
+    rows = []
+    for mu, omega in itertools.product(np.linspace(-1, 1, 5), np.linspace(-0.6, 1.0, 9)):
+        action = np.array([mu] * 4 + [omega] * 4)
+        results = [episode(env, action, seed) for seed in range(args.seeds)]
+        speeds = [s for s, _ in results]
+        rows.append({"mu_action": float(mu), "omega_action": float(omega), "speed_mean_m_s": float(np.mean(speeds)),
+                     "speed_min_m_s": float(np.min(speeds)), "falls": int(sum(f for _, f in results))})
+    safe = [r for r in rows if r["falls"] == 0]
+    best = max(safe, key=lambda r: r["speed_mean_m_s"]) if safe else None
+    tracking = {}
+    for command in args.commands:
+        closest = min(safe, key=lambda r: abs(r["speed_mean_m_s"] - command)) if safe else None
+        tracking[str(command)] = closest and {**closest, "error_m_s": abs(closest["speed_mean_m_s"] - command)}
+    summary = {"seeds": args.seeds, "fastest_without_falls": best, "closest_per_command": tracking, "grid": rows}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(summary, indent=2))
+    if best:
+        print(f"fastest constant action without falls: mu={best['mu_action']:+.2f}, omega={best['omega_action']:+.2f} "
+              f"-> {best['speed_mean_m_s']:.2f} m/s")
+    for command, row in tracking.items():
+        if row:
+            print(f"command {command} m/s: closest constant action {row['speed_mean_m_s']:.2f} m/s "
+                  f"(error {row['error_m_s']:.2f})")
+    print(f"{len(safe)}/{len(rows)} constant actions never fell; wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,128 @@
+"""How training cost grows with the action space: steps and minutes to walk at 0.8 m/s.
+
+For each mode, PPO (configs/ppo.yaml) trains on flat ground with a fixed 1.0 m/s command;
+every --eval-every steps the deterministic policy runs --eval-episodes 10 s episodes
+and the first evaluation with mean speed >= 0.8 m/s and no fall is the goal. Writes
+<out>/<mode>.json (the evaluation curve, steps and minutes to the goal) and
+<out>/learning_curves.png with all modes measured so far::
+
+    python benchmarks/training_cost.py --modes CPG PD CARTESIAN_PD --budget 1000000
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from utils.training import deep_merge, default_config, make_env_fn
+
+GOAL_SPEED_M_S = 0.8
+COMMAND_M_S = 1.0
+
+
+class GoalEvaluation(BaseCallback):
+    """Evaluate the policy every ``every`` steps; stop training once the goal is met."""
+
+    def __init__(self, config: dict, every: int, episodes: int, seed: int):
+        super().__init__()
+        self.config, self.every, self.episodes, self.seed = config, every, episodes, seed
+        self.curve: list[dict] = []
+        self.goal: dict | None = None
+        self._next = every
+        self._start = time.time()
+        self._env = make_env_fn(config, 0, seed, None)()
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps < self._next:
+            return True
+        self._next += self.every
+        speeds, falls = [], 0
+        norm = self.model.get_vec_normalize_env()
+        for k in range(self.episodes):
+            obs, _ = self._env.reset(seed=self.seed + 100 + k)
+            x0 = self._env.unwrapped._state.base_position[0]
+            steps, info = 0, {}
+            while True:
+                action, _ = self.model.predict(norm.normalize_obs(obs[None])[0], deterministic=True)
+                obs, _, terminated, truncated, info = self._env.step(action)
+                steps += 1
+                if terminated or truncated:
+                    break
+            falls += int(info.get("fell", False))
+            speeds.append((info["base_position"][0] - x0) / (steps * self._env.unwrapped.config.control_dt))
+        point = {"steps": int(self.num_timesteps), "minutes": (time.time() - self._start) / 60,
+                 "speed_m_s": float(np.mean(speeds)), "falls": falls}
+        self.curve.append(point)
+        print(point, flush=True)
+        if point["speed_m_s"] >= GOAL_SPEED_M_S and falls == 0:
+            self.goal = point
+            return False
+        return True
+
+
+def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int) -> dict:
+    config = deep_merge(default_config("ppo"), {
+        "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S}},
+    })
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
+                        gamma=config["hyperparams"]["gamma"])
+    hp = dict(config["hyperparams"])
+    hp.pop("policy")
+    model = PPO("MlpPolicy", venv, seed=seed, device="cpu", **hp)
+    callback = GoalEvaluation(config, every, episodes, seed)
+    start = time.time()
+    model.learn(budget, callback=callback)
+    return {"mode": mode, "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
+            "wall_minutes": (time.time() - start) / 60, "seed": seed, "n_envs": n_envs}
+
+
+def plot(out: Path) -> None:
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(8, 4.5))
+    ax = fig.add_subplot(1, 1, 1)
+    for path in sorted(out.glob("*.json")):
+        result = json.loads(path.read_text())
+        curve = result["curve"]
+        ax.plot([p["steps"] for p in curve], [p["speed_m_s"] for p in curve], marker="o", label=result["mode"])
+    ax.axhline(GOAL_SPEED_M_S, color="k", ls="--", label="goal 0.8 m/s")
+    ax.set_xlabel("env steps")
+    ax.set_ylabel("evaluated forward speed (m/s), command 1.0")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "learning_curves.png", dpi=110)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--modes", nargs="+", default=["CPG", "PD", "CARTESIAN_PD"],
+                        choices=["CPG", "PD", "CARTESIAN_PD"])
+    parser.add_argument("--budget", type=int, default=1_000_000, help="max env steps per mode")
+    parser.add_argument("--eval-every", type=int, default=25_000)
+    parser.add_argument("--eval-episodes", type=int, default=2)
+    parser.add_argument("--n-envs", type=int, default=8)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=Path("results/training_cost"))
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    args.out.mkdir(parents=True, exist_ok=True)
+    for mode in args.modes:
+        result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs)
+        (args.out / f"{mode}.json").write_text(json.dumps(result, indent=2))
+        goal = result["goal"]
+        print(f"{mode}: " + (f"goal after {goal['steps']} steps, {goal['minutes']:.1f} min" if goal else
+                             f"no goal within {args.budget} steps ({result['wall_minutes']:.1f} min)"), flush=True)
+        plot(args.out)
+
+
+if __name__ == "__main__":
+    main()
