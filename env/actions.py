@@ -128,7 +128,14 @@ class ActionMapper:
         mu = _scale(action[:4], *self.config.mu_range)
         omega = _scale(action[4:], *self.config.omega_range_rad_s)
         r, theta = self.integrate_cpg(mu, omega)
-        feet = foot_targets(r, theta, self.config.cpg)
+        cpg = self.config.cpg
+        if cpg.y_offset_m == 0.0:
+            # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
+            sin_t = np.sin(theta)
+            x = -cpg.d_step_m * r * np.cos(theta) + cpg.x_offset_m
+            z = -cpg.h_m + np.where(sin_t > 0, cpg.g_c_m, cpg.g_p_m) * sin_t
+            return kinematics.sagittal_inverse_kinematics(x, z).reshape(self.substeps, 12)
+        feet = foot_targets(r, theta, cpg)
         q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return q.reshape(self.substeps, 12)
 

@@ -146,6 +146,29 @@ def _inverse_kinematics(p: np.ndarray, s: np.ndarray, clamp: bool) -> np.ndarray
     return out
 
 
+def sagittal_inverse_kinematics(x: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """IK for feet in their hip's sagittal plane (y = ±HIP_TO_THIGH_M, z < 0): the hip angle is 0.
+
+    The hot path of CPG mode, for trusted arrays; the hip-to-foot distance in the leg
+    plane is clamped to [10 %, 100 %] of full reach as in ``inverse_kinematics(clamp=True)``.
+    Returns (..., 3) joint angles on the knee-backwards branch.
+    """
+    reach_max, reach_min = _L2 + _L3, 0.1 * (_L2 + _L3)
+    dist_sq = x * x + z * z
+    if dist_sq.max() > reach_max**2 or dist_sq.min() < reach_min**2:
+        dist = np.sqrt(dist_sq)
+        scale = np.clip(dist, reach_min, reach_max) / np.maximum(dist, 1e-12)
+        x, z = x * scale, z * scale
+        dist_sq = x * x + z * z
+    cos_knee = np.clip((dist_sq - _L2**2 - _L3**2) / (2 * _L2 * _L3), -1.0, 1.0)
+    sin_knee = -np.sqrt(1.0 - cos_knee * cos_knee)
+    out = np.zeros(x.shape + (3,))
+    q1 = np.arctan2(-x, -z) - np.arctan2(_L3 * sin_knee, _L2 + _L3 * cos_knee)
+    out[..., 1] = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
+    out[..., 2] = -np.arccos(cos_knee)
+    return out
+
+
 def foot_velocity(q, dq, leg) -> np.ndarray:
     """Foot linear velocity v = J(q) q̇ (m/s) in the leg frame."""
     dq = _vec3("dq", dq)

@@ -137,3 +137,12 @@ def test_bad_joint_arrays(bad_q):
         kinematics.jacobian(bad_q, 0)
     with pytest.raises(ValueError):
         kinematics.inverse_kinematics(bad_q, 0)
+
+
+def test_sagittal_ik_matches_the_general_ik():
+    rng = np.random.default_rng(11)
+    x = rng.uniform(-0.2, 0.2, (50, 4))
+    z = rng.uniform(-0.38, -0.1, (50, 4))
+    feet = np.stack([x, np.broadcast_to(a1.LEG_SIDE_SIGN * a1.HIP_TO_THIGH_M, x.shape), z], axis=-1)
+    general = kinematics.inverse_kinematics(feet.reshape(-1, 3), np.tile(kinematics.LEGS, 50), clamp=True)
+    np.testing.assert_allclose(kinematics.sagittal_inverse_kinematics(x, z).reshape(-1, 3), general, atol=1e-9)
