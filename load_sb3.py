@@ -15,9 +15,16 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from utils.training import RunFolderError, check_run_folder, deep_merge, latest_run, load_yaml, make_env_fn
+from utils.training import (
+    RunFolderError,
+    check_run_folder,
+    deep_merge,
+    latest_run,
+    load_yaml,
+    make_env_fn,
+    parse_key_values,
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -58,7 +65,11 @@ def resolve(args, parser):
         overrides["terrain"] = args.terrain
         overrides["terrain_options"] = {}
     if args.terrain_option:
-        overrides.setdefault("terrain_options", {}).update(_key_values(args.terrain_option, parser))
+        try:
+            options = parse_key_values(args.terrain_option, "--terrain-option")
+        except ValueError as err:
+            parser.error(str(err))
+        overrides.setdefault("terrain_options", {}).update(options)
     if args.command is not None:
         if config["env"].get("task") != "velocity":
             parser.error("--command applies to policies trained on the velocity task")
@@ -76,19 +87,6 @@ def resolve(args, parser):
     except OSError as err:
         parser.error(f"--out {out} is not writable: {err}")
     return run, model_path, stats_path, config, out
-
-
-def _key_values(items, parser) -> dict:
-    out = {}
-    for item in items:
-        if "=" not in item:
-            parser.error(f"--terrain-option must be KEY=VALUE, got {item!r}")
-        key, value = item.split("=", 1)
-        parsed = yaml.safe_load(value)
-        if isinstance(parsed, str) and "," in parsed:
-            parsed = tuple(yaml.safe_load(v) for v in parsed.split(","))
-        out[key.strip()] = parsed
-    return out
 
 
 def run_episode(env, model, vecnorm, seed: int, deterministic: bool, camera=None) -> dict:

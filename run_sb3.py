@@ -27,6 +27,7 @@ from utils.training import (
     default_config,
     load_yaml,
     make_env_fn,
+    parse_key_values,
 )
 
 MODES = ("PD", "CARTESIAN_PD", "CPG")
@@ -57,17 +58,11 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def parse_key_values(items: list[str], what: str, parser) -> dict:
-    out = {}
-    for item in items:
-        if "=" not in item:
-            parser.error(f"{what} must be KEY=VALUE, got {item!r}")
-        key, value = item.split("=", 1)
-        parsed = yaml.safe_load(value)
-        if isinstance(parsed, str) and "," in parsed:
-            parsed = [yaml.safe_load(v) for v in parsed.split(",")]
-        out[key.strip()] = tuple(parsed) if isinstance(parsed, list) else parsed
-    return out
+def key_values(items: list[str], what: str, parser) -> dict:
+    try:
+        return parse_key_values(items, what)
+    except ValueError as err:
+        parser.error(str(err))
 
 
 def cli_overrides(args, parser) -> dict:
@@ -78,7 +73,7 @@ def cli_overrides(args, parser) -> dict:
         if getattr(args, key):
             env[key] = getattr(args, key)
     if args.terrain_option:
-        env["terrain_options"] = parse_key_values(args.terrain_option, "--terrain-option", parser)
+        env["terrain_options"] = key_values(args.terrain_option, "--terrain-option", parser)
     if args.command:
         if len(args.command) > 2:
             parser.error("--command takes one speed or LOW HIGH")
@@ -89,7 +84,7 @@ def cli_overrides(args, parser) -> dict:
             training[name] = getattr(args, key)
     out = {"env": env, "training": training}
     if args.hp:
-        out["hyperparams"] = parse_key_values(args.hp, "--hp", parser)
+        out["hyperparams"] = key_values(args.hp, "--hp", parser)
     return out
 
 

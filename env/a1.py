@@ -70,6 +70,16 @@ def limits_for_all_joints() -> tuple[np.ndarray, np.ndarray]:
     return np.tile(JOINT_LOWER_RAD, NUM_LEGS), np.tile(JOINT_UPPER_RAD, NUM_LEGS)
 
 
+def checked_array(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
+    """``value`` as a float array of ``shape``, or a ValueError naming ``name`` (wrong shape, NaN, inf)."""
+    arr = np.asarray(value, dtype=float)
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite (no NaN or inf), got {arr}")
+    return arr
+
+
 def _positive_finite(name: str, value: np.ndarray) -> None:
     value = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(value)):

@@ -13,15 +13,7 @@ import numpy as np
 
 from env import kinematics
 from env.a1 import LEG_SIDE_SIGN, TORQUE_LIMIT_NM, CartesianPDGains, JointPDGains
-
-
-def _array(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != shape:
-        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} contains NaN or inf: {arr}")
-    return arr
+from env.a1 import checked_array as _array
 
 
 def joint_pd(q, dq, q_des, gains: JointPDGains, dq_des=None) -> np.ndarray:

@@ -18,6 +18,7 @@ import numpy as np
 import pybullet as pb
 
 from env import a1
+from env.a1 import checked_array as _checked
 
 
 @dataclass
@@ -275,15 +276,6 @@ class Quadruped:
             foot_normal_force=force,
             trunk_contact=trunk,
         )
-
-
-def _checked(name: str, value, shape: tuple[int, ...]) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != shape:
-        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr}")
-    return arr
 
 
 def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True, ground_friction: float = 1.0) -> int:

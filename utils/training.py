@@ -54,6 +54,20 @@ def load_yaml(path: Path) -> dict:
     return data
 
 
+def parse_key_values(items: list[str], what: str) -> dict:
+    """``KEY=VALUE`` strings to a dict; values are YAML, ``a,b`` becomes the range tuple (a, b)."""
+    out = {}
+    for item in items:
+        if "=" not in item:
+            raise ValueError(f"{what} must be KEY=VALUE, got {item!r}")
+        key, value = item.split("=", 1)
+        parsed = yaml.safe_load(value)
+        if isinstance(parsed, str) and "," in parsed:
+            parsed = [yaml.safe_load(v) for v in parsed.split(",")]
+        out[key.strip()] = tuple(parsed) if isinstance(parsed, list) else parsed
+    return out
+
+
 def env_kwargs(config: dict) -> dict:
     """Keyword arguments of ``QuadrupedGymEnv`` from the ``env`` section (without the time limit)."""
     env = dict(config["env"])
