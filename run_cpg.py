@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from cpg.gaits import GAIT_NAMES
-from cpg.hopf import MODELS, CPGParams
+from cpg.hopf import MODELS
 from cpg.presets import PRESET_NAMES, get_preset
 from env.cpg_rollout import HeadingCorrection, RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils import plots

@@ -5,7 +5,9 @@ joint PD (plain Python on the getJointStates tuples, torques clipped) at the sam
 time step and action repeat to the joint targets the env produced for the same
 random actions (recorded in an unmeasured pass), so both simulate the same motion;
 it reads nothing else. Rounds alternate between the bare loop and the env so
-machine noise hits both alike; the ratio is env / bare (median over rounds). Run::
+machine noise hits both alike, and rates are per second of this process's CPU
+time (time.process_time), so other jobs on a shared machine do not count; the
+ratio is env / bare (median over rounds). Run::
 
     python benchmarks/env_throughput.py --steps 2000 --rounds 5
 """
@@ -39,7 +41,7 @@ class BareLoop:
         """Control steps/s replaying ``targets`` (one list of per-substep rows per control step)."""
         uid, ids, cid = self.robot.uid, self.robot.joint_ids, self.client
         kp, kd, limit = 100.0, 2.0, a1.TORQUE_LIMIT_NM
-        start = time.perf_counter()
+        start = time.process_time()
         for i, rows in enumerate(targets):
             if i % reset_every == 0:
                 self.robot.reset()
@@ -49,7 +51,7 @@ class BareLoop:
                 tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
                 pb.setJointMotorControlArray(uid, ids, pb.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
                 pb.stepSimulation(physicsClientId=cid)
-        return len(targets) / (time.perf_counter() - start)
+        return len(targets) / (time.process_time() - start)
 
 
 def random_actions(env: QuadrupedGymEnv, steps: int, rng: np.random.Generator) -> np.ndarray:
@@ -61,12 +63,12 @@ def random_actions(env: QuadrupedGymEnv, steps: int, rng: np.random.Generator) -
 
 
 def env_rate(env: QuadrupedGymEnv, actions: np.ndarray, reset_every: int) -> float:
-    start = time.perf_counter()
+    start = time.process_time()
     for i, action in enumerate(actions):
         if i % reset_every == 0:
             env.reset(seed=i)
         env.step(action)
-    return len(actions) / (time.perf_counter() - start)
+    return len(actions) / (time.process_time() - start)
 
 
 def record_targets(env: QuadrupedGymEnv, actions: np.ndarray, reset_every: int) -> list:
@@ -89,10 +91,10 @@ def record_targets(env: QuadrupedGymEnv, actions: np.ndarray, reset_every: int) 
 
 
 def reset_ms(env: QuadrupedGymEnv, n: int = 200) -> float:
-    start = time.perf_counter()
+    start = time.process_time()
     for _ in range(n):
         env.reset()
-    return (time.perf_counter() - start) / n * 1000
+    return (time.process_time() - start) / n * 1000
 
 
 def main() -> None:

@@ -29,7 +29,7 @@ def test_check_env_passes_without_warnings(mode, terrain):
 def test_registered_id_and_time_limit():
     e = gym.make(env_pkg.ENV_ID, motor_control_mode="CPG", terrain="gaps", max_episode_steps=5)
     e.reset(seed=0)
-    for i in range(5):
+    for _ in range(5):
         _, _, terminated, truncated, _ = e.step(np.zeros(8, dtype=np.float32))
         assert not terminated
     assert truncated

@@ -18,8 +18,8 @@ def _save(fig: Figure, path: Path) -> Path:
     return path
 
 
-def cpg_states(log: dict, path, cycles: float = 2.0, frequency_hz: float | None = None, start_s: float = 1.0) -> Path:
-    """r, θ, ṙ, θ̇ of every leg over ``cycles`` gait cycles after ``start_s``."""
+def cpg_states(log: dict, path, cycles: float = 2.0, frequency_hz: float | None = None, start_s: float = 0.0) -> Path:
+    """r, θ, ṙ, θ̇ of every leg over ``cycles`` gait cycles from ``start_s`` (default: the start, showing r rise)."""
     t = np.asarray(log["t"])
     span = cycles / frequency_hz if frequency_hz else 1.0
     sel = (t >= start_s) & (t <= start_s + span)
