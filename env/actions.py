@@ -73,10 +73,6 @@ NOMINAL_FEET_M = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), k
 _LOWER, _UPPER = a1.limits_for_all_joints()
 
 
-def _scale(a: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    return lo + (a + 1.0) * 0.5 * (hi - lo)
-
-
 class ActionMapper:
     """Turns actions into per-substep joint (and foot) targets for one control step."""
 
@@ -91,6 +87,10 @@ class ActionMapper:
         self._foot_box = np.asarray(config.foot_box_m)
         self._sides = np.tile(a1.LEG_SIDE_SIGN, substeps)
         self._substep_times = np.arange(1, substeps + 1)[:, None] * dt
+        # a in [−1, 1] maps linearly onto [low, high]: value = offset + a · gain.
+        (mu_lo, mu_hi), (om_lo, om_hi) = config.mu_range, config.omega_range_rad_s
+        self._mu_offset, self._mu_gain = 0.5 * (mu_lo + mu_hi), 0.5 * (mu_hi - mu_lo)
+        self._omega_offset, self._omega_gain = 0.5 * (om_lo + om_hi), 0.5 * (om_hi - om_lo)
 
     def validate(self, action) -> np.ndarray:
         """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
@@ -125,8 +125,8 @@ class ActionMapper:
         return self._cpg_targets(action).tolist(), None
 
     def _cpg_targets(self, action: np.ndarray) -> np.ndarray:
-        mu = _scale(action[:4], *self.config.mu_range)
-        omega = _scale(action[4:], *self.config.omega_range_rad_s)
+        mu = self._mu_offset + action[:4] * self._mu_gain
+        omega = self._omega_offset + action[4:] * self._omega_gain
         r, theta = self.integrate_cpg(mu, omega)
         cpg = self.config.cpg
         if cpg.y_offset_m == 0.0:

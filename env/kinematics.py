@@ -20,6 +20,7 @@ from env.a1 import CALF_LENGTH_M, HIP_TO_THIGH_M, JOINT_LOWER_RAD, LEG_SIDE_SIGN
 LEGS = np.arange(4)
 
 _L1, _L2, _L3 = HIP_TO_THIGH_M, THIGH_LENGTH_M, CALF_LENGTH_M
+_EQUAL_LINKS = _L2 == _L3
 
 
 def _side(leg) -> np.ndarray:
@@ -161,11 +162,15 @@ def sagittal_inverse_kinematics(x: np.ndarray, z: np.ndarray) -> np.ndarray:
         x, z = x * scale, z * scale
         dist_sq = x * x + z * z
     cos_knee = np.clip((dist_sq - _L2**2 - _L3**2) / (2 * _L2 * _L3), -1.0, 1.0)
-    sin_knee = -np.sqrt(1.0 - cos_knee * cos_knee)
     out = np.zeros(x.shape + (3,))
-    q1 = np.arctan2(-x, -z) - np.arctan2(_L3 * sin_knee, _L2 + _L3 * cos_knee)
+    q2 = -np.arccos(cos_knee)
+    if _EQUAL_LINKS:
+        # With equal thigh and calf, atan2(L sin q2, L + L cos q2) = q2 / 2 exactly.
+        q1 = np.arctan2(-x, -z) - 0.5 * q2
+    else:
+        q1 = np.arctan2(-x, -z) - np.arctan2(_L3 * np.sin(q2), _L2 + _L3 * np.cos(q2))
     out[..., 1] = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
-    out[..., 2] = -np.arccos(cos_knee)
+    out[..., 2] = q2
     return out
 
 
