@@ -26,6 +26,10 @@ TERRAIN_COLLISION_GROUP = 1
 """Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
 PIT_DEPTH_M = 1.0
 """Depth of the floor below the gaps (a foot that misses falls)."""
+RUN_OUT_M = 40.0
+"""Flat ground after the finish platform, so a 10 s episode never runs off the end."""
+BEHIND_START_M = 5.0
+"""Flat ground behind the start."""
 
 Number = float | int | tuple
 
@@ -183,7 +187,7 @@ def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generat
     built = BuiltTerrain(instance)
     builder = _Builder(client, instance, built)
     if instance.name == "flat":
-        builder.box(-5.0, 5.0 + 40.0, 0.0)
+        builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0)
     elif instance.name == "gaps":
         _gaps(builder, instance)
     elif instance.name == "stairs":
@@ -202,7 +206,8 @@ class _Builder:
         self.client = client
         self.instance = instance
         self.built = built
-        floor = self.box(-5.0, instance.course_length_m() + 5.0, -PIT_DEPTH_M, width=instance.course_width_m + 4)
+        floor = self.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, -PIT_DEPTH_M,
+                         width=instance.course_width_m + 4)
         built.ground_id = floor
 
     def box(self, x0: float, x1: float, top_z: float, width: float | None = None, y_center: float = 0.0,
@@ -232,19 +237,19 @@ def _colour(i: int) -> list[float]:
 
 def _gaps(b: _Builder, t: TerrainInstance) -> None:
     x = t.start_length_m
-    b.box(-5.0, x, 0.0)
+    b.box(-BEHIND_START_M, x, 0.0)
     for k in range(t.num_gaps):
         x += t.gap_width
-        length = t.gap_spacing if k < t.num_gaps - 1 else t.finish_length_m + 5.0
+        length = t.gap_spacing if k < t.num_gaps - 1 else t.finish_length_m + RUN_OUT_M
         b.box(x, x + length, 0.0)
         x += length
     if t.num_gaps == 0:
-        b.box(x, x + t.finish_length_m + 5.0, 0.0)
+        b.box(x, x + t.finish_length_m + RUN_OUT_M, 0.0)
 
 
 def _stairs(b: _Builder, t: TerrainInstance) -> None:
     x = t.start_length_m
-    b.box(-5.0, x, 0.0)
+    b.box(-BEHIND_START_M, x, 0.0)
     for k in range(t.num_stairs):
         b.box(x, x + t.stair_depth, (k + 1) * t.stair_height)
         x += t.stair_depth
@@ -254,13 +259,13 @@ def _stairs(b: _Builder, t: TerrainInstance) -> None:
     for k in range(t.num_stairs):
         b.box(x, x + t.stair_depth, (t.num_stairs - 1 - k) * t.stair_height)
         x += t.stair_depth
-    b.box(x, x + t.finish_length_m + 5.0, 0.0)
+    b.box(x, x + t.finish_length_m + RUN_OUT_M, 0.0)
 
 
 def _slopes(b: _Builder, t: TerrainInstance) -> None:
     """Up ramp, 1 m flat top, down ramp. Ramps are thick boxes rotated about y."""
     x = t.start_length_m
-    b.box(-5.0, x, 0.0)
+    b.box(-BEHIND_START_M, x, 0.0)
     angle = np.radians(t.slope_deg)
     rise = t.ramp_length_m * np.tan(angle)
     thickness = 0.2
@@ -280,12 +285,12 @@ def _slopes(b: _Builder, t: TerrainInstance) -> None:
     top_x0 = x + t.ramp_length_m
     b.box(top_x0, top_x0 + 1.0, rise)
     end = top_x0 + 1.0 + t.ramp_length_m
-    b.box(end, end + t.finish_length_m + 5.0, 0.0)
+    b.box(end, end + t.finish_length_m + RUN_OUT_M, 0.0)
 
 
 def _random(b: _Builder, t: TerrainInstance, rng: np.random.Generator) -> None:
     x = t.start_length_m
-    b.box(-5.0, x, 0.0)
+    b.box(-BEHIND_START_M, x, 0.0)
     end = x + t.obstacle_length_m()
     b.box(x, end, 0.0)
     n_x = int(np.ceil((end - x) / t.box_size_m))
@@ -298,4 +303,4 @@ def _random(b: _Builder, t: TerrainInstance, rng: np.random.Generator) -> None:
             y = -t.course_width_m / 2 + (j + 0.5) * t.box_size_m
             b.box(x + i * t.box_size_m, x + (i + 1) * t.box_size_m, height, y_center=y, y_width=t.box_size_m,
                   bottom_z=-0.05)
-    b.box(end, end + t.finish_length_m + 5.0, 0.0)
+    b.box(end, end + t.finish_length_m + RUN_OUT_M, 0.0)
