@@ -1,7 +1,7 @@
 """Train PPO or SAC on the A1 env; every run folder holds what replay needs.
 
     python run_sb3.py --algo ppo --mode CPG --task velocity --timesteps 1000000 --seed 0
-    python run_sb3.py --resume runs/20261213-170000-ppo-CPG --timesteps 500000
+    python run_sb3.py --resume runs/20261213-170000-ppo-CPG --timesteps 500000 [--command 0.3 2.3]
 
 Defaults come from configs/<algo>.yaml, then --config FILE, then the flags. Ctrl-C or
 SIGTERM stops training and saves the model and its VecNormalize statistics first.
@@ -106,7 +106,10 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
                     f"--resume {run} was trained with {key}={saved['env'].get(key)}, not {wanted}: "
                     "its observation/action space would not match"
                 )
-        config = deep_merge(saved, {"training": overrides["training"], "hyperparams": overrides.get("hyperparams", {})})
+        # The spaces stay; the command range and terrain options may change (e.g. to widen a curriculum).
+        env_changes = {k: v for k, v in overrides["env"].items() if k in ("task_options", "terrain_options")}
+        config = deep_merge(saved, {"env": env_changes, "training": overrides["training"],
+                                    "hyperparams": overrides.get("hyperparams", {})})
         if "timesteps" not in overrides["training"]:
             parser.error("--resume needs --timesteps (how many more env steps to train)")
         return config, run, True
