@@ -92,10 +92,16 @@ def plot(out: Path) -> None:
     for path in sorted(out.glob("*.json")):
         result = json.loads(path.read_text())
         curve = result["curve"]
-        ax.plot([p["steps"] for p in curve], [p["speed_m_s"] for p in curve], marker="o", label=result["mode"])
+        steps = np.array([p["steps"] for p in curve])
+        speed = np.array([p["speed_m_s"] for p in curve])
+        clean = np.array([p["falls"] == 0 for p in curve], dtype=bool)
+        line = ax.plot(steps, speed, label=result["mode"])[0]
+        ax.plot(steps[clean], speed[clean], "o", color=line.get_color())
+        ax.plot(steps[~clean], speed[~clean], "o", mfc="none", color=line.get_color())
     ax.axhline(GOAL_SPEED_M_S, color="k", ls="--", label="goal 0.8 m/s")
     ax.set_xlabel("env steps")
     ax.set_ylabel("evaluated forward speed (m/s), command 1.0")
+    ax.set_title("filled: no fall in the evaluation episodes; hollow: at least one fall")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
