@@ -1,6 +1,7 @@
 """Replay a trained policy headless with its saved VecNormalize statistics; write eval.json and plots.
 
     python load_sb3.py models/flat --episodes 5 --command 1.5
+    python load_sb3.py models/flat --episodes 3 --command 0.5 1.0 1.5 2.0
     python load_sb3.py --latest --terrain gaps --terrain-option gap_width=0.2 --video
 
 Observations are normalised with the run's statistics (training=False,
@@ -37,7 +38,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--terrain", help="terrain name (default: the training terrain)")
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain config field, repeatable, e.g. gap_width=0.2")
-    p.add_argument("--command", type=float, help="commanded forward speed (m/s) for velocity-tracking policies")
+    p.add_argument("--command", type=float, nargs="+", metavar="V",
+                   help="commanded forward speed(s) (m/s) for velocity-tracking policies; "
+                        "with several, --episodes runs per command and eval.json adds per_command")
     p.add_argument("--stochastic", action="store_true", help="sample actions instead of the mean")
     p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/eval)")
     p.add_argument("--video", action="store_true", help="write video.mp4 of the first episode")
@@ -73,7 +76,10 @@ def resolve(args, parser):
     if args.command is not None:
         if config["env"].get("task") != "velocity":
             parser.error("--command applies to policies trained on the velocity task")
-        overrides["task_options"] = {"command_m_s": args.command}
+        if not all(np.isfinite(c) for c in args.command):
+            parser.error("--command values must be finite")
+    # Every evaluation episode depends only on its seed, not on the episodes before it.
+    overrides["exact_reset"] = True
     config = deep_merge(config, {"env": overrides})
     if args.terrain:
         config["env"]["terrain_options"] = overrides.get("terrain_options", {})
@@ -89,14 +95,18 @@ def resolve(args, parser):
     return run, model_path, stats_path, config, out
 
 
-def run_episode(env, model, vecnorm, seed: int, deterministic: bool, camera=None) -> dict:
-    """One episode; the log holds control-rate arrays for the gait analysis."""
+FOOT_ROWS = [4, 8, 12, 16]
+"""Rows of the feet in :func:`env.kinematics.link_centres_of_mass`."""
+
+
+def run_episode(env, model, vecnorm, seed: int, deterministic: bool, camera=None, command: float | None = None) -> dict:
+    """One episode (at ``command`` m/s if given); the log holds control-rate arrays for the gait analysis."""
     import pybullet as pb
 
     from env import kinematics
 
     base = env.unwrapped
-    obs, _ = env.reset(seed=seed)
+    obs, _ = env.reset(seed=seed, options=None if command is None else {"command": command})
     keys = ("t", "base_position", "base_orientation", "base_velocity", "joint_position", "joint_velocity",
             "joint_torque", "foot_contact", "foot_position", "foot_position_world", "link_com_position", "energy_j")
     log = {k: [] for k in keys}
@@ -109,9 +119,10 @@ def run_episode(env, model, vecnorm, seed: int, deterministic: bool, camera=None
         steps += 1
         s = base._state
         robot = base.robot
-        links = pb.getLinkStates(robot.uid, list(range(pb.getNumJoints(robot.uid, physicsClientId=robot.client_id))),
-                                 physicsClientId=robot.client_id)
-        com = pb.getBasePositionAndOrientation(robot.uid, physicsClientId=robot.client_id)[0]
+        # From the kinematic chain, not from PyBullet: extra link-state queries would
+        # perturb the simulation and the replay would differ from the env's own dynamics.
+        rot = np.array(pb.getMatrixFromQuaternion(s.base_orientation)).reshape(3, 3)
+        coms = kinematics.link_centres_of_mass(s.joint_position, s.base_position, rot)
         log["t"].append(steps * dt)
         log["base_position"].append(s.base_position)
         log["base_orientation"].append(s.base_orientation)
@@ -121,8 +132,8 @@ def run_episode(env, model, vecnorm, seed: int, deterministic: bool, camera=None
         log["joint_torque"].append(s.joint_torque)
         log["foot_contact"].append(s.foot_contact)
         log["foot_position"].append(kinematics.forward_kinematics(s.joint_position.reshape(4, 3), kinematics.LEGS))
-        log["foot_position_world"].append(np.array([links[f][4] for f in robot.foot_ids]))
-        log["link_com_position"].append(np.array([com] + [link[0] for link in links]))
+        log["foot_position_world"].append(coms[FOOT_ROWS])
+        log["link_com_position"].append(coms)
         log["energy_j"].append(info["energy_j"])
         if camera is not None:
             camera(robot.client_id, robot, steps * dt)
@@ -172,16 +183,25 @@ def main(argv=None) -> int:
         camera = FollowCamera(out / "video.mp4")
     dt = env.unwrapped.config.control_dt
     episodes = []
-    for k in range(args.episodes):
-        log = run_episode(env, model, vecnorm, args.seed + k, not args.stochastic, camera if k == 0 else None)
+    commands = args.command or [None]
+    jobs = [(command, k) for command in commands for k in range(args.episodes)]
+    for k, (command, episode_index) in enumerate(jobs):
+        log = run_episode(env, model, vecnorm, args.seed + episode_index, not args.stochastic,
+                          camera if k == 0 else None, command)
         metrics = locomotion_metrics(log, dt, settle_s=args.settle, table_phases=gait_phases("trot"))
-        row = {"episode": k, "seed": args.seed + k, "return": float(log["return"]), "length": int(log["length"]),
+        row = {"episode": k, "seed": args.seed + episode_index, "return": float(log["return"]), "length": int(log["length"]),
                "fell": log["fell"], "success": log["is_success"], "command": log["command"],
                "distance_m": float(log["base_position"][-1, 0] - log["base_position"][0, 0]), **metrics}
         episodes.append(row)
         if k == 0:
             first = log
     summary = summarise(episodes, config, run, model_path, args)
+    if args.command and len(args.command) > 1:
+        summary["per_command"] = {
+            str(c): {k: v for k, v in summarise([e for e in episodes if e["command"] == c], config, run, model_path,
+                                                 args).items() if k not in ("per_episode", "run", "model")}
+            for c in args.command
+        }
     (out / "eval.json").write_text(json.dumps(summary, indent=2, default=_jsonable))
     steps, returns, lengths = read_monitor_curves(run / "monitor")
     plots.training_curves(steps, returns, lengths, out / "training_curves.png")

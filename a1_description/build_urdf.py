@@ -16,16 +16,17 @@ from __future__ import annotations
 from pathlib import Path
 
 from env import a1
+from env.a1 import (
+    CALF_COM_M,
+    CALF_INERTIA,
+    HIP_COM_FR_M,
+    HIP_INERTIA_FR,
+    THIGH_COM_FR_M,
+    THIGH_INERTIA_FR,
+    TRUNK_COM_M,
+    TRUNK_INERTIA,
+)
 
-#: Inertial data (centre of mass in m, inertia ixx, ixy, ixz, iyy, iyz, izz in kg·m²).
-TRUNK_COM_M = (0.012731, 0.002186, 0.000515)
-TRUNK_INERTIA = (0.01683993, 8.3902e-05, 0.000597679, 0.056579028, 2.5134e-05, 0.064713601)
-HIP_COM_FR_M = (-0.003311, -0.000635, 3.1e-05)
-HIP_INERTIA_FR = (0.000469246, 9.409e-06, -3.42e-07, 0.00080749, 4.66e-07, 0.000552929)
-THIGH_COM_FR_M = (-0.003237, 0.022327, -0.027326)
-THIGH_INERTIA_FR = (0.005529065, -4.825e-06, 0.000343869, 0.005139339, -2.2448e-05, 0.001367788)
-CALF_COM_M = (0.006435, 0.0, -0.107388)
-CALF_INERTIA = (0.002997972, 0.0, -0.000141163, 0.003014022, 0.0, 3.2426e-05)
 FOOT_INERTIA = (9.6e-06, 0.0, 0.0, 9.6e-06, 0.0, 9.6e-06)
 
 HIP_CYLINDER_M = (0.046, 0.04)  # radius, length (axis along y)
@@ -36,6 +37,7 @@ OUTPUT_PATH = Path(__file__).resolve().parent / "a1.urdf"
 
 
 def _mirror(com, inertia, flip_x: bool, flip_y: bool):
+    """Centre of mass and inertia of a link mirrored to another leg."""
     sx = -1.0 if flip_x else 1.0
     sy = -1.0 if flip_y else 1.0
     ixx, ixy, ixz, iyy, iyz, izz = inertia

@@ -62,6 +62,24 @@ FOOT_MASS_KG = 0.06
 TOTAL_MASS_KG = TRUNK_MASS_KG + NUM_LEGS * (HIP_MASS_KG + THIGH_MASS_KG + CALF_MASS_KG + FOOT_MASS_KG)
 
 TRUNK_SIZE_M = (0.267, 0.194, 0.114)
+
+#: Inertial data of Unitree's a1_description, FR leg (mirrored for the others:
+#: x for rear legs, y for left legs) (centre of mass in m, inertia ixx, ixy, ixz, iyy, iyz, izz in kg·m²).
+TRUNK_COM_M = (0.012731, 0.002186, 0.000515)
+TRUNK_INERTIA = (0.01683993, 8.3902e-05, 0.000597679, 0.056579028, 2.5134e-05, 0.064713601)
+HIP_COM_FR_M = (-0.003311, -0.000635, 3.1e-05)
+HIP_INERTIA_FR = (0.000469246, 9.409e-06, -3.42e-07, 0.00080749, 4.66e-07, 0.000552929)
+THIGH_COM_FR_M = (-0.003237, 0.022327, -0.027326)
+THIGH_INERTIA_FR = (0.005529065, -4.825e-06, 0.000343869, 0.005139339, -2.2448e-05, 0.001367788)
+CALF_COM_M = (0.006435, 0.0, -0.107388)
+CALF_INERTIA = (0.002997972, 0.0, -0.000141163, 0.003014022, 0.0, 3.2426e-05)
+
+def link_com_offsets_m(leg: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Hip, thigh and calf centres of mass (m) in their own link frames for ``leg`` (0..3)."""
+    rear, left = leg >= 2, LEG_SIDE_SIGN[leg] > 0
+    hip = np.array(HIP_COM_FR_M) * [-1.0 if rear else 1.0, -1.0 if left else 1.0, 1.0]
+    thigh = np.array(THIGH_COM_FR_M) * [1.0, -1.0 if left else 1.0, 1.0]
+    return hip, thigh, np.array(CALF_COM_M)
 GRAVITY_M_S2 = 9.81
 
 

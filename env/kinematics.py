@@ -14,7 +14,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from env.a1 import CALF_LENGTH_M, HIP_TO_THIGH_M, JOINT_LOWER_RAD, LEG_SIDE_SIGN, THIGH_LENGTH_M
+from env.a1 import (
+    CALF_LENGTH_M,
+    HIP_OFFSETS_M,
+    HIP_TO_THIGH_M,
+    JOINT_LOWER_RAD,
+    LEG_SIDE_SIGN,
+    THIGH_LENGTH_M,
+    TRUNK_COM_M,
+    link_com_offsets_m,
+)
 
 #: Leg indices FR, FL, RR, RL for batched calls over the four legs.
 LEGS = np.arange(4)
@@ -172,6 +181,40 @@ def sagittal_inverse_kinematics(x: np.ndarray, z: np.ndarray) -> np.ndarray:
     out[..., 1] = JOINT_LOWER_RAD[1] + (q1 - JOINT_LOWER_RAD[1]) % (2 * np.pi)
     out[..., 2] = q2
     return out
+
+
+def _rot_x(a: float) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def _rot_y(a: float) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def link_centres_of_mass(q, base_position, base_rotation) -> np.ndarray:
+    """World positions (m) of the 17 link centres of mass, in PyBullet's link order.
+
+    Row 0 is the trunk, then per leg (FR, FL, RR, RL) hip, thigh, calf and foot. ``q`` is
+    (12,), ``base_position`` the trunk frame origin and ``base_rotation`` its 3×3 rotation.
+    Computed from the kinematic chain, so logging the ZMP inputs needs no simulator call.
+    """
+    q = np.asarray(q, dtype=float).reshape(4, 3)
+    rot = np.asarray(base_rotation, dtype=float)
+    points = [np.asarray(TRUNK_COM_M)]
+    for leg in range(4):
+        hip_com, thigh_com, calf_com = link_com_offsets_m(leg)
+        q0, q1, q2 = q[leg]
+        r_hip = _rot_x(q0)
+        hip = HIP_OFFSETS_M[leg]
+        thigh_origin = hip + r_hip @ np.array([0.0, LEG_SIDE_SIGN[leg] * _L1, 0.0])
+        r_thigh = r_hip @ _rot_y(q1)
+        calf_origin = thigh_origin + r_thigh @ np.array([0.0, 0.0, -_L2])
+        r_calf = r_hip @ _rot_y(q1 + q2)
+        foot = calf_origin + r_calf @ np.array([0.0, 0.0, -_L3])
+        points += [hip + r_hip @ hip_com, thigh_origin + r_thigh @ thigh_com, calf_origin + r_calf @ calf_com, foot]
+    return np.asarray(base_position) + np.array(points) @ rot.T
 
 
 def foot_velocity(q, dq, leg) -> np.ndarray:

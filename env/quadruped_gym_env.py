@@ -3,6 +3,12 @@
     env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="flat")
     gymnasium.make("QuadrupedA1-v0", motor_control_mode="CPG", terrain="gaps")
 
+Fast resets put the robot back into the existing world (well under 1 ms). PyBullet keeps
+solver and broad-phase caches across such resets, so an episode matches another with the
+same seed bit for bit only when both envs have the same history (e.g. both fresh);
+``exact_reset=True`` rebuilds the world at every reset (about 5–8 ms) so that every
+episode depends only on its seed and actions (``load_sb3.py`` evaluates that way).
+
 One ``step`` is ``action_repeat`` physics steps of ``time_step`` s (default 10 × 1 ms,
 a 100 Hz policy). The episode time limit comes from ``max_episode_steps`` (the
 registered id uses 1000 steps = 10 s), never from ``step`` itself.
@@ -122,6 +128,7 @@ class QuadrupedGymEnv(gym.Env):
         randomization: bool | RandomizationConfig | dict = False,
         action_latency_steps: int = 0,
         robot_options: dict | None = None,
+        exact_reset: bool = False,
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
@@ -142,6 +149,7 @@ class QuadrupedGymEnv(gym.Env):
             action_latency_steps=action_latency_steps,
         )
         self.render_mode = render_mode
+        self._exact_reset = bool(exact_reset)
         self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.config.control_dt))}
         cfg = self.config
         self._mode = cfg.motor_control_mode
@@ -174,7 +182,7 @@ class QuadrupedGymEnv(gym.Env):
             self._layout_seed = int(rng.integers(2**31))
         instance = self.config.terrain.sample(rng)
         redraw_layout = self.config.terrain.name == "random" and seed is not None
-        if self._terrain is None or self._terrain.instance != instance or redraw_layout:
+        if self._terrain is None or self._terrain.instance != instance or redraw_layout or self._exact_reset:
             self._rebuild_world(instance)
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
@@ -186,6 +194,8 @@ class QuadrupedGymEnv(gym.Env):
             self.set_command(options["command"])
         self._previous_action = np.zeros(self._mapper.size)
         self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
+        # Contacts of the new pose, not the stale ones of the previous episode's last step.
+        pb.performCollisionDetection(physicsClientId=self._client)
         self._state = self.robot.read_state()
         self._start_x = float(self._state.base_position[0])
         self._succeeded = False

@@ -228,3 +228,32 @@ def test_rgb_render():
     frame = e.render()
     assert frame.shape == (320, 480, 3) and frame.dtype == np.uint8 and frame.std() > 5
     e.close()
+
+
+def test_exact_reset_makes_episodes_independent_of_history():
+    action = np.array([-1.0] * 4 + [0.0] * 4)
+
+    def rollout(e, seed, steps=300):
+        obs, _ = e.reset(seed=seed)
+        trace = [obs]
+        for _ in range(steps):
+            trace.append(e.step(action)[0])
+        return np.array(trace)
+
+    fresh = QuadrupedGymEnv(motor_control_mode="CPG", exact_reset=True)
+    used = QuadrupedGymEnv(motor_control_mode="CPG", exact_reset=True)
+    rollout(used, 7, 100)
+    np.testing.assert_array_equal(rollout(fresh, 5), rollout(used, 5))
+    fresh.close()
+    used.close()
+
+
+def test_reset_observation_has_the_new_contacts():
+    e = QuadrupedGymEnv(motor_control_mode="PD")
+    first, _ = e.reset(seed=0)
+    for _ in range(50):
+        e.step(np.ones(12))
+    again, _ = e.reset(seed=0)
+    contacts = slice(33, 37)  # after q, dq, rpy, body linear and angular velocity
+    np.testing.assert_array_equal(first[contacts], again[contacts])
+    e.close()

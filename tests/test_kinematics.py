@@ -146,3 +146,16 @@ def test_sagittal_ik_matches_the_general_ik():
     feet = np.stack([x, np.broadcast_to(a1.LEG_SIDE_SIGN * a1.HIP_TO_THIGH_M, x.shape), z], axis=-1)
     general = kinematics.inverse_kinematics(feet.reshape(-1, 3), np.tile(kinematics.LEGS, 50), clamp=True)
     np.testing.assert_allclose(kinematics.sagittal_inverse_kinematics(x, z).reshape(-1, 3), general, atol=1e-9)
+
+
+def test_link_centres_of_mass_match_pybullet(rack_robot, empty_world):
+    rng = np.random.default_rng(5)
+    for q in random_joint_angles(rng, 50):
+        rack_robot.reset(joint_position=q.reshape(12), base_orientation=random_quaternion(rng))
+        base_pos, base_orn = rack_robot.base_pose()
+        rot = np.array(pb.getMatrixFromQuaternion(base_orn)).reshape(3, 3)
+        links = pb.getLinkStates(rack_robot.uid, list(range(16)), computeForwardKinematics=True,
+                                 physicsClientId=empty_world)
+        com = pb.getBasePositionAndOrientation(rack_robot.uid, physicsClientId=empty_world)[0]
+        expected = np.array([com] + [link[0] for link in links])
+        np.testing.assert_allclose(kinematics.link_centres_of_mass(q.reshape(12), base_pos, rot), expected, atol=1e-6)
