@@ -1,0 +1,47 @@
+algo: ppo
+env:
+  motor_control_mode: CPG
+  task: velocity
+  task_options:
+    command_m_s:
+    - 0.3
+    - 2.3
+  terrain: flat
+  terrain_options: {}
+  observation: default
+  max_episode_steps: 1000
+training:
+  timesteps: 1200000
+  n_envs: 8
+  vec: dummy
+  torch_threads: 1
+  device: cpu
+  checkpoint_freq: 100000
+  eval_freq: 50000
+  eval_episodes: 4
+  seed: 0
+normalize:
+  norm_obs: true
+  norm_reward: true
+  clip_obs: 10.0
+hyperparams:
+  policy: MlpPolicy
+  n_steps: 512
+  batch_size: 1024
+  n_epochs: 10
+  learning_rate: 0.0003
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch:
+      pi:
+      - 256
+      - 256
+      vf:
+      - 256
+      - 256
+    log_std_init: -1.0

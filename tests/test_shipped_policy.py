@@ -1,0 +1,35 @@
+"""The shipped flat-ground CPG policy replays and tracks commanded speeds."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+MODEL = ROOT / "models" / "flat"
+
+
+def test_shipped_run_folder_is_complete_and_small():
+    for name in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json"):
+        path = MODEL / name
+        assert path.is_file(), f"{path} is missing"
+        assert path.stat().st_size < 10 * 1024 * 1024
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", [0.7, 1.7])
+def test_shipped_policy_tracks_the_command(tmp_path, command):
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(MODEL), "--episodes", "2", "--seed", "123", "--command", str(command),
+         "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["command"] == pytest.approx(command)
+    assert summary["falls"] == 0
+    for episode in summary["per_episode"]:
+        assert episode["length"] == 1000
+        assert abs(episode["forward_speed_m_s"] - command) <= 0.15
