@@ -168,13 +168,6 @@ class HopfNetwork:
         self._dtheta = omega
         return r, theta
 
-    def set_state(self, r, theta, mu, omega=None) -> None:
-        """Overwrite the state (after an exact multi-step integration done elsewhere)."""
-        self._set_inputs(mu, omega)
-        self._r = np.asarray(r, dtype=float).copy()
-        self._theta = np.asarray(theta, dtype=float) % (2 * np.pi)
-        self._dr, self._dtheta = self._derivatives(self._r, self._theta)
-
     @property
     def r(self) -> np.ndarray:
         return self._r.copy()

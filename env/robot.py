@@ -228,11 +228,6 @@ class Quadruped:
                 trunk = True
         return contact, force, trunk
 
-    def foot_contacts(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per-foot contact flag and summed normal force (N) against any other body."""
-        contact, force, _ = self.contacts()
-        return contact, force
-
     def non_foot_ground_contact(self) -> bool:
         """True when any link other than a foot touches another body (e.g. the trunk on the floor)."""
         return any(
