@@ -133,7 +133,7 @@ def _simulate(client, robot: Quadruped, network: HopfNetwork, config: RolloutCon
         _append(log, i * dt + dt, state, q_des, p_des, network, robot, links, com)
         if frame_callback is not None:
             frame_callback(client, robot, (i + 1) * dt)
-        if fell_at is None and _fallen(state, robot, config):
+        if fell_at is None and _fallen(state, config):
             fell_at = (i + 1) * dt
     out = {key: np.asarray(value) for key, value in log.items()}
     out["link_mass"] = masses
@@ -165,13 +165,13 @@ def _append(log, t, state, q_des, p_des, network, robot, links, com) -> None:
     log["cpg_dtheta"].append(network.dtheta)
 
 
-def _fallen(state, robot: Quadruped, config: RolloutConfig) -> bool:
+def _fallen(state, config: RolloutConfig) -> bool:
     roll, pitch, _ = state.base_rpy
     return bool(
         state.base_position[2] < config.fall_height_m
         or abs(roll) > config.fall_tilt_rad
         or abs(pitch) > config.fall_tilt_rad
-        or robot.non_foot_ground_contact()
+        or state.non_foot_contact
     )
 
 

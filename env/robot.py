@@ -33,6 +33,7 @@ class RobotState:
     joint_position (rad), joint_velocity (rad/s), joint_torque (N·m, last applied): (12,).
     foot_contact: bool (4,); foot_normal_force: N (4,).
     trunk_contact: the trunk touches another body (a fall).
+    non_foot_contact: any link but the feet (trunk, hips, thighs, calves) touches another body.
     """
 
     base_position: np.ndarray
@@ -48,6 +49,7 @@ class RobotState:
     foot_contact: np.ndarray
     foot_normal_force: np.ndarray
     trunk_contact: bool = False
+    non_foot_contact: bool = False
 
 
 class Quadruped:
@@ -209,14 +211,15 @@ class Quadruped:
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         return np.array(com) - rot @ self._base_com_offset, np.array(orn)
 
-    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool]:
-        """Per-foot contact flag, summed foot normal force (N), and whether the trunk touches anything.
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool]:
+        """Per-foot contact flag, summed foot normal force (N), whether the trunk touches
+        anything, and whether any non-foot link (trunk included) does.
 
         One PyBullet contact query; self-contacts are ignored.
         """
         force = np.zeros(a1.NUM_LEGS)
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
-        trunk = False
+        trunk = other = False
         for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id):
             if point[2] == self.uid:
                 continue
@@ -224,16 +227,10 @@ class Quadruped:
             if slot is not None:
                 contact[slot] = True
                 force[slot] += point[9]
-            elif point[3] == -1:
-                trunk = True
-        return contact, force, trunk
-
-    def non_foot_ground_contact(self) -> bool:
-        """True when any link other than a foot touches another body (e.g. the trunk on the floor)."""
-        return any(
-            point[3] not in self._foot_slot and point[2] != self.uid
-            for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id)
-        )
+            else:
+                other = True
+                trunk = trunk or point[3] == -1
+        return contact, force, trunk, other
 
     def foot_positions_world(self) -> np.ndarray:
         """World positions (m) of the four foot centres, (4, 3), from PyBullet's link states."""
@@ -255,7 +252,7 @@ class Quadruped:
         states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=cid)
         self._carried_states = states
         lin, ang = np.array(lin), np.array(ang)
-        contact, force, trunk = self.contacts()
+        contact, force, trunk, other = self.contacts()
         return RobotState(
             base_position=np.array(com) - rot @ self._base_com_offset,
             base_orientation=np.array(orn),
@@ -270,6 +267,7 @@ class Quadruped:
             foot_contact=contact,
             foot_normal_force=force,
             trunk_contact=trunk,
+            non_foot_contact=other,
         )
 
 
