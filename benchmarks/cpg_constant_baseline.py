@@ -34,9 +34,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5, 2.0])
+    parser.add_argument("--coupling", type=float, help="oscillator coupling strength w_ij (default: the env's)")
     parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
     args = parser.parse_args()
-    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity")
+    options = None if args.coupling is None else {"cpg": {"coupling_strength": args.coupling}}
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", action_options=options)
     rows = []
     for mu, omega in itertools.product(np.linspace(-1, 1, 5), np.linspace(-0.6, 1.0, 9)):
         action = np.array([mu] * 4 + [omega] * 4)

@@ -152,20 +152,21 @@ class HopfNetwork:
         self._omega = None
         self._dr, self._dtheta = self._derivatives(self._r, self._theta)
 
-    def advance_uncoupled(self, times_s: np.ndarray, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Exact r and θ at the given times (s, shape (n, 1)) ahead for uncoupled oscillators
-        with per-leg μ and ω held constant; the state moves to the last time.
+    def advance(self, times_s: np.ndarray, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """r and θ at the given times (s, shape (n, 1)) ahead with per-leg μ and ω held
+        constant; the state moves to the last time.
 
-        r² is logistic and θ linear in time, so n physics steps cost one vectorised call.
-        For trusted inputs (the env validates its actions); requires zero coupling.
+        r² is logistic and, with the coupling term evaluated at the current state and
+        held over the interval (operator splitting at the caller's rate, e.g. the 10 ms
+        control step), θ is linear in time, so n physics steps cost one vectorised call.
+        Without coupling this is exact. For trusted inputs (the env validates its actions).
         """
-        if self.params.coupling_strength != 0.0:
-            raise ValueError("advance_uncoupled needs coupling_strength = 0")
+        omega_eff = omega + self._phase_coupling(self._r, self._theta)
         r = logistic_amplitude(self._r, mu, self.params.alpha, times_s)
-        theta = np.remainder(self._theta + omega * times_s, 2 * np.pi)
+        theta = np.remainder(self._theta + omega_eff * times_s, 2 * np.pi)
         self._r, self._theta, self._mu, self._omega = r[-1], theta[-1], mu, omega
         self._dr = self.params.alpha * (mu - self._r * self._r) * self._r
-        self._dtheta = omega
+        self._dtheta = omega + self._phase_coupling(self._r, self._theta)
         return r, theta
 
     @property

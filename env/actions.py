@@ -18,7 +18,7 @@ Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipp
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
@@ -58,7 +58,21 @@ class ActionConfig:
         )
     )
 
+    initial_phase_noise_rad: float = 0.1
+
     def __post_init__(self) -> None:
+        if isinstance(self.cpg, dict):
+            # From YAML / keyword options: overrides of the default CPG parameters.
+            base = ActionConfig.__dataclass_fields__["cpg"].default_factory()
+            known = {f.name for f in fields(CPGParams)}
+            unknown = set(self.cpg) - known
+            if unknown:
+                raise ValueError(f"unknown CPG options {sorted(unknown)}; known: {', '.join(sorted(known))}")
+            object.__setattr__(self, "cpg", replace(base, **self.cpg))
+        if not isinstance(self.cpg, CPGParams):
+            raise ValueError(f"cpg must be CPGParams or a dict of its fields, got {self.cpg!r}")
+        if not (np.isfinite(self.initial_phase_noise_rad) and 0 <= self.initial_phase_noise_rad <= np.pi):
+            raise ValueError(f"initial_phase_noise_rad must lie in [0, pi], got {self.initial_phase_noise_rad}")
         lo, hi = self.mu_range
         if not (0 < lo <= hi):
             raise ValueError(f"mu_range must satisfy 0 < low <= high, got {self.mu_range}")
@@ -105,11 +119,13 @@ class ActionMapper:
         return arr
 
     def reset(self, rng: np.random.Generator | None) -> None:
-        """CPG mode: phases start on the configured gait's table (± 0.1 rad), amplitude √μ_min."""
+        """CPG mode: phases start on the configured gait's table (± ``initial_phase_noise_rad``
+        uniform per leg), amplitude √μ_min."""
         if self.network is not None:
             theta = (-2 * np.pi * gait_phases(self.config.cpg.gait)) % (2 * np.pi)
-            if rng is not None:
-                theta = theta + rng.uniform(-0.1, 0.1, 4)
+            noise = self.config.initial_phase_noise_rad
+            if rng is not None and noise > 0:
+                theta = theta + rng.uniform(-noise, noise, 4)
             self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
 
     def joint_targets(self, action: np.ndarray) -> tuple[list, np.ndarray | None]:
@@ -142,15 +158,7 @@ class ActionMapper:
     def integrate_cpg(self, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """r and θ at each of the next ``substeps`` physics steps, (substeps, 4) each.
 
-        Uncoupled oscillators with a given ω have exact solutions (r logistic, θ linear),
-        so all substeps are computed in one vectorised call; coupled ones step one by one.
+        r has a closed form and θ is linear within a control step (the coupling term,
+        if any, is held over it), so all substeps are computed in one vectorised call.
         """
-        net = self.network
-        if net.params.coupling_strength == 0.0:
-            return net.advance_uncoupled(self._substep_times, mu, omega)
-        rs, thetas = [], []
-        for _ in range(self.substeps):
-            net.step(mu=mu, omega=omega)
-            rs.append(net.r)
-            thetas.append(net.theta)
-        return np.array(rs), np.array(thetas)
+        return self.network.advance(self._substep_times, mu, omega)

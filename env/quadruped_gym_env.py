@@ -83,6 +83,8 @@ class EnvConfig:
             raise ValueError(f"action_repeat must be a positive integer, got {self.action_repeat}")
         if not (isinstance(self.action_latency_steps, (int, np.integer)) and self.action_latency_steps >= 0):
             raise ValueError(f"action_latency_steps must be a non-negative integer, got {self.action_latency_steps}")
+        if not (np.isfinite(self.initial_joint_noise_rad) and 0 <= self.initial_joint_noise_rad <= 0.3):
+            raise ValueError(f"initial_joint_noise_rad must lie in [0, 0.3], got {self.initial_joint_noise_rad}")
 
     @property
     def control_dt(self) -> float:
@@ -129,6 +131,7 @@ class QuadrupedGymEnv(gym.Env):
         action_latency_steps: int = 0,
         robot_options: dict | None = None,
         exact_reset: bool = False,
+        initial_joint_noise_rad: float = 0.02,
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
@@ -147,6 +150,7 @@ class QuadrupedGymEnv(gym.Env):
             robot=robot,
             action_repeat=action_repeat,
             action_latency_steps=action_latency_steps,
+            initial_joint_noise_rad=initial_joint_noise_rad,
         )
         self.render_mode = render_mode
         self._exact_reset = bool(exact_reset)

@@ -145,3 +145,37 @@ def test_every_gait_has_a_preset():
     for gait in GAIT_NAMES:
         assert get_preset(gait).params.gait == gait
     assert {"trot-fast", "trot-slow"} <= set(PRESET_NAMES)
+
+
+def test_advance_without_coupling_matches_exact_stepping():
+    """Uncoupled, advance() over 10 substeps equals ten exact 1 ms steps (r logistic, θ linear)."""
+    params = CPGParams(coupling_strength=0.0)
+    a, b = HopfNetwork(params), HopfNetwork(params)
+    mu, omega = np.array([1.0, 2.0, 3.0, 4.0]), np.array([5.0, 10.0, 20.0, 30.0])
+    r, theta = a.advance(np.arange(1, 11)[:, None] * 1e-3, mu, omega)
+    for k in range(10):
+        b.step(mu=mu, omega=omega)
+        np.testing.assert_allclose(r[k], b.r, atol=1e-12)
+        np.testing.assert_allclose(wrap_to_pi(theta[k] - b.theta), 0.0, atol=1e-12)
+
+
+@pytest.mark.parametrize("gait", ["trot", "walk", "bound"])
+def test_advance_with_held_coupling_locks_the_table_like_the_stepped_network(gait):
+    """Coupling held over 10 ms control steps locks the same phase differences as 1 ms Euler steps."""
+    params = CPGParams(gait=gait, coupling_strength=4.0)
+    rng = np.random.default_rng(3)
+    start = rng.uniform(0, 2 * np.pi, 4)
+    held, stepped = HopfNetwork(params), HopfNetwork(params)
+    for net in (held, stepped):
+        net.reset(theta=start, r=np.full(4, 1.5))
+    mu, omega = np.full(4, 2.25), np.full(4, 12.0)
+    times = np.arange(1, 11)[:, None] * 1e-3
+    for _ in range(300):
+        held.advance(times, mu, omega)
+        for _ in range(10):
+            stepped.step(mu=mu, omega=omega)
+    phi = coupling_phase_matrix(gait)
+    for net in (held, stepped):
+        th = net.theta
+        assert np.abs(wrap_to_pi(th[None, :] - th[:, None] - phi)).max() < 0.02
+    np.testing.assert_allclose(held.dtheta, stepped.dtheta, atol=0.05)

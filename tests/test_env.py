@@ -257,3 +257,42 @@ def test_reset_observation_has_the_new_contacts():
     contacts = slice(33, 37)  # after q, dq, rpy, body linear and angular velocity
     np.testing.assert_array_equal(first[contacts], again[contacts])
     e.close()
+
+
+def test_coupled_cpg_mode_pulls_noisy_start_phases_onto_the_trot_table():
+    """With coupling (an action option), phases that start 0.5 rad off the table lock to trot
+    even though the policy's per-leg frequencies differ; uncoupled they keep their offsets."""
+    from cpg.gaits import coupling_phase_matrix, wrap_to_pi
+
+    phi = coupling_phase_matrix("trot")
+    errors = {}
+    for coupling in (0.0, 4.0):
+        e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", initial_joint_noise_rad=0.0,
+                            action_options={"cpg": {"coupling_strength": coupling}, "initial_phase_noise_rad": 0.5})
+        e.reset(seed=4)
+        th0 = e._mapper.network.theta
+        start_error = np.abs(wrap_to_pi(th0[None, :] - th0[:, None] - phi)).max()
+        action = np.array([-0.5] * 4 + [0.0, 0.02, -0.02, 0.0])
+        for _ in range(200):
+            e.step(action)
+        th = e._mapper.network.theta
+        errors[coupling] = np.abs(wrap_to_pi(th[None, :] - th[:, None] - phi)).max()
+        e.close()
+    assert start_error > 0.3
+    assert errors[4.0] < 0.1
+    assert errors[0.0] > 0.3
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"action_options": {"cpg": {"coupling": 1.0}}}, "unknown CPG options"),
+        ({"action_options": {"cpg": {"coupling_strength": -1.0}}}, "coupling_strength"),
+        ({"action_options": {"initial_phase_noise_rad": 4.0}}, "initial_phase_noise_rad"),
+        ({"initial_joint_noise_rad": float("nan")}, "initial_joint_noise_rad"),
+        ({"initial_joint_noise_rad": -0.1}, "initial_joint_noise_rad"),
+    ],
+)
+def test_bad_initial_state_and_cpg_options_raise(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        QuadrupedGymEnv(motor_control_mode="CPG", **kwargs)
