@@ -213,9 +213,15 @@ def main(argv=None) -> int:
     if camera is not None:
         camera.save()
     env.close()
+    command_text = "" if summary["command"] is None else (
+        f" (command {summary['command']})" if isinstance(summary["command"], float) else " (several commands)")
     print(f"{run}: {summary['episodes']} episodes, return {summary['return_mean']:.1f} ± {summary['return_std']:.1f}, "
-          f"speed {summary['forward_speed_mean']:.3f} m/s (command {summary['command']}), falls {summary['falls']}, "
-          f"success {summary['success_rate']:.2f}, CoT {summary['cost_of_transport_mean']:.2f}\nwrote {out}/eval.json")
+          f"speed {summary['forward_speed_mean']:.3f} m/s{command_text}, falls {summary['falls']}, "
+          f"success {summary['success_rate']:.2f}, CoT {summary['cost_of_transport_mean']:.2f}")
+    for c, part in summary.get("per_command", {}).items():
+        print(f"  command {float(c):.2f} m/s: speed {part['forward_speed_mean']:.3f} ± {part['forward_speed_std']:.3f}, "
+              f"max error {part['tracking_error_max_m_s']:.3f}, falls {part['falls']}/{part['episodes']}")
+    print(f"wrote {out}/eval.json")
     return 0
 
 

@@ -7,6 +7,7 @@ and the first evaluation with mean speed >= 0.8 m/s and no fall is the goal. Wri
 <out>/learning_curves.png with all modes measured so far::
 
     python benchmarks/training_cost.py --modes CPG PD CARTESIAN_PD --budget 1000000
+    python benchmarks/training_cost.py --modes CPG --config my_env.yaml --label variant
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.training import deep_merge, default_config, make_env_fn
+from utils.training import deep_merge, default_config, load_yaml, make_env_fn
 
 GOAL_SPEED_M_S = 0.8
 COMMAND_M_S = 1.0
@@ -68,8 +69,8 @@ class GoalEvaluation(BaseCallback):
         return True
 
 
-def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int) -> dict:
-    config = deep_merge(default_config("ppo"), {
+def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int, extra: dict) -> dict:
+    config = deep_merge(deep_merge(default_config("ppo"), extra), {
         "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S}},
     })
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
@@ -80,7 +81,7 @@ def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: 
     callback = GoalEvaluation(config, every, episodes, seed)
     start = time.time()
     model.learn(budget, callback=callback)
-    return {"mode": mode, "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
+    return {"mode": mode, "env": config["env"], "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
             "wall_minutes": (time.time() - start) / 60, "seed": seed, "n_envs": n_envs}
 
 
@@ -95,7 +96,7 @@ def plot(out: Path) -> None:
         steps = np.array([p["steps"] for p in curve])
         speed = np.array([p["speed_m_s"] for p in curve])
         clean = np.array([p["falls"] == 0 for p in curve], dtype=bool)
-        line = ax.plot(steps, speed, label=result["mode"])[0]
+        line = ax.plot(steps, speed, label=result.get("label", result["mode"]))[0]
         ax.plot(steps[clean], speed[clean], "o", color=line.get_color())
         ax.plot(steps[~clean], speed[~clean], "o", mfc="none", color=line.get_color())
     ax.axhline(GOAL_SPEED_M_S, color="k", ls="--", label="goal 0.8 m/s")
@@ -117,15 +118,19 @@ def main() -> None:
     parser.add_argument("--eval-episodes", type=int, default=2)
     parser.add_argument("--n-envs", type=int, default=8)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--config", type=Path, help="YAML merged over configs/ppo.yaml (e.g. other env options)")
+    parser.add_argument("--label", default="", help="variant name appended to the mode in results, e.g. coupled")
     parser.add_argument("--out", type=Path, default=Path("results/training_cost"))
     args = parser.parse_args()
+    extra = load_yaml(args.config) if args.config else {}
     torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     for mode in args.modes:
-        result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs)
-        (args.out / f"{mode}.json").write_text(json.dumps(result, indent=2))
+        result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs, extra)
+        result["label"] = f"{mode}-{args.label}" if args.label else mode
+        (args.out / f"{result['label']}.json").write_text(json.dumps(result, indent=2))
         goal = result["goal"]
-        print(f"{mode}: " + (f"goal after {goal['steps']} steps, {goal['minutes']:.1f} min" if goal else
+        print(f"{result['label']}: " + (f"goal after {goal['steps']} steps, {goal['minutes']:.1f} min" if goal else
                              f"no goal within {args.budget} steps ({result['wall_minutes']:.1f} min)"), flush=True)
         plot(args.out)
 

@@ -5,7 +5,13 @@ env:
   motor_control_mode: CPG        # PD | CARTESIAN_PD | CPG
   task: velocity                 # forward | velocity | traverse
   task_options:
-    command_m_s: [0.5, 2.0]      # commanded forward speed, sampled per episode (m/s)
+    command_m_s: [0.3, 2.3]      # commanded forward speed, sampled per episode (m/s); a
+                                 # little wider than the 0.5-2.0 m/s a policy should track
+  action_options:
+    cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (1/s);
+                                   # 0 = uncoupled as in CPG-RL (learns 3-8x slower here)
+    initial_phase_noise_rad: 0.3   # CPG start phases: trot table +- this (rad)
+  initial_joint_noise_rad: 0.05  # start pose: nominal joints + N(0, this) (rad)
   terrain: flat
   terrain_options: {}
   observation: default

@@ -5,6 +5,10 @@ env:
   task: velocity
   task_options:
     command_m_s: [0.5, 2.0]
+  action_options:
+    cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (see ppo.yaml)
+    initial_phase_noise_rad: 0.3
+  initial_joint_noise_rad: 0.05
   terrain: flat
   terrain_options: {}
   observation: default

@@ -7,10 +7,12 @@
   on p_d plus joint PD on IK(p_d) (IK clamped to the workspace).
 - ``CPG`` (8): per leg μ_i = mu_range mapped from a[i] (default 1 … 4, amplitude
   r → √μ) and ω_i from a[4 + i] (default 0 … 12π rad/s, i.e. 0 … 6 Hz, the same in
-  swing and stance, as in CPG-RL). The oscillators are integrated at every physics
-  step (r in closed form, θ exactly for uncoupled oscillators), their foot targets go
-  through IK into joint PD. The oscillators are uncoupled by default (the policy
-  coordinates them, as in CPG-RL) and start on the trot table. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
+  swing and stance, as in CPG-RL). The oscillators are evaluated at every physics
+  step (r in closed form, θ linear within a control step), their foot targets go
+  through IK into joint PD. They are uncoupled by default (the policy coordinates
+  them, as in CPG-RL); ``cpg.coupling_strength`` > 0 adds the Hopf coupling to the
+  trot table, evaluated once per control step and held over its substeps. They start
+  on the trot table ± ``initial_phase_noise_rad``. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -46,7 +48,12 @@ class MotorControlMode(str, enum.Enum):
 
 @dataclass(frozen=True)
 class ActionConfig:
-    """Ranges of the three action modes (see the module docstring)."""
+    """Ranges of the three action modes (see the module docstring).
+
+    cpg: the CPG-mode oscillator and foot-trajectory parameters (a ``CPGParams`` or a dict
+        of its fields overriding these defaults, e.g. ``{"coupling_strength": 4.0}``).
+    initial_phase_noise_rad: CPG phases start on the trot table ± this, uniform per leg (rad).
+    """
 
     joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
     foot_box_m: tuple[float, float, float] = (0.10, 0.05, 0.08)
