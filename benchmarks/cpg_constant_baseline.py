@@ -3,9 +3,11 @@
 Every learned CPG policy should beat this. For a grid of constant actions (the same μ
 and ω for all legs) it runs 10 s episodes on flat ground over several seeds, then
 reports the fastest action that never fell and, for each commanded speed, the
-constant action whose speed is closest (its tracking error)::
+constant action whose speed is closest (its tracking error). The action space is the
+one of a training config (default configs/ppo.yaml) or of a run folder's config.yaml::
 
     python benchmarks/cpg_constant_baseline.py --seeds 3
+    python benchmarks/cpg_constant_baseline.py --seeds 3 --config models/flat/config.yaml
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import QuadrupedGymEnv
+from utils.training import default_config, env_kwargs, load_yaml
 
 
 def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 1000) -> tuple[float, bool]:
@@ -34,11 +37,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5, 2.0])
-    parser.add_argument("--coupling", type=float, help="oscillator coupling strength w_ij (default: the env's)")
+    parser.add_argument("--config", type=Path, help="YAML with an env section (default configs/ppo.yaml)")
     parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
     args = parser.parse_args()
-    options = None if args.coupling is None else {"cpg": {"coupling_strength": args.coupling}}
-    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", action_options=options)
+    config = load_yaml(args.config) if args.config else default_config("ppo")
+    kwargs = {k: v for k, v in env_kwargs(config).items() if k in ("action_options", "initial_joint_noise_rad")}
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", **kwargs)
     rows = []
     for mu, omega in itertools.product(np.linspace(-1, 1, 5), np.linspace(-0.6, 1.0, 9)):
         action = np.array([mu] * 4 + [omega] * 4)
@@ -52,7 +56,7 @@ def main() -> None:
     for command in args.commands:
         closest = min(safe, key=lambda r: abs(r["speed_mean_m_s"] - command)) if safe else None
         tracking[str(command)] = closest and {**closest, "error_m_s": abs(closest["speed_mean_m_s"] - command)}
-    summary = {"seeds": args.seeds, "fastest_without_falls": best, "closest_per_command": tracking, "grid": rows}
+    summary = {"seeds": args.seeds, "env_options": kwargs, "fastest_without_falls": best, "closest_per_command": tracking, "grid": rows}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(summary, indent=2))
     if best:
