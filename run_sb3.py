@@ -41,6 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--terrain", help="flat | gaps | stairs | slopes | random")
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain config field, e.g. gap_width=0.2 or gap_width=0.1,0.3 for a range")
+    p.add_argument("--task-option", action="append", default=[], metavar="KEY=VALUE",
+                   help="task config field, e.g. command_ramp_s=1.0 (also when resuming)")
     p.add_argument("--observation", help="default | heightmap")
     p.add_argument("--command", type=float, nargs="+", metavar="V",
                    help="velocity task: commanded speed (m/s), one value or LOW HIGH")
@@ -74,10 +76,13 @@ def cli_overrides(args, parser) -> dict:
             env[key] = getattr(args, key)
     if args.terrain_option:
         env["terrain_options"] = key_values(args.terrain_option, "--terrain-option", parser)
+    if args.task_option:
+        env["task_options"] = key_values(args.task_option, "--task-option", parser)
     if args.command:
         if len(args.command) > 2:
             parser.error("--command takes one speed or LOW HIGH")
-        env["task_options"] = {"command_m_s": args.command[0] if len(args.command) == 1 else list(args.command)}
+        env.setdefault("task_options", {})["command_m_s"] = (
+            args.command[0] if len(args.command) == 1 else list(args.command))
     for key, name in (("timesteps", "timesteps"), ("n_envs", "n_envs"), ("vec", "vec"), ("seed", "seed"),
                       ("device", "device"), ("torch_threads", "torch_threads")):
         if getattr(args, key) is not None:
@@ -208,10 +213,12 @@ def main(argv=None) -> int:
     if not args.no_progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))
 
-    def on_sigterm(signum, frame):
+    def on_signal(signum, frame):
         raise _Stop()
 
-    previous = signal.signal(signal.SIGTERM, on_sigterm)
+    # Both installed explicitly: a job started in the background (``nohup ... &``) inherits
+    # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
+    previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
     started = time.time()
     steps_before = model.num_timesteps
     status = "finished"
@@ -221,7 +228,8 @@ def main(argv=None) -> int:
     except (KeyboardInterrupt, _Stop):
         status = "interrupted"
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
         model.save(str(run / "model.zip"))
         venv.save(str(run / "vecnormalize.pkl"))
         venv.close()

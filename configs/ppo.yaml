@@ -7,6 +7,7 @@ env:
   task_options:
     command_m_s: [0.3, 2.3]      # commanded forward speed, sampled per episode (m/s); a
                                  # little wider than the 0.5-2.0 m/s a policy should track
+    command_ramp_s: 1.0          # the command rises from 0.5 m/s to it over the first 1 s
   action_options:
     cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (1/s);
                                    # 0 = uncoupled as in CPG-RL (learns 3-8x slower here)

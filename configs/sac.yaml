@@ -5,6 +5,7 @@ env:
   task: velocity
   task_options:
     command_m_s: [0.5, 2.0]
+    command_ramp_s: 1.0            # the command rises from 0.5 m/s to it over the first 1 s
   action_options:
     cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (see ppo.yaml)
     initial_phase_noise_rad: 0.3

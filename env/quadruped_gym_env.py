@@ -308,7 +308,7 @@ class QuadrupedGymEnv(gym.Env):
             previous_action=self._previous_action,
             foot_contact=state.foot_contact,
             foot_velocity_xy=self._foot_velocity_xy() if self._needs_foot_velocity else np.zeros((4, 2)),
-            command_m_s=self._command,
+            command_m_s=self._command_now(),
             terrain_height_m=terrain_z,
             base_height_target_m=self.config.task.base_height_target_m,
         )
@@ -335,6 +335,10 @@ class QuadrupedGymEnv(gym.Env):
         if self.render_mode == "human":
             self.render()
         return obs, float(reward), bool(fell or reached), False, info
+
+    def _command_now(self) -> float:
+        """The commanded speed (m/s) at this step: the episode's command, after the optional ramp."""
+        return self.config.task.command_at(self._command, self._steps * self.config.control_dt)
 
     def _fallen(self, state, terrain_z: float) -> bool:
         task = self.config.task
@@ -370,7 +374,7 @@ class QuadrupedGymEnv(gym.Env):
             net = self._mapper.network
             parts += [net.r, net.theta, net.dr, net.dtheta]
         if self._use_command:
-            parts.append([self._command])
+            parts.append([self._command_now()])
         if self._grid is not None:
             parts.append(self.heightmap())
         obs = np.concatenate(parts)

@@ -128,6 +128,11 @@ class TaskConfig:
     weights: term name -> weight (default: :data:`DEFAULT_WEIGHTS` of the task).
     command_m_s: commanded forward speed (m/s) for ``velocity``; a (low, high) range is
         sampled per episode.
+    command_ramp_s: velocity task: over the first this many seconds the observed and
+        rewarded command rises linearly from ``command_ramp_start_m_s`` (or the episode's
+        command, if lower) to the episode's command, so a policy starts from standing
+        at a moderate speed (0: the full command from the first step).
+    command_ramp_start_m_s: where that ramp starts (m/s).
     base_height_target_m: desired trunk height above the terrain (m).
     fall_height_m: terminate when the trunk is closer than this to the terrain (m).
     fall_tilt_rad: terminate when |roll| or |pitch| exceeds this (rad).
@@ -137,6 +142,8 @@ class TaskConfig:
     name: str = "forward"
     weights: dict | None = None
     command_m_s: float | tuple[float, float] = 1.0
+    command_ramp_s: float = 0.0
+    command_ramp_start_m_s: float = 0.5
     base_height_target_m: float = 0.28
     fall_height_m: float = 0.12
     fall_tilt_rad: float = 0.8
@@ -155,6 +162,10 @@ class TaskConfig:
         lo, hi = self.command_range()
         if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
             raise ValueError(f"command_m_s must be a number or (low, high), got {self.command_m_s}")
+        if not (np.isfinite(self.command_ramp_s) and self.command_ramp_s >= 0
+                and np.isfinite(self.command_ramp_start_m_s)):
+            raise ValueError(f"command_ramp_s must be finite and >= 0 and command_ramp_start_m_s finite, got "
+                             f"{self.command_ramp_s}, {self.command_ramp_start_m_s}")
         if not (0 < self.fall_tilt_rad < np.pi and self.fall_height_m > 0):
             raise ValueError("fall_tilt_rad must be in (0, π) and fall_height_m positive")
 
@@ -162,6 +173,13 @@ class TaskConfig:
         weights = dict(DEFAULT_WEIGHTS[self.name] if self.weights is None else self.weights)
         weights.update(self.extra_weights)
         return weights
+
+    def command_at(self, command_m_s: float, t_s: float) -> float:
+        """The command in effect t_s seconds into an episode whose command is command_m_s."""
+        if self.command_ramp_s <= 0 or t_s >= self.command_ramp_s:
+            return command_m_s
+        start = min(self.command_ramp_start_m_s, command_m_s)
+        return start + (command_m_s - start) * t_s / self.command_ramp_s
 
     def command_range(self) -> tuple[float, float]:
         c = self.command_m_s

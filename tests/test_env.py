@@ -296,3 +296,30 @@ def test_coupled_cpg_mode_pulls_noisy_start_phases_onto_the_trot_table():
 def test_bad_initial_state_and_cpg_options_raise(kwargs, message):
     with pytest.raises(ValueError, match=message):
         QuadrupedGymEnv(motor_control_mode="CPG", **kwargs)
+
+
+def test_command_ramp_rises_linearly_in_the_observation_and_the_reward():
+    """command_ramp_s: the observed command starts at the ramp start and reaches the episode's command."""
+    from types import SimpleNamespace
+
+    from env.tasks import reward_velocity_tracking
+
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        task_options={"command_m_s": 2.0, "command_ramp_s": 0.5, "command_ramp_start_m_s": 0.5})
+    obs, info = e.reset(seed=0)
+    assert info["command"] == 2.0
+    assert e.raw_observation[-1] == pytest.approx(0.5)
+    seen = []
+    for _ in range(60):
+        _, _, _, _, info = e.step(np.zeros(8))
+        seen.append(e.raw_observation[-1])
+        body = SimpleNamespace(base_velocity_body=e._state.base_linear_velocity_body, command_m_s=seen[-1])
+        expected = reward_velocity_tracking(body)
+        assert info["reward_terms"]["velocity_tracking"] == pytest.approx(expected)
+        assert info["command"] == 2.0
+    t = np.arange(1, 61) * 0.01
+    np.testing.assert_allclose(seen, np.minimum(0.5 + 3.0 * t, 2.0), atol=1e-12)
+    # A command below the ramp start is used from the first step.
+    e.reset(seed=1, options={"command": 0.3})
+    assert e.raw_observation[-1] == pytest.approx(0.3)
+    e.close()

@@ -88,13 +88,19 @@ def test_reloaded_policy_acts_the_same(tmp_path):
     np.testing.assert_allclose(loaded_norm.obs_rms.mean, venv.obs_rms.mean)
 
 
+def _ignore_sigint():
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 @pytest.mark.slow
-def test_sigint_saves_a_usable_model(tmp_path):
+@pytest.mark.parametrize("background", [False, True], ids=["foreground", "sigint-ignored-like-nohup"])
+def test_sigint_saves_a_usable_model(tmp_path, background):
+    """Ctrl-C saves the model, also for a job started in the background (which inherits an ignored SIGINT)."""
     out = tmp_path / "run"
     cfg = tiny_config(tmp_path, "ppo")
     proc = subprocess.Popen([sys.executable, "run_sb3.py", "--config", str(cfg), "--timesteps", "1000000",
                              "--out", str(out), "--no-progress"], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=_ignore_sigint if background else None)
     deadline = time.time() + 120
     while time.time() < deadline and not list((out / "checkpoints").glob("model_*_steps.zip")):
         time.sleep(0.5)
@@ -116,6 +122,8 @@ def test_sigint_saves_a_usable_model(tmp_path):
         (["--resume", "/nonexistent/run"], "does not exist"),
         (["--task", "dance", "--timesteps", "10"], "known tasks"),
         (["--terrain", "gaps", "--terrain-option", "gap_width=-1"], "gap_width"),
+        (["--task-option", "command_ramp_sx=1"], "unknown task options"),
+        (["--task-option", "command_ramp_s=-1"], "command_ramp_s"),
     ],
 )
 def test_run_sb3_bad_input_exits_2(args, message):
