@@ -1,8 +1,8 @@
 """How training cost grows with the action space: steps and minutes to walk at 0.8 m/s.
 
-For each mode, PPO (configs/ppo.yaml) trains on flat ground with a fixed 1.0 m/s command;
-every --eval-every steps the deterministic policy runs --eval-episodes 10 s episodes
-and the first evaluation with mean speed >= 0.8 m/s and no fall is the goal. Writes
+For each mode, PPO (configs/ppo.yaml) trains on flat ground with a fixed 1.0 m/s command
+(no ramp); every --eval-every steps the deterministic policy runs --eval-episodes 10 s
+episodes and the first evaluation with mean speed >= 0.8 m/s and no fall is the goal. Writes
 <out>/<mode>.json (the evaluation curve, steps and minutes to the goal) and
 <out>/learning_curves.png with all modes measured so far::
 
@@ -71,7 +71,7 @@ class GoalEvaluation(BaseCallback):
 
 def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int, extra: dict) -> dict:
     config = deep_merge(deep_merge(default_config("ppo"), extra), {
-        "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S}},
+        "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S, "command_ramp_s": 0.0}},
     })
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
                         gamma=config["hyperparams"]["gamma"])
