@@ -166,7 +166,7 @@ def main(argv=None) -> int:
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-    from utils.callbacks import ProgressBar, SaveVecNormalize
+    from utils.callbacks import ProgressBar, SaveVecNormalize, restore_eval_history
 
     t = config["training"]
     torch.set_num_threads(int(t.get("torch_threads", 1)))
@@ -203,13 +203,14 @@ def main(argv=None) -> int:
     eval_venv = VecNormalize(eval_venv, training=False, norm_reward=False, norm_obs=norm.get("norm_obs", True))
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
-    callbacks = [
-        CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
-        EvalCallback(eval_venv, callback_on_new_best=SaveVecNormalize(run / "best" / "vecnormalize.pkl"),
-                     n_eval_episodes=int(t["eval_episodes"]), eval_freq=max(1, int(t["eval_freq"]) // n_envs),
-                     log_path=str(run / "eval"), best_model_save_path=str(run / "best"), deterministic=True,
-                     verbose=0),
-    ]
+    evaluation = EvalCallback(eval_venv, callback_on_new_best=SaveVecNormalize(run / "best" / "vecnormalize.pkl"),
+                              n_eval_episodes=int(t["eval_episodes"]), eval_freq=max(1, int(t["eval_freq"]) // n_envs),
+                              log_path=str(run / "eval"), best_model_save_path=str(run / "best"), deterministic=True,
+                              verbose=0)
+    if resuming:
+        restore_eval_history(evaluation, run / "eval")
+    callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
+                 evaluation]
     if not args.no_progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))
 

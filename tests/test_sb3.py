@@ -46,8 +46,11 @@ def test_train_resume_replay(tmp_path, algo):
     assert list((out / "checkpoints").glob("model_*_steps.zip"))
     assert list((out / "checkpoints").glob("model_vecnormalize_*_steps.pkl"))
     assert list((out / "tb").iterdir())
+    before = np.load(out / "eval" / "evaluations.npz")["timesteps"].tolist()
     resumed = run("run_sb3.py", "--resume", out, "--timesteps", 128, "--no-progress")
     assert resumed.returncode == 0, resumed.stderr
+    after = np.load(out / "eval" / "evaluations.npz")["timesteps"].tolist()
+    assert len(before) >= 1 and after[: len(before)] == before and len(after) > len(before)
     log = yaml.safe_load((out / "training_log.yaml").read_text())
     assert [entry["start"] for entry in log] == [0, 1]
     assert log[1]["total_steps"] >= 256 + 128

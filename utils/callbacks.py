@@ -57,3 +57,23 @@ class SaveVecNormalize(BaseCallback):
             self.path.parent.mkdir(parents=True, exist_ok=True)
             env.save(str(self.path))
         return True
+
+
+def restore_eval_history(callback, log_dir: Path) -> int:
+    """Continue an ``EvalCallback``'s curve and best score from ``log_dir/evaluations.npz``.
+
+    Without this a resumed run's first evaluation would overwrite the saved curve and
+    replace ``best/`` even with a worse policy. Returns the number of restored evaluations.
+    """
+    path = Path(log_dir) / "evaluations.npz"
+    if not path.is_file():
+        return 0
+    with np.load(path) as data:
+        callback.evaluations_timesteps = [int(t) for t in data["timesteps"]]
+        callback.evaluations_results = [list(r) for r in data["results"]]
+        callback.evaluations_length = [list(n) for n in data["ep_lengths"]]
+        if "successes" in data:
+            callback.evaluations_successes = [list(s) for s in data["successes"]]
+    if callback.evaluations_results:
+        callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
+    return len(callback.evaluations_timesteps)
