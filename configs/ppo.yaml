@@ -10,7 +10,7 @@ env:
     command_ramp_s: 1.0          # the command rises from 0.5 m/s to it over the first 1 s
   action_options:
     cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (1/s);
-                                   # 0 = uncoupled as in CPG-RL (learns 3-8x slower here)
+                                   # 0 = uncoupled as in CPG-RL (needs ~2x the steps here)
     initial_phase_noise_rad: 0.3   # CPG start phases: trot table +- this (rad)
   initial_joint_noise_rad: 0.05  # start pose: nominal joints + N(0, this) (rad)
   terrain: flat

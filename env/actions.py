@@ -53,6 +53,9 @@ class ActionConfig:
     cpg: the CPG-mode oscillator and foot-trajectory parameters (a ``CPGParams`` or a dict
         of its fields overriding these defaults, e.g. ``{"coupling_strength": 4.0}``).
     initial_phase_noise_rad: CPG phases start on the trot table ± this, uniform per leg (rad).
+    cpg_start_pose: CPG mode: episodes start in the pose the oscillators command at t = 0
+        (IK of their foot targets, trunk lowered until the lowest foot touches the ground)
+        instead of the nominal stance, so the first control step does not jerk the legs.
     """
 
     joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
@@ -66,6 +69,7 @@ class ActionConfig:
     )
 
     initial_phase_noise_rad: float = 0.1
+    cpg_start_pose: bool = False
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -134,6 +138,19 @@ class ActionMapper:
             if rng is not None and noise > 0:
                 theta = theta + rng.uniform(-noise, noise, 4)
             self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
+
+    def start_pose(self) -> tuple[np.ndarray, float] | None:
+        """With ``cpg_start_pose`` (CPG mode, after :meth:`reset`): the joint angles (12,) the
+        oscillators command now, and how much lower (m) the trunk must start than in the
+        nominal stance for the lowest foot to touch the ground; otherwise None."""
+        if self.network is None or not self.config.cpg_start_pose:
+            return None
+        net = self.network
+        feet = foot_targets(net.r, net.theta, self.config.cpg)
+        q = kinematics.inverse_kinematics(feet, kinematics.LEGS, clamp=True).reshape(12)
+        feet_base = kinematics.forward_kinematics(q.reshape(4, 3), kinematics.LEGS)
+        lowering = float(feet_base[:, 2].min() - NOMINAL_FEET_M[:, 2].min())
+        return q, lowering
 
     def joint_targets(self, action: np.ndarray) -> tuple[list, np.ndarray | None]:
         """Per-substep joint targets (a list of ``substeps`` rows of 12 floats) and, for

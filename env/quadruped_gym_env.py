@@ -190,8 +190,14 @@ class QuadrupedGymEnv(gym.Env):
             self._rebuild_world(instance)
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
-        self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
         self._mapper.reset(rng)
+        pose = self._mapper.start_pose()
+        if pose is None:
+            self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
+        else:
+            q, lowering = pose
+            start = np.array([0.0, 0.0, self.config.robot.start_height_m - lowering])
+            self.robot.reset(joint_position=q + noise, base_position=start)
         lo, hi = self.config.task.command_range()
         self._command = float(rng.uniform(lo, hi)) if hi > lo else lo
         if options and "command" in options:

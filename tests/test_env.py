@@ -323,3 +323,23 @@ def test_command_ramp_rises_linearly_in_the_observation_and_the_reward():
     e.reset(seed=1, options={"command": 0.3})
     assert e.raw_observation[-1] == pytest.approx(0.3)
     e.close()
+
+
+def test_cpg_start_pose_stands_on_the_ground_in_the_commanded_pose():
+    """cpg_start_pose: the first joint targets match the start pose, and PyBullet's lowest
+    foot is as high above the ground as in the nominal stance."""
+    import pybullet as pb
+
+    lowest = {}
+    for start_pose in (False, True):
+        e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", initial_joint_noise_rad=0.0,
+                            action_options={"cpg_start_pose": start_pose, "initial_phase_noise_rad": 0.3})
+        e.reset(seed=5)
+        feet = [pb.getLinkState(e.robot.uid, f, physicsClientId=e.client_id)[0][2] for f in e.robot.foot_ids]
+        lowest[start_pose] = min(feet)
+        if start_pose:
+            first = np.array(e._mapper.joint_targets(np.zeros(8))[0][0])
+            assert np.abs(first - e._state.joint_position).max() < 0.05
+            assert e._state.base_position[2] < 0.30
+        e.close()
+    assert lowest[True] == pytest.approx(lowest[False], abs=1e-3)

@@ -19,17 +19,20 @@ def test_shipped_run_folder_is_complete_and_small():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("command", [0.7, 1.7])
-def test_shipped_policy_tracks_the_command(tmp_path, command):
+def test_shipped_policy_tracks_the_command(tmp_path):
+    """Seeded episodes at three commanded speeds: no fall, each within ±0.15 m/s."""
+    commands = [0.5, 1.25, 2.0]
     result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(MODEL), "--episodes", "2", "--seed", "123", "--command", str(command),
-         "--out", str(tmp_path)],
+        [sys.executable, "load_sb3.py", str(MODEL), "--episodes", "2", "--seed", "123", "--command",
+         *map(str, commands), "--out", str(tmp_path)],
         cwd=ROOT, capture_output=True, text=True, timeout=600,
     )
     assert result.returncode == 0, result.stderr
     summary = json.loads((tmp_path / "eval.json").read_text())
-    assert summary["command"] == pytest.approx(command)
     assert summary["falls"] == 0
-    for episode in summary["per_episode"]:
+    assert sorted(float(c) for c in summary["per_command"]) == commands
+    episodes = summary["per_episode"]
+    assert len(episodes) == 6
+    for episode in episodes:
         assert episode["length"] == 1000
-        assert abs(episode["forward_speed_m_s"] - command) <= 0.15
+        assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15

@@ -6,12 +6,18 @@ env:
     command_m_s:
     - 0.3
     - 2.3
+    command_ramp_s: 1.0
   terrain: flat
   terrain_options: {}
   observation: default
   max_episode_steps: 1000
+  action_options:
+    cpg:
+      coupling_strength: 4.0
+    initial_phase_noise_rad: 0.3
+  initial_joint_noise_rad: 0.05
 training:
-  timesteps: 1200000
+  timesteps: 1100000
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -19,7 +25,7 @@ training:
   checkpoint_freq: 100000
   eval_freq: 50000
   eval_episodes: 4
-  seed: 0
+  seed: 1
 normalize:
   norm_obs: true
   norm_reward: true

@@ -1,12 +1,12 @@
 - start: 0
   status: interrupted
-  steps: 2244608
-  total_steps: 2244608
-  wall_minutes: 51.46
-  steps_per_s: 727.0
+  steps: 2924544
+  total_steps: 2924544
+  wall_minutes: 75.85
+  steps_per_s: 642.6
 - start: 1
   status: finished
-  steps: 1200128
-  total_steps: 3444736
-  wall_minutes: 28.36
-  steps_per_s: 705.3
+  steps: 1101824
+  total_steps: 4026368
+  wall_minutes: 22.54
+  steps_per_s: 814.7
