@@ -44,6 +44,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stochastic", action="store_true", help="sample actions instead of the mean")
     p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/eval)")
     p.add_argument("--video", action="store_true", help="write video.mp4 of the first episode")
+    p.add_argument("--as-trained", action="store_true",
+                   help="replay in the training env settings, ignoring the config's replay section "
+                        "(e.g. its wider start-state randomisation)")
     p.add_argument("--settle", type=float, default=1.0, help="seconds ignored before measuring speed (default 1)")
     return p
 
@@ -63,7 +66,10 @@ def resolve(args, parser):
         if not path.is_file():
             parser.error(f"{path} is missing")
     config = load_yaml(run / "config.yaml")
-    overrides = {}
+    # The config's replay section holds env settings for replay that differ from training,
+    # e.g. the env's standard start-state noise where training randomised it more widely.
+    replay_env = {} if args.as_trained else dict(config.get("replay", {}).get("env", {}))
+    overrides = deep_merge({}, replay_env)
     if args.terrain:
         overrides["terrain"] = args.terrain
         overrides["terrain_options"] = {}
@@ -196,6 +202,7 @@ def main(argv=None) -> int:
         if k == 0:
             first = log
     summary = summarise(episodes, config, run, model_path, args)
+    summary["replay_env"] = {} if args.as_trained else config.get("replay", {}).get("env", {})
     if args.command and len(args.command) > 1:
         summary["per_command"] = {
             str(c): {k: v for k, v in summarise([e for e in episodes if e["command"] == c], config, run, model_path,

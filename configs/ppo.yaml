@@ -17,6 +17,10 @@ env:
   terrain_options: {}
   observation: default
   max_episode_steps: 1000        # 10 s at 100 Hz
+replay:                          # load_sb3.py replays in these env settings (--as-trained: the ones above)
+  env:
+    initial_joint_noise_rad: 0.02  # the env's standard start states; training widens them as randomisation
+    action_options: {initial_phase_noise_rad: 0.1}
 training:
   timesteps: 1000000
   n_envs: 8                      # envs stepped in one process (fastest on 2 cores)

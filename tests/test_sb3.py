@@ -66,6 +66,28 @@ def test_train_resume_replay(tmp_path, algo):
         assert (out / "eval" / png).stat().st_size > 5000
 
 
+@pytest.mark.slow
+def test_replay_section_sets_the_replay_env_unless_as_trained(tmp_path):
+    out = tmp_path / "run"
+    cfg = tiny_config(tmp_path, "ppo")
+    data = yaml.safe_load(cfg.read_text())
+    data["replay"] = {"env": {"initial_joint_noise_rad": 0.0}}
+    cfg.write_text(yaml.safe_dump(data))
+    assert run("run_sb3.py", "--config", cfg, "--timesteps", 128, "--out", out, "--no-progress").returncode == 0
+    saved = yaml.safe_load((out / "config.yaml").read_text())["replay"]["env"]
+    assert saved["initial_joint_noise_rad"] == 0.0
+    results = {}
+    for flag in ([], ["--as-trained"]):
+        target = tmp_path / ("trained" if flag else "replay")
+        result = run("load_sb3.py", out, "--episodes", 1, "--out", target, *flag)
+        assert result.returncode == 0, result.stderr
+        results[bool(flag)] = json.loads((target / "eval.json").read_text())
+    assert results[False]["replay_env"] == saved
+    assert results[True]["replay_env"] == {}
+    # Different start states, so different episodes.
+    assert results[False]["per_episode"][0]["return"] != results[True]["per_episode"][0]["return"]
+
+
 def test_reloaded_policy_acts_the_same(tmp_path):
     """Model and VecNormalize statistics saved and loaded the way the run folder does give the same actions."""
     import torch

@@ -51,3 +51,8 @@ hyperparams:
       - 256
       - 256
     log_std_init: -1.0
+replay:
+  env:
+    initial_joint_noise_rad: 0.02
+    action_options:
+      initial_phase_noise_rad: 0.1
