@@ -46,6 +46,10 @@ class MotorControlMode(str, enum.Enum):
             ) from None
 
 
+DEFAULT_CPG = CPGParams(gait="trot", coupling_strength=0.0, d_step_m=0.06, h_m=0.26, g_c_m=0.07, g_p_m=0.01)
+"""CPG-mode oscillators and foot trajectory: uncoupled, as in CPG-RL (CPGParams is frozen)."""
+
+
 @dataclass(frozen=True)
 class ActionConfig:
     """Ranges of the three action modes (see the module docstring).
@@ -62,19 +66,14 @@ class ActionConfig:
     foot_box_m: tuple[float, float, float] = (0.10, 0.05, 0.08)
     mu_range: tuple[float, float] = (1.0, 4.0)
     omega_range_rad_s: tuple[float, float] = (0.0, 12 * np.pi)
-    cpg: CPGParams = field(
-        default_factory=lambda: CPGParams(
-            gait="trot", coupling_strength=0.0, d_step_m=0.06, h_m=0.26, g_c_m=0.07, g_p_m=0.01
-        )
-    )
-
+    cpg: CPGParams = field(default_factory=lambda: DEFAULT_CPG)
     initial_phase_noise_rad: float = 0.1
     cpg_start_pose: bool = False
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
             # From YAML / keyword options: overrides of the default CPG parameters.
-            base = ActionConfig.__dataclass_fields__["cpg"].default_factory()
+            base = DEFAULT_CPG
             known = {f.name for f in fields(CPGParams)}
             unknown = set(self.cpg) - known
             if unknown:
