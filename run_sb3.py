@@ -23,6 +23,7 @@ from utils.training import (
     ALGOS,
     RunFolderError,
     check_run_folder,
+    curriculum_config,
     deep_merge,
     default_config,
     load_yaml,
@@ -144,9 +145,9 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
 def _validate(config: dict, parser) -> None:
     """Build one env from the config so bad env settings fail before training starts."""
     try:
-        make_env_fn(config, 0, 0, None)().close()
+        make_env_fn(config, 0, 0, None, curriculum=True)().close()
     except (ValueError, TypeError) as err:
-        parser.error(f"invalid env settings: {err}")
+        parser.error(f"invalid env or curriculum settings: {err}")
     t = config["training"]
     if int(t["timesteps"]) <= 0 or int(t["n_envs"]) <= 0:
         parser.error("--timesteps and --n-envs must be positive")
@@ -166,7 +167,7 @@ def main(argv=None) -> int:
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-    from utils.callbacks import ProgressBar, SaveVecNormalize, restore_eval_history
+    from utils.callbacks import CurriculumLog, ProgressBar, SaveVecNormalize, load_levels, restore_eval_history
 
     t = config["training"]
     torch.set_num_threads(int(t.get("torch_threads", 1)))
@@ -181,7 +182,10 @@ def main(argv=None) -> int:
     vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
     prefix = f"start{starts}-"
     train_seed = seed + 1000 * starts
-    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=prefix) for i in range(n_envs)])
+    curriculum = curriculum_config(config)
+    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
+    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=prefix, curriculum=True,
+                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
     eval_venv = DummyVecEnv([make_env_fn(config, 0, seed + 10_000 + starts, None)])
     algo_cls = {"ppo": PPO, "sac": SAC}[config["algo"]]
     norm = config.get("normalize", {})
@@ -211,6 +215,10 @@ def main(argv=None) -> int:
         restore_eval_history(evaluation, run / "eval")
     callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
                  evaluation]
+    curriculum_log = None
+    if curriculum is not None:
+        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
+        callbacks.append(curriculum_log)
     if not args.no_progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))
 
@@ -241,8 +249,13 @@ def main(argv=None) -> int:
           f"total {model.num_timesteps}; saved {run}/model.zip and vecnormalize.pkl")
     log_path = run / "training_log.yaml"
     history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
-    history.append({"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
-                    "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)})
+    entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
+             "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
+    if curriculum_log is not None and curriculum_log.levels:
+        from env.curriculum import level_histogram
+
+        entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
+    history.append(entry)
     log_path.write_text(yaml.safe_dump(history, sort_keys=False))
     return 0
 

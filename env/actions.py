@@ -13,6 +13,11 @@
   them, as in CPG-RL); ``cpg.coupling_strength`` > 0 adds the Hopf coupling to the
   trot table, evaluated once per control step and held over its substeps. They start
   on the trot table ± ``initial_phase_noise_rad``. Top speed ≈ 2 · d_step · √μ_max · ω_max / π ≈ 2.4 m/s.
+  Optional extra CPG channels (off by default, so the action stays 8-D), 4 each, in
+  this order after μ and ω: ``cpg_foot_x_offset_m`` > 0 adds a per-leg shift of the
+  stride centre a · that (m, DeepTransition's foot-placement channel), so a policy can
+  choose where a foot lands; ``cpg_clearance_range_m`` adds a per-leg swing height
+  g_c mapped onto that range (m), so a policy can lift a foot over a riser.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -69,6 +74,8 @@ class ActionConfig:
     cpg: CPGParams = field(default_factory=lambda: DEFAULT_CPG)
     initial_phase_noise_rad: float = 0.1
     cpg_start_pose: bool = False
+    cpg_foot_x_offset_m: float = 0.0
+    cpg_clearance_range_m: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -89,12 +96,37 @@ class ActionConfig:
         lo, hi = self.omega_range_rad_s
         if not (0 <= lo <= hi):
             raise ValueError(f"omega_range_rad_s must satisfy 0 <= low <= high, got {self.omega_range_rad_s}")
+        if not (np.isfinite(self.cpg_foot_x_offset_m) and 0 <= self.cpg_foot_x_offset_m <= 0.15):
+            raise ValueError(f"cpg_foot_x_offset_m must lie in [0, 0.15] m, got {self.cpg_foot_x_offset_m}")
+        if self.cpg_clearance_range_m is not None:
+            lo, hi = (float(v) for v in self.cpg_clearance_range_m)
+            if not (0 <= lo <= hi <= 0.2):
+                raise ValueError(f"cpg_clearance_range_m must satisfy 0 <= low <= high <= 0.2 m, "
+                                 f"got {self.cpg_clearance_range_m}")
+            object.__setattr__(self, "cpg_clearance_range_m", (lo, hi))
+
+    def cpg_channels(self) -> tuple[str, ...]:
+        """Names of the CPG action groups of 4 (one per leg), in action order."""
+        extra = ("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0) + ("clearance",) * (
+            self.cpg_clearance_range_m is not None)
+        return ("mu", "omega") + extra
+
+    def action_size(self, mode: "MotorControlMode") -> int:
+        return 4 * len(self.cpg_channels()) if mode is MotorControlMode.CPG else ACTION_SIZES[mode]
 
 
 ACTION_SIZES = {MotorControlMode.PD: 12, MotorControlMode.CARTESIAN_PD: 12, MotorControlMode.CPG: 8}
 
 NOMINAL_FEET_M = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), kinematics.LEGS)
 _LOWER, _UPPER = a1.limits_for_all_joints()
+
+
+def _group(channels: tuple[str, ...], name: str) -> slice | None:
+    """The slice of a 4-wide CPG action group, or None if the group is off."""
+    if name not in channels:
+        return None
+    k = channels.index(name)
+    return slice(4 * k, 4 * k + 4)
 
 
 class ActionMapper:
@@ -105,7 +137,7 @@ class ActionMapper:
         self.config = config
         self.substeps = substeps
         self.dt = dt
-        self.size = ACTION_SIZES[mode]
+        self.size = config.action_size(mode)
         self.network = HopfNetwork(config.cpg) if mode is MotorControlMode.CPG else None
         self._joint_range = np.tile(np.asarray(config.joint_range_rad), 4)
         self._foot_box = np.asarray(config.foot_box_m)
@@ -115,6 +147,12 @@ class ActionMapper:
         (mu_lo, mu_hi), (om_lo, om_hi) = config.mu_range, config.omega_range_rad_s
         self._mu_offset, self._mu_gain = 0.5 * (mu_lo + mu_hi), 0.5 * (mu_hi - mu_lo)
         self._omega_offset, self._omega_gain = 0.5 * (om_lo + om_hi), 0.5 * (om_hi - om_lo)
+        channels = config.cpg_channels()
+        self._x_slice = _group(channels, "foot_x_offset")
+        self._clearance_slice = _group(channels, "clearance")
+        if config.cpg_clearance_range_m is not None:
+            c_lo, c_hi = config.cpg_clearance_range_m
+            self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
 
     def validate(self, action) -> np.ndarray:
         """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
@@ -165,16 +203,19 @@ class ActionMapper:
 
     def _cpg_targets(self, action: np.ndarray) -> np.ndarray:
         mu = self._mu_offset + action[:4] * self._mu_gain
-        omega = self._omega_offset + action[4:] * self._omega_gain
+        omega = self._omega_offset + action[4:8] * self._omega_gain
         r, theta = self.integrate_cpg(mu, omega)
         cpg = self.config.cpg
+        x_shift = 0.0 if self._x_slice is None else action[self._x_slice] * self.config.cpg_foot_x_offset_m
+        clearance = cpg.g_c_m if self._clearance_slice is None else (
+            self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
         if cpg.y_offset_m == 0.0:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             sin_t = np.sin(theta)
-            x = -cpg.d_step_m * r * np.cos(theta) + cpg.x_offset_m
-            z = -cpg.h_m + np.where(sin_t > 0, cpg.g_c_m, cpg.g_p_m) * sin_t
+            x = -cpg.d_step_m * r * np.cos(theta) + (cpg.x_offset_m + x_shift)
+            z = -cpg.h_m + np.where(sin_t > 0, clearance, cpg.g_p_m) * sin_t
             return kinematics.sagittal_inverse_kinematics(x, z).reshape(self.substeps, 12)
-        feet = foot_targets(r, theta, cpg)
+        feet = foot_targets(r, theta, cpg, x_shift=x_shift, clearance_m=clearance)
         q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return q.reshape(self.substeps, 12)
 

@@ -1,66 +1,162 @@
-"""A terrain curriculum: widen the sampled difficulty as the robot succeeds.
+"""A terrain curriculum with per-env difficulty levels, the rule of legged_gym.
 
-The curriculum interpolates every numeric terrain field between an ``easy`` and a
-``hard`` value. At level L in [0, 1] the env samples each field from the range
-[easy, easy + L · (hard − easy)], so the hardest episodes get harder while easy ones
-stay in the mix. After each episode call :meth:`TerrainCurriculum.record`; when the
-success rate over the last ``window`` episodes reaches ``promote_at`` the level rises
-by ``step``, and it falls by ``step`` when the rate drops under ``demote_at``.
+Levels map one terrain parameter to values of rising difficulty (for example gap width
+0.05 → 0.40 m in 10 levels). Every env holds its own level; after each episode:
+
+- **promote** one level when the episode succeeded (the trunk reached the finish without
+  a fall) or covered more than ``promote_fraction`` of the course (the distance from the
+  start to the success line);
+- otherwise **demote** one level when it covered less than ``demote_fraction`` of what
+  the commanded speed would cover in the episode's time limit (tasks without a command
+  use ``demote_speed_m_s``);
+- a robot promoted past the top level restarts at a random level, so the top stays in
+  the mix without forgetting the rest.
+
+Start levels are drawn uniformly from ``0 … start_level_max`` (default: the lower half).
+:class:`CurriculumWrapper` applies the rule around one env; the run folder keeps the
+levels (``curriculum.yaml``) so ``run_sb3.py --resume`` continues from them.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
 
 from env.terrain import TerrainConfig
 
 
-@dataclass
-class TerrainCurriculum:
-    """Level-based widening of terrain ranges from ``easy`` towards ``hard``."""
+@dataclass(frozen=True)
+class CurriculumConfig:
+    """The ``curriculum:`` section of a training config.
 
-    name: str
-    easy: dict
-    hard: dict
-    level: float = 0.0
-    step: float = 0.1
-    window: int = 20
-    promote_at: float = 0.8
-    demote_at: float = 0.3
-    _results: deque = field(default_factory=deque, repr=False)
+    parameter: the terrain field the levels set (e.g. ``gap_width``, ``stair_height``,
+        ``slope_deg``); every other terrain option stays as configured.
+    values: the parameter per level, easiest first; or give ``low``, ``high`` and
+        ``num_levels`` for evenly spaced values.
+    start_level_max: start levels are uniform in 0 … this (default ``num_levels // 2 - 1``).
+    promote_fraction: fraction of the course that counts as solving a level.
+    demote_fraction: fraction of the commanded distance below which the level drops.
+    demote_speed_m_s: the speed (m/s) that distance is computed with when the task has no
+        command (e.g. ``traverse``).
+    """
+
+    parameter: str
+    values: tuple[float, ...] = ()
+    low: float | None = None
+    high: float | None = None
+    num_levels: int = 10
+    start_level_max: int | None = None
+    promote_fraction: float = 0.5
+    demote_fraction: float = 0.5
+    demote_speed_m_s: float = 0.5
 
     def __post_init__(self) -> None:
-        if set(self.easy) != set(self.hard):
-            raise ValueError("easy and hard must name the same terrain fields")
-        if not (0 <= self.level <= 1 and 0 < self.step <= 1 and self.window >= 1):
-            raise ValueError("level must be in [0, 1], step in (0, 1], window >= 1")
-        if not (0 <= self.demote_at < self.promote_at <= 1):
-            raise ValueError("need 0 <= demote_at < promote_at <= 1")
-        self._results = deque(maxlen=self.window)
-        self.terrain_config()
+        names = {f.name for f in dataclasses.fields(TerrainConfig)} - {"name", "course_width_m", "max_course_length_m"}
+        if self.parameter not in names:
+            raise ValueError(f"unknown curriculum parameter {self.parameter!r}; terrain fields: {', '.join(sorted(names))}")
+        if not self.values:
+            if self.low is None or self.high is None or int(self.num_levels) < 2:
+                raise ValueError("a curriculum needs values, or low, high and num_levels >= 2")
+            object.__setattr__(self, "values", tuple(np.linspace(self.low, self.high, int(self.num_levels)).tolist()))
+        values = tuple(float(v) for v in self.values)
+        if len(values) < 2 or not all(np.isfinite(values)):
+            raise ValueError(f"a curriculum needs at least 2 finite level values, got {self.values}")
+        object.__setattr__(self, "values", values)
+        object.__setattr__(self, "num_levels", len(values))
+        top = len(values) // 2 - 1 if self.start_level_max is None else int(self.start_level_max)
+        if not 0 <= top < len(values):
+            raise ValueError(f"start_level_max must lie in [0, {len(values) - 1}], got {self.start_level_max}")
+        object.__setattr__(self, "start_level_max", top)
+        if not (0 < self.promote_fraction <= 1 and 0 <= self.demote_fraction <= 1 and self.demote_speed_m_s >= 0):
+            raise ValueError("promote_fraction must lie in (0, 1], demote_fraction in [0, 1], demote_speed_m_s >= 0")
 
-    def terrain_config(self) -> TerrainConfig:
-        """The terrain config of the current level (validated, so impossible levels fail early)."""
-        options = {}
-        for key, easy in self.easy.items():
-            top = easy + self.level * (self.hard[key] - easy)
-            options[key] = (min(easy, top), max(easy, top))
-        return dataclasses.replace(TerrainConfig(name=self.name), **options)
+    @classmethod
+    def from_dict(cls, section: dict) -> "CurriculumConfig":
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(section) - known
+        if unknown:
+            raise ValueError(f"unknown curriculum keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
+        values = section.get("values") or ()
+        return cls(**{**section, "values": tuple(values)})
 
-    def record(self, success: bool) -> bool:
-        """Add one episode's outcome; True when the level changed (the window then restarts)."""
-        self._results.append(bool(success))
-        if len(self._results) < self.window:
-            return False
-        rate = sum(self._results) / len(self._results)
-        old = self.level
-        if rate >= self.promote_at:
-            self.level = min(1.0, self.level + self.step)
-        elif rate < self.demote_at:
-            self.level = max(0.0, self.level - self.step)
-        if self.level != old:
-            self._results.clear()
-            return True
-        return False
+    def terrain_at(self, terrain: TerrainConfig, level: int) -> TerrainConfig:
+        """``terrain`` with the parameter set to the level's value (validated)."""
+        return dataclasses.replace(terrain, **{self.parameter: self.values[level]})
+
+    def validate(self, terrain: TerrainConfig) -> None:
+        """Build every level's terrain config once, so an impossible level fails before training."""
+        for level in range(self.num_levels):
+            self.terrain_at(terrain, level)
+
+
+def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: float, course_m: float,
+               command_m_s: float | None, episode_time_s: float, rng: np.random.Generator) -> int:
+    """The level after one episode (pure function of the outcome; see the module docstring)."""
+    promote = success or distance_m > config.promote_fraction * course_m
+    if promote:
+        return level + 1 if level + 1 < config.num_levels else int(rng.integers(config.num_levels))
+    speed = config.demote_speed_m_s if command_m_s is None else command_m_s
+    if distance_m < config.demote_fraction * speed * episode_time_s:
+        return max(level - 1, 0)
+    return level
+
+
+class CurriculumWrapper(gym.Wrapper):
+    """Applies the per-env level rule: after each episode, the next level's terrain is set.
+
+    ``info["terrain_level"]`` reports the level of the running episode at every step.
+    """
+
+    def __init__(self, env: gym.Env, config: CurriculumConfig, episode_time_s: float, seed: int = 0,
+                 level: int | None = None):
+        super().__init__(env)
+        self.curriculum = config
+        self.episode_time_s = float(episode_time_s)
+        self._rng = np.random.default_rng(seed)
+        self._base_terrain = env.unwrapped.config.terrain
+        config.validate(self._base_terrain)
+        self._level = int(self._rng.integers(config.start_level_max + 1)) if level is None else int(level)
+        self._outcome = None
+        self._course_m = 0.0
+        self._uses_command = env.unwrapped.config.task.name == "velocity"
+
+    @property
+    def level(self) -> int:
+        return self._level
+
+    def set_level(self, level: int) -> None:
+        """Put the env at ``level`` from its next reset on (e.g. when resuming a run)."""
+        if not 0 <= int(level) < self.curriculum.num_levels:
+            raise ValueError(f"level must lie in [0, {self.curriculum.num_levels - 1}], got {level}")
+        self._level = int(level)
+        self._outcome = None
+
+    def reset(self, **kwargs):
+        if self._outcome is not None:
+            success, distance, command = self._outcome
+            self._level = next_level(self.curriculum, self._level, success, distance, self._course_m, command,
+                                     self.episode_time_s, self._rng)
+            self._outcome = None
+        self.env.unwrapped.set_terrain(self.curriculum.terrain_at(self._base_terrain, self._level))
+        obs, info = self.env.reset(**kwargs)
+        base = self.env.unwrapped
+        self._course_m = info["finish_x"] + base.config.task.finish_margin_m
+        info["terrain_level"] = self._level
+        return obs, info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        info["terrain_level"] = self._level
+        if terminated or truncated:
+            command = float(info["command"]) if self._uses_command else None
+            self._outcome = (bool(info["is_success"]), float(info["distance"]), command)
+        return obs, reward, terminated, truncated, info
+
+
+def level_histogram(levels, num_levels: int) -> list[int]:
+    """How many envs sit at each level."""
+    counts = np.bincount(np.asarray(levels, dtype=int), minlength=num_levels)
+    return [int(c) for c in counts]

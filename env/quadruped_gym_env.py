@@ -208,7 +208,8 @@ class QuadrupedGymEnv(gym.Env):
         pb.performCollisionDetection(physicsClientId=self._client)
         self._state = self.robot.read_state()
         self._start_x = float(self._state.base_position[0])
-        self._succeeded = False
+        self._reached = False
+        self._fell = False
         self._steps = 0
         obs = self._observation()
         return obs, self._reset_info()
@@ -317,20 +318,25 @@ class QuadrupedGymEnv(gym.Env):
             command_m_s=self._command_now(),
             terrain_height_m=terrain_z,
             base_height_target_m=self.config.task.base_height_target_m,
+            progress_clip_m_s=self.config.task.progress_clip_m_s,
         )
         reward, terms = compute_reward(self._weights, step_info)
         fell = self._fallen(state, terrain_z)
-        reached = self.config.task.name == "traverse" and state.base_position[0] >= self._terrain.instance.finish_x + 0.2
-        if reached and not self._succeeded:
-            reward += self.config.task.success_bonus
-            self._succeeded = True
+        reached = self.config.terrain.name != "flat" and not fell and (
+            state.base_position[0] >= self._terrain.instance.finish_x + self.config.task.finish_margin_m)
+        if reached and not self._reached:
+            self._reached = True
+            if self.config.task.name == "traverse":
+                reward += self.config.task.success_bonus
+        terminated = fell or (reached and self.config.task.name == "traverse")
         self._previous_action = action
         obs = self._observation()
         info = {
             "reward_terms": terms,
             "reward_weights": dict(self._weights),
             "fell": fell,
-            "is_success": bool(self._succeeded if self.config.task.name == "traverse" else not fell),
+            "is_success": self._is_success(fell),
+            "reached_finish": self._reached,
             "base_position": state.base_position.copy(),
             "base_velocity": state.base_linear_velocity.copy(),
             "distance": float(state.base_position[0] - self._start_x),
@@ -340,7 +346,16 @@ class QuadrupedGymEnv(gym.Env):
         }
         if self.render_mode == "human":
             self.render()
-        return obs, float(reward), bool(fell or reached), False, info
+        return obs, float(reward), bool(terminated), False, info
+
+    def _is_success(self, fell: bool) -> bool:
+        """One definition for every task: on non-flat terrain, the trunk reached the finish
+        (``finish_margin_m`` past the finish platform's start) and the robot has not fallen
+        in the episode; on flat ground (no finish), not fallen."""
+        self._fell = self._fell or fell
+        if self.config.terrain.name == "flat":
+            return not self._fell
+        return self._reached and not self._fell
 
     def _command_now(self) -> float:
         """The commanded speed (m/s) at this step: the episode's command, after the optional ramp."""

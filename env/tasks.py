@@ -39,11 +39,17 @@ class StepInfo:
     command_m_s: float
     terrain_height_m: float
     base_height_target_m: float
+    progress_clip_m_s: float = np.inf
 
 
 def reward_forward_progress(s: StepInfo) -> float:
     """Forward base displacement over the step, as a speed (m/s)."""
     return float((s.base_position[0] - s.previous_base_position[0]) / s.dt)
+
+
+def reward_progress_clipped(s: StepInfo) -> float:
+    """Forward speed over the step (m/s), clipped at ``progress_clip_m_s``: rushing earns nothing."""
+    return min(reward_forward_progress(s), s.progress_clip_m_s)
 
 
 def reward_velocity_tracking(s: StepInfo, sigma: float = 0.25) -> float:
@@ -98,6 +104,7 @@ def penalty_foot_slip(s: StepInfo) -> float:
 
 REWARD_TERMS = {
     "forward_progress": reward_forward_progress,
+    "progress_clipped": reward_progress_clipped,
     "velocity_tracking": reward_velocity_tracking,
     "alive": reward_alive,
     "energy": penalty_energy,
@@ -137,6 +144,10 @@ class TaskConfig:
     fall_height_m: terminate when the trunk is closer than this to the terrain (m).
     fall_tilt_rad: terminate when |roll| or |pitch| exceeds this (rad).
     success_bonus: reward added once when the traverse task succeeds.
+    finish_margin_m: on non-flat terrain an episode succeeds when the trunk origin is this
+        far past the finish platform's start (m; 0.2 m puts the hind feet across too)
+        without a fall; the traverse task then ends the episode.
+    progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
     """
 
     name: str = "forward"
@@ -148,6 +159,8 @@ class TaskConfig:
     fall_height_m: float = 0.12
     fall_tilt_rad: float = 0.8
     success_bonus: float = 10.0
+    finish_margin_m: float = 0.2
+    progress_clip_m_s: float = 1.5
     extra_weights: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -168,6 +181,9 @@ class TaskConfig:
                              f"{self.command_ramp_s}, {self.command_ramp_start_m_s}")
         if not (0 < self.fall_tilt_rad < np.pi and self.fall_height_m > 0):
             raise ValueError("fall_tilt_rad must be in (0, π) and fall_height_m positive")
+        if not (np.isfinite(self.finish_margin_m) and self.finish_margin_m >= 0 and self.progress_clip_m_s > 0):
+            raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
+                             f"{self.finish_margin_m}, {self.progress_clip_m_s}")
 
     def resolved_weights(self) -> dict:
         weights = dict(DEFAULT_WEIGHTS[self.name] if self.weights is None else self.weights)

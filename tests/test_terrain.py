@@ -4,7 +4,6 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from env.curriculum import TerrainCurriculum
 from env.terrain import TerrainConfig, build_terrain
 
 
@@ -110,17 +109,3 @@ def test_ranges_are_sampled_per_episode():
 def test_impossible_parameters(options, message):
     with pytest.raises(ValueError, match=message):
         TerrainConfig(**options)
-
-
-def test_curriculum_widens_and_narrows():
-    cur = TerrainCurriculum("gaps", easy={"gap_width": 0.05}, hard={"gap_width": 0.35}, step=0.5, window=4)
-    assert cur.terrain_config().gap_width == (0.05, 0.05)
-    for _ in range(4):
-        changed = cur.record(True)
-    assert changed and cur.level == 0.5
-    assert cur.terrain_config().gap_width == pytest.approx((0.05, 0.2))
-    for _ in range(4):
-        cur.record(False)
-    assert cur.level == 0.0
-    with pytest.raises(ValueError):
-        TerrainCurriculum("slopes", easy={"slope_deg": 5.0}, hard={"slope_deg": 95.0}, level=1.0)

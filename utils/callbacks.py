@@ -77,3 +77,46 @@ def restore_eval_history(callback, log_dir: Path) -> int:
     if callback.evaluations_results:
         callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
     return len(callback.evaluations_timesteps)
+
+
+class CurriculumLog(BaseCallback):
+    """After every rollout: the curriculum's level distribution to TensorBoard and to
+    ``<run>/curriculum.yaml`` (the per-env levels that ``--resume`` restarts from)."""
+
+    def __init__(self, path: Path, num_levels: int):
+        super().__init__()
+        self.path = Path(path)
+        self.num_levels = num_levels
+        self.levels: list[int] = []
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        from env.curriculum import level_histogram
+
+        self.levels = [int(v) for v in self.training_env.get_attr("level")]
+        counts = level_histogram(self.levels, self.num_levels)
+        self.logger.record("curriculum/level_mean", float(np.mean(self.levels)))
+        self.logger.record("curriculum/level_max", int(max(self.levels)))
+        for level, count in enumerate(counts):
+            self.logger.record(f"curriculum/fraction_level_{level:02d}", count / len(self.levels))
+        save_levels(self.path, self.levels, self.model.num_timesteps)
+
+
+def save_levels(path: Path, levels: list[int], steps: int) -> None:
+    import yaml
+
+    tmp = Path(path).with_suffix(".tmp")
+    tmp.write_text(yaml.safe_dump({"steps": int(steps), "levels": [int(v) for v in levels]}))
+    tmp.replace(path)
+
+
+def load_levels(path: Path, n_envs: int) -> list[int] | None:
+    """Per-env levels saved by :class:`CurriculumLog` (cycled if the env count changed)."""
+    import yaml
+
+    if not Path(path).is_file():
+        return None
+    levels = yaml.safe_load(Path(path).read_text()).get("levels") or []
+    return [int(levels[i % len(levels)]) for i in range(n_envs)] if levels else None

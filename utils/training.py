@@ -76,19 +76,31 @@ def env_kwargs(config: dict) -> dict:
 
 
 def make_env_fn(config: dict, rank: int, seed: int, monitor_dir: Path | None, overrides: dict | None = None,
-                prefix: str = ""):
+                prefix: str = "", curriculum: bool = False, curriculum_level: int | None = None):
     """A picklable factory of one monitored, time-limited env (for Dummy/SubprocVecEnv).
 
     Monitor files are ``<monitor_dir>/<prefix>env<rank>.monitor.csv``; a new prefix per
-    training start keeps resumed runs' CSVs apart (each with its own start time).
+    training start keeps resumed runs' CSVs apart (each with its own start time). With
+    ``curriculum`` and a ``curriculum:`` section in the config, the env is wrapped in
+    :class:`env.curriculum.CurriculumWrapper` (starting at ``curriculum_level`` if given).
     """
-    return _EnvFactory(config, rank, seed, None if monitor_dir is None else str(monitor_dir), overrides or {}, prefix)
+    return _EnvFactory(config, rank, seed, None if monitor_dir is None else str(monitor_dir), overrides or {}, prefix,
+                       curriculum and bool(config.get("curriculum")), curriculum_level)
+
+
+def curriculum_config(config: dict):
+    """The run's :class:`env.curriculum.CurriculumConfig`, or None without a ``curriculum:`` section."""
+    from env.curriculum import CurriculumConfig
+
+    section = config.get("curriculum")
+    return CurriculumConfig.from_dict(section) if section else None
 
 
 class _EnvFactory:
-    def __init__(self, config, rank, seed, monitor_dir, overrides, prefix):
+    def __init__(self, config, rank, seed, monitor_dir, overrides, prefix, curriculum, curriculum_level):
         self.config, self.rank, self.seed, self.monitor_dir, self.overrides = config, rank, seed, monitor_dir, overrides
         self.prefix = prefix
+        self.curriculum, self.curriculum_level = curriculum, curriculum_level
 
     def __call__(self):
         import gymnasium as gym
@@ -97,12 +109,19 @@ class _EnvFactory:
         import env  # noqa: F401  (registers the id)
 
         kwargs = deep_merge(env_kwargs(self.config), self.overrides)
-        e = gym.make(env.ENV_ID, max_episode_steps=int(self.config["env"].get("max_episode_steps", 1000)), **kwargs)
+        steps = int(self.config["env"].get("max_episode_steps", 1000))
+        e = gym.make(env.ENV_ID, max_episode_steps=steps, **kwargs)
+        if self.curriculum:
+            from env.curriculum import CurriculumWrapper
+
+            e = CurriculumWrapper(e, curriculum_config(self.config), steps * e.unwrapped.config.control_dt,
+                                  seed=self.seed + self.rank, level=self.curriculum_level)
         filename = None
         if self.monitor_dir is not None:
             Path(self.monitor_dir).mkdir(parents=True, exist_ok=True)
             filename = str(Path(self.monitor_dir) / f"{self.prefix}env{self.rank}")
-        e = Monitor(e, filename, info_keywords=("is_success",))
+        keywords = ("is_success", "terrain_level") if self.curriculum else ("is_success",)
+        e = Monitor(e, filename, info_keywords=keywords)
         e.reset(seed=self.seed + self.rank)
         e.action_space.seed(self.seed + self.rank)
         return e

@@ -1,0 +1,39 @@
+# Gap crossing (run_sb3.py --config configs/gaps.yaml): merged over configs/ppo.yaml.
+# CPG actions with a per-leg foot-placement channel, a heightmap concentrated along the
+# feet's lines, the traverse task, and a legged_gym-style curriculum over the gap width.
+algo: ppo
+env:
+  motor_control_mode: CPG
+  task: traverse
+  task_options:
+    progress_clip_m_s: 1.2         # forward progress rewarded up to this speed (m/s)
+  terrain: gaps
+  terrain_options:
+    num_gaps: 4
+    gap_width: [0.1, 0.3]          # periodic evaluation during training (the curriculum sets training widths)
+    gap_spacing: [0.3, 0.8]        # platform length between gaps (m), sampled per episode
+  observation: heightmap
+  observation_options:
+    grid_x_m: [-0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4,
+               0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9]
+    grid_y_m: [-0.13, 0.0, 0.13]   # the feet's lines and the trunk's centre line
+  action_options:
+    cpg: {coupling_strength: 4.0}
+    initial_phase_noise_rad: 0.3
+    cpg_foot_x_offset_m: 0.07      # per-leg stride-centre shift +-7 cm (DeepTransition)
+  initial_joint_noise_rad: 0.05
+curriculum:
+  parameter: gap_width
+  low: 0.05
+  high: 0.40
+  num_levels: 8                    # 0.05, 0.10, ..., 0.40 m
+  demote_speed_m_s: 0.5
+replay:
+  env:
+    initial_joint_noise_rad: 0.02
+    action_options: {initial_phase_noise_rad: 0.1}
+    terrain_options: {gap_width: 0.2, gap_spacing: 0.6}
+training:
+  timesteps: 6000000
+  eval_freq: 100000
+  eval_episodes: 8

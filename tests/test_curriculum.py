@@ -1,0 +1,168 @@
+"""The legged_gym-style terrain curriculum: the level rule, the per-env wrapper, and training with it."""
+
+from types import SimpleNamespace
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+from env.curriculum import CurriculumConfig, CurriculumWrapper, level_histogram, next_level
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import TaskConfig
+from env.terrain import TerrainConfig
+
+GAPS = CurriculumConfig(parameter="gap_width", low=0.05, high=0.40, num_levels=8)
+
+
+class ScriptedCourse(gym.Env):
+    """A stand-in for the A1 env whose episodes end as a scripted policy decides.
+
+    Action 1: the robot reaches the finish (success); action 0: it falls after 0.1 m.
+    It records the terrain config of every reset.
+    """
+
+    observation_space = gym.spaces.Box(-1, 1, (1,))
+    action_space = gym.spaces.Discrete(2)
+
+    def __init__(self, task="traverse"):
+        self.config = SimpleNamespace(terrain=TerrainConfig(name="gaps"), task=TaskConfig(name=task))
+        self.terrains = []
+
+    def set_terrain(self, terrain):
+        self.config.terrain = terrain
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.terrains.append(self.config.terrain)
+        return np.zeros(1, dtype=np.float32), {"finish_x": 4.0}
+
+    def step(self, action):
+        success = bool(action)
+        info = {"is_success": success, "distance": 4.3 if success else 0.1, "command": 1.0}
+        return np.zeros(1, dtype=np.float32), 0.0, True, False, info
+
+
+def run_episodes(wrapper, action, n):
+    levels = []
+    wrapper.reset(seed=0)
+    for _ in range(n):
+        _, _, _, _, info = wrapper.step(action)
+        levels.append(info["terrain_level"])
+        wrapper.reset()
+    return levels
+
+
+def test_levels_from_low_high_and_start_in_the_lower_half():
+    assert GAPS.values == pytest.approx(np.linspace(0.05, 0.40, 8))
+    assert GAPS.start_level_max == 3
+    starts = {CurriculumWrapper(ScriptedCourse(), GAPS, 10.0, seed=s).level for s in range(60)}
+    assert starts == {0, 1, 2, 3}
+
+
+def test_always_succeeding_policy_climbs_then_restarts_at_random_levels():
+    course = ScriptedCourse()
+    wrapper = CurriculumWrapper(course, GAPS, 10.0, seed=3, level=0)
+    levels = run_episodes(wrapper, 1, 40)
+    assert levels[:8] == list(range(8))  # one level per successful episode
+    # Solving the top level sends the robot to a random level, from where it climbs again.
+    later = levels[8:]
+    assert len(set(later)) > 3 and all(0 <= v < 8 for v in later)
+    widths = [t.gap_width for t in course.terrains]
+    assert widths[:8] == pytest.approx(GAPS.values)
+
+
+def test_always_failing_policy_goes_down_to_level_zero_and_stays():
+    wrapper = CurriculumWrapper(ScriptedCourse(), GAPS, 10.0, seed=0, level=5)
+    levels = run_episodes(wrapper, 0, 10)
+    assert levels[:6] == [5, 4, 3, 2, 1, 0]
+    assert set(levels[6:]) == {0}
+
+
+def test_level_rule():
+    rng = np.random.default_rng(0)
+    # Half the course covered counts as solved even without reaching the finish.
+    assert next_level(GAPS, 2, False, 2.5, 4.3, None, 10.0, rng) == 3
+    # Less than half of what the command would cover: demoted (1 m/s for 10 s -> < 5 m), unless promoted.
+    assert next_level(GAPS, 2, False, 1.0, 4.3, 1.0, 10.0, rng) == 1
+    # In between: stays. Without a command the configured speed is used (0.5 m/s -> 2.5 m).
+    assert next_level(GAPS, 2, False, 2.0, 4.3, 0.1, 10.0, rng) == 2
+    assert next_level(GAPS, 2, False, 2.0, 4.3, None, 10.0, rng) == 1
+    assert level_histogram([0, 0, 3, 7], 8) == [2, 0, 0, 1, 0, 0, 0, 1]
+
+
+@pytest.mark.parametrize("section, message", [
+    ({"parameter": "lava_depth", "low": 0, "high": 1}, "unknown curriculum parameter"),
+    ({"parameter": "gap_width"}, "needs values"),
+    ({"parameter": "gap_width", "values": [0.1]}, "at least 2"),
+    ({"parameter": "gap_width", "low": 0.1, "high": 0.3, "start_level_max": 12}, "start_level_max"),
+    ({"parameter": "gap_width", "low": 0.1, "high": 0.3, "speed": 3}, "unknown curriculum keys"),
+])
+def test_bad_curriculum_sections(section, message):
+    with pytest.raises(ValueError, match=message):
+        CurriculumConfig.from_dict(section)
+
+
+def test_impossible_level_fails_before_training():
+    cfg = CurriculumConfig(parameter="gap_width", values=(0.1, 1.5))
+    with pytest.raises(ValueError, match="gap_width"):
+        CurriculumWrapper(ScriptedCourse(), cfg, 10.0)
+
+
+def test_real_env_gets_the_level_terrain():
+    """In the A1 env a robot that stands still is demoted and the world is rebuilt with narrower gaps."""
+    env = gym.wrappers.TimeLimit(QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", terrain="gaps"), 30)
+    wrapper = CurriculumWrapper(env, GAPS, 0.3, seed=0, level=3)
+    _, info = wrapper.reset(seed=0)
+    assert info["terrain"]["gap_width"] == pytest.approx(0.20) and info["terrain_level"] == 3
+    stand = np.array([-1.0] * 4 + [-1.0] * 4)  # mu at its minimum, omega 0: no stepping
+    done = False
+    while not done:
+        _, _, terminated, truncated, info = wrapper.step(stand)
+        done = terminated or truncated
+    assert truncated and info["distance"] < 0.1
+    _, info = wrapper.reset()
+    assert info["terrain_level"] == 2 and info["terrain"]["gap_width"] == pytest.approx(0.15)
+    wrapper.close()
+
+
+def test_curriculum_yaml_round_trip(tmp_path):
+    from utils.callbacks import load_levels, save_levels
+
+    save_levels(tmp_path / "curriculum.yaml", [1, 2, 3], 4096)
+    assert yaml.safe_load((tmp_path / "curriculum.yaml").read_text()) == {"steps": 4096, "levels": [1, 2, 3]}
+    assert load_levels(tmp_path / "curriculum.yaml", 5) == [1, 2, 3, 1, 2]
+    assert load_levels(tmp_path / "missing.yaml", 2) is None
+
+
+@pytest.mark.slow
+def test_training_with_a_curriculum_logs_and_resumes_levels(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    cfg = {"env": {"motor_control_mode": "CPG", "task": "traverse", "terrain": "gaps", "max_episode_steps": 40},
+           "curriculum": {"parameter": "gap_width", "low": 0.05, "high": 0.30, "num_levels": 6},
+           "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
+           "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "run"
+
+    def train(*args):
+        proc = subprocess.run([sys.executable, "run_sb3.py", *map(str, args), "--no-progress"], cwd=root,
+                              capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr
+
+    train("--config", tmp_path / "c.yaml", "--timesteps", 256, "--out", out, "--seed", 2)
+    saved = yaml.safe_load((out / "curriculum.yaml").read_text())["levels"]
+    log = yaml.safe_load((out / "training_log.yaml").read_text())
+    assert sum(log[0]["curriculum_levels"]) == 2 and len(log[0]["curriculum_levels"]) == 6
+    assert log[0]["curriculum_levels"] == level_histogram(saved, 6)
+    assert list((out / "tb").rglob("events.out.tfevents.*"))
+    train("--resume", out, "--timesteps", 128)
+    # Each env's first episode after the resume runs at the level it had when training stopped.
+    for rank, level in enumerate(saved):
+        rows = (out / "monitor" / f"start1-env{rank}.monitor.csv").read_text().splitlines()
+        header = rows[1].split(",")
+        assert int(float(rows[2].split(",")[header.index("terrain_level")])) == level
