@@ -1,9 +1,11 @@
 """Run a hand-tuned Hopf-CPG gait on the simulated A1 and write metrics, logs, plots and video.
 
-CPG → foot targets → analytic IK → joint PD (plus Cartesian PD with --cartesian-pd),
-headless unless --gui. Example::
+CPG → foot targets → analytic IK → joint PD (plus Cartesian PD with --cartesian-pd), in the
+Gymnasium env's world (same robot, terrain builder, controller and fall test as a policy),
+headless unless --gui. Examples::
 
     python run_cpg.py --gait trot --duration 10 --seed 0 --out results/trot --video
+    python run_cpg.py --preset trot --terrain gaps --terrain-option gap_width=0.1
 """
 
 from __future__ import annotations
@@ -19,8 +21,11 @@ import numpy as np
 from cpg.gaits import GAIT_NAMES
 from cpg.hopf import MODELS
 from cpg.presets import PRESET_NAMES, get_preset
-from env.cpg_rollout import HeadingCorrection, RolloutConfig, rollout_metrics, run_cpg_rollout
+from cpg.heading import HeadingCorrection
+from env.terrain import TERRAIN_NAMES, TerrainConfig
 from utils import plots
+from utils.training import parse_key_values
+from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
 #: CLI flag -> CPGParams field, for overriding a preset.
 PARAM_FLAGS = {
@@ -56,7 +61,11 @@ def build_parser() -> argparse.ArgumentParser:
     heading.add_argument("--no-heading-correction", dest="heading", action="store_false",
                          help="run open-loop even if the preset corrects its heading")
     parser.add_argument("--model", choices=MODELS, help="oscillator model (default polar)")
-    parser.add_argument("--gui", action="store_true", help="open the PyBullet window")
+    parser.add_argument("--terrain", choices=TERRAIN_NAMES, default="flat", help="terrain (default flat)")
+    parser.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
+                        help="terrain config field, repeatable, e.g. gap_width=0.1 (a,b for a range)")
+    parser.add_argument("--gui", action="store_true",
+                        help="open the PyBullet window (camera follows the trunk, real time)")
     parser.add_argument("--video", action="store_true", help="record video.mp4 headless")
     group = parser.add_argument_group("CPG parameters (override the preset)")
     for flag, name in PARAM_FLAGS.items():
@@ -80,9 +89,13 @@ def resolve(args: argparse.Namespace, parser: argparse.ArgumentParser):
     except ValueError as err:
         parser.error(str(err))
     heading = preset.heading_correction if args.heading is None else args.heading
+    try:
+        terrain = TerrainConfig(name=args.terrain, **parse_key_values(args.terrain_option, "--terrain-option"))
+    except (ValueError, TypeError) as err:
+        parser.error(f"invalid terrain: {err}")
     config = RolloutConfig(
         duration_s=args.duration, seed=args.seed, cartesian_pd=args.cartesian_pd,
-        heading=HeadingCorrection(enabled=heading),
+        heading=HeadingCorrection(enabled=heading), terrain=terrain,
     )
     out = args.out if args.out is not None else Path("results") / name
     try:
@@ -137,7 +150,9 @@ def _summary(name: str, m: dict, out: Path) -> str:
         f"{name}: {m['forward_speed_m_s']:.3f} m/s, lateral drift {m['lateral_drift_ratio'] * 100:.1f} % of distance, "
         f"yaw drift {m['yaw_drift_rad']:.3f} rad, fell={m['fell']}, duty factors [{duty}] "
         f"(commanded {m['commanded_duty_factor']:.2f}), phase error max {m['phase_error_max_rad']:.2f} rad, "
-        f"CoT {m['cost_of_transport']:.2f}\nwrote {out}/metrics.json, log.npz, *.png"
+        f"CoT {m['cost_of_transport']:.2f}, distance {m['distance_m']:.2f} m on {m['terrain']}"
+        + (f" (reached the finish: {m['reached_finish']})" if m["terrain"] != "flat" else "")
+        + f"\nwrote {out}/metrics.json, log.npz, *.png"
         + (", video.mp4" if (out / "video.mp4").exists() else "")
     )
 

@@ -19,9 +19,14 @@ from pathlib import Path
 
 import yaml
 
+from env.actions import MotorControlMode
+from env.observations import OBSERVATION_PRESETS
+from env.tasks import TASK_NAMES
+from env.terrain import TERRAIN_NAMES
 from utils.training import (
     ALGOS,
     RunFolderError,
+    algorithm_class,
     check_run_folder,
     curriculum_config,
     deep_merge,
@@ -31,20 +36,19 @@ from utils.training import (
     parse_key_values,
 )
 
-MODES = ("PD", "CARTESIAN_PD", "CPG")
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--algo", choices=ALGOS, help="default ppo (a resumed run keeps its own)")
-    p.add_argument("--mode", type=str.upper, choices=MODES, help="motor control mode")
-    p.add_argument("--task", help="forward | velocity | traverse")
-    p.add_argument("--terrain", help="flat | gaps | stairs | slopes | random")
+    p.add_argument("--mode", type=str.upper, choices=[m.value for m in MotorControlMode], help="motor control mode")
+    p.add_argument("--task", choices=TASK_NAMES)
+    p.add_argument("--terrain", choices=TERRAIN_NAMES)
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain config field, e.g. gap_width=0.2 or gap_width=0.1,0.3 for a range")
     p.add_argument("--task-option", action="append", default=[], metavar="KEY=VALUE",
                    help="task config field, e.g. command_ramp_s=1.0 (also when resuming)")
-    p.add_argument("--observation", help="default | heightmap")
+    p.add_argument("--observation", choices=OBSERVATION_PRESETS)
     p.add_argument("--command", type=float, nargs="+", metavar="V",
                    help="velocity task: commanded speed (m/s), one value or LOW HIGH")
     p.add_argument("--timesteps", type=int, help="env steps to train (more steps when resuming)")
@@ -163,11 +167,10 @@ def main(argv=None) -> int:
     config, run, resuming = resolve(args, parser)
 
     import torch
-    from stable_baselines3 import PPO, SAC
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-    from utils.callbacks import CurriculumLog, ProgressBar, SaveVecNormalize, load_levels, restore_eval_history
+    from utils.callbacks import CurriculumLog, PeriodicEvaluation, ProgressBar, load_levels
 
     t = config["training"]
     torch.set_num_threads(int(t.get("torch_threads", 1)))
@@ -186,8 +189,8 @@ def main(argv=None) -> int:
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=prefix, curriculum=True,
                                 curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
-    eval_venv = DummyVecEnv([make_env_fn(config, 0, seed + 10_000 + starts, None)])
-    algo_cls = {"ppo": PPO, "sac": SAC}[config["algo"]]
+    eval_env = make_env_fn(config, 0, seed + 10_000, None)()
+    algo_cls = algorithm_class(config["algo"])
     norm = config.get("normalize", {})
     if resuming:
         venv = VecNormalize.load(str(run / "vecnormalize.pkl"), venv)
@@ -204,15 +207,13 @@ def main(argv=None) -> int:
         policy = hp.pop("policy", "MlpPolicy")
         model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
                          tensorboard_log=str(run / "tb"), **hp)
-    eval_venv = VecNormalize(eval_venv, training=False, norm_reward=False, norm_obs=norm.get("norm_obs", True))
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
-    evaluation = EvalCallback(eval_venv, callback_on_new_best=SaveVecNormalize(run / "best" / "vecnormalize.pkl"),
-                              n_eval_episodes=int(t["eval_episodes"]), eval_freq=max(1, int(t["eval_freq"]) // n_envs),
-                              log_path=str(run / "eval"), best_model_save_path=str(run / "best"), deterministic=True,
-                              verbose=0)
+    # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
+    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
+                                    seed + 10_000, metric=t.get("eval_metric", "return"))
     if resuming:
-        restore_eval_history(evaluation, run / "eval")
+        evaluation.restore()
     callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
                  evaluation]
     curriculum_log = None
@@ -242,7 +243,7 @@ def main(argv=None) -> int:
         model.save(str(run / "model.zip"))
         venv.save(str(run / "vecnormalize.pkl"))
         venv.close()
-        eval_venv.close()
+        eval_env.close()
     elapsed = time.time() - started
     trained = model.num_timesteps - steps_before
     print(f"{status}: {trained} steps in {elapsed / 60:.1f} min ({trained / max(elapsed, 1e-9):.0f} steps/s), "

@@ -25,7 +25,7 @@ from utils.training import default_config, env_kwargs, load_yaml
 
 def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 1000) -> tuple[float, bool]:
     env.reset(seed=seed)
-    x0 = env._state.base_position[0]
+    x0 = env.state.base_position[0]
     for k in range(steps):
         _, _, terminated, _, info = env.step(action)
         if terminated:

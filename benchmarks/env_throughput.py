@@ -74,19 +74,11 @@ def env_rate(env: QuadrupedGymEnv, actions: np.ndarray, reset_every: int) -> flo
 def record_targets(env: QuadrupedGymEnv, actions: np.ndarray, reset_every: int) -> list:
     """The joint targets the env sends to its PD in every substep (an unmeasured pass)."""
     targets = []
-    mapper = env._mapper
-    original = mapper.joint_targets
-
-    def recording(action):
-        rows, feet = original(action)
-        targets.append([list(r) for r in rows])
-        return rows, feet
-
-    mapper.joint_targets = recording
-    try:
-        env_rate(env, actions, reset_every)
-    finally:
-        del mapper.joint_targets
+    for i, action in enumerate(actions):
+        if i % reset_every == 0:
+            env.reset(seed=i)
+        env.step(action)
+        targets.append([list(r) for r in env.targets.joint_rows])
     return targets
 
 

@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from cpg.presets import PRESET_NAMES, get_preset
-from env.cpg_rollout import HeadingCorrection, RolloutConfig, rollout_metrics, run_cpg_rollout
+from cpg.heading import HeadingCorrection
+from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
 
 def evaluate(job):

@@ -37,3 +37,4 @@ training:
   timesteps: 6000000
   eval_freq: 100000
   eval_episodes: 8
+  eval_metric: success

@@ -30,6 +30,7 @@ training:
   checkpoint_freq: 100000        # env steps between checkpoints (model + VecNormalize)
   eval_freq: 50000               # env steps between evaluations on a separate env
   eval_episodes: 4
+  eval_metric: return            # best/ keeps the best evaluation by: return | success
 normalize:
   norm_obs: true
   norm_reward: true

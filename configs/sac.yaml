@@ -23,6 +23,7 @@ training:
   checkpoint_freq: 50000
   eval_freq: 25000
   eval_episodes: 4
+  eval_metric: return            # best/ keeps the best evaluation by: return | success
 normalize:
   norm_obs: true
   norm_reward: false

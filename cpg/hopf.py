@@ -155,21 +155,28 @@ class HopfNetwork:
         self._omega = None
         self._dr, self._dtheta = self._derivatives(self._r, self._theta)
 
-    def advance(self, times_s: np.ndarray, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """r and θ at the given times (s, shape (n, 1)) ahead with per-leg μ and ω held
-        constant; the state moves to the last time.
+    def advance(self, times_s: np.ndarray, mu: np.ndarray | None = None,
+                omega: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """r and θ at the given times (s, shape (n, 1)) ahead, the state moving to the last time.
 
-        r² is logistic and, with the coupling term evaluated at the current state and
-        held over the interval (operator splitting at the caller's rate, e.g. the 10 ms
-        control step), θ is linear in time, so n physics steps cost one vectorised call.
-        Without coupling this is exact. For trusted inputs (the env validates its actions).
+        The one integrator of the polar model. ``mu`` and ``omega`` per leg are held over
+        the interval (the CPG-RL action); ``None`` keeps the network's own μ and takes
+        ω_swing or ω_stance by each leg's current phase. r² is logistic (exact) and,
+        with the frequency and the coupling term evaluated at the current state and held
+        (operator splitting at the caller's rate, e.g. the 10 ms control step), θ is
+        linear in time, so n physics steps cost one vectorised call. One 1 ms step is
+        explicit Euler on θ; without coupling and with a given ω it is exact at any length.
+        For trusted inputs (the env validates its actions).
         """
-        omega_eff = omega + self._phase_coupling(self._r, self._theta)
+        mu = self._mu if mu is None else mu
+        if omega is not None:
+            self._omega = omega
+        omega_eff = self._frequencies(self._theta) + self._phase_coupling(self._r, self._theta)
         r = logistic_amplitude(self._r, mu, self.params.alpha, times_s)
         theta = np.remainder(self._theta + omega_eff * times_s, 2 * np.pi)
-        self._r, self._theta, self._mu, self._omega = r[-1], theta[-1], mu, omega
+        self._r, self._theta, self._mu = r[-1], theta[-1], mu
         self._dr = self.params.alpha * (mu - self._r * self._r) * self._r
-        self._dtheta = omega + self._phase_coupling(self._r, self._theta)
+        self._dtheta = self._frequencies(self._theta) + self._phase_coupling(self._r, self._theta)
         return r, theta
 
     @property
@@ -220,18 +227,13 @@ class HopfNetwork:
             self._omega = omega.copy()
 
     def step(self, mu=None, omega=None) -> None:
-        """Advance the network by one ``dt_s``."""
+        """Advance the network by one ``dt_s`` (polar: :meth:`advance`, the same integrator the env uses)."""
         self._set_inputs(mu, omega)
         if self.params.model == "polar":
-            self._step_polar(self.params.dt_s)
-        else:
-            self._step_cartesian(self.params.dt_s)
+            self.advance(np.array([[self.params.dt_s]]))
+            return
+        self._step_cartesian(self.params.dt_s)
         self._dr, self._dtheta = self._derivatives(self._r, self._theta)
-
-    def _step_polar(self, dt: float) -> None:
-        _, dtheta = self._derivatives(self._r, self._theta)
-        self._r = logistic_amplitude(self._r, self._mu, self.params.alpha, dt)
-        self._theta = (self._theta + dtheta * dt) % (2 * np.pi)
 
     def _step_cartesian(self, dt: float) -> None:
         # The rotation ω J z is applied exactly (a rotation by ω dt); explicit Euler on a

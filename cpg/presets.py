@@ -2,7 +2,7 @@
 
 Each gait's name is also its default preset; ``trot-fast`` and ``trot-slow`` are
 extra trots. ``heading_correction=True`` marks presets that are *not* open-loop:
-they steer back to the start line with :class:`env.cpg_rollout.HeadingCorrection`
+they steer back to the start line with :class:`cpg.heading.HeadingCorrection`
 (stride-length differences between the left and right legs, from the measured yaw
 and lateral offset). Open-loop, those gaits drift sideways by up to 13 % of the
 distance walked (pace, trot) because small left/right asymmetries of the contacts

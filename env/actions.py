@@ -18,6 +18,11 @@
   stride centre a · that (m, DeepTransition's foot-placement channel), so a policy can
   choose where a foot lands; ``cpg_clearance_range_m`` adds a per-leg swing height
   g_c mapped onto that range (m), so a policy can lift a foot over a riser.
+  ``cpg_action="stride_scale"`` replaces μ and ω by 4 per-leg stride scales s = 1 + a
+  ∈ [0, 2] on d_step: the oscillators run the gait's own μ, ω_swing and ω_stance and
+  start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
+  ramp and heading correction setting s). ``cpg_cartesian_pd`` adds Cartesian PD on the
+  CPG's foot targets to the joint PD on their IK.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -29,8 +34,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from cpg.gaits import gait_phases
-from cpg.hopf import CPGParams, HopfNetwork, foot_targets
+from cpg.hopf import CPGParams
+from cpg.planner import CPGPlanner
 from env import a1, kinematics
 
 
@@ -51,6 +56,8 @@ class MotorControlMode(str, enum.Enum):
             ) from None
 
 
+CPG_ACTIONS = ("modulate", "stride_scale")
+
 DEFAULT_CPG = CPGParams(gait="trot", coupling_strength=0.0, d_step_m=0.06, h_m=0.26, g_c_m=0.07, g_p_m=0.01)
 """CPG-mode oscillators and foot trajectory: uncoupled, as in CPG-RL (CPGParams is frozen)."""
 
@@ -62,6 +69,11 @@ class ActionConfig:
     cpg: the CPG-mode oscillator and foot-trajectory parameters (a ``CPGParams`` or a dict
         of its fields overriding these defaults, e.g. ``{"coupling_strength": 4.0}``).
     initial_phase_noise_rad: CPG phases start on the trot table ± this, uniform per leg (rad).
+    cpg_foot_x_offset_m / cpg_clearance_range_m: optional per-leg foot-placement (± m) and
+        swing-height (m range) channels (module docstring).
+    cpg_action: ``modulate`` (μ and ω per leg, CPG-RL) or ``stride_scale`` (the gait's own
+        frequencies, per-leg stride scales; the hand-tuned gaits).
+    cpg_cartesian_pd: CPG mode adds Cartesian PD on the foot targets to the joint PD.
     cpg_start_pose: CPG mode: episodes start in the pose the oscillators command at t = 0
         (IK of their foot targets, trunk lowered until the lowest foot touches the ground)
         instead of the nominal stance, so the first control step does not jerk the legs.
@@ -76,6 +88,8 @@ class ActionConfig:
     cpg_start_pose: bool = False
     cpg_foot_x_offset_m: float = 0.0
     cpg_clearance_range_m: tuple[float, float] | None = None
+    cpg_action: str = "modulate"
+    cpg_cartesian_pd: bool = False
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -96,6 +110,8 @@ class ActionConfig:
         lo, hi = self.omega_range_rad_s
         if not (0 <= lo <= hi):
             raise ValueError(f"omega_range_rad_s must satisfy 0 <= low <= high, got {self.omega_range_rad_s}")
+        if self.cpg_action not in CPG_ACTIONS:
+            raise ValueError(f"unknown cpg_action {self.cpg_action!r}; known: {', '.join(CPG_ACTIONS)}")
         if not (np.isfinite(self.cpg_foot_x_offset_m) and 0 <= self.cpg_foot_x_offset_m <= 0.15):
             raise ValueError(f"cpg_foot_x_offset_m must lie in [0, 0.15] m, got {self.cpg_foot_x_offset_m}")
         if self.cpg_clearance_range_m is not None:
@@ -109,7 +125,7 @@ class ActionConfig:
         """Names of the CPG action groups of 4 (one per leg), in action order."""
         extra = ("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0) + ("clearance",) * (
             self.cpg_clearance_range_m is not None)
-        return ("mu", "omega") + extra
+        return (("mu", "omega") if self.cpg_action == "modulate" else ("stride_scale",)) + extra
 
     def action_size(self, mode: "MotorControlMode") -> int:
         return 4 * len(self.cpg_channels()) if mode is MotorControlMode.CPG else ACTION_SIZES[mode]
@@ -129,8 +145,22 @@ def _group(channels: tuple[str, ...], name: str) -> slice | None:
     return slice(4 * k, 4 * k + 4)
 
 
+@dataclass(frozen=True)
+class Targets:
+    """What the controller tracks over one control step.
+
+    joint_rows: per-substep joint targets, ``substeps`` rows of 12 floats (rad).
+    feet: per-substep foot targets (m) in the leg frames, (substeps, 4, 3), or None (joint PD mode).
+    cartesian_pd: add Cartesian PD on ``feet`` to the joint PD.
+    """
+
+    joint_rows: list
+    feet: np.ndarray | None = None
+    cartesian_pd: bool = False
+
+
 class ActionMapper:
-    """Turns actions into per-substep joint (and foot) targets for one control step."""
+    """Turns actions into the :class:`Targets` of one control step."""
 
     def __init__(self, mode: MotorControlMode, config: ActionConfig, substeps: int, dt: float):
         self.mode = mode
@@ -138,21 +168,28 @@ class ActionMapper:
         self.substeps = substeps
         self.dt = dt
         self.size = config.action_size(mode)
-        self.network = HopfNetwork(config.cpg) if mode is MotorControlMode.CPG else None
+        self.planner = CPGPlanner(config.cpg, substeps, dt) if mode is MotorControlMode.CPG else None
         self._joint_range = np.tile(np.asarray(config.joint_range_rad), 4)
         self._foot_box = np.asarray(config.foot_box_m)
         self._sides = np.tile(a1.LEG_SIDE_SIGN, substeps)
-        self._substep_times = np.arange(1, substeps + 1)[:, None] * dt
         # a in [−1, 1] maps linearly onto [low, high]: value = offset + a · gain.
         (mu_lo, mu_hi), (om_lo, om_hi) = config.mu_range, config.omega_range_rad_s
         self._mu_offset, self._mu_gain = 0.5 * (mu_lo + mu_hi), 0.5 * (mu_hi - mu_lo)
         self._omega_offset, self._omega_gain = 0.5 * (om_lo + om_hi), 0.5 * (om_hi - om_lo)
         channels = config.cpg_channels()
+        self._mu_slice, self._omega_slice = _group(channels, "mu"), _group(channels, "omega")
+        self._stride_slice = _group(channels, "stride_scale")
         self._x_slice = _group(channels, "foot_x_offset")
         self._clearance_slice = _group(channels, "clearance")
         if config.cpg_clearance_range_m is not None:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
+        self._planar = config.cpg.y_offset_m == 0.0
+
+    @property
+    def network(self):
+        """The CPG mode's Hopf network (None in the other modes)."""
+        return None if self.planner is None else self.planner.network
 
     def validate(self, action) -> np.ndarray:
         """The action as a float array, or ``ValueError`` for a wrong shape, NaN/inf or out of [−1, 1]."""
@@ -168,61 +205,48 @@ class ActionMapper:
 
     def reset(self, rng: np.random.Generator | None) -> None:
         """CPG mode: phases start on the configured gait's table (± ``initial_phase_noise_rad``
-        uniform per leg), amplitude √μ_min."""
-        if self.network is not None:
-            theta = (-2 * np.pi * gait_phases(self.config.cpg.gait)) % (2 * np.pi)
-            noise = self.config.initial_phase_noise_rad
-            if rng is not None and noise > 0:
-                theta = theta + rng.uniform(-noise, noise, 4)
-            self.network.reset(theta=theta, r=np.ones(4) * np.sqrt(self.config.mu_range[0]))
+        uniform per leg); amplitude √μ_min (``modulate``) or 0.1 (``stride_scale``)."""
+        if self.planner is not None:
+            amplitude = np.sqrt(self.config.mu_range[0]) if self._stride_slice is None else None
+            self.planner.reset(rng, self.config.initial_phase_noise_rad, amplitude)
 
     def start_pose(self) -> tuple[np.ndarray, float] | None:
         """With ``cpg_start_pose`` (CPG mode, after :meth:`reset`): the joint angles (12,) the
         oscillators command now, and how much lower (m) the trunk must start than in the
         nominal stance for the lowest foot to touch the ground; otherwise None."""
-        if self.network is None or not self.config.cpg_start_pose:
+        if self.planner is None or not self.config.cpg_start_pose:
             return None
-        net = self.network
-        feet = foot_targets(net.r, net.theta, self.config.cpg)
-        q = kinematics.inverse_kinematics(feet, kinematics.LEGS, clamp=True).reshape(12)
+        q = kinematics.inverse_kinematics(self.planner.current_feet(), kinematics.LEGS, clamp=True).reshape(12)
         feet_base = kinematics.forward_kinematics(q.reshape(4, 3), kinematics.LEGS)
         lowering = float(feet_base[:, 2].min() - NOMINAL_FEET_M[:, 2].min())
         return q, lowering
 
-    def joint_targets(self, action: np.ndarray) -> tuple[list, np.ndarray | None]:
-        """Per-substep joint targets (a list of ``substeps`` rows of 12 floats) and, for
-        Cartesian PD, the (4, 3) foot targets."""
+    def targets(self, action: np.ndarray) -> Targets:
+        """The targets of one control step for a validated action."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
-            return [q.tolist()] * self.substeps, None
+            return Targets([q.tolist()] * self.substeps)
         if self.mode is MotorControlMode.CARTESIAN_PD:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics(p, kinematics.LEGS, clamp=True).reshape(12)
-            return [q.tolist()] * self.substeps, p
-        return self._cpg_targets(action).tolist(), None
-
-    def _cpg_targets(self, action: np.ndarray) -> np.ndarray:
-        mu = self._mu_offset + action[:4] * self._mu_gain
-        omega = self._omega_offset + action[4:8] * self._omega_gain
-        r, theta = self.integrate_cpg(mu, omega)
-        cpg = self.config.cpg
-        x_shift = 0.0 if self._x_slice is None else action[self._x_slice] * self.config.cpg_foot_x_offset_m
-        clearance = cpg.g_c_m if self._clearance_slice is None else (
-            self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
-        if cpg.y_offset_m == 0.0:
+            return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
+        feet = self._cpg_feet(action)
+        if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
-            sin_t = np.sin(theta)
-            x = -cpg.d_step_m * r * np.cos(theta) + (cpg.x_offset_m + x_shift)
-            z = -cpg.h_m + np.where(sin_t > 0, clearance, cpg.g_p_m) * sin_t
-            return kinematics.sagittal_inverse_kinematics(x, z).reshape(self.substeps, 12)
-        feet = foot_targets(r, theta, cpg, x_shift=x_shift, clearance_m=clearance)
-        q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
-        return q.reshape(self.substeps, 12)
+            q = kinematics.sagittal_inverse_kinematics(feet[..., 0], feet[..., 2])
+        else:
+            q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
+        return Targets(q.reshape(self.substeps, 12).tolist(), feet, self.config.cpg_cartesian_pd)
 
-    def integrate_cpg(self, mu: np.ndarray, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """r and θ at each of the next ``substeps`` physics steps, (substeps, 4) each.
-
-        r has a closed form and θ is linear within a control step (the coupling term,
-        if any, is held over it), so all substeps are computed in one vectorised call.
-        """
-        return self.network.advance(self._substep_times, mu, omega)
+    def _cpg_feet(self, action: np.ndarray) -> np.ndarray:
+        mu = omega = None
+        step_scale = 1.0
+        if self._stride_slice is None:
+            mu = self._mu_offset + action[self._mu_slice] * self._mu_gain
+            omega = self._omega_offset + action[self._omega_slice] * self._omega_gain
+        else:
+            step_scale = 1.0 + action[self._stride_slice]
+        x_shift = 0.0 if self._x_slice is None else action[self._x_slice] * self.config.cpg_foot_x_offset_m
+        clearance = None if self._clearance_slice is None else (
+            self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
+        return self.planner.plan(mu, omega, step_scale, x_shift, clearance)

@@ -9,11 +9,16 @@ Arrays are (12,) joint vectors or (4, 3) per-leg foot vectors in the leg frames.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from env import kinematics
-from env.a1 import LEG_SIDE_SIGN, TORQUE_LIMIT_NM, CartesianPDGains, JointPDGains
+from env.a1 import CALF_LENGTH_M, HIP_TO_THIGH_M, LEG_SIDE_SIGN, THIGH_LENGTH_M, TORQUE_LIMIT_NM, CartesianPDGains, JointPDGains
 from env.a1 import checked_array as _array
+
+_L2, _L3 = THIGH_LENGTH_M, CALF_LENGTH_M
+_SIDE_L1 = tuple(float(s) * HIP_TO_THIGH_M for s in LEG_SIDE_SIGN)
 
 
 def joint_pd(q, dq, q_des, gains: JointPDGains, dq_des=None) -> np.ndarray:
@@ -77,3 +82,44 @@ def joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, joint_gains: JointPDG
     force = np.asarray(cartesian_gains.kp_n_per_m) * (p_des - foot) - np.asarray(cartesian_gains.kd_n_s_per_m) * v
     tau_c = np.einsum("lji,lj->li", jac, force).reshape(12)
     return joint_gains.kp_nm_per_rad * (q_des - q) - joint_gains.kd_nm_s_per_rad * dq + tau_c
+
+
+def joint_plus_cartesian_pd_floats(q, dq, q_des, p_des, kp_joint: float, kd_joint: float, kp_cart, kd_cart) -> list:
+    """Joint PD on ``q_des`` plus Cartesian PD on ``p_des`` (zero desired velocities), unclipped.
+
+    The hot loop of Cartesian PD at every 1 ms step: FK and the 3×3 leg Jacobian are short
+    closed forms that plain Python on floats evaluates faster than numpy for one leg.
+    ``q``, ``dq``, ``q_des``: 12 floats; ``p_des``: 4 rows of (x, y, z) in the leg frames;
+    ``kp_cart``/``kd_cart``: per-axis gains (3 floats each). Returns 12 torques (N·m).
+    """
+    sin, cos = math.sin, math.cos
+    kpx, kpy, kpz = kp_cart
+    kdx, kdy, kdz = kd_cart
+    tau = []
+    for leg in range(4):
+        i = 3 * leg
+        q0, q1, q2 = q[i], q[i + 1], q[i + 2]
+        d0, d1, d2 = dq[i], dq[i + 1], dq[i + 2]
+        s0, c0 = sin(q0), cos(q0)
+        s1, c1 = sin(q1), cos(q1)
+        s12, c12 = sin(q1 + q2), cos(q1 + q2)
+        y_thigh = _SIDE_L1[leg]
+        z_thigh = -_L2 * c1 - _L3 * c12
+        x = -_L2 * s1 - _L3 * s12
+        y = c0 * y_thigh - s0 * z_thigh
+        z = s0 * y_thigh + c0 * z_thigh
+        dz1, dz2 = -x, _L3 * s12
+        j01, j02 = z_thigh, -_L3 * c12
+        j10, j11, j12 = -s0 * y_thigh - c0 * z_thigh, -s0 * dz1, -s0 * dz2
+        j20, j21, j22 = y, c0 * dz1, c0 * dz2
+        vx = j01 * d1 + j02 * d2
+        vy = j10 * d0 + j11 * d1 + j12 * d2
+        vz = j20 * d0 + j21 * d1 + j22 * d2
+        px, py, pz = p_des[leg]
+        fx = kpx * (px - x) - kdx * vx
+        fy = kpy * (py - y) - kdy * vy
+        fz = kpz * (pz - z) - kdz * vz
+        tau.append(kp_joint * (q_des[i] - q0) - kd_joint * d0 + j10 * fy + j20 * fz)
+        tau.append(kp_joint * (q_des[i + 1] - q1) - kd_joint * d1 + j01 * fx + j11 * fy + j21 * fz)
+        tau.append(kp_joint * (q_des[i + 2] - q2) - kd_joint * d2 + j02 * fx + j12 * fy + j22 * fz)
+    return tau

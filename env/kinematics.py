@@ -28,6 +28,9 @@ from env.a1 import (
 #: Leg indices FR, FL, RR, RL for batched calls over the four legs.
 LEGS = np.arange(4)
 
+#: Rows of the four feet in :func:`link_centres_of_mass` (trunk first, then hip, thigh, calf, foot per leg).
+FOOT_COM_ROWS = [4, 8, 12, 16]
+
 _L1, _L2, _L3 = HIP_TO_THIGH_M, THIGH_LENGTH_M, CALF_LENGTH_M
 _EQUAL_LINKS = _L2 == _L3
 

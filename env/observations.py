@@ -11,6 +11,10 @@ forward speed (1, m/s).
 trunk's yaw-aligned frame: x from ``grid_x_m`` (ahead and behind), y from ``grid_y_m``,
 measured with one batched PyBullet ray cast per control step.
 
+:func:`build_layout` declares this order once, as a table of named groups (size,
+bounds, noise scale): it builds both the vector and the ``Box``, and
+``env.unwrapped.observation_layout.slices`` maps each group to its slice.
+
 Values are clipped to the bounds after noise (the bounds are physical: joint limits
 with margin, motor speed limits with margin); a test checks raw observations of
 random rollouts stay inside them.
@@ -34,10 +38,15 @@ class ObservationConfig:
     noise_std: standard deviation of Gaussian noise added to every entry, scaled per
         group by its typical magnitude (0 = off).
     grid_x_m / grid_y_m: heightmap sample coordinates (m) in the yaw-aligned trunk frame.
+    heightmap_clip_m: heights relative to the trunk are clipped to ± this (m; a gap's pit is 1 m deep).
+    linear_velocity_limit_m_s / angular_velocity_limit_rad_s: bounds of the base velocities.
     """
 
     preset: str = "default"
     noise_std: float = 0.0
+    heightmap_clip_m: float = 3.0
+    linear_velocity_limit_m_s: float = 10.0
+    angular_velocity_limit_rad_s: float = 40.0
     grid_x_m: tuple[float, ...] = (-0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9)
     grid_y_m: tuple[float, ...] = (-0.2, -0.1, 0.0, 0.1, 0.2)
 
@@ -54,34 +63,92 @@ class ObservationConfig:
         return np.stack([gx.ravel(), gy.ravel()], axis=1)
 
 
-def observation_bounds(config: ObservationConfig, action_size: int, cpg: bool, command: bool,
-                       mu_max: float = 4.0, omega_max: float = 40.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(low, high, noise scale) of the observation vector."""
+@dataclass(frozen=True)
+class ObservationGroup:
+    """One named block of the observation vector: its bounds and noise scale per entry."""
+
+    name: str
+    low: np.ndarray
+    high: np.ndarray
+    noise_scale: float = 0.0
+
+    @property
+    def size(self) -> int:
+        return len(self.low)
+
+
+def _group(name: str, size: int, bound, noise: float = 0.0, low=None) -> ObservationGroup:
+    high = np.broadcast_to(np.asarray(bound, dtype=float), (size,)).copy()
+    low = -high if low is None else np.broadcast_to(np.asarray(low, dtype=float), (size,)).copy()
+    return ObservationGroup(name, low, high, noise)
+
+
+class ObservationLayout:
+    """The ordered table of observation groups: it builds the vector and the bounds of its ``Box``.
+
+    ``slices`` maps each group name to its ``slice`` in the observation, so no caller
+    hard-codes a position.
+    """
+
+    def __init__(self, groups: list[ObservationGroup]):
+        self.groups = tuple(groups)
+        self.slices: dict[str, slice] = {}
+        start = 0
+        for g in self.groups:
+            self.slices[g.name] = slice(start, start + g.size)
+            start += g.size
+        self.size = start
+        self.low = np.concatenate([g.low for g in self.groups])
+        self.high = np.concatenate([g.high for g in self.groups])
+        self.noise_scale = np.concatenate([np.full(g.size, g.noise_scale) for g in self.groups])
+        self.names = tuple(g.name for g in self.groups)
+
+    def build(self, values: dict) -> np.ndarray:
+        """The observation vector from a value per group name (in layout order)."""
+        return np.concatenate([np.asarray(values[name], dtype=float).reshape(-1) for name in self.names])
+
+
+def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_limit_m_s: float | None = None
+                 ) -> ObservationLayout:
+    """The layout for an observation config, an action size, the CPG mode's bounds (a
+    :class:`CPGBounds`, None outside CPG mode) and, for the velocity task, the command limit."""
     lower, upper = a1.limits_for_all_joints()
-    parts = [
-        (lower - 0.2, upper + 0.2, 0.01),
-        (np.full(12, -3 * a1.VELOCITY_LIMIT_RAD_S), np.full(12, 3 * a1.VELOCITY_LIMIT_RAD_S), 0.2),
-        (np.full(3, -np.pi), np.full(3, np.pi), 0.01),
-        (np.full(3, -10.0), np.full(3, 10.0), 0.05),
-        (np.full(3, -40.0), np.full(3, 40.0), 0.05),
-        (np.zeros(4), np.ones(4), 0.0),
-        (np.full(action_size, -1.0), np.full(action_size, 1.0), 0.0),
+    groups = [
+        ObservationGroup("joint_position", lower - 0.2, upper + 0.2, 0.01),
+        _group("joint_velocity", 12, 3 * a1.VELOCITY_LIMIT_RAD_S, 0.2),
+        _group("base_rpy", 3, np.pi, 0.01),
+        _group("base_linear_velocity", 3, config.linear_velocity_limit_m_s, 0.05),
+        _group("base_angular_velocity", 3, config.angular_velocity_limit_rad_s, 0.05),
+        _group("foot_contact", 4, 1.0, low=0.0),
+        _group("previous_action", action_size, 1.0),
     ]
-    if cpg:
-        r_max = np.sqrt(mu_max) * 1.5 + 0.5
-        dr_max = 50.0 * (mu_max + r_max**2) * r_max
-        parts += [
-            (np.zeros(4), np.full(4, r_max), 0.0),
-            (np.zeros(4), np.full(4, 2 * np.pi), 0.0),
-            (np.full(4, -dr_max), np.full(4, dr_max), 0.0),
-            (np.full(4, -omega_max - 50.0), np.full(4, omega_max + 50.0), 0.0),
+    if cpg is not None:
+        groups += [
+            _group("cpg_r", 4, cpg.r_max, low=0.0),
+            _group("cpg_theta", 4, 2 * np.pi, low=0.0),
+            _group("cpg_dr", 4, cpg.dr_max),
+            _group("cpg_dtheta", 4, cpg.dtheta_max),
         ]
-    if command:
-        parts.append((np.full(1, -5.0), np.full(1, 5.0), 0.0))
+    if command_limit_m_s is not None:
+        groups.append(_group("command", 1, command_limit_m_s))
     if config.preset == "heightmap":
-        n = len(config.grid_points)
-        parts.append((np.full(n, -3.0), np.full(n, 3.0), 0.01))
-    low = np.concatenate([p[0] for p in parts]).astype(np.float32)
-    high = np.concatenate([p[1] for p in parts]).astype(np.float32)
-    scale = np.concatenate([np.full(len(p[0]), p[2]) for p in parts])
-    return low, high, scale
+        groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
+    return ObservationLayout(groups)
+
+
+@dataclass(frozen=True)
+class CPGBounds:
+    """Bounds of the oscillator states from the CPG's configuration.
+
+    r never exceeds max(r₀, √μ_max) (r² is logistic); the margins cover the start state.
+    |ṙ| = α|μ − r²|r ≤ α (μ_max + r_max²) r_max; |θ̇| ≤ ω_max + Σ_j w r_max (three coupled neighbours).
+    """
+
+    r_max: float
+    dr_max: float
+    dtheta_max: float
+
+    @classmethod
+    def from_ranges(cls, alpha: float, mu_max: float, omega_max_rad_s: float, coupling_strength: float):
+        r_max = np.sqrt(mu_max) * 1.5 + 0.5
+        return cls(r_max, alpha * (mu_max + r_max**2) * r_max, omega_max_rad_s + 3 * coupling_strength * r_max + 1.0)

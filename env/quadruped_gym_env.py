@@ -24,11 +24,12 @@ import gymnasium as gym
 import numpy as np
 import pybullet as pb
 
-from env import a1, control
-from env.actions import ActionConfig, ActionMapper, MotorControlMode
-from env.observations import ObservationConfig, observation_bounds
-from env.robot import Quadruped
-from env.tasks import StepInfo, TaskConfig, compute_reward
+from env import a1
+from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
+from env.camera import LiveView, capture_frame
+from env.observations import CPGBounds, ObservationConfig, build_layout
+from env.robot import Quadruped, RobotState
+from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
 
 
@@ -156,27 +157,36 @@ class QuadrupedGymEnv(gym.Env):
         self._exact_reset = bool(exact_reset)
         self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.config.control_dt))}
         cfg = self.config
-        self._mode = cfg.motor_control_mode
-        self._weights = cfg.task.resolved_weights()
         self._client = pb.connect(pb.GUI if render_mode == "human" else pb.DIRECT)
+        self._live_view = LiveView(self._client) if render_mode == "human" else None
         self.robot: Quadruped | None = None
-        self._mapper = ActionMapper(self._mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
+        self._mapper = ActionMapper(cfg.motor_control_mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
+        self._task = Task(cfg.task)
         self._use_command = cfg.task.name == "velocity"
-        low, high, self._noise_scale = observation_bounds(
-            cfg.observation, self._mapper.size, self._mode is MotorControlMode.CPG, self._use_command,
-            mu_max=cfg.action.mu_range[1], omega_max=cfg.action.omega_range_rad_s[1],
-        )
-        self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
+        self._layout = build_layout(cfg.observation, self._mapper.size, self._cpg_bounds(),
+                                    cfg.task.command_limit_m_s if self._use_command else None)
+        self.observation_space = gym.spaces.Box(self._layout.low.astype(np.float32),
+                                                self._layout.high.astype(np.float32), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(self._mapper.size,), dtype=np.float32)
-        self._obs_low, self._obs_high = low.astype(np.float64), high.astype(np.float64)
         self._terrain: BuiltTerrain | None = None
         self._layout_seed = 0
         self._payload = None
         self._motor_strength = 1.0
         self._command = cfg.task.command_range()[0]
-        self._needs_foot_velocity = "foot_slip" in self._weights
+        self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
-        self.raw_observation = np.zeros(len(low))
+        self._targets: Targets | None = None
+        self._randomization: dict = {}
+        self.raw_observation = np.zeros(self._layout.size)
+
+    def _cpg_bounds(self) -> CPGBounds | None:
+        cfg = self.config.action
+        if self.config.motor_control_mode is not MotorControlMode.CPG:
+            return None
+        modulated = cfg.cpg_action == "modulate"
+        mu_max = cfg.mu_range[1] if modulated else cfg.cpg.mu
+        omega_max = cfg.omega_range_rad_s[1] if modulated else max(cfg.cpg.omega_swing_rad_s, cfg.cpg.omega_stance_rad_s)
+        return CPGBounds.from_ranges(cfg.cpg.alpha, mu_max, omega_max, cfg.cpg.coupling_strength)
 
     # ----------------------------------------------------------------- episode
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -208,8 +218,8 @@ class QuadrupedGymEnv(gym.Env):
         pb.performCollisionDetection(physicsClientId=self._client)
         self._state = self.robot.read_state()
         self._start_x = float(self._state.base_position[0])
-        self._reached = False
-        self._fell = False
+        self._task.reset(None if instance.name == "flat" else instance.finish_x)
+        self._targets = None
         self._steps = 0
         obs = self._observation()
         return obs, self._reset_info()
@@ -223,8 +233,9 @@ class QuadrupedGymEnv(gym.Env):
     def set_command(self, speed_m_s: float) -> None:
         """Set the commanded forward speed (m/s) of the velocity task for this episode."""
         speed = float(speed_m_s)
-        if not np.isfinite(speed):
-            raise ValueError(f"command must be finite, got {speed_m_s}")
+        limit = self.config.task.command_limit_m_s
+        if not (np.isfinite(speed) and abs(speed) <= limit):
+            raise ValueError(f"command must be finite and within ±{limit} m/s (task command_limit_m_s), got {speed_m_s}")
         self._command = speed
 
     def _rebuild_world(self, instance: TerrainInstance) -> None:
@@ -246,14 +257,17 @@ class QuadrupedGymEnv(gym.Env):
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
         if not rand.enabled:
+            self._randomization = {}
             return
-        friction = rng.uniform(*rand.friction_range)
+        friction = float(rng.uniform(*rand.friction_range))
         for body in self._terrain.body_ids:
             pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self._client)
         self._motor_strength = float(rng.uniform(*rand.motor_strength_range))
         mass = float(rng.uniform(*rand.added_mass_kg_range))
         offset = rng.uniform(*rand.payload_offset_m_range, size=2)
         self._set_payload(mass, offset)
+        self._randomization = {"friction": friction, "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
+                               "motor_strength": self._motor_strength}
 
     def _set_payload(self, mass: float, offset_xy: np.ndarray) -> None:
         """A collision-free box fixed on top of the trunk (mass kg, offset m in trunk x, y)."""
@@ -278,65 +292,60 @@ class QuadrupedGymEnv(gym.Env):
     # -------------------------------------------------------------------- step
     def step(self, action):
         action = self._mapper.validate(action)
-        if self.config.action_latency_steps:
-            self._latency.append(action)
-            applied = self._latency.popleft()
-        else:
-            applied = action
-        q_rows, p_des = self._mapper.joint_targets(applied)
-        gains = self.config.robot.joint_gains
-        if p_des is None:
-            energy, torque_sq = self.robot.run_joint_pd(
-                q_rows, gains.kp_nm_per_rad, gains.kd_nm_s_per_rad, self._motor_strength
-            )
-        else:
-            cart = self.config.robot.cartesian_gains
-            q_des = np.array(q_rows[0])
-
-            def torques(q, dq):
-                return control.joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, gains, cart)
-
-            energy, torque_sq = self.robot.run_torque_function(torques, self.config.action_repeat, self._motor_strength)
-        previous_position = self._state.base_position
+        self._targets = targets = self._mapper.targets(self._delayed(action))
+        energy, torque_sq = self._run_controller(targets)
+        previous = self._state
         self._state = state = self.robot.read_state()
         self._steps += 1
-        terrain_z = self._terrain_height(state.base_position)
-        step_info = StepInfo(
+        outcome = self._task.step(StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
-            previous_base_position=previous_position,
+            previous_base_position=previous.base_position,
             base_rpy=state.base_rpy,
             base_velocity=state.base_linear_velocity,
             base_velocity_body=state.base_linear_velocity_body,
             base_angular_velocity_body=state.base_angular_velocity_body,
             energy_j=energy,
-            torque_sq_sum=torque_sq,
+            torque_sq_mean=torque_sq,
             action=action,
             previous_action=self._previous_action,
             foot_contact=state.foot_contact,
             foot_velocity_xy=self._foot_velocity_xy() if self._needs_foot_velocity else np.zeros((4, 2)),
             command_m_s=self._command_now(),
-            terrain_height_m=terrain_z,
-            base_height_target_m=self.config.task.base_height_target_m,
-            progress_clip_m_s=self.config.task.progress_clip_m_s,
-        )
-        reward, terms = compute_reward(self._weights, step_info)
-        fell = self._fallen(state, terrain_z)
-        reached = self.config.terrain.name != "flat" and not fell and (
-            state.base_position[0] >= self._terrain.instance.finish_x + self.config.task.finish_margin_m)
-        if reached and not self._reached:
-            self._reached = True
-            if self.config.task.name == "traverse":
-                reward += self.config.task.success_bonus
-        terminated = fell or (reached and self.config.task.name == "traverse")
+            terrain_height_m=self._terrain_height(state.base_position),
+            trunk_contact=state.trunk_contact,
+        ))
         self._previous_action = action
         obs = self._observation()
-        info = {
-            "reward_terms": terms,
-            "reward_weights": dict(self._weights),
-            "fell": fell,
-            "is_success": self._is_success(fell),
-            "reached_finish": self._reached,
+        info = self._step_info(outcome, energy)
+        if self.render_mode == "human":
+            self.render()
+        return obs, outcome.reward, outcome.terminated, False, info
+
+    def _delayed(self, action: np.ndarray) -> np.ndarray:
+        """The action that takes effect now, ``action_latency_steps`` control steps late."""
+        if not self.config.action_latency_steps:
+            return action
+        self._latency.append(action)
+        return self._latency.popleft()
+
+    def _run_controller(self, targets: Targets) -> tuple[float, float]:
+        """Joint PD (plus Cartesian PD on the foot targets) over the control step's substeps."""
+        gains = self.config.robot.joint_gains
+        if targets.cartesian_pd:
+            return self.robot.run_cartesian_pd(targets.joint_rows, targets.feet.tolist(), gains,
+                                               self.config.robot.cartesian_gains, self._motor_strength)
+        return self.robot.run_joint_pd(targets.joint_rows, gains.kp_nm_per_rad, gains.kd_nm_s_per_rad,
+                                       self._motor_strength)
+
+    def _step_info(self, outcome: StepOutcome, energy: float) -> dict:
+        state = self._state
+        return {
+            "reward_terms": outcome.terms,
+            "reward_weights": dict(self._task.weights),
+            "fell": outcome.fell,
+            "is_success": outcome.success,
+            "reached_finish": outcome.reached_finish,
             "base_position": state.base_position.copy(),
             "base_velocity": state.base_linear_velocity.copy(),
             "distance": float(state.base_position[0] - self._start_x),
@@ -344,33 +353,10 @@ class QuadrupedGymEnv(gym.Env):
             "energy_j": energy,
             "foot_contact": state.foot_contact.copy(),
         }
-        if self.render_mode == "human":
-            self.render()
-        return obs, float(reward), bool(terminated), False, info
-
-    def _is_success(self, fell: bool) -> bool:
-        """One definition for every task: on non-flat terrain, the trunk reached the finish
-        (``finish_margin_m`` past the finish platform's start) and the robot has not fallen
-        in the episode; on flat ground (no finish), not fallen."""
-        self._fell = self._fell or fell
-        if self.config.terrain.name == "flat":
-            return not self._fell
-        return self._reached and not self._fell
 
     def _command_now(self) -> float:
         """The commanded speed (m/s) at this step: the episode's command, after the optional ramp."""
         return self.config.task.command_at(self._command, self._steps * self.config.control_dt)
-
-    def _fallen(self, state, terrain_z: float) -> bool:
-        task = self.config.task
-        roll, pitch, _ = state.base_rpy
-        return bool(
-            state.base_position[2] - terrain_z < task.fall_height_m
-            or state.base_position[2] < -0.3
-            or abs(roll) > task.fall_tilt_rad
-            or abs(pitch) > task.fall_tilt_rad
-            or state.trunk_contact
-        )
 
     def _terrain_height(self, position: np.ndarray) -> float:
         if self.config.terrain.name == "flat":
@@ -387,22 +373,24 @@ class QuadrupedGymEnv(gym.Env):
     # ------------------------------------------------------------- observation
     def _observation(self) -> np.ndarray:
         s = self._state
-        parts = [
-            s.joint_position, s.joint_velocity, s.base_rpy, s.base_linear_velocity_body,
-            s.base_angular_velocity_body, s.foot_contact.astype(float), self._previous_action,
-        ]
-        if self._mode is MotorControlMode.CPG:
-            net = self._mapper.network
-            parts += [net.r, net.theta, net.dr, net.dtheta]
+        values = {
+            "joint_position": s.joint_position, "joint_velocity": s.joint_velocity, "base_rpy": s.base_rpy,
+            "base_linear_velocity": s.base_linear_velocity_body, "base_angular_velocity": s.base_angular_velocity_body,
+            "foot_contact": s.foot_contact, "previous_action": self._previous_action,
+        }
+        net = self._mapper.network
+        if net is not None:
+            values.update(cpg_r=net.r, cpg_theta=net.theta, cpg_dr=net.dr, cpg_dtheta=net.dtheta)
         if self._use_command:
-            parts.append([self._command_now()])
+            values["command"] = self._command_now()
         if self._grid is not None:
-            parts.append(self.heightmap())
-        obs = np.concatenate(parts)
+            values["heightmap"] = self.heightmap()
+        obs = self._layout.build(values)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:
-            obs = obs + self.np_random.normal(0.0, 1.0, obs.shape) * self._noise_scale * self.config.observation.noise_std
-        return np.clip(obs, self._obs_low, self._obs_high).astype(np.float32)
+            noise = self.np_random.normal(0.0, 1.0, obs.shape) * self._layout.noise_scale
+            obs = obs + noise * self.config.observation.noise_std
+        return np.clip(obs, self._layout.low, self._layout.high).astype(np.float32)
 
     def heightmap(self) -> np.ndarray:
         """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
@@ -414,7 +402,8 @@ class QuadrupedGymEnv(gym.Env):
         hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
                                collisionFilterMask=TERRAIN_COLLISION_GROUP)
         heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
-        return np.clip(heights - pos[2], -3.0, 3.0)
+        clip = self.config.observation.heightmap_clip_m
+        return np.clip(heights - pos[2], -clip, clip)
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance
@@ -423,13 +412,10 @@ class QuadrupedGymEnv(gym.Env):
     # ------------------------------------------------------------------ render
     def render(self):
         if self.render_mode == "rgb_array":
-            from utils.video import FollowCamera
-
-            cam = FollowCamera("unused.mp4", width=self.config.render_width, height=self.config.render_height)
-            return cam.capture(self._client, self._state.base_position)
+            return capture_frame(self._client, self._state.base_position, self.config.render_width,
+                                 self.config.render_height)
         if self.render_mode == "human":
-            pos = self._state.base_position
-            pb.resetDebugVisualizerCamera(1.0, 30, -20, [pos[0], pos[1], 0.2], physicsClientId=self._client)
+            self._live_view.update(self._state.base_position, self._steps * self.config.control_dt)
         return None
 
     def close(self):
@@ -437,7 +423,7 @@ class QuadrupedGymEnv(gym.Env):
             pb.disconnect(self._client)
         self._client = None
 
-    # --------------------------------------------------------------- helpers
+    # ------------------------------------------------------ public read-only
     @property
     def terrain(self) -> BuiltTerrain | None:
         return self._terrain
@@ -445,3 +431,44 @@ class QuadrupedGymEnv(gym.Env):
     @property
     def client_id(self) -> int:
         return self._client
+
+    @property
+    def state(self) -> RobotState:
+        """The robot state after the last reset or step (do not modify)."""
+        return self._state
+
+    @property
+    def targets(self) -> Targets | None:
+        """The targets of the last control step (None right after a reset)."""
+        return self._targets
+
+    @property
+    def cpg_network(self):
+        """CPG mode's Hopf network (read its r, θ, ṙ, θ̇); None in the other modes."""
+        return self._mapper.network
+
+    @property
+    def observation_layout(self) -> dict[str, slice]:
+        """Observation group name → its slice of the observation vector."""
+        return dict(self._layout.slices)
+
+    @property
+    def action_mapper(self) -> ActionMapper:
+        """How actions become targets (for benchmarks that replay the targets)."""
+        return self._mapper
+
+    @property
+    def episode_steps(self) -> int:
+        return self._steps
+
+    @property
+    def applied_randomization(self) -> dict:
+        """What the randomisation drew at the last reset (friction, added_mass_kg,
+        payload_offset_m, motor_strength); empty when it is off."""
+        return dict(self._randomization)
+
+    def sync_state(self) -> RobotState:
+        """Re-read the robot state after the robot was moved directly (tests, scripted set-ups)."""
+        pb.performCollisionDetection(physicsClientId=self._client)
+        self._state = self.robot.read_state()
+        return self._state

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
-from env import a1
+from env import a1, control
 from env.a1 import checked_array as _checked
 
 
@@ -105,11 +105,15 @@ class Quadruped:
         self.foot_ids = [by_name[n] for n in a1.FOOT_NAMES]
         self._foot_slot = {link: i for i, link in enumerate(self.foot_ids)}
 
+    def link_masses(self) -> np.ndarray:
+        """Masses (kg) PyBullet simulates, trunk first, then the links in PyBullet's order (17,)."""
+        links = [-1] + list(range(pb.getNumJoints(self.uid, physicsClientId=self.client_id)))
+        return np.array([pb.getDynamicsInfo(self.uid, j, physicsClientId=self.client_id)[0] for j in links])
+
     @property
     def total_mass_kg(self) -> float:
         """Sum of the link masses PyBullet simulates."""
-        links = [-1] + list(range(pb.getNumJoints(self.uid, physicsClientId=self.client_id)))
-        return float(sum(pb.getDynamicsInfo(self.uid, j, physicsClientId=self.client_id)[0] for j in links))
+        return float(self.link_masses().sum())
 
     def reset(
         self,
@@ -177,28 +181,38 @@ class Quadruped:
         n = max(len(q_des_rows), 1)
         return energy * self.config.time_step_s, torque_sq / n
 
-    def run_torque_function(self, torque_fn, steps: int, torque_scale: float = 1.0) -> tuple[float, float]:
-        """Apply ``torque_fn(q, dq) -> (12,)`` (numpy) at every physics step for ``steps`` steps."""
+    def run_cartesian_pd(self, q_des_rows, feet_rows, joint_gains: a1.JointPDGains,
+                         cartesian_gains: a1.CartesianPDGains, torque_scale: float = 1.0) -> tuple[float, float]:
+        """Joint PD on ``q_des_rows`` plus Cartesian PD on ``feet_rows`` (per physics step: 12
+        floats and 4 (x, y, z) rows in the leg frames), the loop of :meth:`run_joint_pd` with
+        FK and Jacobian in plain Python (:func:`env.control.joint_plus_cartesian_pd_floats`)."""
+        uid, ids, cid = self.uid, self.joint_ids, self.client_id
         limit = self.config.torque_limit_nm * torque_scale
-        applied, velocities = [], []
-        for _ in range(steps):
-            q, dq = self.joint_states()
-            tau = np.clip(torque_scale * torque_fn(q, dq), -limit, limit)
-            pb.setJointMotorControlArray(
-                self.uid, self.joint_ids, pb.TORQUE_CONTROL, forces=tau.tolist(), physicsClientId=self.client_id
-            )
-            pb.stepSimulation(physicsClientId=self.client_id)
-            applied.append(tau)
-            velocities.append(dq)
-        return self._finish_substeps(applied, velocities)
-
-    def _finish_substeps(self, applied, velocities) -> tuple[float, float]:
+        kp, kd = joint_gains.kp_nm_per_rad, joint_gains.kd_nm_s_per_rad
+        kp_c, kd_c = tuple(cartesian_gains.kp_n_per_m), tuple(cartesian_gains.kd_n_s_per_m)
+        law = control.joint_plus_cartesian_pd_floats
+        set_motors, step, torque_mode = pb.setJointMotorControlArray, pb.stepSimulation, pb.TORQUE_CONTROL
+        states = self._carried_states
+        energy = torque_sq = 0.0
+        tau = None
+        for row, feet in zip(q_des_rows, feet_rows):
+            if states is None:
+                states = pb.getJointStates(uid, ids, physicsClientId=cid)
+            q = [st[0] for st in states]
+            dq = [st[1] for st in states]
+            tau = [torque_scale * t for t in law(q, dq, row, feet, kp, kd, kp_c, kd_c)]
+            tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
+            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
+            step(physicsClientId=cid)
+            for t, v in zip(tau, dq):
+                power = t * v
+                energy += power if power > 0 else -power
+                torque_sq += t * t
+            states = None
         self._carried_states = None
-        tau = np.asarray(applied, dtype=float)
-        dq = np.asarray(velocities, dtype=float)
-        self._last_torque = tau[-1]
-        energy = float(np.sum(np.abs(tau * dq)) * self.config.time_step_s)
-        return energy, float(np.mean(np.sum(tau * tau, axis=1)))
+        if tau is not None:
+            self._last_torque = np.array(tau)
+        return energy * self.config.time_step_s, torque_sq / max(len(q_des_rows), 1)
 
     def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (rad) and velocities (rad/s), (12,) each."""

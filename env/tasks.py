@@ -1,13 +1,20 @@
-"""Tasks: reward terms as small named functions, combined by weights, plus success and termination.
+"""Tasks: reward terms as small named functions combined by weights, termination and success.
 
-Each term takes a :class:`StepInfo` and returns a float; a task's reward is
-Σ weight_k · term_k, and every term's raw value is reported in
-``info["reward_terms"]`` (weights in ``info["reward_weights"]``).
+Each term takes a :class:`StepInfo` and the :class:`TaskConfig` and returns a float; a
+task's reward is Σ weight_k · term_k, and every term's raw value is reported in
+``info["reward_terms"]`` (weights in ``info["reward_weights"]``). :class:`Task` owns the
+rest of the MDP's bookkeeping: the project's one fall test, when an episode ends, and
+what counts as success.
 
 - ``forward``: the course's forward locomotion: forward progress minus energy.
 - ``velocity``: track a commanded forward speed, seed note 001:
   exp(−‖v − v_cmd‖²/σ) + alive − energy − torque − action-rate − orientation − height − foot slip.
-- ``traverse``: progress along the terrain course; success on reaching the finish platform.
+- ``traverse``: progress along the terrain course; a bonus and the end of the episode on
+  reaching the finish.
+
+Success, for every task: on non-flat terrain the trunk origin passes ``finish_margin_m``
+beyond the start of the finish platform and the robot has not fallen in the episode; on
+flat ground (no finish) the robot has not fallen.
 """
 
 from __future__ import annotations
@@ -31,73 +38,73 @@ class StepInfo:
     base_velocity_body: np.ndarray
     base_angular_velocity_body: np.ndarray
     energy_j: float
-    torque_sq_sum: float
+    torque_sq_mean: float
     action: np.ndarray
     previous_action: np.ndarray
     foot_contact: np.ndarray
     foot_velocity_xy: np.ndarray
     command_m_s: float
     terrain_height_m: float
-    base_height_target_m: float
-    progress_clip_m_s: float = np.inf
+    trunk_contact: bool = False
 
 
-def reward_forward_progress(s: StepInfo) -> float:
+def reward_forward_progress(s: StepInfo, c: TaskConfig) -> float:
     """Forward base displacement over the step, as a speed (m/s)."""
     return float((s.base_position[0] - s.previous_base_position[0]) / s.dt)
 
 
-def reward_progress_clipped(s: StepInfo) -> float:
+def reward_progress_clipped(s: StepInfo, c: TaskConfig) -> float:
     """Forward speed over the step (m/s), clipped at ``progress_clip_m_s``: rushing earns nothing."""
-    return min(reward_forward_progress(s), s.progress_clip_m_s)
+    return min(reward_forward_progress(s, c), c.progress_clip_m_s)
 
 
-def reward_velocity_tracking(s: StepInfo, sigma: float = 0.25) -> float:
-    """exp(−‖v − v_cmd‖²/σ) on the planar body velocity, command along body x (σ in m²/s²)."""
+def reward_velocity_tracking(s: StepInfo, c: TaskConfig) -> float:
+    """exp(−‖v − v_cmd‖²/σ) on the planar body velocity, command along body x (σ =
+    ``tracking_sigma_m2_s2``)."""
     err = (s.base_velocity_body[0] - s.command_m_s) ** 2 + s.base_velocity_body[1] ** 2
-    return float(np.exp(-err / sigma))
+    return float(np.exp(-err / c.tracking_sigma_m2_s2))
 
 
-def reward_alive(s: StepInfo) -> float:
+def reward_alive(s: StepInfo, c: TaskConfig) -> float:
     return 1.0
 
 
-def penalty_energy(s: StepInfo) -> float:
+def penalty_energy(s: StepInfo, c: TaskConfig) -> float:
     """Σ|τ·q̇| over the control step (J)."""
     return -float(s.energy_j)
 
 
-def penalty_torque(s: StepInfo) -> float:
+def penalty_torque(s: StepInfo, c: TaskConfig) -> float:
     """Mean Σ τ² over the step's substeps (N²·m²)."""
-    return -float(s.torque_sq_sum)
+    return -float(s.torque_sq_mean)
 
 
-def penalty_action_rate(s: StepInfo) -> float:
+def penalty_action_rate(s: StepInfo, c: TaskConfig) -> float:
     """Σ|a_t − a_{t−1}|."""
     return -float(np.sum(np.abs(s.action - s.previous_action)))
 
 
-def penalty_orientation(s: StepInfo) -> float:
+def penalty_orientation(s: StepInfo, c: TaskConfig) -> float:
     """roll² + pitch² (rad²)."""
     return -float(s.base_rpy[0] ** 2 + s.base_rpy[1] ** 2)
 
 
-def penalty_yaw_rate(s: StepInfo) -> float:
+def penalty_yaw_rate(s: StepInfo, c: TaskConfig) -> float:
     """Yaw rate² (rad²/s²) in the body frame."""
     return -float(s.base_angular_velocity_body[2] ** 2)
 
 
-def penalty_lateral_velocity(s: StepInfo) -> float:
+def penalty_lateral_velocity(s: StepInfo, c: TaskConfig) -> float:
     """Sideways body velocity² (m²/s²)."""
     return -float(s.base_velocity_body[1] ** 2)
 
 
-def penalty_height(s: StepInfo) -> float:
-    """(z_body − z_terrain − z_target)² (m²)."""
-    return -float((s.base_position[2] - s.terrain_height_m - s.base_height_target_m) ** 2)
+def penalty_height(s: StepInfo, c: TaskConfig) -> float:
+    """(z_body − z_terrain − z_target)² (m²), the terrain height under the trunk."""
+    return -float((s.base_position[2] - s.terrain_height_m - c.base_height_target_m) ** 2)
 
 
-def penalty_foot_slip(s: StepInfo) -> float:
+def penalty_foot_slip(s: StepInfo, c: TaskConfig) -> float:
     """Σ‖v_foot,xy‖ over feet in contact (m/s)."""
     return -float(np.sum(np.linalg.norm(s.foot_velocity_xy, axis=1) * s.foot_contact))
 
@@ -140,6 +147,9 @@ class TaskConfig:
         command, if lower) to the episode's command, so a policy starts from standing
         at a moderate speed (0: the full command from the first step).
     command_ramp_start_m_s: where that ramp starts (m/s).
+    command_limit_m_s: the largest |command| (m/s) the env accepts; also the command's
+        observation bound.
+    tracking_sigma_m2_s2: kernel width σ of the velocity-tracking term (m²/s²).
     base_height_target_m: desired trunk height above the terrain (m).
     fall_height_m: terminate when the trunk is closer than this to the terrain (m).
     fall_tilt_rad: terminate when |roll| or |pitch| exceeds this (rad).
@@ -155,6 +165,8 @@ class TaskConfig:
     command_m_s: float | tuple[float, float] = 1.0
     command_ramp_s: float = 0.0
     command_ramp_start_m_s: float = 0.5
+    command_limit_m_s: float = 5.0
+    tracking_sigma_m2_s2: float = 0.25
     base_height_target_m: float = 0.28
     fall_height_m: float = 0.12
     fall_tilt_rad: float = 0.8
@@ -181,6 +193,10 @@ class TaskConfig:
                              f"{self.command_ramp_s}, {self.command_ramp_start_m_s}")
         if not (0 < self.fall_tilt_rad < np.pi and self.fall_height_m > 0):
             raise ValueError("fall_tilt_rad must be in (0, π) and fall_height_m positive")
+        if not (self.tracking_sigma_m2_s2 > 0 and self.command_limit_m_s > 0
+                and max(abs(lo), abs(hi)) <= self.command_limit_m_s):
+            raise ValueError(f"tracking_sigma_m2_s2 and command_limit_m_s must be positive and the command range "
+                             f"within ±command_limit_m_s, got {self.tracking_sigma_m2_s2}, {self.command_limit_m_s}")
         if not (np.isfinite(self.finish_margin_m) and self.finish_margin_m >= 0 and self.progress_clip_m_s > 0):
             raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
                              f"{self.finish_margin_m}, {self.progress_clip_m_s}")
@@ -204,7 +220,64 @@ class TaskConfig:
         return float(c), float(c)
 
 
-def compute_reward(weights: dict, s: StepInfo) -> tuple[float, dict]:
+def compute_reward(weights: dict, s: StepInfo, config: TaskConfig) -> tuple[float, dict]:
     """Weighted sum of the named terms, and each term's raw value."""
-    terms = {name: REWARD_TERMS[name](s) for name in weights}
+    terms = {name: REWARD_TERMS[name](s, config) for name in weights}
     return float(sum(weights[name] * value for name, value in terms.items())), terms
+
+
+@dataclass(frozen=True)
+class StepOutcome:
+    """What the task makes of one control step."""
+
+    reward: float
+    terms: dict
+    fell: bool
+    reached_finish: bool
+    success: bool
+    terminated: bool
+
+
+class Task:
+    """One task's reward, termination and success over the episodes of an env."""
+
+    def __init__(self, config: TaskConfig):
+        self.config = config
+        self.weights = config.resolved_weights()
+        self._finish_x = None
+        self._reached = self._fell = False
+
+    def reset(self, finish_x: float | None) -> None:
+        """A new episode on a course whose finish platform starts at ``finish_x`` (None: flat, no finish)."""
+        self._finish_x = None if finish_x is None else finish_x + self.config.finish_margin_m
+        self._reached = self._fell = False
+
+    def fallen(self, s: StepInfo) -> bool:
+        """The one fall test: trunk too close to the terrain under it (or far below the start
+        level), tilted beyond ``fall_tilt_rad`` in roll or pitch, or touching anything."""
+        c = self.config
+        roll, pitch = s.base_rpy[0], s.base_rpy[1]
+        return bool(
+            s.base_position[2] - s.terrain_height_m < c.fall_height_m
+            or s.base_position[2] < -0.3
+            or abs(roll) > c.fall_tilt_rad
+            or abs(pitch) > c.fall_tilt_rad
+            or s.trunk_contact
+        )
+
+    def step(self, s: StepInfo) -> StepOutcome:
+        reward, terms = compute_reward(self.weights, s, self.config)
+        fell = self.fallen(s)
+        self._fell = self._fell or fell
+        reached = self._finish_x is not None and not fell and s.base_position[0] >= self._finish_x
+        first_arrival = reached and not self._reached
+        self._reached = self._reached or reached
+        traverse = self.config.name == "traverse"
+        if first_arrival and traverse:
+            reward += self.config.success_bonus
+        return StepOutcome(reward, terms, fell, self._reached, self.success, fell or (reached and traverse))
+
+    @property
+    def success(self) -> bool:
+        """See the module docstring: reached the finish without a fall (flat: no fall)."""
+        return not self._fell if self._finish_x is None else self._reached and not self._fell

@@ -144,8 +144,8 @@ def test_heightmap_sees_the_stairs_ahead():
     e.reset(seed=0)
     grid = e.config.observation.grid_points
     e.robot.reset(base_position=np.array([0.6, 0.0, 0.305]))
-    e._state = e.robot.read_state()
-    heights = e.heightmap() + e._state.base_position[2]
+    z = e.sync_state().base_position[2]
+    heights = e.heightmap() + z
     ahead = grid[:, 0] + 0.6
     np.testing.assert_allclose(heights[ahead < 0.99], 0.0, atol=1e-6)
     np.testing.assert_allclose(heights[(ahead > 1.01) & (ahead < 1.29)], 0.1, atol=1e-6)
@@ -162,7 +162,7 @@ def test_fall_terminates_and_traverse_success_terminates():
     _, reset_info = t.reset(seed=0)
     finish = reset_info["finish_x"]
     t.robot.reset(base_position=np.array([finish + 0.5, 0.0, 0.305]))
-    t._state = t.robot.read_state()
+    t.sync_state()
     _, reward, terminated, _, info = t.step(np.zeros(12))
     assert terminated and info["is_success"] and not info["fell"]
     assert reward > t.config.task.success_bonus - 100
@@ -198,9 +198,10 @@ def test_randomisation_changes_friction_mass_and_strength():
     for seed in range(3):
         e.reset(seed=seed)
         friction = pb.getDynamicsInfo(e.terrain.body_ids[1], -1, physicsClientId=e.client_id)[1]
-        payload_mass = pb.getDynamicsInfo(e._payload[0], -1, physicsClientId=e.client_id)[0]
-        assert 2.0 <= payload_mass <= 3.0
-        seen.add((round(friction, 6), round(payload_mass, 6), round(e._motor_strength, 6)))
+        drawn = e.applied_randomization
+        payload_mass = drawn["added_mass_kg"]
+        assert 2.0 <= payload_mass <= 3.0 and friction == pytest.approx(drawn["friction"])
+        seen.add((round(friction, 6), round(payload_mass, 6), round(drawn["motor_strength"], 6)))
     assert len(seen) == 3
     for _ in range(200):
         _, _, terminated, _, info = e.step(np.zeros(12))
@@ -254,7 +255,7 @@ def test_reset_observation_has_the_new_contacts():
     for _ in range(50):
         e.step(np.ones(12))
     again, _ = e.reset(seed=0)
-    contacts = slice(33, 37)  # after q, dq, rpy, body linear and angular velocity
+    contacts = e.observation_layout["foot_contact"]
     np.testing.assert_array_equal(first[contacts], again[contacts])
     e.close()
 
@@ -270,12 +271,12 @@ def test_coupled_cpg_mode_pulls_noisy_start_phases_onto_the_trot_table():
         e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", initial_joint_noise_rad=0.0,
                             action_options={"cpg": {"coupling_strength": coupling}, "initial_phase_noise_rad": 0.5})
         e.reset(seed=4)
-        th0 = e._mapper.network.theta
+        th0 = e.cpg_network.theta
         start_error = np.abs(wrap_to_pi(th0[None, :] - th0[:, None] - phi)).max()
         action = np.array([-0.5] * 4 + [0.0, 0.02, -0.02, 0.0])
         for _ in range(200):
             e.step(action)
-        th = e._mapper.network.theta
+        th = e.cpg_network.theta
         errors[coupling] = np.abs(wrap_to_pi(th[None, :] - th[:, None] - phi)).max()
         e.close()
     assert start_error > 0.3
@@ -308,20 +309,21 @@ def test_command_ramp_rises_linearly_in_the_observation_and_the_reward():
                         task_options={"command_m_s": 2.0, "command_ramp_s": 0.5, "command_ramp_start_m_s": 0.5})
     obs, info = e.reset(seed=0)
     assert info["command"] == 2.0
-    assert e.raw_observation[-1] == pytest.approx(0.5)
+    cmd = e.observation_layout["command"]
+    assert e.raw_observation[cmd][0] == pytest.approx(0.5)
     seen = []
     for _ in range(60):
         _, _, _, _, info = e.step(np.zeros(8))
-        seen.append(e.raw_observation[-1])
-        body = SimpleNamespace(base_velocity_body=e._state.base_linear_velocity_body, command_m_s=seen[-1])
-        expected = reward_velocity_tracking(body)
+        seen.append(e.raw_observation[cmd][0])
+        body = SimpleNamespace(base_velocity_body=e.state.base_linear_velocity_body, command_m_s=seen[-1])
+        expected = reward_velocity_tracking(body, e.config.task)
         assert info["reward_terms"]["velocity_tracking"] == pytest.approx(expected)
         assert info["command"] == 2.0
     t = np.arange(1, 61) * 0.01
     np.testing.assert_allclose(seen, np.minimum(0.5 + 3.0 * t, 2.0), atol=1e-12)
     # A command below the ramp start is used from the first step.
     e.reset(seed=1, options={"command": 0.3})
-    assert e.raw_observation[-1] == pytest.approx(0.3)
+    assert e.raw_observation[cmd][0] == pytest.approx(0.3)
     e.close()
 
 
@@ -338,8 +340,8 @@ def test_cpg_start_pose_stands_on_the_ground_in_the_commanded_pose():
         feet = [pb.getLinkState(e.robot.uid, f, physicsClientId=e.client_id)[0][2] for f in e.robot.foot_ids]
         lowest[start_pose] = min(feet)
         if start_pose:
-            first = np.array(e._mapper.joint_targets(np.zeros(8))[0][0])
-            assert np.abs(first - e._state.joint_position).max() < 0.05
-            assert e._state.base_position[2] < 0.30
+            first = np.array(e.action_mapper.targets(np.zeros(8)).joint_rows[0])
+            assert np.abs(first - e.state.joint_position).max() < 0.05
+            assert e.state.base_position[2] < 0.30
         e.close()
     assert lowest[True] == pytest.approx(lowest[False], abs=1e-3)

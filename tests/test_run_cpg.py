@@ -11,7 +11,8 @@ import pytest
 import run_cpg
 from cpg.gaits import gait_phases
 from cpg.presets import get_preset
-from env.cpg_rollout import HeadingCorrection, RolloutConfig, rollout_metrics, run_cpg_rollout
+from cpg.heading import HeadingCorrection
+from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils import gait_analysis as ga
 
 ROOT = Path(__file__).resolve().parent.parent

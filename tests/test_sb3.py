@@ -145,7 +145,8 @@ def test_sigint_saves_a_usable_model(tmp_path, background):
         (["--algo", "dqn"], "invalid choice"),
         (["--mode", "TORQUE"], "invalid choice"),
         (["--resume", "/nonexistent/run"], "does not exist"),
-        (["--task", "dance", "--timesteps", "10"], "known tasks"),
+        (["--task", "dance", "--timesteps", "10"], "choose from 'forward', 'velocity', 'traverse'"),
+        (["--terrain", "lava"], "invalid choice"),
         (["--terrain", "gaps", "--terrain-option", "gap_width=-1"], "gap_width"),
         (["--task-option", "command_ramp_sx=1"], "unknown task options"),
         (["--task-option", "command_ramp_s=-1"], "command_ramp_s"),
@@ -180,6 +181,27 @@ def test_out_folder_is_never_overwritten(tmp_path):
     result = run("run_sb3.py", "--out", out, "--timesteps", 10)
     assert result.returncode == 2 and "nothing is overwritten" in result.stderr
     assert (out / "model.zip").read_text() == "precious"
+
+
+def test_load_sb3_rejects_a_truncated_model_with_a_clear_error(tmp_path):
+    shipped = ROOT / "models" / "flat"
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    for name in ("config.yaml", "vecnormalize.pkl"):
+        (broken / name).write_bytes((shipped / name).read_bytes())
+    (broken / "model.zip").write_bytes((shipped / "model.zip").read_bytes()[:5000])
+    result = run("load_sb3.py", broken, "--episodes", 1)
+    assert result.returncode == 2
+    assert "cannot load" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_run_sb3_rejects_a_bad_curriculum(tmp_path):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(yaml.safe_dump({"env": {"terrain": "gaps"}, "curriculum": {"parameter": "gap_width", "low": 0.1,
+                                                                              "high": 1.5}}))
+    result = run("run_sb3.py", "--config", cfg, "--timesteps", 10, "--out", tmp_path / "run")
+    assert result.returncode == 2 and "curriculum" in result.stderr and "gap_width" in result.stderr
+    assert not (tmp_path / "run").exists()
 
 
 def test_load_sb3_bad_input_exits_2(tmp_path):

@@ -44,39 +44,87 @@ class ProgressBar(BaseCallback):
             self._bar.close()
 
 
-class SaveVecNormalize(BaseCallback):
-    """Save the training VecNormalize statistics next to a new best model."""
+class PeriodicEvaluation(BaseCallback):
+    """Every ``every_calls`` training steps: ``episodes`` deterministic episodes on a separate env
+    (the same seeds each time) through :func:`utils.rollouts.policy_episode`, observations
+    normalised with the training statistics.
 
-    def __init__(self, path: Path):
+    Writes ``<run>/eval/evaluations.npz`` (timesteps, results, ep_lengths, successes, the
+    format of SB3's EvalCallback) and keeps the best model with its statistics in
+    ``<run>/best/``. ``metric`` ranks evaluations: ``return`` (mean return) or ``success``
+    (success rate, mean return breaking ties). :meth:`restore` continues a resumed run's
+    curve and best score instead of overwriting them.
+    """
+
+    def __init__(self, env, run: Path, every_calls: int, episodes: int, seed: int, metric: str = "return"):
         super().__init__()
-        self.path = Path(path)
+        if metric not in ("return", "success"):
+            raise ValueError(f"eval metric must be 'return' or 'success', got {metric!r}")
+        self.env, self.run, self.every_calls, self.episodes, self.seed = env, Path(run), every_calls, episodes, seed
+        self.metric = metric
+        self.evaluations_timesteps: list[int] = []
+        self.evaluations_results: list[list[float]] = []
+        self.evaluations_length: list[list[int]] = []
+        self.evaluations_successes: list[list[bool]] = []
+        self.best_score = -np.inf
+
+    def score(self, returns, successes) -> float:
+        if self.metric == "success":
+            return float(np.mean(successes)) * 1e6 + float(np.mean(returns))
+        return float(np.mean(returns))
+
+    def restore(self) -> int:
+        """Load an earlier curve of this run folder; returns the number of evaluations restored."""
+        path = self.run / "eval" / "evaluations.npz"
+        if not path.is_file():
+            return 0
+        with np.load(path) as data:
+            self.evaluations_timesteps = [int(t) for t in data["timesteps"]]
+            self.evaluations_results = [list(map(float, r)) for r in data["results"]]
+            self.evaluations_length = [list(map(int, n)) for n in data["ep_lengths"]]
+            successes = data["successes"] if "successes" in data else np.zeros_like(data["results"], dtype=bool)
+            self.evaluations_successes = [list(map(bool, s)) for s in successes]
+        self.best_score = max((self.score(r, s) for r, s in zip(self.evaluations_results, self.evaluations_successes)),
+                              default=-np.inf)
+        return len(self.evaluations_timesteps)
 
     def _on_step(self) -> bool:
-        env = self.model.get_vec_normalize_env()
-        if env is not None:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            env.save(str(self.path))
+        if self.n_calls % self.every_calls == 0:
+            self.evaluate()
         return True
 
+    def evaluate(self) -> None:
+        from utils.rollouts import policy_episode
 
-def restore_eval_history(callback, log_dir: Path) -> int:
-    """Continue an ``EvalCallback``'s curve and best score from ``log_dir/evaluations.npz``.
+        vecnorm = self.model.get_vec_normalize_env()
 
-    Without this a resumed run's first evaluation would overwrite the saved curve and
-    replace ``best/`` even with a worse policy. Returns the number of restored evaluations.
-    """
-    path = Path(log_dir) / "evaluations.npz"
-    if not path.is_file():
-        return 0
-    with np.load(path) as data:
-        callback.evaluations_timesteps = [int(t) for t in data["timesteps"]]
-        callback.evaluations_results = [list(r) for r in data["results"]]
-        callback.evaluations_length = [list(n) for n in data["ep_lengths"]]
-        if "successes" in data:
-            callback.evaluations_successes = [list(s) for s in data["successes"]]
-    if callback.evaluations_results:
-        callback.best_mean_reward = float(max(np.mean(r) for r in callback.evaluations_results))
-    return len(callback.evaluations_timesteps)
+        def act(obs):
+            if vecnorm is not None:
+                obs = vecnorm.normalize_obs(obs[None, :])[0]
+            return self.model.predict(obs, deterministic=True)[0]
+
+        outcomes = [policy_episode(self.env, act, self.seed + k, record=False) for k in range(self.episodes)]
+        returns = [float(o["return"]) for o in outcomes]
+        successes = [bool(o["is_success"]) for o in outcomes]
+        self.evaluations_timesteps.append(int(self.num_timesteps))
+        self.evaluations_results.append(returns)
+        self.evaluations_length.append([int(o["length"]) for o in outcomes])
+        self.evaluations_successes.append(successes)
+        (self.run / "eval").mkdir(parents=True, exist_ok=True)
+        np.savez(self.run / "eval" / "evaluations.npz", timesteps=self.evaluations_timesteps,
+                 results=self.evaluations_results, ep_lengths=self.evaluations_length,
+                 successes=self.evaluations_successes)
+        self.logger.record("eval/mean_reward", float(np.mean(returns)))
+        self.logger.record("eval/mean_ep_length", float(np.mean(self.evaluations_length[-1])))
+        self.logger.record("eval/success_rate", float(np.mean(successes)))
+        score = self.score(returns, successes)
+        if score > self.best_score:
+            self.best_score = score
+            best = self.run / "best"
+            best.mkdir(parents=True, exist_ok=True)
+            self.model.save(str(best / "best_model.zip"))
+            if vecnorm is not None:
+                vecnorm.save(str(best / "vecnormalize.pkl"))
 
 
 class CurriculumLog(BaseCallback):

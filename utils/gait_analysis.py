@@ -181,14 +181,18 @@ def smooth(x: np.ndarray, window: int) -> np.ndarray:
     return num / den.reshape((-1,) + (1,) * (x.ndim - 1))
 
 
-def zero_moment_point(link_com, link_mass, dt: float, smoothing_s: float = 0.02) -> np.ndarray:
+def zero_moment_point(link_com, link_mass, dt: float, smoothing_s: float = 0.02,
+                      min_support_fraction: float = 0.2) -> np.ndarray:
     """ZMP (x, y) per sample from link centre-of-mass trajectories (seed note 001).
 
         p_ZMP = [Σ m_i (z̈_i + g) r_i − Σ m_i r̈_i z_i] / Σ m_i (z̈_i + g)
 
     over all links (rotational inertia terms neglected, as in that formula);
     accelerations are central differences of positions smoothed over ``smoothing_s``.
-    ``link_com`` is (T, L, 3) in world frame, ``link_mass`` (L,).
+    ``link_com`` is (T, L, 3) in world frame, ``link_mass`` (L,). Where the vertical
+    ground force Σ m_i (z̈_i + g) is below ``min_support_fraction`` of the weight (flight,
+    or the free fall before a touch-down) the ZMP is ill-defined (the denominator nears
+    zero and single samples reach metres) and is NaN.
     """
     half = int(round(smoothing_s / dt / 2))
     pos = smooth(np.asarray(link_com, dtype=float), 2 * half + 1)
@@ -196,7 +200,10 @@ def zero_moment_point(link_com, link_mass, dt: float, smoothing_s: float = 0.02)
     m = np.asarray(link_mass, dtype=float)[None, :]
     weight = m * (acc[..., 2] + GRAVITY_M_S2)
     num = np.sum(weight[..., None] * pos[..., :2], axis=1) - np.sum(m[..., None] * acc[..., :2] * pos[..., 2:3], axis=1)
-    return num / np.sum(weight, axis=1)[:, None]
+    support = np.sum(weight, axis=1)
+    zmp = num / support[:, None]
+    zmp[support < min_support_fraction * np.sum(m) * GRAVITY_M_S2] = np.nan
+    return zmp
 
 
 def centre_of_mass(link_com, link_mass) -> np.ndarray:
@@ -267,7 +274,8 @@ def locomotion_metrics(log: dict, dt: float, settle_s: float = 1.0, table_phases
         com_margin = stability_margins(com, feet_xy, contact)
         metrics["zmp_margin_mean_m"] = _nanmean(zmp_margin)
         metrics["com_margin_mean_m"] = _nanmean(com_margin)
-        metrics["zmp_inside_support_fraction"] = float(np.mean(zmp_margin > 0))
+        defined = np.isfinite(zmp_margin)
+        metrics["zmp_inside_support_fraction"] = float(np.mean(zmp_margin[defined] > 0)) if defined.any() else float("nan")
         metrics["flight_fraction"] = float(np.mean(~contact.any(axis=1)))
     return metrics
 

@@ -38,6 +38,16 @@ def deep_merge(base: dict, override: dict) -> dict:
     return out
 
 
+def algorithm_class(name: str):
+    """The Stable-Baselines3 class of an algorithm name (the project's one algorithm table)."""
+    from stable_baselines3 import PPO, SAC
+
+    classes = {"ppo": PPO, "sac": SAC}
+    if name not in classes:
+        raise ValueError(f"unknown algorithm {name!r}; known: {', '.join(ALGOS)}")
+    return classes[name]
+
+
 def default_config(algo: str) -> dict:
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGOS)}")

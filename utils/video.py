@@ -5,7 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pybullet as pb
+
+from env.camera import capture_frame
 
 
 class FollowCamera:
@@ -20,21 +21,18 @@ class FollowCamera:
         self._frames: list[np.ndarray] = []
 
     def __call__(self, client: int, robot, t: float) -> None:
+        if t + 1e-9 >= self._next_t:
+            self.record(client, robot.base_pose()[0], t)
+
+    def record(self, client: int, target, t: float) -> None:
+        """Take a frame looking at ``target`` if 1/fps s of simulated time ``t`` has passed."""
         if t + 1e-9 < self._next_t:
             return
         self._next_t += 1.0 / self.fps
-        self._frames.append(self.capture(client, robot.base_pose()[0]))
+        self._frames.append(self.capture(client, target))
 
     def capture(self, client: int, target) -> np.ndarray:
-        view = pb.computeViewMatrixFromYawPitchRoll(
-            cameraTargetPosition=[float(target[0]), float(target[1]), 0.2],
-            distance=self.distance_m, yaw=30.0, pitch=-20.0, roll=0.0, upAxisIndex=2, physicsClientId=client,
-        )
-        proj = pb.computeProjectionMatrixFOV(60.0, self.width / self.height, 0.05, 20.0, physicsClientId=client)
-        _, _, rgba, _, _ = pb.getCameraImage(
-            self.width, self.height, view, proj, renderer=pb.ER_TINY_RENDERER, physicsClientId=client
-        )
-        return np.asarray(rgba, dtype=np.uint8).reshape(self.height, self.width, 4)[:, :, :3]
+        return capture_frame(client, target, self.width, self.height, self.distance_m)
 
     def save(self) -> Path | None:
         """Write the MP4 (H.264 through imageio-ffmpeg); None when no frame was taken."""

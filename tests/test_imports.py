@@ -1,0 +1,115 @@
+"""Imports flow one way through the rooms of the project (see the README's layout), lazy imports
+inside functions included: a static scan of every import statement, and fresh interpreters
+that import each package and check that no module of a higher room was loaded."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+#: Rooms from the bottom up; a module may import its own room and the ones below it.
+ROOMS = [
+    ("cpg",),
+    ("env.a1", "env.kinematics", "env.control"),
+    ("env.robot", "env.terrain", "env.camera"),
+    ("env.actions", "env.observations", "env.tasks"),
+    ("env", "env.quadruped_gym_env", "env.curriculum"),
+    ("utils",),
+    ("run_cpg", "run_sb3", "load_sb3", "benchmarks", "a1_description"),
+]
+PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "benchmarks", "a1_description"}
+PURE = ("cpg", "env.a1", "env.kinematics", "env.control")
+"""Rooms that never import the simulator (they test in milliseconds)."""
+
+
+def room_of(module: str) -> int:
+    """The highest-ranked room whose name is the module or one of its parents."""
+    best = None
+    for rank, names in enumerate(ROOMS):
+        for name in names:
+            if module == name or module.startswith(name + "."):
+                if best is None or len(name) > best[1]:
+                    best = (rank, len(name))
+    assert best is not None, f"module {module} is in no room"
+    return best[0]
+
+
+def module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def project_sources():
+    for top in ("cpg", "env", "utils", "benchmarks", "a1_description"):
+        yield from sorted((ROOT / top).rglob("*.py"))
+    for script in ("run_cpg.py", "run_sb3.py", "load_sb3.py"):
+        yield ROOT / script
+
+
+def imports_of(path: Path):
+    """Every module an import statement in the file names (top level and inside functions)."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name, node.lineno
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            for alias in node.names:
+                yield f"{node.module}.{alias.name}", node.lineno
+
+
+def test_every_import_statement_points_down_or_sideways():
+    wrong = []
+    for path in project_sources():
+        me = module_name(path)
+        mine = room_of(me)
+        for target, line in imports_of(path):
+            if target.split(".")[0] not in PROJECT_TOP:
+                continue
+            if target.split(".")[0] == "env" and target.count(".") >= 2:
+                target = ".".join(target.split(".")[:2])  # env.kinematics.LEGS -> env.kinematics
+            if room_of(target) > mine:
+                wrong.append(f"{path.relative_to(ROOT)}:{line} imports {target} (a higher room)")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_pure_rooms_never_import_the_simulator():
+    wrong = []
+    for path in project_sources():
+        me = module_name(path)
+        if not any(me == p or me.startswith(p + ".") for p in PURE):
+            continue
+        for target, line in imports_of(path):
+            top = target.split(".")[0]
+            if top in ("pybullet", "pybullet_data", "gymnasium", "stable_baselines3", "torch", "matplotlib"):
+                wrong.append(f"{path.relative_to(ROOT)}:{line} imports {top}")
+    assert not wrong, "\n".join(wrong)
+
+
+LOADED = "import importlib, pkgutil, sys, {pkg}\n" \
+         "for m in pkgutil.walk_packages({pkg}.__path__, '{pkg}.'): importlib.import_module(m.name)\n" \
+         "print(' '.join(sorted(sys.modules)))"
+
+
+@pytest.mark.parametrize("package, forbidden", [
+    ("cpg", ("env", "utils", "pybullet", "gymnasium", "run_cpg", "run_sb3", "load_sb3")),
+    ("env", ("utils", "run_cpg", "run_sb3", "load_sb3", "benchmarks", "stable_baselines3")),
+    ("utils", ("run_cpg", "run_sb3", "load_sb3", "benchmarks")),
+])
+def test_importing_a_package_in_a_fresh_interpreter_loads_no_higher_room(package, forbidden):
+    out = subprocess.run([sys.executable, "-c", LOADED.format(pkg=package)], cwd=ROOT, capture_output=True,
+                         text=True, timeout=120, check=True).stdout.split()
+    loaded = {name.split(".")[0] for name in out}
+    assert not loaded & set(forbidden), f"importing {package} loaded {sorted(loaded & set(forbidden))}"
+
+
+def test_pure_model_imports_without_pybullet():
+    code = "import sys, env.a1, env.kinematics, env.control, cpg.planner, cpg.heading, cpg.presets; " \
+           "print('pybullet' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60, check=True)
+    assert out.stdout.strip() == "False"

@@ -1,0 +1,160 @@
+"""Evaluating a trained policy from its run folder: the code behind ``load_sb3.py`` and the
+terrain sweep (one place, so both report the same numbers).
+
+- :func:`replay_config`: the run's config with its ``replay`` section (unless as trained),
+  an optional terrain, and exact resets, so every episode depends only on its seed.
+- :class:`LoadedPolicy`: model + VecNormalize statistics (``training=False``), deterministic by default.
+- :func:`evaluate_episodes`: seeded episodes through :func:`utils.rollouts.policy_episode`,
+  one row each with the gait metrics, the outcome and the terrain instance.
+- :func:`summarise`: the ``eval.json`` summary of such rows.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from utils.training import RunFolderError, algorithm_class, check_run_folder, deep_merge, load_yaml, make_env_fn
+
+
+def replay_config(config: dict, terrain: str | None = None, terrain_options: dict | None = None,
+                  as_trained: bool = False) -> dict:
+    """The env settings replay uses (see the module docstring); ``terrain`` resets the options."""
+    overrides = {} if as_trained else deep_merge({}, config.get("replay", {}).get("env", {}))
+    if terrain:
+        overrides["terrain"] = terrain
+        overrides["terrain_options"] = {}
+    if terrain_options:
+        overrides.setdefault("terrain_options", {}).update(terrain_options)
+    overrides["exact_reset"] = True
+    out = deep_merge(config, {"env": overrides})
+    if terrain:
+        out["env"]["terrain_options"] = overrides.get("terrain_options", {})
+    return out
+
+
+class LoadedPolicy:
+    """A run folder's model and statistics, ready to act on raw observations."""
+
+    def __init__(self, run: Path, best: bool = False, deterministic: bool = True):
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+        self.run = check_run_folder(run)
+        self.model_path = self.run / ("best/best_model.zip" if best else "model.zip")
+        self.stats_path = self.run / ("best/vecnormalize.pkl" if best else "vecnormalize.pkl")
+        for path in (self.model_path, self.stats_path):
+            if not path.is_file():
+                raise RunFolderError(f"{path} is missing")
+        self.config = load_yaml(self.run / "config.yaml")
+        self.deterministic = deterministic
+        try:
+            self.model = algorithm_class(self.config["algo"]).load(str(self.model_path), device="cpu")
+        except Exception as err:  # a truncated or foreign zip fails in many ways inside SB3
+            raise RunFolderError(f"cannot load {self.model_path}: {type(err).__name__}: {err}") from None
+        try:
+            self.vecnorm = VecNormalize.load(str(self.stats_path), DummyVecEnv([make_env_fn(self.config, 0, 0, None)]))
+        except Exception as err:
+            raise RunFolderError(f"cannot load {self.stats_path}: {type(err).__name__}: {err}") from None
+        self.vecnorm.training = False
+        self.vecnorm.norm_reward = False
+
+    def check_spaces(self, env) -> None:
+        """RunFolderError unless the model fits the env's observation and action spaces."""
+        m = self.model
+        if m.observation_space.shape != env.observation_space.shape or m.action_space.shape != env.action_space.shape:
+            raise RunFolderError(
+                f"{self.model_path} expects observations {m.observation_space.shape} and actions "
+                f"{m.action_space.shape}, the env gives {env.observation_space.shape} / {env.action_space.shape}")
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        return self.model.predict(self.vecnorm.normalize_obs(obs[None, :])[0], deterministic=self.deterministic)[0]
+
+
+def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None,
+                      settle_s: float = 1.0, camera=None, gui: bool = False) -> tuple[list[dict], dict]:
+    """Seeded episodes (every seed at every command) in ``config``'s env; the rows and the first episode's log."""
+    from cpg.gaits import gait_phases
+    from utils.gait_analysis import locomotion_metrics
+    from utils.rollouts import policy_episode
+
+    env = make_env_fn(config, 0, seeds[0], None, overrides={"render_mode": "human"} if gui else None)()
+    try:
+        policy.check_spaces(env)
+        dt = env.unwrapped.config.control_dt
+        rows, first = [], None
+        jobs = [(command, seed) for command in (commands or [None]) for seed in seeds]
+        for k, (command, seed) in enumerate(jobs):
+            log = policy_episode(env, policy.act, seed, command, camera if k == 0 else None)
+            metrics = locomotion_metrics(log, dt, settle_s=settle_s, table_phases=gait_phases("trot"))
+            rows.append({
+                "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
+                "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
+                "command": log["command"], "distance_m": float(log["base_position"][-1, 0] - log["base_position"][0, 0]),
+                "terrain_instance": log["terrain"], **metrics,
+            })
+            first = first or log
+    finally:
+        env.close()
+    return rows, first
+
+
+def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, deterministic: bool) -> dict:
+    """The ``eval.json`` summary of evaluation rows."""
+    def mean(key):
+        values = np.array([e[key] for e in episodes], dtype=float)
+        return float(np.nanmean(values)) if np.any(np.isfinite(values)) else float("nan")
+
+    speeds = np.array([e["forward_speed_m_s"] for e in episodes])
+    commands = np.array([e["command"] for e in episodes])
+    summary = {
+        "run": str(run),
+        "model": str(model_path),
+        "episodes": len(episodes),
+        "deterministic": deterministic,
+        "terrain": config["env"].get("terrain"),
+        "terrain_options": config["env"].get("terrain_options", {}),
+        "command": float(commands[0]) if np.all(commands == commands[0]) and np.isfinite(commands[0]) else (
+            commands.tolist() if np.any(np.isfinite(commands)) else None),
+        "return_mean": mean("return"),
+        "return_std": float(np.std([e["return"] for e in episodes])),
+        "episode_length_mean": mean("length"),
+        "forward_speed_mean": float(np.mean(speeds)),
+        "forward_speed_std": float(np.std(speeds)),
+        "distance_mean": mean("distance_m"),
+        "falls": int(sum(e["fell"] for e in episodes)),
+        "success_rate": float(np.mean([e["success"] for e in episodes])),
+        "success_definition": ("non-flat terrain: the trunk passed the finish line (finish_margin_m beyond the "
+                               "finish platform's start) without a fall in the episode; flat: no fall"),
+        "cost_of_transport_mean": mean("cost_of_transport"),
+        "lateral_drift_ratio_mean": mean("lateral_drift_ratio"),
+        "yaw_drift_rad_mean": mean("yaw_drift_rad"),
+        "duty_factor_mean": _column_means([e["duty_factor"] for e in episodes]),
+        "stance_duration_mean_s": mean("stance_duration_mean_s"),
+        "swing_duration_mean_s": mean("swing_duration_mean_s"),
+        "touchdown_phase_offsets_mean": _column_means([e["touchdown_phase_offsets"] for e in episodes]),
+        "zmp_margin_mean_m": mean("zmp_margin_mean_m"),
+        "com_margin_mean_m": mean("com_margin_mean_m"),
+        "per_episode": episodes,
+    }
+    if np.all(np.isfinite(commands)):
+        summary["tracking_error_mean_m_s"] = float(np.mean(np.abs(speeds - commands)))
+        summary["tracking_error_max_m_s"] = float(np.max(np.abs(speeds - commands)))
+    return summary
+
+
+def _column_means(rows) -> list:
+    """Per-leg means over episodes, ignoring NaN (None where a leg has no value at all)."""
+    arr = np.array(rows, dtype=float)
+    return [float(np.mean(col[np.isfinite(col)])) if np.any(np.isfinite(col)) else None for col in arr.T]
+
+
+def jsonable(value):
+    """``json.dumps(default=...)`` for numpy scalars and arrays."""
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.bool_):
+        return bool(value)
+    raise TypeError(f"not JSON serialisable: {type(value)}")

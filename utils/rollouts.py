@@ -1,0 +1,238 @@
+"""Rollouts in the env's world: hand-tuned CPG gaits (``run_cpg.py``, the gait table, the
+terrain sweep) and trained policies (``load_sb3.py``, the terrain sweep).
+
+A hand-tuned gait runs through the env's CPG action mode with ``cpg_action="stride_scale"``
+at one physics step per env step (1 kHz logs): the same robot, terrain builder, CPG
+planner, controller and fall test as a policy. Its stride ramp and closed-loop heading
+correction set the per-leg stride scales, the only input the gait takes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import pybullet as pb
+
+from cpg.gaits import gait_phases
+from cpg.heading import HeadingCorrection
+from cpg.hopf import CPGParams
+from env import a1, kinematics
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.terrain import TerrainConfig
+from utils.gait_analysis import locomotion_metrics
+
+
+@dataclass(frozen=True)
+class RolloutConfig:
+    """How a hand-tuned CPG gait is run.
+
+    duration_s: simulated time (s); the rollout stops early at a fall.
+    seed: perturbs the oscillators' initial phases (± ``phase_noise_rad``) and draws the
+        ground friction from ``friction_range``.
+    cartesian_pd: add Cartesian PD on the foot targets to the joint PD.
+    ramp_s: the stride rises linearly from 0 to its full length over this time, so fast
+        gaits start from a stand instead of a lurch.
+    terrain: the env terrain the gait walks on (its friction is replaced by the drawn one).
+    task: the env task (its fall test ends the rollout; on non-flat terrain it defines
+        reaching the finish).
+    """
+
+    duration_s: float = 10.0
+    seed: int = 0
+    cartesian_pd: bool = False
+    friction_range: tuple[float, float] = (0.8, 1.0)
+    ramp_s: float = 0.5
+    phase_noise_rad: float = 0.3
+    heading: HeadingCorrection = field(default_factory=HeadingCorrection)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)
+    task: str = "forward"
+    robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.duration_s) and self.duration_s > 0):
+            raise ValueError(f"duration must be positive, got {self.duration_s}")
+        lo, hi = self.friction_range
+        if not (0 < lo <= hi):
+            raise ValueError(f"friction_range must satisfy 0 < low <= high, got {self.friction_range}")
+        if not isinstance(self.terrain, TerrainConfig):
+            raise ValueError(f"terrain must be a TerrainConfig, got {self.terrain!r}")
+
+
+LOG_KEYS = (
+    "t", "base_position", "base_orientation", "base_velocity", "base_angular_velocity",
+    "joint_position", "joint_position_desired", "joint_velocity", "joint_torque",
+    "foot_position", "foot_position_desired", "foot_position_world", "foot_contact",
+    "foot_normal_force", "link_com_position", "cpg_r", "cpg_theta", "cpg_dr", "cpg_dtheta",
+)
+
+
+def cpg_gait_env(params: CPGParams, config: RolloutConfig, gui: bool = False) -> QuadrupedGymEnv:
+    """The env a hand-tuned gait runs in: CPG mode, stride-scale actions, 1 ms steps."""
+    friction = np.random.default_rng(config.seed).uniform(*config.friction_range)
+    robot = {f.name: getattr(config.robot, f.name) for f in dataclasses.fields(config.robot) if f.name != "time_step_s"}
+    return QuadrupedGymEnv(
+        motor_control_mode="CPG", task=config.task, terrain=dataclasses.replace(config.terrain, friction=friction),
+        render_mode="human" if gui else None, time_step=config.robot.time_step_s, action_repeat=1,
+        action_options={"cpg": params, "cpg_action": "stride_scale", "initial_phase_noise_rad": config.phase_noise_rad,
+                        "cpg_cartesian_pd": config.cartesian_pd},
+        robot_options=robot, initial_joint_noise_rad=0.0,
+    )
+
+
+def run_cpg_rollout(params: CPGParams, config: RolloutConfig, gui: bool = False, frame_callback=None) -> dict:
+    """Simulate the gait; the log holds 1 kHz arrays keyed by :data:`LOG_KEYS` and the outcome.
+
+    ``frame_callback(client, robot, t)`` is called after every physics step (for video).
+    """
+    env = cpg_gait_env(params, config, gui)
+    try:
+        return _simulate(env, config, frame_callback)
+    finally:
+        env.close()
+
+
+def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> dict:
+    dt = env.config.control_dt
+    _, reset_info = env.reset(seed=config.seed)
+    state = env.state
+    yaw = state.base_rpy[2]
+    log = {key: [] for key in LOG_KEYS}
+    fell_at, info = None, {"reached_finish": False, "distance": 0.0}
+    for i in range(int(round(config.duration_s / dt))):
+        ramp = min(1.0, (i * dt) / config.ramp_s) if config.ramp_s > 0 else 1.0
+        scale = ramp * config.heading.step_scale(state.base_position[1], yaw)
+        _, _, terminated, _, info = env.step(np.clip(scale - 1.0, -1.0, 1.0))
+        state = env.state
+        yaw = yaw + float(np.angle(np.exp(1j * (state.base_rpy[2] - yaw))))
+        _append(log, (i + 1) * dt, env)
+        if frame_callback is not None:
+            frame_callback(env.client_id, env.robot, (i + 1) * dt)
+        if info["fell"]:
+            fell_at = (i + 1) * dt
+        if terminated:
+            break
+    out = {key: np.asarray(value) for key, value in log.items()}
+    out["link_mass"] = env.robot.link_masses()
+    out["friction"] = np.float64(reset_info["terrain"]["friction"])
+    out["fell_at"] = np.float64(np.nan if fell_at is None else fell_at)
+    out["reached_finish"] = np.bool_(info["reached_finish"])
+    out["distance_m"] = np.float64(info["distance"])
+    return out
+
+
+def _append(log: dict, t: float, env: QuadrupedGymEnv) -> None:
+    state, targets, net = env.state, env.targets, env.cpg_network
+    q = state.joint_position
+    rot = np.array(pb.getMatrixFromQuaternion(state.base_orientation)).reshape(3, 3)
+    coms = kinematics.link_centres_of_mass(q, state.base_position, rot)
+    log["t"].append(t)
+    log["base_position"].append(state.base_position)
+    log["base_orientation"].append(state.base_orientation)
+    log["base_velocity"].append(state.base_linear_velocity)
+    log["base_angular_velocity"].append(state.base_angular_velocity)
+    log["joint_position"].append(q)
+    log["joint_position_desired"].append(np.array(targets.joint_rows[-1]))
+    log["joint_velocity"].append(state.joint_velocity)
+    log["joint_torque"].append(state.joint_torque)
+    log["foot_position"].append(kinematics.forward_kinematics(q.reshape(4, 3), kinematics.LEGS))
+    log["foot_position_desired"].append(np.array(targets.feet[-1]))
+    log["foot_position_world"].append(coms[kinematics.FOOT_COM_ROWS])
+    log["foot_contact"].append(state.foot_contact)
+    log["foot_normal_force"].append(state.foot_normal_force)
+    log["link_com_position"].append(coms)
+    log["cpg_r"].append(net.r)
+    log["cpg_theta"].append(net.theta)
+    log["cpg_dr"].append(net.dr)
+    log["cpg_dtheta"].append(net.dtheta)
+
+
+def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_s: float = 1.0) -> dict:
+    """The metrics of a CPG rollout (see :func:`utils.gait_analysis.locomotion_metrics`) and what was commanded."""
+    metrics = locomotion_metrics(log, config.robot.time_step_s, settle_s=settle_s, table_phases=gait_phases(params.gait))
+    fell_at = float(log["fell_at"])
+    fell = bool(np.isfinite(fell_at))
+    metrics.update(
+        fell=fell,
+        fell_at_s=fell_at if fell else None,
+        terrain=config.terrain.name,
+        terrain_options={k: v for k, v in asdict(config.terrain).items() if k != "name"},
+        distance_m=float(log["distance_m"]),
+        reached_finish=bool(log["reached_finish"]) and not fell,
+        gait_table_phases=gait_phases(params.gait).tolist(),
+        commanded_duty_factor=params.duty_factor,
+        commanded_frequency_hz=params.frequency_hz,
+        commanded=asdict(params),
+        heading_correction=config.heading.enabled,
+        cartesian_pd=config.cartesian_pd,
+        seed=config.seed,
+        ground_friction=float(log["friction"]),
+        stability_margin_note=(
+            "zmp_margin_mean_m: signed distance (m, + inside) from the ZMP of the multi-body formula "
+            "(all link masses, link accelerations from smoothed finite differences) to the support polygon "
+            "of the feet in contact, averaged over samples with at least one foot down; with one or two feet "
+            "down the polygon is a point or segment and the margin is never positive. com_margin_mean_m: the "
+            "same for the centre-of-mass projection (quasi-static)."
+        ),
+    )
+    return metrics
+
+
+POLICY_LOG_KEYS = ("t", "base_position", "base_orientation", "base_velocity", "joint_position", "joint_velocity",
+                   "joint_torque", "foot_contact", "foot_position", "foot_position_world", "link_com_position",
+                   "energy_j")
+
+
+def policy_episode(env, act, seed: int | None, command: float | None = None, frame_callback=None,
+                   record: bool = True) -> dict:
+    """One episode of ``act(observation) -> action`` in ``env`` (a time-limited QuadrupedGymEnv).
+
+    The one policy rollout of the project (``load_sb3.py``, the periodic evaluation of
+    ``run_sb3.py``, the terrain sweep). With ``record`` the result holds control-rate arrays
+    keyed by :data:`POLICY_LOG_KEYS` for the gait analysis; link positions come from the
+    kinematic chain, not from extra PyBullet queries, so the episode is the env's own dynamics.
+    Always: ``dt`` (control step, s), ``return``, ``length``, ``fell``, ``is_success``, ``reached_finish``, ``command``,
+    ``distance_m`` and the episode's ``terrain`` instance.
+    """
+    base = env.unwrapped
+    obs, reset_info = env.reset(seed=seed, options=None if command is None else {"command": command})
+    log = {k: [] for k in POLICY_LOG_KEYS} if record else None
+    total, steps, info = 0.0, 0, {}
+    dt = base.config.control_dt
+    while True:
+        obs, reward, terminated, truncated, info = env.step(act(obs))
+        total += reward
+        steps += 1
+        if record:
+            _append_policy(log, steps * dt, base.state, info)
+        if frame_callback is not None:
+            frame_callback(base.client_id, base.robot, steps * dt)
+        if terminated or truncated:
+            break
+    out = {k: np.asarray(v) for k, v in log.items()} if record else {}
+    if record:
+        out["link_mass"] = base.robot.link_masses()
+    out.update({"return": total, "length": steps, "fell": bool(info.get("fell", False)),
+                "is_success": bool(info.get("is_success", False)),
+                "reached_finish": bool(info.get("reached_finish", False)),
+                "command": float(info.get("command", np.nan)), "distance_m": float(info.get("distance", 0.0)),
+                "terrain": reset_info["terrain"], "dt": dt})
+    return out
+
+
+def _append_policy(log: dict, t: float, s, info: dict) -> None:
+    rot = np.array(pb.getMatrixFromQuaternion(s.base_orientation)).reshape(3, 3)
+    coms = kinematics.link_centres_of_mass(s.joint_position, s.base_position, rot)
+    log["t"].append(t)
+    log["base_position"].append(s.base_position)
+    log["base_orientation"].append(s.base_orientation)
+    log["base_velocity"].append(s.base_linear_velocity)
+    log["joint_position"].append(s.joint_position)
+    log["joint_velocity"].append(s.joint_velocity)
+    log["joint_torque"].append(s.joint_torque)
+    log["foot_contact"].append(s.foot_contact)
+    log["foot_position"].append(kinematics.forward_kinematics(s.joint_position.reshape(4, 3), kinematics.LEGS))
+    log["foot_position_world"].append(coms[kinematics.FOOT_COM_ROWS])
+    log["link_com_position"].append(coms)
+    log["energy_j"].append(info["energy_j"])
