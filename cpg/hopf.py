@@ -103,23 +103,31 @@ class CPGParams:
         return 1.0 / period
 
 
-def foot_targets(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None) -> np.ndarray:
-    """Foot positions (m), (..., 4, 3), in the leg frames for oscillator states r, θ.
+def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None):
+    """The foot map in the leg's sagittal plane: x and z (m), each shaped like r and θ.
 
     ``step_scale`` (scalar or per leg) multiplies d_step; unequal left and right
     values steer (used by the closed-loop heading correction). ``x_shift`` (m) adds to
     the stride centre and ``clearance_m`` replaces g_c (scalars or per leg; the env's
     optional foot-placement and swing-height channels).
     """
-    r = np.asarray(r, dtype=float)
-    theta = np.asarray(theta, dtype=float)
     sin_t = np.sin(theta)
     x = -params.d_step_m * np.asarray(step_scale) * r * np.cos(theta) + (params.x_offset_m + np.asarray(x_shift))
     clearance = params.g_c_m if clearance_m is None else np.asarray(clearance_m)
-    ground = np.where(sin_t > 0, clearance, params.g_p_m)
-    z = -params.h_m + ground * sin_t
-    y = np.broadcast_to(SIDE_SIGN * (HIP_TO_THIGH_M + params.y_offset_m), x.shape)
-    return np.stack([x, y, z], axis=-1)
+    z = -params.h_m + np.where(sin_t > 0, clearance, params.g_p_m) * sin_t
+    return x, z
+
+
+def foot_y(params: CPGParams) -> np.ndarray:
+    """Lateral foot positions (m) in the leg frames, (4,): ±(hip-to-thigh offset + y_offset)."""
+    return SIDE_SIGN * (HIP_TO_THIGH_M + params.y_offset_m)
+
+
+def foot_targets(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None) -> np.ndarray:
+    """Foot positions (m), (..., 4, 3), in the leg frames for oscillator states r, θ (see :func:`foot_xz`)."""
+    x, z = foot_xz(np.asarray(r, dtype=float), np.asarray(theta, dtype=float), params, step_scale, x_shift,
+                   clearance_m)
+    return np.stack([x, np.broadcast_to(foot_y(params), x.shape), z], axis=-1)
 
 
 class HopfNetwork:

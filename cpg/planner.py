@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from cpg.gaits import gait_phases
-from cpg.hopf import CPGParams, HopfNetwork, foot_targets
+from cpg.hopf import CPGParams, HopfNetwork, foot_targets, foot_xz, foot_y
 
 
 class CPGPlanner:
@@ -42,8 +42,9 @@ class CPGPlanner:
             theta = theta + rng.uniform(-phase_noise_rad, phase_noise_rad, 4)
         self.network.reset(theta=theta, r=None if amplitude is None else np.full(4, float(amplitude)))
 
-    def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None) -> np.ndarray:
-        """Foot targets (m), (substeps, 4, 3), of the next control step; the network moves on."""
+    def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None) -> tuple[np.ndarray, np.ndarray]:
+        """Foot targets of the next control step in the legs' sagittal planes: x and z (m),
+        (substeps, 4) each (y is :attr:`foot_y`); the network moves on."""
         if self.params.model == "polar":
             r, theta = self.network.advance(self._times, mu, omega)
         else:
@@ -51,7 +52,12 @@ class CPGPlanner:
             for k in range(self.substeps):
                 self.network.step(mu, omega)
                 r[k], theta[k] = self.network.r, self.network.theta
-        return foot_targets(r, theta, self.params, step_scale, x_shift, clearance_m)
+        return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m)
+
+    @property
+    def foot_y(self) -> np.ndarray:
+        """Lateral foot targets (m), (4,), constant."""
+        return foot_y(self.params)
 
     def current_feet(self) -> np.ndarray:
         """Foot targets (m), (4, 3), of the network's current state."""

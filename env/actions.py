@@ -145,18 +145,28 @@ def _group(channels: tuple[str, ...], name: str) -> slice | None:
     return slice(4 * k, 4 * k + 4)
 
 
-@dataclass(frozen=True)
 class Targets:
     """What the controller tracks over one control step.
 
     joint_rows: per-substep joint targets, ``substeps`` rows of 12 floats (rad).
-    feet: per-substep foot targets (m) in the leg frames, (substeps, 4, 3), or None (joint PD mode).
+    feet: per-substep foot targets (m) in the leg frames, (substeps, 4, 3), or None (joint
+        PD mode); in CPG mode built on first use from the planner's x, z and y.
     cartesian_pd: add Cartesian PD on ``feet`` to the joint PD.
     """
 
-    joint_rows: list
-    feet: np.ndarray | None = None
-    cartesian_pd: bool = False
+    __slots__ = ("joint_rows", "cartesian_pd", "_feet", "_xz", "_y")
+
+    def __init__(self, joint_rows: list, feet: np.ndarray | None = None, cartesian_pd: bool = False,
+                 xz: tuple[np.ndarray, np.ndarray] | None = None, y: np.ndarray | None = None):
+        self.joint_rows, self.cartesian_pd = joint_rows, cartesian_pd
+        self._feet, self._xz, self._y = feet, xz, y
+
+    @property
+    def feet(self) -> np.ndarray | None:
+        if self._feet is None and self._xz is not None:
+            x, z = self._xz
+            self._feet = np.stack([x, np.broadcast_to(self._y, x.shape), z], axis=-1)
+        return self._feet
 
 
 class ActionMapper:
@@ -230,15 +240,17 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics(p, kinematics.LEGS, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        feet = self._cpg_feet(action)
+        x, z = self._cpg_feet(action)
+        y = self.planner.foot_y
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
-            q = kinematics.sagittal_inverse_kinematics(feet[..., 0], feet[..., 2])
+            q = kinematics.sagittal_inverse_kinematics(x, z)
         else:
+            feet = np.stack([x, np.broadcast_to(y, x.shape), z], axis=-1)
             q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
-        return Targets(q.reshape(self.substeps, 12).tolist(), feet, self.config.cpg_cartesian_pd)
+        return Targets(q.reshape(self.substeps, 12).tolist(), cartesian_pd=self.config.cpg_cartesian_pd, xz=(x, z), y=y)
 
-    def _cpg_feet(self, action: np.ndarray) -> np.ndarray:
+    def _cpg_feet(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         mu = omega = None
         step_scale = 1.0
         if self._stride_slice is None:

@@ -166,14 +166,22 @@ class Quadruped:
         for row in q_des_rows:
             if states is None:
                 states = get_states(uid, ids, physicsClientId=cid)
-            tau = [kp * (qd - st[0]) - kd * st[1] for qd, st in zip(row, states)]
-            tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
-            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
-            step(physicsClientId=cid)
-            for t, st in zip(tau, states):
-                power = t * st[1]
+            tau = []
+            push = tau.append
+            # PD, clip and the energy/torque sums in one pass over the joints.
+            for qd, st in zip(row, states):
+                v = st[1]
+                t = kp * (qd - st[0]) - kd * v
+                if t > limit:
+                    t = limit
+                elif t < -limit:
+                    t = -limit
+                push(t)
+                power = t * v
                 energy += power if power > 0 else -power
                 torque_sq += t * t
+            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
+            step(physicsClientId=cid)
             states = None
         self._carried_states = None
         if tau is not None:

@@ -9,17 +9,34 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import env as env_pkg
+from env.actions import MotorControlMode
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import TASK_NAMES
 from env.terrain import TERRAIN_NAMES
 
-MODES = ("PD", "CARTESIAN_PD", "CPG")
+MODES = tuple(m.value for m in MotorControlMode)
 
 
 @pytest.mark.parametrize("terrain", TERRAIN_NAMES)
 @pytest.mark.parametrize("mode", MODES)
 def test_check_env_passes_without_warnings(mode, terrain):
     e = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(e, skip_render_check=True)
+    e.close()
+
+
+@pytest.mark.parametrize("kwargs", [
+    {"terrain": "gaps", "observation": "heightmap", "task": "traverse",
+     "observation_options": {"grid_x_m": [-0.2, 0.0, 0.2, 0.4, 0.6], "grid_y_m": [-0.13, 0.13]},
+     "action_options": {"cpg_foot_x_offset_m": 0.07}},
+    {"terrain": "stairs", "observation": "heightmap",
+     "action_options": {"cpg_foot_x_offset_m": 0.05, "cpg_clearance_range_m": (0.03, 0.16), "cpg_cartesian_pd": True}},
+    {"terrain": "slopes", "task": "velocity", "action_options": {"cpg_action": "stride_scale"}},
+])
+def test_check_env_passes_with_the_optional_cpg_channels(kwargs):
+    e = QuadrupedGymEnv(motor_control_mode="CPG", **kwargs)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_env(e, skip_render_check=True)

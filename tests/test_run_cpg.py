@@ -88,3 +88,48 @@ def test_bad_input_exits_2_before_simulating(args, message):
     proc = subprocess.run([sys.executable, "run_cpg.py", *args], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert message in proc.stderr
+
+
+def test_hand_tuned_gait_runs_on_the_env_terrain(tmp_path):
+    """run_cpg.py --terrain: the trot crosses a 5 cm gap to the finish; a 50 cm gap makes it fall, and
+    the rollout stops there (the env's fall test, the same as for a policy)."""
+    small, wide = tmp_path / "small", tmp_path / "wide"
+    common = ["--preset", "trot-fast", "--terrain", "gaps", "--terrain-option", "num_gaps=1", "--duration", "4",
+              "--seed", "1"]
+    assert run_cpg.main([*common, "--terrain-option", "gap_width=0.05", "--out", str(small)]) == 0
+    assert run_cpg.main([*common, "--terrain-option", "gap_width=0.5", "--out", str(wide)]) == 0
+    m = json.loads((small / "metrics.json").read_text())
+    assert m["terrain"] == "gaps" and m["terrain_options"]["gap_width"] == 0.05
+    assert m["reached_finish"] and not m["fell"] and m["distance_m"] > 3.0
+    log = np.load(small / "log.npz")
+    assert len(log["t"]) == 4000 and all(k in log.files for k in REQUIRED_LOG_KEYS)
+    w = json.loads((wide / "metrics.json").read_text())
+    assert w["fell"] and not w["reached_finish"] and w["distance_m"] < 2.5
+    assert len(np.load(wide / "log.npz")["t"]) == int(round(w["fell_at_s"] * 1000))
+
+
+def test_bad_terrain_option_exits_2():
+    proc = subprocess.run([sys.executable, "run_cpg.py", "--terrain", "gaps", "--terrain-option", "gap_width=-1"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and "gap_width" in proc.stderr
+
+
+@pytest.mark.slow
+def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path):
+    import csv
+
+    sweep = [sys.executable, "benchmarks/terrain_sweep.py", "--terrain", "gaps", "--parameter", "gap_width",
+             "--values", "0.0", "0.3", "--episodes", "2", "--policy", "models/flat", "--preset", "trot-fast",
+             "--out", str(tmp_path)]
+    proc = subprocess.run(sweep, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.DictReader((tmp_path / "sweep.csv").open()))
+    assert list(rows[0]) == ["policy", "terrain", "parameter", "value", "episodes", "successes", "falls",
+                             "success_rate", "distance_mean_m", "speed_mean_m_s"]
+    by = {(r["policy"], float(r["value"])): r for r in rows}
+    # Zero-width gaps are flat ground: the flat policy reaches the finish; 30 cm gaps stop both.
+    assert float(by[("models/flat", 0.0)]["success_rate"]) == 1.0
+    assert float(by[("models/flat", 0.3)]["success_rate"]) == 0.0
+    assert float(by[("preset:trot-fast", 0.3)]["success_rate"]) == 0.0
+    assert (tmp_path / "success.png").stat().st_size > 10_000
+    assert "| models/flat | 0 |" in proc.stdout

@@ -150,3 +150,19 @@ def foot_trajectories(log: dict, path, seconds: float = 1.0, start_s: float = 1.
     ax.set_ylabel("foot height in world (m)")
     ax.grid(alpha=0.3)
     return _save(fig, path)
+
+
+def success_curves(rows: list[dict], path, parameter: str, terrain: str) -> Path:
+    """Success rate against a terrain parameter, one line per policy (rows of the terrain sweep)."""
+    fig = Figure(figsize=(7, 4.5))
+    ax = fig.add_subplot(1, 1, 1)
+    for policy in dict.fromkeys(r["policy"] for r in rows):
+        mine = sorted((r for r in rows if r["policy"] == policy), key=lambda r: r["value"])
+        ax.plot([r["value"] for r in mine], [r["success_rate"] for r in mine], marker="o", label=policy)
+    ax.set_xlabel(f"{parameter} ({terrain})")
+    ax.set_ylabel("success rate")
+    ax.set_ylim(-0.03, 1.03)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(f"{terrain}: success (finish reached without a fall) against difficulty")
+    return _save(fig, path)

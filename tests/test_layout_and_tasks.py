@@ -1,0 +1,125 @@
+"""The observation layout table, task-owned termination and success, and the CPG action channels."""
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from env.observations import ObservationConfig, build_layout
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import StepInfo, Task, TaskConfig
+
+
+@pytest.mark.parametrize("mode, task, observation", [("PD", "forward", "default"), ("CPG", "velocity", "heightmap"),
+                                                     ("CARTESIAN_PD", "traverse", "heightmap")])
+def test_layout_slices_cover_the_vector_and_hold_the_named_values(mode, task, observation):
+    e = QuadrupedGymEnv(motor_control_mode=mode, task=task, observation=observation, terrain="stairs")
+    obs, _ = e.reset(seed=3)
+    for _ in range(5):
+        obs, *_ = e.step(np.zeros(e.action_space.shape))
+    layout = e.observation_layout
+    covered = sorted((s.start, s.stop) for s in layout.values())
+    assert covered[0][0] == 0 and covered[-1][1] == obs.shape[0]
+    assert all(a[1] == b[0] for a, b in zip(covered, covered[1:]))
+    raw, s = e.raw_observation, e.state
+    np.testing.assert_allclose(raw[layout["joint_position"]], s.joint_position)
+    np.testing.assert_allclose(raw[layout["base_linear_velocity"]], s.base_linear_velocity_body)
+    np.testing.assert_array_equal(raw[layout["foot_contact"]], s.foot_contact)
+    assert ("command" in layout) == (task == "velocity")
+    assert ("cpg_theta" in layout) == (mode == "CPG")
+    if mode == "CPG":
+        np.testing.assert_allclose(raw[layout["cpg_theta"]], e.cpg_network.theta)
+    if observation == "heightmap":
+        np.testing.assert_allclose(raw[layout["heightmap"]], e.heightmap())
+    e.close()
+
+
+def test_bounds_come_from_the_configs():
+    base = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity")
+    other = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                            action_options={"cpg": {"alpha": 100.0}, "omega_range_rad_s": (0.0, 20.0)},
+                            task_options={"command_limit_m_s": 3.0, "command_m_s": (0.5, 2.5)})
+    for e in (base, other):
+        e.reset(seed=0)
+    lb, lo = base.observation_layout, other.observation_layout
+    high_b, high_o = base.observation_space.high, other.observation_space.high
+    assert high_o[lo["cpg_dr"]][0] == pytest.approx(2 * high_b[lb["cpg_dr"]][0])  # α doubles the |ṙ| bound
+    assert high_o[lo["cpg_dtheta"]][0] < high_b[lb["cpg_dtheta"]][0]
+    assert high_o[lo["command"]][0] == pytest.approx(3.0) and high_b[lb["command"]][0] == pytest.approx(5.0)
+    with pytest.raises(ValueError, match="command"):
+        other.set_command(4.0)
+    with pytest.raises(ValueError, match="command_limit_m_s"):
+        TaskConfig(name="velocity", command_m_s=6.0)
+    layout = build_layout(ObservationConfig(preset="heightmap", heightmap_clip_m=1.5), 8)
+    assert layout.high[layout.slices["heightmap"]].max() == pytest.approx(1.5)
+    base.close()
+    other.close()
+
+
+def _info(**kw) -> StepInfo:
+    z = np.zeros(3)
+    defaults = dict(dt=0.01, base_position=np.array([0.0, 0.0, 0.3]), previous_base_position=np.array([0.0, 0.0, 0.3]),
+                    base_rpy=z, base_velocity=z, base_velocity_body=z, base_angular_velocity_body=z, energy_j=0.0,
+                    torque_sq_mean=0.0, action=np.zeros(8), previous_action=np.zeros(8), foot_contact=np.ones(4),
+                    foot_velocity_xy=np.zeros((4, 2)), command_m_s=1.0, terrain_height_m=0.0)
+    return StepInfo(**{**defaults, **kw})
+
+
+def test_the_task_owns_the_fall_test_and_success():
+    task = Task(TaskConfig(name="velocity"))
+    task.reset(finish_x=3.0)
+    assert not task.fallen(_info())
+    assert task.fallen(_info(base_rpy=np.array([0.9, 0.0, 0.0])))
+    assert task.fallen(_info(trunk_contact=True))
+    assert task.fallen(_info(base_position=np.array([0.0, 0.0, 0.35]), terrain_height_m=0.25))
+    # Height is measured from the terrain under the trunk: 0.30 m above a 0.1 m step is fine.
+    assert not task.fallen(_info(base_position=np.array([0.0, 0.0, 0.40]), terrain_height_m=0.10))
+    out = task.step(_info(base_position=np.array([3.3, 0.0, 0.3])))
+    assert out.reached_finish and out.success and not out.terminated  # velocity: the episode goes on
+    out = task.step(_info(base_position=np.array([3.5, 0.0, 0.3]), base_rpy=np.array([1.0, 0.0, 0.0])))
+    assert out.fell and out.terminated and not out.success  # a fall after the finish is not a success
+    traverse = Task(TaskConfig(name="traverse"))
+    traverse.reset(finish_x=3.0)
+    near = traverse.step(_info(base_position=np.array([3.1, 0.0, 0.3])))
+    assert not near.reached_finish  # finish_margin_m (0.2 m) past the finish platform's start
+    there = traverse.step(_info(base_position=np.array([3.25, 0.0, 0.3])))
+    assert there.terminated and there.success and there.reward >= TaskConfig(name="traverse").success_bonus
+    flat = Task(TaskConfig(name="forward"))
+    flat.reset(finish_x=None)
+    assert flat.step(_info(base_position=np.array([30.0, 0.0, 0.3]))).success
+
+
+def test_velocity_task_on_terrain_reports_success_in_the_env():
+    e = QuadrupedGymEnv(motor_control_mode="PD", task="velocity", terrain="gaps", terrain_options={"num_gaps": 1})
+    _, info = e.reset(seed=0)
+    e.robot.reset(base_position=np.array([info["finish_x"] + 0.5, 0.0, 0.305]))
+    e.sync_state()
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert info["is_success"] and info["reached_finish"] and not terminated
+    e.robot.reset(base_orientation=pb.getQuaternionFromEuler([1.2, 0, 0]))
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert terminated and info["fell"] and not info["is_success"]
+    e.close()
+
+
+def test_foot_placement_and_clearance_channels_move_the_feet():
+    opts = {"cpg_foot_x_offset_m": 0.07, "cpg_clearance_range_m": (0.03, 0.15), "initial_phase_noise_rad": 0.0}
+    e = QuadrupedGymEnv(motor_control_mode="CPG", action_options=opts)
+    assert e.action_space.shape == (16,)
+    assert QuadrupedGymEnv(motor_control_mode="CPG").action_space.shape == (8,)
+    feet = {}
+    for name, extra in {"neutral": (0.0, 0.0), "forward_high": (1.0, 1.0), "back_low": (-1.0, -1.0)}.items():
+        e.reset(seed=0)
+        action = np.concatenate([np.zeros(8), np.full(4, extra[0]), np.full(4, extra[1])])
+        e.step(action)
+        feet[name] = e.targets.feet
+    dx = feet["forward_high"][..., 0] - feet["neutral"][..., 0]
+    np.testing.assert_allclose(dx, 0.07, atol=1e-12)
+    np.testing.assert_allclose(feet["back_low"][..., 0] - feet["neutral"][..., 0], -0.07, atol=1e-12)
+    swing = np.sin(e.cpg_network.theta) > 0
+    z_high, z_low = feet["forward_high"][-1, :, 2], feet["back_low"][-1, :, 2]
+    assert np.all(z_high[swing] > z_low[swing]) and np.allclose(z_high[~swing], z_low[~swing])
+    with pytest.raises(ValueError, match="cpg_clearance_range_m"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_clearance_range_m": (0.2, 0.1)})
+    with pytest.raises(ValueError, match="cpg_action"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_action": "dance"})
+    e.close()
