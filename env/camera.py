@@ -29,15 +29,21 @@ class LiveView:
     """The PyBullet window of ``--gui``: side panels hidden, the camera following the trunk,
     and the simulation paced to real time."""
 
-    def __init__(self, client: int, distance_m: float = 1.2):
+    def __init__(self, client: int, distance_m: float = 1.2, frame_s: float = 1.0 / 60.0):
         self.client = client
         self.distance_m = distance_m
+        self.frame_s = frame_s
         self._wall_start = None
         self._sim_start = 0.0
+        self._last_update = -np.inf
         pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=client)
 
     def update(self, target, sim_time_s: float) -> None:
-        """Point the camera at ``target`` and sleep until wall time catches up with ``sim_time_s``."""
+        """Point the camera at ``target`` and sleep until wall time catches up with ``sim_time_s``
+        (at most every ``frame_s`` of simulated time, so 1 kHz rollouts are not slowed by the window)."""
+        if 0 <= sim_time_s - self._last_update < self.frame_s:
+            return
+        self._last_update = sim_time_s
         pb.resetDebugVisualizerCamera(self.distance_m, CAMERA_YAW_DEG, CAMERA_PITCH_DEG,
                                       [float(target[0]), float(target[1]), CAMERA_TARGET_HEIGHT_M],
                                       physicsClientId=self.client)

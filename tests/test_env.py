@@ -362,3 +362,19 @@ def test_cpg_start_pose_stands_on_the_ground_in_the_commanded_pose():
             assert e.state.base_position[2] < 0.30
         e.close()
     assert lowest[True] == pytest.approx(lowest[False], abs=1e-3)
+
+
+def test_live_view_paces_the_simulation_to_real_time():
+    """--gui: the camera follows the trunk and a simulated second takes a wall-clock second."""
+    import time
+
+    from env.camera import LiveView
+
+    client = pb.connect(pb.DIRECT)
+    view = LiveView(client, frame_s=0.0)
+    start = time.perf_counter()
+    for k in range(31):
+        view.update(np.array([0.05 * k, 0.0, 0.3]), k / 50.0)
+    elapsed = time.perf_counter() - start
+    pb.disconnect(client)
+    assert 0.55 <= elapsed < 1.5  # 0.6 s simulated
