@@ -112,9 +112,16 @@ def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_
     optional foot-placement and swing-height channels).
     """
     sin_t = np.sin(theta)
-    x = -params.d_step_m * np.asarray(step_scale) * r * np.cos(theta) + (params.x_offset_m + np.asarray(x_shift))
+    # Scalars stay Python floats (the env's hot path); per-leg values broadcast.
+    scale = step_scale if isinstance(step_scale, float) else np.asarray(step_scale)
+    shift = x_shift if isinstance(x_shift, float) else np.asarray(x_shift)
+    x = -params.d_step_m * scale * r
+    x *= np.cos(theta)
+    x += params.x_offset_m + shift
     clearance = params.g_c_m if clearance_m is None else np.asarray(clearance_m)
-    z = -params.h_m + np.where(sin_t > 0, clearance, params.g_p_m) * sin_t
+    z = np.where(sin_t > 0, clearance, params.g_p_m)
+    z *= sin_t
+    z += -params.h_m
     return x, z
 
 
@@ -270,4 +277,8 @@ def logistic_amplitude(r, mu, alpha: float, dt: float) -> np.ndarray:
     """Exact solution of ṙ = α (μ − r²) r after ``dt`` seconds (r² is logistic)."""
     u0 = r * r
     decay = np.exp((-2.0 * alpha) * mu * dt)
-    return np.sqrt(mu * u0 / (u0 + (mu - u0) * decay + 1e-300))
+    # (μ − u0)·decay + u0 + 1e-300, summed in an order that keeps the small arrays small.
+    denominator = (mu - u0) * decay
+    denominator += u0
+    denominator += 1e-300
+    return np.sqrt(mu * u0 / denominator)

@@ -238,7 +238,7 @@ class ActionMapper:
             return Targets([q.tolist()] * self.substeps)
         if self.mode is MotorControlMode.CARTESIAN_PD:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
-            q = kinematics.inverse_kinematics(p, kinematics.LEGS, clamp=True).reshape(12)
+            q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
         x, z = self._cpg_feet(action)
         y = self.planner.foot_y

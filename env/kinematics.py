@@ -173,9 +173,14 @@ def sagittal_inverse_kinematics(x: np.ndarray, z: np.ndarray) -> np.ndarray:
         scale = np.clip(dist, reach_min, reach_max) / np.maximum(dist, 1e-12)
         x, z = x * scale, z * scale
         dist_sq = x * x + z * z
-    cos_knee = np.clip((dist_sq - _L2**2 - _L3**2) / (2 * _L2 * _L3), -1.0, 1.0)
+    cos_knee = dist_sq - _L2**2
+    cos_knee -= _L3**2
+    cos_knee /= 2 * _L2 * _L3
+    np.minimum(cos_knee, 1.0, out=cos_knee)
+    np.maximum(cos_knee, -1.0, out=cos_knee)
     out = np.zeros(x.shape + (3,))
-    q2 = -np.arccos(cos_knee)
+    q2 = np.arccos(cos_knee)
+    np.negative(q2, out=q2)
     if _EQUAL_LINKS:
         # With equal thigh and calf, atan2(L sin q2, L + L cos q2) = q2 / 2 exactly.
         q1 = np.arctan2(-x, -z) - 0.5 * q2

@@ -196,8 +196,10 @@ class Quadruped:
         FK and Jacobian in plain Python (:func:`env.control.joint_plus_cartesian_pd_floats`)."""
         uid, ids, cid = self.uid, self.joint_ids, self.client_id
         limit = self.config.torque_limit_nm * torque_scale
-        kp, kd = joint_gains.kp_nm_per_rad, joint_gains.kd_nm_s_per_rad
-        kp_c, kd_c = tuple(cartesian_gains.kp_n_per_m), tuple(cartesian_gains.kd_n_s_per_m)
+        # The law is linear in its gains, so motor strength scales them once.
+        kp, kd = joint_gains.kp_nm_per_rad * torque_scale, joint_gains.kd_nm_s_per_rad * torque_scale
+        kp_c = tuple(torque_scale * g for g in cartesian_gains.kp_n_per_m)
+        kd_c = tuple(torque_scale * g for g in cartesian_gains.kd_n_s_per_m)
         law = control.joint_plus_cartesian_pd_floats
         set_motors, step, torque_mode = pb.setJointMotorControlArray, pb.stepSimulation, pb.TORQUE_CONTROL
         states = self._carried_states
@@ -206,16 +208,18 @@ class Quadruped:
         for row, feet in zip(q_des_rows, feet_rows):
             if states is None:
                 states = pb.getJointStates(uid, ids, physicsClientId=cid)
-            q = [st[0] for st in states]
             dq = [st[1] for st in states]
-            tau = [torque_scale * t for t in law(q, dq, row, feet, kp, kd, kp_c, kd_c)]
-            tau = [limit if t > limit else (-limit if t < -limit else t) for t in tau]
-            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
-            step(physicsClientId=cid)
-            for t, v in zip(tau, dq):
+            tau = law([st[0] for st in states], dq, row, feet, kp, kd, kp_c, kd_c)
+            for k, (t, v) in enumerate(zip(tau, dq)):
+                if t > limit:
+                    t = tau[k] = limit
+                elif t < -limit:
+                    t = tau[k] = -limit
                 power = t * v
                 energy += power if power > 0 else -power
                 torque_sq += t * t
+            set_motors(uid, ids, torque_mode, forces=tau, physicsClientId=cid)
+            step(physicsClientId=cid)
             states = None
         self._carried_states = None
         if tau is not None:

@@ -87,11 +87,12 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
         for k, (command, seed) in enumerate(jobs):
             log = policy_episode(env, policy.act, seed, command, camera if k == 0 else None)
             metrics = locomotion_metrics(log, dt, settle_s=settle_s, table_phases=gait_phases("trot"))
+            metrics["distance_after_settle_m"] = metrics.pop("distance_m")
             rows.append({
                 "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
                 "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
-                "command": log["command"], "distance_m": float(log["base_position"][-1, 0] - log["base_position"][0, 0]),
-                "terrain_instance": log["terrain"], **metrics,
+                "command": log["command"], "distance_m": log["distance_m"], "terrain_instance": log["terrain"],
+                **metrics,
             })
             first = first or log
     finally:

@@ -151,6 +151,7 @@ def _append(log: dict, t: float, env: QuadrupedGymEnv) -> None:
 def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_s: float = 1.0) -> dict:
     """The metrics of a CPG rollout (see :func:`utils.gait_analysis.locomotion_metrics`) and what was commanded."""
     metrics = locomotion_metrics(log, config.robot.time_step_s, settle_s=settle_s, table_phases=gait_phases(params.gait))
+    metrics["distance_after_settle_m"] = metrics.pop("distance_m")
     fell_at = float(log["fell_at"])
     fell = bool(np.isfinite(fell_at))
     metrics.update(
