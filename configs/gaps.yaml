@@ -5,8 +5,6 @@ algo: ppo
 env:
   motor_control_mode: CPG
   task: traverse
-  task_options:
-    progress_clip_m_s: 1.2         # forward progress rewarded up to this speed (m/s)
   terrain: gaps
   terrain_options:
     num_gaps: 4

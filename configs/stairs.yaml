@@ -5,8 +5,6 @@ algo: ppo
 env:
   motor_control_mode: CPG
   task: traverse
-  task_options:
-    progress_clip_m_s: 1.0         # forward progress rewarded up to this speed (m/s)
   terrain: stairs
   terrain_options:
     num_stairs: 4                  # 4 up, a landing, 4 down
