@@ -4,8 +4,9 @@ Levels map one terrain parameter to values of rising difficulty (for example gap
 0.05 → 0.40 m in 10 levels). Every env holds its own level; after each episode:
 
 - **promote** one level when the episode succeeded (the trunk reached the finish without
-  a fall) or covered more than ``promote_fraction`` of the course (the distance from the
-  start to the success line);
+  a fall) or got more than ``promote_fraction`` of the way through the course (the
+  obstacles between the start platform and the success line: the flat start platform
+  does not count, so half the course means half the gaps or steps, not just the first);
 - otherwise **demote** one level when it covered less than ``demote_fraction`` of what
   the commanded speed would cover in the episode's time limit (tasks without a command
   use ``demote_speed_m_s``);
@@ -92,10 +93,15 @@ class CurriculumConfig:
             self.terrain_at(terrain, level)
 
 
-def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: float, course_m: float,
+def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: float, course: tuple[float, float],
                command_m_s: float | None, episode_time_s: float, rng: np.random.Generator) -> int:
-    """The level after one episode (pure function of the outcome; see the module docstring)."""
-    promote = success or distance_m > config.promote_fraction * course_m
+    """The level after one episode (pure function of the outcome; see the module docstring).
+
+    ``course``: where the obstacles start and where the success line is, as distances (m)
+    from the robot's start.
+    """
+    start, end = course
+    promote = success or distance_m > start + config.promote_fraction * (end - start)
     if promote:
         return level + 1 if level + 1 < config.num_levels else int(rng.integers(config.num_levels))
     speed = config.demote_speed_m_s if command_m_s is None else command_m_s
@@ -120,7 +126,7 @@ class CurriculumWrapper(gym.Wrapper):
         config.validate(self._base_terrain)
         self._level = int(self._rng.integers(config.start_level_max + 1)) if level is None else int(level)
         self._outcome = None
-        self._course_m = 0.0
+        self._course = (0.0, 0.0)
         self._uses_command = env.unwrapped.config.task.name == "velocity"
 
     @property
@@ -137,13 +143,13 @@ class CurriculumWrapper(gym.Wrapper):
     def reset(self, **kwargs):
         if self._outcome is not None:
             success, distance, command = self._outcome
-            self._level = next_level(self.curriculum, self._level, success, distance, self._course_m, command,
+            self._level = next_level(self.curriculum, self._level, success, distance, self._course, command,
                                      self.episode_time_s, self._rng)
             self._outcome = None
         self.env.unwrapped.set_terrain(self.curriculum.terrain_at(self._base_terrain, self._level))
         obs, info = self.env.reset(**kwargs)
         base = self.env.unwrapped
-        self._course_m = info["finish_x"] + base.config.task.finish_margin_m
+        self._course = (info["terrain"]["start_length_m"], info["finish_x"] + base.config.task.finish_margin_m)
         info["terrain_level"] = self._level
         return obs, info
 

@@ -35,7 +35,7 @@ class ScriptedCourse(gym.Env):
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         self.terrains.append(self.config.terrain)
-        return np.zeros(1, dtype=np.float32), {"finish_x": 4.0}
+        return np.zeros(1, dtype=np.float32), {"finish_x": 4.0, "terrain": {"start_length_m": 1.5}}
 
     def step(self, action):
         success = bool(action)
@@ -81,13 +81,15 @@ def test_always_failing_policy_goes_down_to_level_zero_and_stays():
 
 def test_level_rule():
     rng = np.random.default_rng(0)
-    # Half the course covered counts as solved even without reaching the finish.
-    assert next_level(GAPS, 2, False, 2.5, 4.3, None, 10.0, rng) == 3
+    course = (1.5, 4.3)  # obstacles from 1.5 m, success line at 4.3 m: half the course is at 2.9 m
+    assert next_level(GAPS, 2, False, 3.0, course, None, 10.0, rng) == 3
+    # Crossing only the first obstacles is not half the course (the start platform does not count).
+    assert next_level(GAPS, 2, False, 2.7, course, 0.1, 10.0, rng) == 2
     # Less than half of what the command would cover: demoted (1 m/s for 10 s -> < 5 m), unless promoted.
-    assert next_level(GAPS, 2, False, 1.0, 4.3, 1.0, 10.0, rng) == 1
-    # In between: stays. Without a command the configured speed is used (0.5 m/s -> 2.5 m).
-    assert next_level(GAPS, 2, False, 2.0, 4.3, 0.1, 10.0, rng) == 2
-    assert next_level(GAPS, 2, False, 2.0, 4.3, None, 10.0, rng) == 1
+    assert next_level(GAPS, 2, False, 1.0, course, 1.0, 10.0, rng) == 1
+    # Without a command the configured speed is used (0.5 m/s -> 2.5 m).
+    assert next_level(GAPS, 2, False, 2.0, course, None, 10.0, rng) == 1
+    assert next_level(GAPS, 2, False, 2.6, course, None, 10.0, rng) == 2
     assert level_histogram([0, 0, 3, 7], 8) == [2, 0, 0, 1, 0, 0, 0, 1]
 
 
