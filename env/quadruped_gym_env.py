@@ -314,6 +314,7 @@ class QuadrupedGymEnv(gym.Env):
             command_m_s=self._command_now(),
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
+            terrain_pitch_rad=self._level_pitch(state),
         ))
         self._previous_action = action
         obs = self._observation()
@@ -364,6 +365,13 @@ class QuadrupedGymEnv(gym.Env):
         hit = pb.rayTest([position[0], position[1], position[2] + 0.5], [position[0], position[1], -2.0],
                          collisionFilterMask=TERRAIN_COLLISION_GROUP, physicsClientId=self._client)[0]
         return float(hit[3][2]) if hit[0] >= 0 else -2.0
+
+    def _level_pitch(self, state: RobotState) -> float:
+        """The pitch of a trunk level with the ground's mean slope under it, along its heading."""
+        slope = self._terrain.instance.mean_slope_rad(float(state.base_position[0]))
+        if slope == 0.0:
+            return 0.0
+        return -float(np.arctan(np.tan(slope) * np.cos(state.base_rpy[2])))
 
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,

@@ -46,6 +46,9 @@ class StepInfo:
     command_m_s: float
     terrain_height_m: float
     trunk_contact: bool = False
+    terrain_pitch_rad: float = 0.0
+    """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
+    level on the ground under it, from the terrain's mean slope along the heading."""
 
 
 def reward_forward_progress(s: StepInfo, c: TaskConfig) -> float:
@@ -254,14 +257,15 @@ class Task:
 
     def fallen(self, s: StepInfo) -> bool:
         """The one fall test: trunk too close to the terrain under it (or far below the start
-        level), tilted beyond ``fall_tilt_rad`` in roll or pitch, or touching anything."""
+        level), tilted beyond ``fall_tilt_rad`` in roll or in pitch against the ground's mean
+        slope (a ramp or a flight of stairs), or touching anything."""
         c = self.config
         roll, pitch = s.base_rpy[0], s.base_rpy[1]
         return bool(
             s.base_position[2] - s.terrain_height_m < c.fall_height_m
             or s.base_position[2] < -0.3
             or abs(roll) > c.fall_tilt_rad
-            or abs(pitch) > c.fall_tilt_rad
+            or abs(pitch - s.terrain_pitch_rad) > c.fall_tilt_rad
             or s.trunk_contact
         )
 

@@ -172,6 +172,31 @@ class TerrainInstance:
         """x where the finish platform begins: reaching it is success."""
         return self.start_length_m + self.obstacle_length_m()
 
+    def mean_slope_rad(self, x: float) -> float:
+        """The ground's mean inclination along +x at ``x`` (rad, + rising): a ramp's angle, a
+        flight of stairs' rise over run, 0 elsewhere (flat parts, gaps, rough boxes).
+
+        The fall test measures the trunk's pitch against it, so a robot pitched along a
+        ramp or a staircase is not taken for a fallen one.
+        """
+        x0 = self.start_length_m
+        if self.name == "slopes":
+            up_end = x0 + self.ramp_length_m
+            down_start = up_end + 1.0
+            if x0 <= x < up_end:
+                return float(np.radians(self.slope_deg))
+            if down_start <= x < down_start + self.ramp_length_m:
+                return -float(np.radians(self.slope_deg))
+        elif self.name == "stairs" and self.num_stairs:
+            flight = self.num_stairs * self.stair_depth
+            angle = float(np.arctan2(self.stair_height, self.stair_depth))
+            if x0 <= x < x0 + flight:
+                return angle
+            down_start = x0 + flight + 2 * self.stair_depth
+            if down_start <= x < down_start + flight:
+                return -angle
+        return 0.0
+
 
 @dataclass
 class BuiltTerrain:

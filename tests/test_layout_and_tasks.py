@@ -123,3 +123,42 @@ def test_foot_placement_and_clearance_channels_move_the_feet():
     with pytest.raises(ValueError, match="cpg_action"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_action": "dance"})
     e.close()
+
+
+def test_mean_slope_of_the_courses():
+    from env.terrain import TerrainConfig
+
+    ramp = TerrainConfig(name="slopes", slope_deg=20.0, ramp_length_m=2.0).sample(np.random.default_rng(0))
+    assert ramp.mean_slope_rad(1.0) == 0.0 and ramp.mean_slope_rad(4.0) == 0.0  # start, top
+    assert ramp.mean_slope_rad(2.0) == pytest.approx(np.radians(20)) and ramp.mean_slope_rad(5.0) == pytest.approx(
+        -np.radians(20))
+    stairs = TerrainConfig(name="stairs", stair_height=0.1, stair_depth=0.3, num_stairs=4).sample(
+        np.random.default_rng(0))
+    assert stairs.mean_slope_rad(2.0) == pytest.approx(np.arctan2(0.1, 0.3))
+    assert stairs.mean_slope_rad(2.9) == 0.0  # the landing
+    assert stairs.mean_slope_rad(3.6) == pytest.approx(-np.arctan2(0.1, 0.3))
+    gaps = TerrainConfig(name="gaps").sample(np.random.default_rng(0))
+    assert gaps.mean_slope_rad(1.6) == 0.0
+
+
+def test_a_trunk_pitched_along_a_ramp_has_not_fallen():
+    """The fall test measures pitch against the ground's mean slope (PyBullet: nose up is negative)."""
+    slope = np.radians(30)
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain="slopes", terrain_options={"slope_deg": 30.0},
+                        task_options={"fall_tilt_rad": 0.4})
+    e.reset(seed=0)
+    x = 2.5
+    e.robot.reset(base_position=np.array([x, 0.0, (x - 1.5) * np.tan(slope) + 0.31 / np.cos(slope)]),
+                  base_orientation=pb.getQuaternionFromEuler([0.0, -slope, 0.0]))
+    e.sync_state()
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert e.state.base_rpy[1] < -0.4  # beyond the tilt limit in absolute terms
+    assert not info["fell"] and not terminated
+    # The same pitch on the flat top of the ramp is a fall.
+    top = 1.5 + 2.0 + 0.5
+    e.robot.reset(base_position=np.array([top, 0.0, 2.0 * np.tan(slope) + 0.31]),
+                  base_orientation=pb.getQuaternionFromEuler([0.0, -slope, 0.0]))
+    e.sync_state()
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert info["fell"] and terminated
+    e.close()
