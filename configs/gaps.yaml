@@ -5,6 +5,10 @@ algo: ppo
 env:
   motor_control_mode: CPG
   task: traverse
+  task_options:
+    weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
+              lateral_velocity: 0.5}   # the traverse terms with the forward progress clipped:
+    progress_clip_m_s: 1.0             # speed beyond 1 m/s earns nothing (steady gait over gaps)
   terrain: gaps
   terrain_options:
     num_gaps: 4
