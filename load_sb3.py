@@ -11,12 +11,14 @@ norm_reward=False); actions are deterministic unless --stochastic.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from pathlib import Path
 
 import numpy as np
 
+from env.quadruped_gym_env import RandomizationConfig
 from utils.evaluation import LoadedPolicy, evaluate_episodes, jsonable, replay_config, summarise
 from utils.training import RunFolderError, check_run_folder, latest_run, make_env_fn, parse_key_values
 
@@ -42,6 +44,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--as-trained", action="store_true",
                    help="replay in the training env settings, ignoring the config's replay section "
                         "(e.g. its wider start-state randomisation)")
+    p.add_argument("--randomization", action="append", default=[], metavar="KEY=VALUE",
+                   help="RandomizationConfig field, repeatable; a number fixes it (added_mass_kg_range=6 is "
+                        "exactly 6 kg), a,b is a range; every field not named stays nominal (terrain friction, "
+                        "no payload, motor strength 1, no pushes)")
     p.add_argument("--settle", type=float, default=1.0, help="seconds ignored before measuring speed (default 1)")
     return p
 
@@ -69,6 +75,12 @@ def resolve(args, parser):
     # The config's replay section holds env settings for replay that differ from training,
     # e.g. the env's standard start-state noise where training randomised it more widely.
     config = replay_config(policy.config, args.terrain, options, args.as_trained)
+    if args.randomization:
+        try:
+            fixed = RandomizationConfig.nominal(**parse_key_values(args.randomization, "--randomization"))
+        except (ValueError, TypeError) as err:
+            parser.error(f"invalid --randomization: {err}")
+        config["env"]["randomization"] = {k: v for k, v in dataclasses.asdict(fixed).items() if k != "enabled"}
     try:
         probe = make_env_fn(config, 0, 0, None)()
         policy.check_spaces(probe)
@@ -103,6 +115,7 @@ def main(argv=None) -> int:
     episodes, first = evaluate_episodes(policy, config, seeds, args.command, args.settle, camera, args.gui)
     summary = summarise(episodes, config, run, policy.model_path, policy.deterministic)
     summary["replay_env"] = {} if args.as_trained else config.get("replay", {}).get("env", {})
+    summary["randomization"] = config["env"].get("randomization", False)
     if args.command and len(args.command) > 1:
         summary["per_command"] = {
             str(c): {k: v for k, v in summarise([e for e in episodes if e["command"] == c], config, run,

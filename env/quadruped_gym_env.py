@@ -41,25 +41,58 @@ ROBOT_COLLISION_GROUP = 2
 class RandomizationConfig:
     """Optional domain randomisation, drawn at every reset when ``enabled``.
 
-    friction_range: ground friction coefficient.
-    added_mass_kg_range: payload fixed to the trunk (kg).
+    friction_range: ground friction coefficient (None: the terrain's own friction).
+    added_mass_kg_range: payload fixed to the trunk (kg); (0, 0) adds no payload.
     payload_offset_m_range: payload position offset along trunk x and y (m).
     motor_strength_range: scale on every motor torque (and its limit).
+    push_interval_s: every this many seconds of an episode the trunk gets a random
+        horizontal velocity change (0: no pushes), as legged_gym pushes its robots.
+    push_velocity_m_s: the size of that change (m/s), drawn uniformly, in a uniformly
+        drawn horizontal direction.
     """
 
     enabled: bool = False
-    friction_range: tuple[float, float] = (0.5, 1.25)
+    friction_range: tuple[float, float] | None = (0.5, 1.25)
     added_mass_kg_range: tuple[float, float] = (0.0, 3.0)
     payload_offset_m_range: tuple[float, float] = (-0.05, 0.05)
     motor_strength_range: tuple[float, float] = (0.85, 1.1)
+    push_interval_s: float = 0.0
+    push_velocity_m_s: tuple[float, float] = (0.0, 1.0)
 
     def __post_init__(self) -> None:
-        for name in ("friction_range", "added_mass_kg_range", "payload_offset_m_range", "motor_strength_range"):
-            lo, hi = getattr(self, name)
+        for name in ("friction_range", "added_mass_kg_range", "payload_offset_m_range", "motor_strength_range",
+                     "push_velocity_m_s"):
+            value = getattr(self, name)
+            if value is None and name == "friction_range":
+                continue
+            try:
+                lo, hi = (float(v) for v in value)
+            except (TypeError, ValueError):
+                raise ValueError(f"{name} must be (low, high), got {value!r}") from None
             if not (np.isfinite(lo) and np.isfinite(hi) and lo <= hi):
                 raise ValueError(f"{name} must be (low, high) with low <= high, got {(lo, hi)}")
-        if self.friction_range[0] <= 0 or self.motor_strength_range[0] <= 0 or self.added_mass_kg_range[0] < 0:
-            raise ValueError("friction and motor strength must be positive, added mass non-negative")
+            object.__setattr__(self, name, (lo, hi))
+        if (self.friction_range is not None and self.friction_range[0] <= 0) or self.motor_strength_range[0] <= 0 \
+                or self.added_mass_kg_range[0] < 0 or self.push_velocity_m_s[0] < 0:
+            raise ValueError("friction and motor strength must be positive, added mass and push size non-negative")
+        if not (np.isfinite(self.push_interval_s) and self.push_interval_s >= 0):
+            raise ValueError(f"push_interval_s must be >= 0 (0: no pushes), got {self.push_interval_s}")
+
+    @classmethod
+    def nominal(cls, **fixed) -> "RandomizationConfig":
+        """Enabled, with every field nominal (terrain friction, no payload, motor strength 1,
+        no pushes) except those given; a single number fixes a range field to that value."""
+        base = {"enabled": True, "friction_range": None, "added_mass_kg_range": (0.0, 0.0),
+                "payload_offset_m_range": (0.0, 0.0), "motor_strength_range": (1.0, 1.0), "push_interval_s": 0.0}
+        names = {f.name for f in dataclasses.fields(cls)} - {"enabled"}
+        unknown = set(fixed) - names
+        if unknown:
+            raise ValueError(f"unknown randomization fields {sorted(unknown)}; known: {', '.join(sorted(names))}")
+        for key, value in fixed.items():
+            if key != "push_interval_s" and isinstance(value, (int, float)):
+                value = (float(value), float(value))
+            base[key] = value
+        return cls(**base)
 
 
 @dataclass(frozen=True)
@@ -177,6 +210,7 @@ class QuadrupedGymEnv(gym.Env):
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
+        self._next_push_s = np.inf
         self.raw_observation = np.zeros(self._layout.size)
 
     def _cpg_bounds(self) -> CPGBounds | None:
@@ -256,18 +290,36 @@ class QuadrupedGymEnv(gym.Env):
 
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
+        self._next_push_s = rand.push_interval_s if rand.enabled and rand.push_interval_s > 0 else np.inf
         if not rand.enabled:
             self._randomization = {}
             return
-        friction = float(rng.uniform(*rand.friction_range))
-        for body in self._terrain.body_ids:
-            pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self._client)
+        friction = None
+        if rand.friction_range is not None:
+            friction = float(rng.uniform(*rand.friction_range))
+            for body in self._terrain.body_ids:
+                pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self._client)
         self._motor_strength = float(rng.uniform(*rand.motor_strength_range))
         mass = float(rng.uniform(*rand.added_mass_kg_range))
         offset = rng.uniform(*rand.payload_offset_m_range, size=2)
-        self._set_payload(mass, offset)
-        self._randomization = {"friction": friction, "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
+        if rand.added_mass_kg_range != (0.0, 0.0):
+            self._set_payload(mass, offset)
+        self._randomization = {"friction": self._terrain.instance.friction if friction is None else friction,
+                               "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
                                "motor_strength": self._motor_strength}
+
+    def _push_if_due(self) -> np.ndarray | None:
+        """At every ``push_interval_s`` of the episode: a random horizontal velocity change of
+        the trunk (m/s, drawn from the env's seeded generator), applied now; else None."""
+        if self._steps * self.config.control_dt + 1e-9 < self._next_push_s:
+            return None
+        rand = self.config.randomization
+        self._next_push_s += rand.push_interval_s
+        size = self.np_random.uniform(*rand.push_velocity_m_s)
+        heading = self.np_random.uniform(0.0, 2 * np.pi)
+        push = size * np.array([np.cos(heading), np.sin(heading)])
+        self.robot.add_base_velocity(np.array([push[0], push[1], 0.0]))
+        return push
 
     def _set_payload(self, mass: float, offset_xy: np.ndarray) -> None:
         """A collision-free box fixed on top of the trunk (mass kg, offset m in trunk x, y)."""
@@ -293,6 +345,7 @@ class QuadrupedGymEnv(gym.Env):
     def step(self, action):
         action = self._mapper.validate(action)
         self._targets = targets = self._mapper.targets(self._delayed(action))
+        push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state
         self._state = state = self.robot.read_state()
@@ -319,6 +372,8 @@ class QuadrupedGymEnv(gym.Env):
         self._previous_action = action
         obs = self._observation()
         info = self._step_info(outcome, energy)
+        if push is not None:
+            info["push_velocity_m_s"] = push
         if self.render_mode == "human":
             self.render()
         return obs, outcome.reward, outcome.terminated, False, info

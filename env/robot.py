@@ -226,6 +226,12 @@ class Quadruped:
             self._last_torque = np.array(tau)
         return energy * self.config.time_step_s, torque_sq / max(len(q_des_rows), 1)
 
+    def add_base_velocity(self, delta_m_s: np.ndarray) -> None:
+        """Add ``delta_m_s`` (world frame, m/s) to the trunk's linear velocity (a push)."""
+        lin, ang = pb.getBaseVelocity(self.uid, physicsClientId=self.client_id)
+        new = (np.asarray(lin) + _checked("delta_m_s", delta_m_s, (3,))).tolist()
+        pb.resetBaseVelocity(self.uid, new, ang, physicsClientId=self.client_id)
+
     def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
         """Joint angles (rad) and velocities (rad/s), (12,) each."""
         states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=self.client_id)

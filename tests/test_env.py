@@ -378,3 +378,57 @@ def test_live_view_paces_the_simulation_to_real_time():
     elapsed = time.perf_counter() - start
     pb.disconnect(client)
     assert 0.55 <= elapsed < 1.5  # 0.6 s simulated
+
+
+def test_pushes_change_the_trunk_velocity_at_the_drawn_times_and_stay_seeded():
+    rand = {"push_interval_s": 0.5, "push_velocity_m_s": (0.4, 0.8), "friction_range": None,
+            "added_mass_kg_range": (0.0, 0.0), "motor_strength_range": (1.0, 1.0)}
+    runs = []
+    for randomization in (rand, rand, {**rand, "push_interval_s": 0.0}):
+        e = QuadrupedGymEnv(motor_control_mode="PD", randomization=randomization)
+        obs, _ = e.reset(seed=11)
+        pushes, observations = [], [obs]
+        for k in range(120):
+            obs, _, _, _, info = e.step(np.zeros(12))
+            observations.append(obs)
+            if "push_velocity_m_s" in info:
+                pushes.append((k, np.asarray(info["push_velocity_m_s"])))
+        runs.append((pushes, np.array(observations)))
+        e.close()
+    (pushes, obs_a), (pushes_b, obs_b), (none, obs_c) = runs
+    assert [k for k, _ in pushes] == [50, 100] and not none  # every 0.5 s = 50 control steps
+    assert all(0.4 <= np.linalg.norm(v) <= 0.8 for _, v in pushes)
+    assert len({tuple(np.round(v, 9)) for _, v in pushes}) == 2  # a new draw each time
+    np.testing.assert_array_equal(obs_a, obs_b)  # same seed, same pushes, same episode
+    assert [tuple(v) for _, v in pushes] == [tuple(v) for _, v in pushes_b]
+    np.testing.assert_array_equal(obs_a[:51], obs_c[:51])  # identical until the first push
+    assert np.abs(obs_a[51:] - obs_c[51:]).max() > 0.05
+
+
+def test_a_push_adds_exactly_the_velocity_change(world):
+    from env.robot import Quadruped
+
+    robot = Quadruped(world)
+    pb.resetBaseVelocity(robot.uid, [0.2, 0.0, 0.0], [0.0, 0.0, 0.1], physicsClientId=world)
+    robot.add_base_velocity(np.array([0.3, -0.4, 0.0]))
+    lin, ang = pb.getBaseVelocity(robot.uid, physicsClientId=world)
+    np.testing.assert_allclose(lin, [0.5, -0.4, 0.0], atol=1e-12)
+    np.testing.assert_allclose(ang, [0.0, 0.0, 0.1], atol=1e-12)
+
+
+def test_nominal_randomization_fixes_only_what_is_named():
+    from env.quadruped_gym_env import RandomizationConfig
+
+    r = RandomizationConfig.nominal(added_mass_kg_range=6)
+    assert r.enabled and r.added_mass_kg_range == (6.0, 6.0) and r.friction_range is None
+    assert r.motor_strength_range == (1.0, 1.0) and r.push_interval_s == 0.0
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain_options={"friction": 0.7},
+                        randomization=dict(vars(r)) | {"enabled": True})
+    e.reset(seed=0)
+    assert e.applied_randomization == {"friction": 0.7, "added_mass_kg": 6.0, "payload_offset_m": [0.0, 0.0],
+                                       "motor_strength": 1.0}
+    e.close()
+    with pytest.raises(ValueError, match="unknown randomization fields"):
+        RandomizationConfig.nominal(gravity=3)
+    with pytest.raises(ValueError, match="push_interval_s"):
+        RandomizationConfig(push_interval_s=-1.0)

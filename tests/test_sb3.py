@@ -210,3 +210,20 @@ def test_load_sb3_bad_input_exits_2(tmp_path):
     empty.mkdir()
     result = run("load_sb3.py", empty)
     assert result.returncode == 2 and "incomplete" in result.stderr
+
+
+def test_load_sb3_randomization_fixes_named_fields_and_records_them(tmp_path):
+    result = run("load_sb3.py", ROOT / "models" / "flat", "--episodes", 1, "--seed", 5, "--command", 1.0,
+                 "--randomization", "added_mass_kg_range=6", "--randomization", "push_interval_s=3",
+                 "--randomization", "push_velocity_m_s=0.3", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["randomization"]["added_mass_kg_range"] == [6.0, 6.0]
+    assert summary["randomization"]["friction_range"] is None
+    episode = summary["per_episode"][0]
+    assert episode["randomization"] == {"friction": 1.0, "added_mass_kg": 6.0, "payload_offset_m": [0.0, 0.0],
+                                        "motor_strength": 1.0}
+    assert [round(p[0], 6) for p in episode["pushes"]][:3] == [3.0, 6.0, 9.0]
+    assert all(abs(np.hypot(p[1], p[2]) - 0.3) < 1e-9 for p in episode["pushes"])
+    bad = run("load_sb3.py", ROOT / "models" / "flat", "--randomization", "gravity=3")
+    assert bad.returncode == 2 and "unknown randomization fields" in bad.stderr

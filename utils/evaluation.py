@@ -92,7 +92,7 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
                 "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
                 "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
                 "command": log["command"], "distance_m": log["distance_m"], "terrain_instance": log["terrain"],
-                **metrics,
+                "randomization": log["randomization"], "pushes": log["pushes"], **metrics,
             })
             first = first or log
     finally:

@@ -194,17 +194,20 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
     keyed by :data:`POLICY_LOG_KEYS` for the gait analysis; link positions come from the
     kinematic chain, not from extra PyBullet queries, so the episode is the env's own dynamics.
     Always: ``dt`` (control step, s), ``return``, ``length``, ``fell``, ``is_success``, ``reached_finish``, ``command``,
-    ``distance_m`` and the episode's ``terrain`` instance.
+    ``distance_m``, the episode's ``terrain`` instance, the ``randomization`` drawn at its reset
+    and its ``pushes`` (time s, Δv_x, Δv_y m/s).
     """
     base = env.unwrapped
     obs, reset_info = env.reset(seed=seed, options=None if command is None else {"command": command})
     log = {k: [] for k in POLICY_LOG_KEYS} if record else None
-    total, steps, info = 0.0, 0, {}
+    total, steps, info, pushes = 0.0, 0, {}, []
     dt = base.config.control_dt
     while True:
         obs, reward, terminated, truncated, info = env.step(act(obs))
         total += reward
         steps += 1
+        if "push_velocity_m_s" in info:
+            pushes.append([(steps - 1) * dt, *map(float, info["push_velocity_m_s"])])
         if record:
             _append_policy(log, steps * dt, base.state, info)
         if frame_callback is not None:
@@ -218,7 +221,8 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
                 "is_success": bool(info.get("is_success", False)),
                 "reached_finish": bool(info.get("reached_finish", False)),
                 "command": float(info.get("command", np.nan)), "distance_m": float(info.get("distance", 0.0)),
-                "terrain": reset_info["terrain"], "dt": dt})
+                "terrain": reset_info["terrain"], "dt": dt, "randomization": base.applied_randomization,
+                "pushes": pushes})
     return out
 
 
