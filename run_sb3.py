@@ -29,6 +29,7 @@ from utils.training import (
     algorithm_class,
     check_run_folder,
     curriculum_config,
+    newest_checkpoint,
     deep_merge,
     default_config,
     load_yaml,
@@ -57,6 +58,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None)
     p.add_argument("--out", type=Path, help="run folder (default runs/<time>-<algo>-<mode>)")
     p.add_argument("--resume", type=Path, help="continue training this run folder")
+    p.add_argument("--from-checkpoint", action="store_true",
+                   help="with --resume: continue from the run's newest checkpoint (e.g. after the training was "
+                        "killed before it saved model.zip)")
     p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams")
     p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
     p.add_argument("--device", help="torch device (default cpu)")
@@ -101,11 +105,19 @@ def cli_overrides(args, parser) -> dict:
 def resolve(args, parser) -> tuple[dict, Path, bool]:
     """(config, run folder, resuming) or exit 2 with a clear message, before anything is written."""
     overrides = cli_overrides(args, parser)
+    if args.from_checkpoint and not args.resume:
+        parser.error("--from-checkpoint goes with --resume RUN")
     if args.resume:
-        try:
-            run = check_run_folder(args.resume)
-        except RunFolderError as err:
-            parser.error(str(err))
+        run = args.resume
+        if args.from_checkpoint:
+            if not (run / "config.yaml").is_file() or newest_checkpoint(run) is None:
+                parser.error(f"--from-checkpoint: {run} needs a config.yaml and a checkpoint (model + statistics) "
+                             "in checkpoints/")
+        else:
+            try:
+                check_run_folder(run)
+            except RunFolderError as err:
+                parser.error(str(err))
         saved = load_yaml(run / "config.yaml")
         if args.algo and args.algo != saved["algo"]:
             parser.error(f"--resume {run} was trained with {saved['algo']}, not {args.algo}")
@@ -193,9 +205,13 @@ def main(argv=None) -> int:
     algo_cls = algorithm_class(config["algo"])
     norm = config.get("normalize", {})
     if resuming:
-        venv = VecNormalize.load(str(run / "vecnormalize.pkl"), venv)
+        model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
+        if args.from_checkpoint:
+            model_path, stats_path, steps = newest_checkpoint(run)
+            print(f"continuing {run} from its checkpoint at {steps} steps ({model_path})")
+        venv = VecNormalize.load(str(stats_path), venv)
         venv.training = True
-        model = algo_cls.load(str(run / "model.zip"), env=venv, device=t.get("device", "cpu"),
+        model = algo_cls.load(str(model_path), env=venv, device=t.get("device", "cpu"),
                               tensorboard_log=str(run / "tb"))
         if model.observation_space.shape != venv.observation_space.shape or model.action_space.shape != venv.action_space.shape:
             print(f"error: {run}/model.zip does not match its config's spaces", file=sys.stderr)

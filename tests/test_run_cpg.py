@@ -133,3 +133,21 @@ def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path):
     assert float(by[("preset:trot-fast", 0.3)]["success_rate"]) == 0.0
     assert (tmp_path / "success.png").stat().st_size > 10_000
     assert "| models/flat | 0 |" in proc.stdout
+
+
+@pytest.mark.slow
+def test_robustness_benchmark_rows_for_a_policy_and_a_preset(tmp_path):
+    import csv
+
+    cmd = [sys.executable, "benchmarks/robustness.py", "--factors", "payload_kg", "--commands", "1.0", "--episodes",
+           "1", "--out", str(tmp_path)]
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr
+    rows = list(csv.DictReader((tmp_path / "robustness.csv").open()))
+    assert {r["policy"] for r in rows} == {"models/flat", "preset:trot"}
+    assert len(rows) == 2 * 5 and (tmp_path / "robustness.png").stat().st_size > 10_000
+    nominal = [r for r in rows if float(r["value"]) == 0.0]
+    assert all(int(r["falls"]) == 0 for r in nominal)
+    # A heavier payload slows the hand-tuned trot down (the physics, not a table).
+    trot = {float(r["value"]): float(r["speed_mean_m_s"]) for r in rows if r["policy"] == "preset:trot"}
+    assert trot[6.0] < trot[0.0]

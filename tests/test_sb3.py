@@ -227,3 +227,30 @@ def test_load_sb3_randomization_fixes_named_fields_and_records_them(tmp_path):
     assert all(abs(np.hypot(p[1], p[2]) - 0.3) < 1e-9 for p in episode["pushes"])
     bad = run("load_sb3.py", ROOT / "models" / "flat", "--randomization", "gravity=3")
     assert bad.returncode == 2 and "unknown randomization fields" in bad.stderr
+
+
+@pytest.mark.slow
+def test_a_killed_training_continues_from_its_newest_checkpoint(tmp_path):
+    """SIGKILL leaves no model.zip: --resume names the newest checkpoint, --from-checkpoint continues from it."""
+    out = tmp_path / "run"
+    cfg = tiny_config(tmp_path, "ppo")
+    proc = subprocess.Popen([sys.executable, "run_sb3.py", "--config", str(cfg), "--timesteps", "100000", "--out",
+                             str(out), "--no-progress"], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 240
+    while time.time() < deadline and not list((out / "checkpoints").glob("model_vecnormalize_*_steps.pkl")):
+        time.sleep(0.5)
+    time.sleep(1.0)
+    proc.kill()
+    proc.wait()
+    assert not (out / "model.zip").exists()
+    refused = run("run_sb3.py", "--resume", out, "--timesteps", 128)
+    assert refused.returncode == 2
+    assert "newest checkpoint" in refused.stderr and "--from-checkpoint" in refused.stderr
+    replay = run("load_sb3.py", out)
+    assert replay.returncode == 2 and "newest checkpoint" in replay.stderr
+    resumed = run("run_sb3.py", "--resume", out, "--from-checkpoint", "--timesteps", 128, "--no-progress")
+    assert resumed.returncode == 0, resumed.stderr
+    assert "from its checkpoint at" in resumed.stdout
+    log = yaml.safe_load((out / "training_log.yaml").read_text())
+    assert log[-1]["total_steps"] >= 128 + 128 and (out / "model.zip").is_file()
+    assert run("load_sb3.py", out, "--episodes", 1).returncode == 0

@@ -37,6 +37,9 @@ class RolloutConfig:
     terrain: the env terrain the gait walks on (its friction is replaced by the drawn one).
     task: the env task (its fall test ends the rollout; on non-flat terrain it defines
         reaching the finish).
+    randomization: the env's randomisation (a dict of ``RandomizationConfig`` fields, or
+        False), e.g. a payload or pushes for the robustness benchmark.
+    action_latency_steps: physics steps (1 ms each) the stride input takes effect late.
     """
 
     duration_s: float = 10.0
@@ -49,6 +52,8 @@ class RolloutConfig:
     terrain: TerrainConfig = field(default_factory=TerrainConfig)
     task: str = "forward"
     robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
+    randomization: dict | bool = False
+    action_latency_steps: int = 0
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.duration_s) and self.duration_s > 0):
@@ -77,7 +82,8 @@ def cpg_gait_env(params: CPGParams, config: RolloutConfig, gui: bool = False) ->
         render_mode="human" if gui else None, time_step=config.robot.time_step_s, action_repeat=1,
         action_options={"cpg": params, "cpg_action": "stride_scale", "initial_phase_noise_rad": config.phase_noise_rad,
                         "cpg_cartesian_pd": config.cartesian_pd},
-        robot_options=robot, initial_joint_noise_rad=0.0,
+        robot_options=robot, initial_joint_noise_rad=0.0, randomization=config.randomization,
+        action_latency_steps=config.action_latency_steps,
     )
 
 

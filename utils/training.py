@@ -137,14 +137,36 @@ class _EnvFactory:
         return e
 
 
+def newest_checkpoint(run: Path) -> tuple[Path, Path, int] | None:
+    """(model, statistics, steps) of a run folder's newest complete checkpoint, or None."""
+    best = None
+    for model in Path(run, "checkpoints").glob("model_*_steps.zip"):
+        try:
+            steps = int(model.stem.split("_")[1])
+        except (IndexError, ValueError):
+            continue
+        stats = model.with_name(f"model_vecnormalize_{steps}_steps.pkl")
+        if stats.is_file() and (best is None or steps > best[2]):
+            best = (model, stats, steps)
+    return best
+
+
 def check_run_folder(path: Path) -> Path:
-    """The run folder if it holds a config, a model and its statistics; else RunFolderError."""
+    """The run folder if it holds a config, a model and its statistics; else RunFolderError
+    (naming the newest checkpoint to continue from when a killed run left only checkpoints)."""
     path = Path(path)
     if not path.is_dir():
         raise RunFolderError(f"run folder {path} does not exist")
     missing = [name for name in REQUIRED_RUN_FILES if not (path / name).is_file()]
     if missing:
-        raise RunFolderError(f"run folder {path} is incomplete: missing {', '.join(missing)}")
+        message = f"run folder {path} is incomplete: missing {', '.join(missing)}"
+        checkpoint = newest_checkpoint(path) if (path / "config.yaml").is_file() else None
+        if checkpoint is not None:
+            message += (f" (was the training killed?); its newest checkpoint is {checkpoint[0]} at {checkpoint[2]} "
+                        f"steps: continue from it with run_sb3.py --resume {path} --from-checkpoint --timesteps N")
+        elif (path / "config.yaml").is_file():
+            message += " and it has no checkpoint to continue from: start a new run"
+        raise RunFolderError(message)
     return path
 
 
