@@ -12,12 +12,9 @@ from __future__ import annotations
 import argparse
 import datetime
 import shlex
-import signal
 import sys
-import time
 from pathlib import Path
 
-import yaml
 
 from env.actions import MotorControlMode
 from env.observations import OBSERVATION_PRESETS
@@ -26,7 +23,6 @@ from env.terrain import TERRAIN_NAMES
 from utils.training import (
     ALGOS,
     RunFolderError,
-    algorithm_class,
     check_run_folder,
     curriculum_config,
     newest_checkpoint,
@@ -169,111 +165,20 @@ def _validate(config: dict, parser) -> None:
         parser.error("--timesteps and --n-envs must be positive")
 
 
-class _Stop(Exception):
-    """Raised by the SIGTERM handler to stop training cleanly."""
-
-
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     config, run, resuming = resolve(args, parser)
+    from utils.trainer import SpaceMismatch, train
 
-    import torch
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
-
-    from utils.callbacks import CurriculumLog, PeriodicEvaluation, ProgressBar, load_levels
-
-    t = config["training"]
-    torch.set_num_threads(int(t.get("torch_threads", 1)))
-    seed = int(t["seed"])
-    run.mkdir(parents=True, exist_ok=True)
-    starts = len((run / "command.txt").read_text().splitlines()) if (run / "command.txt").exists() else 0
-    with open(run / "command.txt", "a") as f:
-        f.write(shlex.join([sys.executable, *sys.argv]) + "\n")
-    (run / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-
-    n_envs = int(t["n_envs"])
-    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
-    prefix = f"start{starts}-"
-    train_seed = seed + 1000 * starts
-    curriculum = curriculum_config(config)
-    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
-    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=prefix, curriculum=True,
-                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
-    eval_env = make_env_fn(config, 0, seed + 10_000, None)()
-    algo_cls = algorithm_class(config["algo"])
-    norm = config.get("normalize", {})
-    if resuming:
-        model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
-        if args.from_checkpoint:
-            model_path, stats_path, steps = newest_checkpoint(run)
-            print(f"continuing {run} from its checkpoint at {steps} steps ({model_path})")
-        venv = VecNormalize.load(str(stats_path), venv)
-        venv.training = True
-        model = algo_cls.load(str(model_path), env=venv, device=t.get("device", "cpu"),
-                              tensorboard_log=str(run / "tb"))
-        if model.observation_space.shape != venv.observation_space.shape or model.action_space.shape != venv.action_space.shape:
-            print(f"error: {run}/model.zip does not match its config's spaces", file=sys.stderr)
-            return 2
-    else:
-        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
-                            clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
-        hp = dict(config["hyperparams"])
-        policy = hp.pop("policy", "MlpPolicy")
-        model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
-                         tensorboard_log=str(run / "tb"), **hp)
-
-    every = max(1, int(t["checkpoint_freq"]) // n_envs)
-    # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
-    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
-                                    seed + 10_000, metric=t.get("eval_metric", "return"))
-    if resuming:
-        evaluation.restore()
-    callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
-                 evaluation]
-    curriculum_log = None
-    if curriculum is not None:
-        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
-        callbacks.append(curriculum_log)
-    if not args.no_progress:
-        callbacks.append(ProgressBar(int(t["timesteps"])))
-
-    def on_signal(signum, frame):
-        raise _Stop()
-
-    # Both installed explicitly: a job started in the background (``nohup ... &``) inherits
-    # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
-    previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
-    started = time.time()
-    steps_before = model.num_timesteps
-    status = "finished"
     try:
-        model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
-                    reset_num_timesteps=not resuming, tb_log_name="run")
-    except (KeyboardInterrupt, _Stop):
-        status = "interrupted"
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        model.save(str(run / "model.zip"))
-        venv.save(str(run / "vecnormalize.pkl"))
-        venv.close()
-        eval_env.close()
-    elapsed = time.time() - started
-    trained = model.num_timesteps - steps_before
-    print(f"{status}: {trained} steps in {elapsed / 60:.1f} min ({trained / max(elapsed, 1e-9):.0f} steps/s), "
-          f"total {model.num_timesteps}; saved {run}/model.zip and vecnormalize.pkl")
-    log_path = run / "training_log.yaml"
-    history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
-    entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
-             "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
-    if curriculum_log is not None and curriculum_log.levels:
-        from env.curriculum import level_histogram
-
-        entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
-    history.append(entry)
-    log_path.write_text(yaml.safe_dump(history, sort_keys=False))
+        result = train(config, run, resuming, command_line=shlex.join([sys.executable, *sys.argv]),
+                       from_checkpoint=args.from_checkpoint, progress=not args.no_progress)
+    except SpaceMismatch as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"{result.status}: {result.steps} steps in {result.minutes:.1f} min ({result.steps_per_s:.0f} steps/s), "
+          f"total {result.total_steps}; saved {run}/model.zip and vecnormalize.pkl")
     return 0
 
 

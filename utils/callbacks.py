@@ -50,7 +50,7 @@ class PeriodicEvaluation(BaseCallback):
     normalised with the training statistics.
 
     Writes ``<run>/eval/evaluations.npz`` (timesteps, results, ep_lengths, successes, the
-    format of SB3's EvalCallback) and keeps the best model with its statistics in
+    format of SB3's EvalCallback, and each episode's mean forward speed in ``speeds``) and keeps the best model with its statistics in
     ``<run>/best/``. ``metric`` ranks evaluations: ``return`` (mean return) or ``success``
     (success rate, mean return breaking ties). :meth:`restore` continues a resumed run's
     curve and best score instead of overwriting them.
@@ -66,6 +66,7 @@ class PeriodicEvaluation(BaseCallback):
         self.evaluations_results: list[list[float]] = []
         self.evaluations_length: list[list[int]] = []
         self.evaluations_successes: list[list[bool]] = []
+        self.evaluations_speeds: list[list[float]] = []
         self.best_score = -np.inf
 
     def score(self, returns, successes) -> float:
@@ -84,6 +85,8 @@ class PeriodicEvaluation(BaseCallback):
             self.evaluations_length = [list(map(int, n)) for n in data["ep_lengths"]]
             successes = data["successes"] if "successes" in data else np.zeros_like(data["results"], dtype=bool)
             self.evaluations_successes = [list(map(bool, s)) for s in successes]
+            speeds = data["speeds"] if "speeds" in data else np.full_like(data["results"], np.nan)
+            self.evaluations_speeds = [list(map(float, v)) for v in speeds]
         self.best_score = max((self.score(r, s) for r, s in zip(self.evaluations_results, self.evaluations_successes)),
                               default=-np.inf)
         return len(self.evaluations_timesteps)
@@ -110,10 +113,11 @@ class PeriodicEvaluation(BaseCallback):
         self.evaluations_results.append(returns)
         self.evaluations_length.append([int(o["length"]) for o in outcomes])
         self.evaluations_successes.append(successes)
+        self.evaluations_speeds.append([o["distance_m"] / (o["length"] * o["dt"]) for o in outcomes])
         (self.run / "eval").mkdir(parents=True, exist_ok=True)
         np.savez(self.run / "eval" / "evaluations.npz", timesteps=self.evaluations_timesteps,
                  results=self.evaluations_results, ep_lengths=self.evaluations_length,
-                 successes=self.evaluations_successes)
+                 successes=self.evaluations_successes, speeds=self.evaluations_speeds)
         self.logger.record("eval/mean_reward", float(np.mean(returns)))
         self.logger.record("eval/mean_ep_length", float(np.mean(self.evaluations_length[-1])))
         self.logger.record("eval/success_rate", float(np.mean(successes)))

@@ -1,0 +1,102 @@
+"""tune_sb3.py: Optuna seed studies and searches of ordinary run folders, reports, and a dead worker's retry."""
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from utils import tuning
+
+ROOT = Path(__file__).resolve().parent.parent
+TINY = {"env": {"max_episode_steps": 60},
+        "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
+        "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}
+
+
+def run(*args, timeout=600):
+    return subprocess.run([sys.executable, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def test_space_parsing_and_parameter_paths(tmp_path):
+    space = tmp_path / "space.yaml"
+    space.write_text(yaml.safe_dump({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3,
+                                                                   "log": True},
+                                     "env.action_options.cpg.coupling_strength": {"type": "int", "low": 0,
+                                                                                  "high": 8}}))
+    assert set(tuning.load_space(space)) == {"hyperparams.learning_rate", "env.action_options.cpg.coupling_strength"}
+    config = tuning.apply_params({"env": {}, "training": {"seed": 0}}, {"env.action_options.cpg.coupling_strength": 3,
+                                                                        "seed": 7})
+    assert config["env"]["action_options"]["cpg"]["coupling_strength"] == 3 and config["training"]["seed"] == 7
+    for bad in ({"lr": {"type": "float", "low": 1, "high": 2}}, {"hyperparams.lr": {"type": "float", "low": 2, "high": 1}},
+                {"hyperparams.lr": {"type": "normal"}}):
+        space.write_text(yaml.safe_dump(bad))
+        with pytest.raises(ValueError, match="search space"):
+            tuning.load_space(space)
+    assert tuning.default_objective({"env": {"terrain": "gaps"}}) == "success"
+    assert tuning.default_objective({"env": {"terrain": "flat"}}) == "return"
+    mean, half = tuning.mean_ci95([1.0, 2.0, 3.0])
+    assert mean == pytest.approx(2.0) and half == pytest.approx(4.303 * 1.0 / np.sqrt(3), rel=1e-3)
+
+
+@pytest.mark.slow
+def test_seed_study_and_search_are_ordinary_run_folders(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    space = tmp_path / "space.yaml"
+    space.write_text(yaml.safe_dump({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}))
+    out = tmp_path / "out"
+    seeds = run("tune_sb3.py", "--config", cfg, "--seeds", 0, 1, "--study", "s", "--timesteps", 384, "--out", out)
+    assert seeds.returncode == 0, seeds.stderr
+    search = run("tune_sb3.py", "--config", cfg, "--space", space, "--study", "h", "--n-trials", 2, "--timesteps", 384,
+                 "--out", out)
+    assert search.returncode == 0, search.stderr
+    report = run("tune_sb3.py", "--report", "--study", "s", "--out", out)
+    assert report.returncode == 0, report.stderr
+    assert "| 0 | COMPLETE |" in report.stdout and "| 1 | COMPLETE |" in report.stdout
+    assert "95 % confidence intervals" in report.stdout
+    for n in (0, 1):
+        trial = out / "s" / f"trial-{n}"
+        assert yaml.safe_load((trial / "config.yaml").read_text())["training"]["seed"] == n
+        assert run("load_sb3.py", trial, "--episodes", 1).returncode == 0
+    report = run("tune_sb3.py", "--report", "--study", "h", "--out", out)
+    assert report.returncode == 0 and (out / "h" / "objective.png").stat().st_size > 5000
+    best = yaml.safe_load((out / "h" / "best_config.yaml").read_text())
+    lr = best["hyperparams"]["learning_rate"]
+    assert 1e-4 <= lr <= 1e-3 and f"learning_rate={lr:.4g}" in report.stdout
+    trained = run("run_sb3.py", "--config", out / "h" / "best_config.yaml", "--timesteps", 128, "--out",
+                  tmp_path / "again", "--no-progress")
+    assert trained.returncode == 0, trained.stderr
+
+
+@pytest.mark.slow
+def test_a_dead_workers_trial_is_retried_and_continues_from_its_checkpoint(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    out = tmp_path / "out"
+    args = [sys.executable, "tune_sb3.py", "--config", str(cfg), "--seeds", "3", "--study", "k", "--timesteps", "100000",
+            "--out", str(out), "--heartbeat", "1"]
+    worker = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    checkpoints = out / "k" / "trial-0" / "checkpoints"
+    deadline = time.time() + 240
+    while time.time() < deadline and not list(checkpoints.glob("model_vecnormalize_*_steps.pkl")):
+        time.sleep(0.5)
+    time.sleep(1.0)
+    worker.send_signal(signal.SIGKILL)
+    worker.wait()
+    time.sleep(3.0)  # past the grace period: the heartbeat has gone stale
+    again = run("tune_sb3.py", "--config", cfg, "--seeds", 3, "--study", "k", "--timesteps", 512, "--out", out,
+                "--heartbeat", "1", "--n-trials", 1)
+    assert again.returncode == 0, again.stderr
+    report = run("tune_sb3.py", "--report", "--study", "k", "--out", out)
+    assert "| 0 | FAIL |" in report.stdout and "| 1 | COMPLETE |" in report.stdout
+    assert "k/trial-0 |" in report.stdout.split("| 1 | COMPLETE |")[1].splitlines()[0]
+    trial = out / "k" / "trial-0"
+    assert len((trial / "command.txt").read_text().splitlines()) == 2  # the same run folder, continued
+    log = yaml.safe_load((trial / "training_log.yaml").read_text())
+    assert log[-1]["total_steps"] >= 512

@@ -1,0 +1,146 @@
+"""One training of a run folder: the loop behind ``run_sb3.py`` and every trial of ``tune_sb3.py``.
+
+:func:`train` builds the vectorised, normalised envs (with the curriculum if the config has
+one), creates or loads the model (from ``model.zip`` or the newest checkpoint), trains with
+checkpoints, periodic evaluation and the curriculum log, stops cleanly on SIGINT/SIGTERM or
+when a callback asks to (a pruned trial), always saves the model and its statistics, and
+appends the start to ``training_log.yaml``.
+"""
+
+from __future__ import annotations
+
+import signal
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from utils.training import algorithm_class, curriculum_config, make_env_fn, newest_checkpoint
+
+
+class SpaceMismatch(ValueError):
+    """A saved model whose spaces do not match its config's env."""
+
+
+class _Stop(Exception):
+    """Raised by the signal handler to stop training cleanly."""
+
+
+@dataclass
+class TrainingResult:
+    status: str
+    steps: int
+    total_steps: int
+    minutes: float
+    evaluation: object
+
+    @property
+    def steps_per_s(self) -> float:
+        return self.steps / max(self.minutes * 60, 1e-9)
+
+
+def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_checkpoint: bool = False,
+          progress: bool = True, extra_callbacks=()) -> TrainingResult:
+    """Train ``config`` into the run folder ``run`` (see the module docstring)."""
+    import torch
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+
+    from utils.callbacks import CurriculumLog, PeriodicEvaluation, ProgressBar, load_levels
+
+    run = Path(run)
+    t = config["training"]
+    torch.set_num_threads(int(t.get("torch_threads", 1)))
+    seed = int(t["seed"])
+    run.mkdir(parents=True, exist_ok=True)
+    starts = len((run / "command.txt").read_text().splitlines()) if (run / "command.txt").exists() else 0
+    with open(run / "command.txt", "a") as f:
+        f.write(command_line + "\n")
+    (run / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+    n_envs = int(t["n_envs"])
+    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
+    train_seed = seed + 1000 * starts
+    curriculum = curriculum_config(config)
+    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
+    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
+                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
+    eval_env = make_env_fn(config, 0, seed + 10_000, None)()
+    algo_cls = algorithm_class(config["algo"])
+    norm = config.get("normalize", {})
+    if resuming:
+        model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
+        if from_checkpoint:
+            model_path, stats_path, steps = newest_checkpoint(run)
+            print(f"continuing {run} from its checkpoint at {steps} steps ({model_path})")
+        venv = VecNormalize.load(str(stats_path), venv)
+        venv.training = True
+        model = algo_cls.load(str(model_path), env=venv, device=t.get("device", "cpu"),
+                              tensorboard_log=str(run / "tb"))
+        if model.observation_space.shape != venv.observation_space.shape or \
+                model.action_space.shape != venv.action_space.shape:
+            venv.close()
+            eval_env.close()
+            raise SpaceMismatch(f"{model_path} does not match its config's spaces")
+    else:
+        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
+                            clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
+        hp = dict(config["hyperparams"])
+        policy = hp.pop("policy", "MlpPolicy")
+        model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
+                         tensorboard_log=str(run / "tb"), **hp)
+
+    every = max(1, int(t["checkpoint_freq"]) // n_envs)
+    # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
+    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
+                                    seed + 10_000, metric=t.get("eval_metric", "return"))
+    if resuming:
+        evaluation.restore()
+    callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
+                 evaluation]
+    curriculum_log = None
+    if curriculum is not None:
+        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
+        callbacks.append(curriculum_log)
+    callbacks += [c(evaluation) for c in extra_callbacks]
+    if progress:
+        callbacks.append(ProgressBar(int(t["timesteps"])))
+
+    def on_signal(signum, frame):
+        raise _Stop()
+
+    # Both installed explicitly: a job started in the background (``nohup ... &``) inherits
+    # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
+    previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
+    started = time.time()
+    steps_before = model.num_timesteps
+    target = int(t["timesteps"]) + (steps_before if resuming else 0)
+    status = "finished"
+    try:
+        model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
+                    reset_num_timesteps=not resuming, tb_log_name="run")
+        if model.num_timesteps < target:
+            status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
+    except (KeyboardInterrupt, _Stop):
+        status = "interrupted"
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        model.save(str(run / "model.zip"))
+        venv.save(str(run / "vecnormalize.pkl"))
+        venv.close()
+        eval_env.close()
+    elapsed = time.time() - started
+    trained = model.num_timesteps - steps_before
+    log_path = run / "training_log.yaml"
+    history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
+    entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
+             "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
+    if curriculum_log is not None and curriculum_log.levels:
+        from env.curriculum import level_histogram
+
+        entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
+    history.append(entry)
+    log_path.write_text(yaml.safe_dump(history, sort_keys=False))
+    return TrainingResult(status, int(trained), int(model.num_timesteps), elapsed / 60, evaluation)
