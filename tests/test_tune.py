@@ -100,3 +100,21 @@ def test_a_dead_workers_trial_is_retried_and_continues_from_its_checkpoint(tmp_p
     assert len((trial / "command.txt").read_text().splitlines()) == 2  # the same run folder, continued
     log = yaml.safe_load((trial / "training_log.yaml").read_text())
     assert log[-1]["total_steps"] >= 512
+
+
+@pytest.mark.slow
+def test_rl_zoo3_trains_and_replays_the_env_from_the_shipped_hyperparameter_file(tmp_path):
+    """The other route: rl-baselines3-zoo with configs/zoo_ppo_cpg_flat.yml (sizes cut down here)."""
+    logs = tmp_path / "logs"
+    train = run("-m", "rl_zoo3.train", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-conf",
+                ROOT / "configs" / "zoo_ppo_cpg_flat.yml", "-n", 256, "--log-folder", logs, "--seed", 0,
+                "--eval-freq", -1, "--vec-env", "dummy", "-params", "n_envs:2", "n_steps:64", "batch_size:64",
+                "n_epochs:1")
+    assert train.returncode == 0, train.stderr[-2000:]
+    model = logs / "ppo" / "QuadrupedA1-v0_1" / "QuadrupedA1-v0.zip"
+    assert model.is_file()
+    assert "motor_control_mode: CPG" in (logs / "ppo" / "QuadrupedA1-v0_1" / "QuadrupedA1-v0" / "config.yml").read_text()
+    enjoy = run("-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-f", logs,
+                "-n", 50, "--no-render")
+    assert enjoy.returncode == 0, enjoy.stderr[-2000:]
+    assert "Loading running average" in enjoy.stdout
