@@ -40,6 +40,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=Path("runs/tune"))
     p.add_argument("--report", action="store_true", help="print and write the study's results instead of training")
     p.add_argument("--heartbeat", type=int, default=60, help="seconds between a worker's heartbeats")
+    p.add_argument("--sampler-seed", type=int,
+                   help="seed of the TPE sampler (default none: several workers then suggest different trials)")
     return p
 
 
@@ -71,7 +73,7 @@ def main(argv=None) -> int:
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     storage = tuning.make_storage(storage_url, args.heartbeat)
     pruner = optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=0)
-    sampler = optuna.samplers.TPESampler(seed=int(config["training"]["seed"]))
+    sampler = optuna.samplers.TPESampler(seed=args.sampler_seed)
     study = optuna.create_study(study_name=args.study, storage=storage, load_if_exists=True, direction="maximize",
                                 pruner=pruner, sampler=sampler)
     study.set_user_attr("objective", objective)

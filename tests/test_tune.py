@@ -118,3 +118,25 @@ def test_rl_zoo3_trains_and_replays_the_env_from_the_shipped_hyperparameter_file
                 "-n", 50, "--no-render")
     assert enjoy.returncode == 0, enjoy.stderr[-2000:]
     assert "Loading running average" in enjoy.stdout
+
+
+@pytest.mark.slow
+def test_two_workers_on_one_machine_share_a_study(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    space = tmp_path / "space.yaml"
+    space.write_text(yaml.safe_dump({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}))
+    out = tmp_path / "out"
+    args = [sys.executable, "tune_sb3.py", "--config", str(cfg), "--space", str(space), "--study", "two", "--n-trials",
+            "2", "--timesteps", "256", "--out", str(out)]
+    workers = [subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+               for _ in range(2)]
+    for w in workers:
+        _, err = w.communicate(timeout=600)
+        assert w.returncode == 0, err[-2000:]
+        assert "Warning" not in err
+    report = run("tune_sb3.py", "--report", "--study", "two", "--out", out)
+    # Four trials between the two workers, each finished or stopped by the median pruner, none failed.
+    assert report.stdout.count("| COMPLETE |") + report.stdout.count("| PRUNED |") == 4
+    assert "| FAIL |" not in report.stdout
+    assert len({p.name for p in (out / "two").glob("trial-*")}) == 4

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import copy
 import math
+import time
 import warnings
 from pathlib import Path
 
@@ -125,14 +126,32 @@ class OptunaReport:
         return _Callback()
 
 
+def _retry_class():
+    """Optuna's callback that re-queues a trial whose heartbeat went stale (named so since 4.9)."""
+    import optuna
+
+    return getattr(optuna.storages, "RetryHeartbeatStaleTrialCallback", None) or optuna.storages.RetryFailedTrialCallback
+
+
 def make_storage(url: str, heartbeat_s: int = 60):
     """Optuna's relational storage with a heartbeat: trials of dead workers fail and are retried."""
     import optuna
 
+    import sqlalchemy.exc
+
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
-    return optuna.storages.RDBStorage(
-        url, heartbeat_interval=heartbeat_s, grace_period=2 * heartbeat_s,
-        failed_trial_callback=optuna.storages.RetryFailedTrialCallback(max_retry=2))
+    # SQLite: wait for the other workers' writes instead of failing at once.
+    engine = {"connect_args": {"timeout": 60}} if url.startswith("sqlite") else {}
+    for attempt in range(5):
+        try:
+            return optuna.storages.RDBStorage(
+                url, engine_kwargs=engine, heartbeat_interval=heartbeat_s, grace_period=2 * heartbeat_s,
+                heartbeat_stale_trial_callback=_retry_class()(max_retry=2))
+        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError):
+            # Two workers starting together both create the tables; the second one retries.
+            if attempt == 4:
+                raise
+            time.sleep(0.5 + attempt)
 
 
 def trial_folder(out: Path, study: str, number: int) -> Path:
@@ -153,7 +172,7 @@ def run_trial(trial, base_config: dict, space: dict | None, out: Path, study: st
     frozen = next(t for t in trial.study.get_trials(deepcopy=False) if t.number == trial.number)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        retried = optuna.storages.RetryFailedTrialCallback.retried_trial_number(frozen)
+        retried = _retry_class().retried_trial_number(frozen)
     run = trial_folder(out, study, trial.number if retried is None else retried)
     checkpoint = newest_checkpoint(run) if run.is_dir() else None
     resuming = checkpoint is not None
