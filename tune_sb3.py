@@ -63,15 +63,20 @@ def main(argv=None) -> int:
     try:
         if args.config:
             config = deep_merge(config, load_yaml(args.config))
+        config["algo"] = config.get("algo", args.algo)
+        config["training"].setdefault("seed", 0)
         space = tuning.load_space(args.space) if args.space else None
+        if space:
+            tuning.check_space(config, space)
     except ValueError as err:
         parser.error(str(err))
-    config["algo"] = config.get("algo", args.algo)
-    config["training"].setdefault("seed", 0)
     objective = args.objective or tuning.default_objective(config)
     args.out.mkdir(parents=True, exist_ok=True)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    storage = tuning.make_storage(storage_url, args.heartbeat)
+    try:
+        storage = tuning.make_storage(storage_url, args.heartbeat)
+    except Exception as err:  # a bad URL, a missing driver or an unreachable server fail in many ways
+        parser.error(f"cannot open the storage {storage_url}: {type(err).__name__}: {str(err).splitlines()[0]}")
     pruner = optuna.pruners.MedianPruner(n_startup_trials=3, n_warmup_steps=0)
     sampler = optuna.samplers.TPESampler(seed=args.sampler_seed)
     study = optuna.create_study(study_name=args.study, storage=storage, load_if_exists=True, direction="maximize",
@@ -109,9 +114,11 @@ def report(args, storage_url: str, parser) -> int:
     from utils import tuning
 
     try:
-        study = optuna.load_study(study_name=args.study, storage=storage_url)
+        study = optuna.load_study(study_name=args.study, storage=tuning.make_storage(storage_url, args.heartbeat))
     except KeyError:
         parser.error(f"no study {args.study!r} in {storage_url}")
+    except Exception as err:
+        parser.error(f"cannot open the storage {storage_url}: {type(err).__name__}: {str(err).splitlines()[0]}")
     objective = study.user_attrs.get("objective", "return")
     print(f"study {args.study} ({study.user_attrs.get('kind', 'search')}, objective: {objective}, "
           f"pruner: {study.user_attrs.get('pruner', '?')})")

@@ -1,5 +1,6 @@
 """tune_sb3.py: Optuna seed studies and searches of ordinary run folders, reports, and a dead worker's retry."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -51,7 +52,7 @@ def test_seed_study_and_search_are_ordinary_run_folders(tmp_path):
     space = tmp_path / "space.yaml"
     space.write_text(yaml.safe_dump({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}))
     out = tmp_path / "out"
-    seeds = run("tune_sb3.py", "--config", cfg, "--seeds", 0, 1, "--study", "s", "--timesteps", 384, "--out", out)
+    seeds = run("tune_sb3.py", "--config", cfg, "--seeds", 0, 1, 2, "--study", "s", "--timesteps", 384, "--out", out)
     assert seeds.returncode == 0, seeds.stderr
     search = run("tune_sb3.py", "--config", cfg, "--space", space, "--study", "h", "--n-trials", 2, "--timesteps", 384,
                  "--out", out)
@@ -60,6 +61,12 @@ def test_seed_study_and_search_are_ordinary_run_folders(tmp_path):
     assert report.returncode == 0, report.stderr
     assert "| 0 | COMPLETE |" in report.stdout and "| 1 | COMPLETE |" in report.stdout
     assert "95 % confidence intervals" in report.stdout
+    values = [float(line.split("|")[3]) for line in report.stdout.splitlines() if "| COMPLETE |" in line]
+    assert len(values) == 3
+    half = 4.303 * np.std(values, ddof=1) / np.sqrt(3)  # t(0.975, 2 dof) by hand, from the table's values
+    printed = report.stdout.split("objective ")[-1].split(",")[0]
+    mean_printed, half_printed = (float(x) for x in printed.split(" ± "))
+    assert mean_printed == pytest.approx(np.mean(values), abs=2e-3) and half_printed == pytest.approx(half, abs=5e-3)
     for n in (0, 1):
         trial = out / "s" / f"trial-{n}"
         assert yaml.safe_load((trial / "config.yaml").read_text())["training"]["seed"] == n
@@ -120,23 +127,53 @@ def test_rl_zoo3_trains_and_replays_the_env_from_the_shipped_hyperparameter_file
     assert "Loading running average" in enjoy.stdout
 
 
+POSTGRES = os.environ.get("TEST_POSTGRES_URL")
+
+
 @pytest.mark.slow
-def test_two_workers_on_one_machine_share_a_study(tmp_path):
+@pytest.mark.parametrize("backend", ["sqlite", pytest.param("postgresql", marks=pytest.mark.skipif(
+    not POSTGRES, reason="no PostgreSQL server: set TEST_POSTGRES_URL, or run .ci/run, which starts a throwaway one"))])
+def test_two_workers_on_one_machine_share_a_study(tmp_path, backend):
     cfg = tmp_path / "tiny.yaml"
     cfg.write_text(yaml.safe_dump(TINY))
     space = tmp_path / "space.yaml"
     space.write_text(yaml.safe_dump({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}))
     out = tmp_path / "out"
-    args = [sys.executable, "tune_sb3.py", "--config", str(cfg), "--space", str(space), "--study", "two", "--n-trials",
-            "2", "--timesteps", "256", "--out", str(out)]
+    study = f"two-{backend}-{os.getpid()}-{time.time_ns()}"
+    storage = ["--storage", POSTGRES] if backend == "postgresql" else []
+    args = [sys.executable, "tune_sb3.py", "--config", str(cfg), "--space", str(space), "--study", study, "--n-trials",
+            "2", "--timesteps", "256", "--out", str(out), *storage]
     workers = [subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
                for _ in range(2)]
     for w in workers:
         _, err = w.communicate(timeout=600)
         assert w.returncode == 0, err[-2000:]
         assert "Warning" not in err
-    report = run("tune_sb3.py", "--report", "--study", "two", "--out", out)
-    # Four trials between the two workers, each finished or stopped by the median pruner, none failed.
-    assert report.stdout.count("| COMPLETE |") + report.stdout.count("| PRUNED |") == 4
-    assert "| FAIL |" not in report.stdout
-    assert len({p.name for p in (out / "two").glob("trial-*")}) == 4
+    report = run("tune_sb3.py", "--report", "--study", study, "--out", out, *storage)
+    assert report.returncode == 0, report.stderr
+    # Four trials between the two workers, each finished or stopped by the median pruner, none failed,
+    # no trial number or run folder used twice.
+    rows = [line.split("|") for line in report.stdout.splitlines() if line.startswith("| ") and "state" not in line]
+    assert sorted(int(r[1]) for r in rows) == [0, 1, 2, 3]
+    assert {r[2].strip() for r in rows} <= {"COMPLETE", "PRUNED"}
+    assert len({r[7].strip() for r in rows}) == 4
+    assert len({p.name for p in (out / study).glob("trial-*")}) == 4
+
+
+@pytest.mark.parametrize("space, storage, message", [
+    ({"hyperparams.learnin_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}, None, "no hyperparameter"),
+    ({"hyperparams.learning_rate": {"type": "float", "low": 1e-3, "high": 1e-3}}, None, "low < high"),
+    ({"env.action_options.cpg.coupling_strength": {"type": "float", "low": -3.0, "high": 1.0}}, None,
+     "coupling_strength"),
+    ({"hyperparams.learning_rate": {"type": "float", "low": 1e-4, "high": 1e-3}},
+     "postgresql+psycopg://nobody@127.0.0.1:1/none", "cannot open the storage"),
+])
+def test_bad_input_exits_2_before_training(tmp_path, space, storage, message):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    path = tmp_path / "space.yaml"
+    path.write_text(yaml.safe_dump(space))
+    extra = ["--storage", storage] if storage else []
+    result = run("tune_sb3.py", "--config", cfg, "--space", path, "--study", "bad", "--out", tmp_path / "out", *extra)
+    assert result.returncode == 2 and message in result.stderr
+    assert not list((tmp_path / "out").rglob("trial-*"))

@@ -55,6 +55,31 @@ def load_space(path: Path) -> dict:
     return space
 
 
+def check_space(config: dict, space: dict) -> None:
+    """ValueError for a parameter the training would not accept, before any trial starts: a
+    hyperparameter the algorithm does not take, a training key the config does not have, or
+    an env option the env rejects (tried at the range's ends)."""
+    import inspect
+
+    from utils.training import algorithm_class, make_env_fn
+
+    accepted = set(inspect.signature(algorithm_class(config["algo"]).__init__).parameters) - {"self", "env"}
+    for name, spec in space.items():
+        section, key = name.split(".")[0], name.split(".")[1]
+        if section == "hyperparams" and key not in accepted:
+            raise ValueError(f"search space {name}: {config['algo']} has no hyperparameter {key!r}")
+        if section in ("training", "normalize") and key not in config.get(section, {}):
+            raise ValueError(f"search space {name}: the config's {section} section has no {key!r}")
+        if section == "env":
+            ends = spec["choices"] if spec["type"] == "categorical" else [spec["low"], spec["high"]]
+            for value in ends:
+                value = int(value) if spec["type"] == "int" else value
+                try:
+                    make_env_fn(apply_params(config, {name: value}), 0, 0, None)().close()
+                except (ValueError, TypeError) as err:
+                    raise ValueError(f"search space {name}={value}: {err}") from None
+
+
 def suggest(trial, space: dict) -> dict:
     """One value per parameter from the trial."""
     values = {}
