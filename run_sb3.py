@@ -23,6 +23,7 @@ from env.terrain import TERRAIN_NAMES
 from utils.training import (
     ALGOS,
     RunFolderError,
+    check_model_files,
     check_run_folder,
     curriculum_config,
     newest_checkpoint,
@@ -105,15 +106,18 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
         parser.error("--from-checkpoint goes with --resume RUN")
     if args.resume:
         run = args.resume
-        if args.from_checkpoint:
-            if not (run / "config.yaml").is_file() or newest_checkpoint(run) is None:
-                parser.error(f"--from-checkpoint: {run} needs a config.yaml and a checkpoint (model + statistics) "
-                             "in checkpoints/")
-        else:
-            try:
+        try:
+            if args.from_checkpoint:
+                checkpoint = newest_checkpoint(run) if (run / "config.yaml").is_file() else None
+                if checkpoint is None:
+                    raise RunFolderError(f"--from-checkpoint: {run} needs a config.yaml and a checkpoint (model + "
+                                         "statistics) in checkpoints/")
+                files = checkpoint[:2]
+            else:
                 check_run_folder(run)
-            except RunFolderError as err:
-                parser.error(str(err))
+                files = (run / "model.zip", run / "vecnormalize.pkl")
+        except RunFolderError as err:
+            parser.error(str(err))
         saved = load_yaml(run / "config.yaml")
         if args.algo and args.algo != saved["algo"]:
             parser.error(f"--resume {run} was trained with {saved['algo']}, not {args.algo}")
@@ -130,6 +134,10 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
                                     "hyperparams": overrides.get("hyperparams", {})})
         if "timesteps" not in overrides["training"]:
             parser.error("--resume needs --timesteps (how many more env steps to train)")
+        try:
+            check_model_files(*files)
+        except RunFolderError as err:
+            parser.error(str(err))
         return config, run, True
     algo = args.algo or "ppo"
     config = default_config(algo)

@@ -192,7 +192,7 @@ def test_load_sb3_rejects_a_truncated_model_with_a_clear_error(tmp_path):
     (broken / "model.zip").write_bytes((shipped / "model.zip").read_bytes()[:5000])
     result = run("load_sb3.py", broken, "--episodes", 1)
     assert result.returncode == 2
-    assert "cannot load" in result.stderr and "Traceback" not in result.stderr
+    assert "truncated" in result.stderr and "model.zip" in result.stderr and "Traceback" not in result.stderr
 
 
 def test_run_sb3_rejects_a_bad_curriculum(tmp_path):
@@ -254,3 +254,40 @@ def test_a_killed_training_continues_from_its_newest_checkpoint(tmp_path):
     log = yaml.safe_load((out / "training_log.yaml").read_text())
     assert log[-1]["total_steps"] >= 128 + 128 and (out / "model.zip").is_file()
     assert run("load_sb3.py", out, "--episodes", 1).returncode == 0
+
+
+@pytest.mark.parametrize("name", ["model.zip", "vecnormalize.pkl"])
+@pytest.mark.parametrize("script", ["run_sb3.py", "load_sb3.py"])
+def test_truncated_run_files_give_a_clear_error_naming_the_file(tmp_path, name, script):
+    shipped = ROOT / "models" / "flat"
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    for f in ("config.yaml", "model.zip", "vecnormalize.pkl"):
+        data = (shipped / f).read_bytes()
+        (run_dir / f).write_bytes(data[: len(data) // 3] if f == name else data)
+    args = ["--resume", run_dir, "--timesteps", 64] if script == "run_sb3.py" else [run_dir, "--episodes", 1]
+    result = run(script, *args)
+    assert result.returncode == 2
+    assert str(run_dir / name) in result.stderr and "truncated" in result.stderr and "Traceback" not in result.stderr
+    assert len((run_dir / "model.zip").read_bytes()) > 0 and not (run_dir / "command.txt").exists()
+
+
+def test_checkpoints_are_written_atomically(tmp_path):
+    """A checkpoint file appears only complete: the write goes to a .partial file that is renamed."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from utils.callbacks import save_model_and_statistics
+    from utils.training import check_model_files, default_config, make_env_fn, newest_checkpoint
+
+    config = default_config("ppo")
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, 0, 0, None)]))
+    model = PPO("MlpPolicy", venv, n_steps=32, batch_size=32, policy_kwargs={"net_arch": [8]})
+    folder = tmp_path / "checkpoints"
+    folder.mkdir()
+    (folder / "model_64_steps.partial.zip").write_bytes(b"half")  # what a kill mid-write leaves behind
+    save_model_and_statistics(model, folder / "model_32_steps.zip", folder / "model_vecnormalize_32_steps.pkl")
+    assert not list(folder.glob("*.partial.pkl")) and (folder / "model_32_steps.zip").is_file()
+    assert newest_checkpoint(tmp_path)[2] == 32  # the half-written one is never taken for a checkpoint
+    check_model_files(folder / "model_32_steps.zip", folder / "model_vecnormalize_32_steps.pkl")
+    venv.close()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -74,8 +75,9 @@ class PeriodicEvaluation(BaseCallback):
             return float(np.mean(successes)) * 1e6 + float(np.mean(returns))
         return float(np.mean(returns))
 
-    def restore(self) -> int:
-        """Load an earlier curve of this run folder; returns the number of evaluations restored."""
+    def restore(self, up_to_steps: int | None = None) -> int:
+        """Load an earlier curve of this run folder (only evaluations at or before ``up_to_steps``,
+        when a run continues from an older checkpoint); returns the number restored."""
         path = self.run / "eval" / "evaluations.npz"
         if not path.is_file():
             return 0
@@ -87,6 +89,11 @@ class PeriodicEvaluation(BaseCallback):
             self.evaluations_successes = [list(map(bool, s)) for s in successes]
             speeds = data["speeds"] if "speeds" in data else np.full_like(data["results"], np.nan)
             self.evaluations_speeds = [list(map(float, v)) for v in speeds]
+        if up_to_steps is not None:
+            keep = sum(t <= up_to_steps for t in self.evaluations_timesteps)
+            for name in ("evaluations_timesteps", "evaluations_results", "evaluations_length", "evaluations_successes",
+                         "evaluations_speeds"):
+                setattr(self, name, getattr(self, name)[:keep])
         self.best_score = max((self.score(r, s) for r, s in zip(self.evaluations_results, self.evaluations_successes)),
                               default=-np.inf)
         return len(self.evaluations_timesteps)
@@ -115,9 +122,12 @@ class PeriodicEvaluation(BaseCallback):
         self.evaluations_successes.append(successes)
         self.evaluations_speeds.append([o["distance_m"] / (o["length"] * o["dt"]) for o in outcomes])
         (self.run / "eval").mkdir(parents=True, exist_ok=True)
-        np.savez(self.run / "eval" / "evaluations.npz", timesteps=self.evaluations_timesteps,
-                 results=self.evaluations_results, ep_lengths=self.evaluations_length,
-                 successes=self.evaluations_successes, speeds=self.evaluations_speeds)
+        target = self.run / "eval" / "evaluations.npz"
+        with open(target.with_suffix(".partial"), "wb") as f:
+            np.savez(f, timesteps=self.evaluations_timesteps, results=self.evaluations_results,
+                     ep_lengths=self.evaluations_length, successes=self.evaluations_successes,
+                     speeds=self.evaluations_speeds)
+        os.replace(target.with_suffix(".partial"), target)
         self.logger.record("eval/mean_reward", float(np.mean(returns)))
         self.logger.record("eval/mean_ep_length", float(np.mean(self.evaluations_length[-1])))
         self.logger.record("eval/success_rate", float(np.mean(successes)))
@@ -126,9 +136,7 @@ class PeriodicEvaluation(BaseCallback):
             self.best_score = score
             best = self.run / "best"
             best.mkdir(parents=True, exist_ok=True)
-            self.model.save(str(best / "best_model.zip"))
-            if vecnorm is not None:
-                vecnorm.save(str(best / "vecnormalize.pkl"))
+            save_model_and_statistics(self.model, best / "best_model.zip", best / "vecnormalize.pkl")
 
 
 class CurriculumLog(BaseCallback):
@@ -172,3 +180,35 @@ def load_levels(path: Path, n_envs: int) -> list[int] | None:
         return None
     levels = yaml.safe_load(Path(path).read_text()).get("levels") or []
     return [int(levels[i % len(levels)]) for i in range(n_envs)] if levels else None
+
+
+def save_model_and_statistics(model, model_path: Path, stats_path: Path) -> None:
+    """Write the model and its VecNormalize statistics atomically (a temporary file each, then a
+    rename; the statistics first, so a complete model file always has its statistics): a
+    training killed mid-save never leaves a half-written file."""
+    model_path, stats_path = Path(model_path), Path(stats_path)
+    vecnorm = model.get_vec_normalize_env()
+    if vecnorm is not None:
+        tmp = stats_path.with_name(stats_path.stem + ".partial.pkl")
+        vecnorm.save(str(tmp))
+        os.replace(tmp, stats_path)
+    tmp = model_path.with_name(model_path.stem + ".partial.zip")
+    model.save(str(tmp))
+    os.replace(tmp, model_path)
+
+
+class AtomicCheckpoint(BaseCallback):
+    """Every ``every_calls`` training steps: ``checkpoints/model_<steps>_steps.zip`` and
+    ``model_vecnormalize_<steps>_steps.pkl``, written atomically (SB3's file names)."""
+
+    def __init__(self, folder: Path, every_calls: int):
+        super().__init__()
+        self.folder, self.every_calls = Path(folder), every_calls
+
+    def _on_step(self) -> bool:
+        if self.n_calls % self.every_calls == 0:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            steps = self.model.num_timesteps
+            save_model_and_statistics(self.model, self.folder / f"model_{steps}_steps.zip",
+                                      self.folder / f"model_vecnormalize_{steps}_steps.pkl")
+        return True

@@ -15,7 +15,15 @@ from pathlib import Path
 
 import numpy as np
 
-from utils.training import RunFolderError, algorithm_class, check_run_folder, deep_merge, load_yaml, make_env_fn
+from utils.training import (
+    RunFolderError,
+    algorithm_class,
+    check_model_files,
+    check_run_folder,
+    deep_merge,
+    load_yaml,
+    make_env_fn,
+)
 
 
 def replay_config(config: dict, terrain: str | None = None, terrain_options: dict | None = None,
@@ -48,6 +56,7 @@ class LoadedPolicy:
                 raise RunFolderError(f"{path} is missing")
         self.config = load_yaml(self.run / "config.yaml")
         self.deterministic = deterministic
+        check_model_files(self.model_path, self.stats_path)
         try:
             self.model = algorithm_class(self.config["algo"]).load(str(self.model_path), device="cpu")
         except Exception as err:  # a truncated or foreign zip fails in many ways inside SB3

@@ -44,10 +44,17 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
           progress: bool = True, extra_callbacks=()) -> TrainingResult:
     """Train ``config`` into the run folder ``run`` (see the module docstring)."""
     import torch
-    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback
+    from stable_baselines3.common.callbacks import CallbackList
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-    from utils.callbacks import CurriculumLog, PeriodicEvaluation, ProgressBar, load_levels
+    from utils.callbacks import (
+        AtomicCheckpoint,
+        CurriculumLog,
+        PeriodicEvaluation,
+        ProgressBar,
+        load_levels,
+        save_model_and_statistics,
+    )
 
     run = Path(run)
     t = config["training"]
@@ -69,11 +76,12 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     eval_env = make_env_fn(config, 0, seed + 10_000, None)()
     algo_cls = algorithm_class(config["algo"])
     norm = config.get("normalize", {})
+    checkpoint_steps = None
     if resuming:
         model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
         if from_checkpoint:
-            model_path, stats_path, steps = newest_checkpoint(run)
-            print(f"continuing {run} from its checkpoint at {steps} steps ({model_path})")
+            model_path, stats_path, checkpoint_steps = newest_checkpoint(run)
+            print(f"continuing {run} from its checkpoint at {checkpoint_steps} steps ({model_path})")
         venv = VecNormalize.load(str(stats_path), venv)
         venv.training = True
         model = algo_cls.load(str(model_path), env=venv, device=t.get("device", "cpu"),
@@ -96,9 +104,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
                                     seed + 10_000, metric=t.get("eval_metric", "return"))
     if resuming:
-        evaluation.restore()
-    callbacks = [CheckpointCallback(every, str(run / "checkpoints"), name_prefix="model", save_vecnormalize=True),
-                 evaluation]
+        evaluation.restore(up_to_steps=checkpoint_steps)
+    callbacks = [AtomicCheckpoint(run / "checkpoints", every), evaluation]
     curriculum_log = None
     if curriculum is not None:
         curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
@@ -127,8 +134,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-        model.save(str(run / "model.zip"))
-        venv.save(str(run / "vecnormalize.pkl"))
+        save_model_and_statistics(model, run / "model.zip", run / "vecnormalize.pkl")
         venv.close()
         eval_env.close()
     elapsed = time.time() - started

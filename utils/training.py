@@ -151,6 +151,28 @@ def newest_checkpoint(run: Path) -> tuple[Path, Path, int] | None:
     return best
 
 
+def check_model_files(model_path: Path, stats_path: Path) -> None:
+    """RunFolderError naming the file when a model zip or its statistics pickle is truncated or
+    not what SB3 writes (checked without loading torch or building an env)."""
+    import pickle
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(model_path) as archive:
+            if "data" not in archive.namelist() or archive.testzip() is not None:
+                raise zipfile.BadZipFile("no SB3 'data' member or a damaged member")
+    except (OSError, zipfile.BadZipFile) as err:
+        raise RunFolderError(f"{model_path} is not a readable SB3 model (truncated or foreign?): {err}") from None
+    try:
+        with open(stats_path, "rb") as f:
+            stats = pickle.load(f)
+    except Exception as err:  # unpickling a damaged file fails in many ways
+        raise RunFolderError(f"{stats_path} is not readable VecNormalize statistics (truncated or foreign?): "
+                             f"{type(err).__name__}: {err}") from None
+    if not hasattr(stats, "obs_rms"):
+        raise RunFolderError(f"{stats_path} holds a {type(stats).__name__}, not VecNormalize statistics")
+
+
 def check_run_folder(path: Path) -> Path:
     """The run folder if it holds a config, a model and its statistics; else RunFolderError
     (naming the newest checkpoint to continue from when a killed run left only checkpoints)."""
