@@ -25,7 +25,6 @@ from utils.training import (
     RunFolderError,
     check_model_files,
     check_run_folder,
-    curriculum_config,
     newest_checkpoint,
     deep_merge,
     default_config,
