@@ -5,11 +5,11 @@
 
 start_postgres() {
     local bin
-    bin=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1)
+    bin=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1 || true)
     if [ -z "$bin" ] && command -v apt-get >/dev/null 2>&1; then
         echo "installing PostgreSQL from the distribution's packages"
         (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq postgresql) >/dev/null 2>&1 || true
-        bin=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1)
+        bin=$(ls -d /usr/lib/postgresql/*/bin 2>/dev/null | sort -V | tail -n 1 || true)
     fi
     if [ -z "$bin" ] || ! id postgres >/dev/null 2>&1; then
         echo "PostgreSQL is not available: the PostgreSQL sweep test will be skipped"
