@@ -7,7 +7,8 @@ env:
   task: traverse
   task_options:
     weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
-              lateral_velocity: 0.5}   # the traverse terms with the forward progress clipped:
+              lateral_velocity: 0.5, heading: 1.0}   # the traverse terms with the progress clipped
+                                                     # and the heading held along the course:
     progress_clip_m_s: 1.0             # speed beyond 1 m/s earns nothing (steady gait over gaps)
   terrain: gaps
   terrain_options:

@@ -5,6 +5,9 @@ algo: ppo
 env:
   motor_control_mode: CPG
   task: traverse
+  task_options:
+    weights: {forward_progress: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
+              lateral_velocity: 0.5, heading: 1.0}   # the traverse terms, heading held along the course
   terrain: stairs
   terrain_options:
     num_stairs: 4                  # 4 up, a landing, 4 down

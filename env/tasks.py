@@ -97,6 +97,12 @@ def penalty_yaw_rate(s: StepInfo, c: TaskConfig) -> float:
     return -float(s.base_angular_velocity_body[2] ** 2)
 
 
+def penalty_heading(s: StepInfo, c: TaskConfig) -> float:
+    """yaw² (rad², wrapped to ±π): the courses run along +x, and a gap or a step taken at an angle is harder."""
+    yaw = (s.base_rpy[2] + np.pi) % (2 * np.pi) - np.pi
+    return -float(yaw * yaw)
+
+
 def penalty_lateral_velocity(s: StepInfo, c: TaskConfig) -> float:
     """Sideways body velocity² (m²/s²)."""
     return -float(s.base_velocity_body[1] ** 2)
@@ -122,6 +128,7 @@ REWARD_TERMS = {
     "action_rate": penalty_action_rate,
     "orientation": penalty_orientation,
     "yaw_rate": penalty_yaw_rate,
+    "heading": penalty_heading,
     "lateral_velocity": penalty_lateral_velocity,
     "height": penalty_height,
     "foot_slip": penalty_foot_slip,

@@ -226,7 +226,8 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
     out.update({"return": total, "length": steps, "fell": bool(info.get("fell", False)),
                 "is_success": bool(info.get("is_success", False)),
                 "reached_finish": bool(info.get("reached_finish", False)),
-                "command": float(info.get("command", np.nan)), "distance_m": float(info.get("distance", 0.0)),
+                "command": float(info.get("command", np.nan)) if base.config.task.name == "velocity" else float("nan"),
+                "distance_m": float(info.get("distance", 0.0)),
                 "terrain": reset_info["terrain"], "dt": dt, "randomization": base.applied_randomization,
                 "pushes": pushes})
     return out
