@@ -49,7 +49,7 @@ class GoalEvaluation(BaseCallback):
         norm = self.model.get_vec_normalize_env()
         for k in range(self.episodes):
             obs, _ = self._env.reset(seed=self.seed + 100 + k)
-            x0 = self._env.unwrapped._state.base_position[0]
+            x0 = self._env.unwrapped.state.base_position[0]
             steps, info = 0, {}
             while True:
                 action, _ = self.model.predict(norm.normalize_obs(obs[None])[0], deterministic=True)
