@@ -58,3 +58,18 @@
   - 0
   - 0
   - 0
+- start: 4
+  status: interrupted
+  steps: 692224
+  total_steps: 3500936
+  wall_minutes: 20.3
+  steps_per_s: 568.4
+  curriculum_levels:
+  - 2
+  - 2
+  - 3
+  - 1
+  - 0
+  - 0
+  - 0
+  - 0

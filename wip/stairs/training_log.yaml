@@ -49,3 +49,20 @@
   - 0
   - 0
   - 0
+- start: 3
+  status: interrupted
+  steps: 640504
+  total_steps: 3330632
+  wall_minutes: 20.3
+  steps_per_s: 526.0
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 2
+  - 3
+  - 3
+  - 0
+  - 0
+  - 0
+  - 0
