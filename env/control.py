@@ -70,20 +70,6 @@ def combined_pd(
     return clip_torques(tau, limit_nm)
 
 
-def joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, joint_gains: JointPDGains,
-                                      cartesian_gains: CartesianPDGains) -> np.ndarray:
-    """Joint PD on ``q_des`` plus Cartesian PD on ``p_des`` (zero desired velocities), unclipped.
-
-    The hot-loop version of :func:`combined_pd` for trusted (12,) / (4, 3) float arrays.
-    """
-    q4, dq4 = q.reshape(4, 3), dq.reshape(4, 3)
-    foot, jac = kinematics.fk_and_jacobian_unchecked(q4, LEG_SIDE_SIGN)
-    v = np.einsum("lij,lj->li", jac, dq4)
-    force = np.asarray(cartesian_gains.kp_n_per_m) * (p_des - foot) - np.asarray(cartesian_gains.kd_n_s_per_m) * v
-    tau_c = np.einsum("lji,lj->li", jac, force).reshape(12)
-    return joint_gains.kp_nm_per_rad * (q_des - q) - joint_gains.kd_nm_s_per_rad * dq + tau_c
-
-
 def joint_plus_cartesian_pd_floats(q, dq, q_des, p_des, kp_joint: float, kd_joint: float, kp_cart, kd_cart) -> list:
     """Joint PD on ``q_des`` plus Cartesian PD on ``p_des`` (zero desired velocities), unclipped.
 

@@ -162,6 +162,8 @@ def test_fast_combined_pd_matches_the_checked_one():
         dq = rng.normal(size=12)
         q_des = a1.NOMINAL_Q_RAD + rng.normal(scale=0.1, size=12)
         p_des = NOMINAL_FEET + rng.normal(scale=0.02, size=(4, 3))
-        fast = control.joint_plus_cartesian_pd_unchecked(q, dq, q_des, p_des, GAINS, CART)
+        fast = control.joint_plus_cartesian_pd_floats(q.tolist(), dq.tolist(), q_des.tolist(), p_des.tolist(),
+                                                      GAINS.kp_nm_per_rad, GAINS.kd_nm_s_per_rad,
+                                                      tuple(CART.kp_n_per_m), tuple(CART.kd_n_s_per_m))
         slow = control.joint_pd(q, dq, q_des, GAINS) + control.cartesian_pd(q, dq, p_des, CART)
         np.testing.assert_allclose(fast, slow, atol=1e-9)
