@@ -15,6 +15,7 @@ import shlex
 import sys
 from pathlib import Path
 
+import yaml
 
 from env.actions import MotorControlMode
 from env.observations import OBSERVATION_PRESETS
@@ -57,6 +58,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--from-checkpoint", action="store_true",
                    help="with --resume: continue from the run's newest checkpoint (e.g. after the training was "
                         "killed before it saved model.zip)")
+    p.add_argument("--init-from", type=Path, metavar="RUN",
+                   help="a new run that starts from RUN's model and statistics (fine-tuning, e.g. with "
+                        "randomisation); its observation and action spaces must match")
     p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams")
     p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
     p.add_argument("--device", help="torch device (default cpu)")
@@ -103,6 +107,8 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     overrides = cli_overrides(args, parser)
     if args.from_checkpoint and not args.resume:
         parser.error("--from-checkpoint goes with --resume RUN")
+    if args.init_from and args.resume:
+        parser.error("--init-from starts a new run; --resume continues one: use one of them")
     if args.resume:
         run = args.resume
         try:
@@ -150,6 +156,8 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     config = deep_merge(config, overrides)
     config["algo"] = algo
     config["training"].setdefault("seed", 0)
+    if args.init_from:
+        config["training"]["init_from"] = _init_source(args.init_from, algo, parser)
     if args.out:
         out = args.out
         if out.exists() and any(out.iterdir()):
@@ -159,6 +167,22 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
         out = Path("runs") / f"{stamp}-{algo}-{config['env']['motor_control_mode']}"
     _validate(config, parser)
     return config, out, False
+
+
+def _init_source(run: Path, algo: str, parser) -> dict:
+    """What ``--init-from RUN`` starts from: its files and how many steps made them."""
+    try:
+        check_run_folder(run)
+        check_model_files(run / "model.zip", run / "vecnormalize.pkl")
+    except RunFolderError as err:
+        parser.error(f"--init-from: {err}")
+    saved = load_yaml(run / "config.yaml")
+    if saved.get("algo") != algo:
+        parser.error(f"--init-from {run} was trained with {saved.get('algo')}, not {algo}")
+    log_path = run / "training_log.yaml"
+    history = (yaml.safe_load(log_path.read_text()) or []) if log_path.is_file() else []
+    steps = int(history[-1]["total_steps"]) if history else None
+    return {"run": str(run), "total_steps": steps}
 
 
 def _validate(config: dict, parser) -> None:

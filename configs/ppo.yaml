@@ -31,6 +31,7 @@ training:
   eval_freq: 50000               # env steps between evaluations on a separate env
   eval_episodes: 4
   eval_metric: return            # best/ keeps the best evaluation by: return | success
+  eval_env: {}                   # env settings the evaluation overrides, e.g. {task_options: {command_m_s: 1.0}}
 normalize:
   norm_obs: true
   norm_reward: true

@@ -291,3 +291,60 @@ def test_checkpoints_are_written_atomically(tmp_path):
     assert newest_checkpoint(tmp_path)[2] == 32  # the half-written one is never taken for a checkpoint
     check_model_files(folder / "model_32_steps.zip", folder / "model_vecnormalize_32_steps.pkl")
     venv.close()
+
+
+@pytest.mark.slow
+def test_init_from_starts_a_new_run_from_another_runs_weights_and_statistics(tmp_path):
+    """Fine-tuning: with a zero learning rate the new run's policy is the source's, bit for bit;
+    the source is recorded and untouched; a source of other spaces is refused with exit 2."""
+    import torch
+    from stable_baselines3 import PPO
+
+    source = tmp_path / "source"
+    cfg = tiny_config(tmp_path, "ppo")
+    first = run("run_sb3.py", "--config", cfg, "--timesteps", 128, "--out", source, "--no-progress")
+    assert first.returncode == 0, first.stderr
+    stamp = (source / "model.zip").stat().st_mtime_ns
+    tuned = tmp_path / "tuned"
+    second = run("run_sb3.py", "--config", cfg, "--init-from", source, "--timesteps", 128, "--out", tuned,
+                 "--hp", "learning_rate=0.0", "--no-progress")
+    assert second.returncode == 0, second.stderr
+    a = PPO.load(source / "model.zip", device="cpu").policy.state_dict()
+    b = PPO.load(tuned / "model.zip", device="cpu").policy.state_dict()
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    init = yaml.safe_load((tuned / "config.yaml").read_text())["training"]["init_from"]
+    assert init == {"run": str(source), "total_steps": 128}
+    assert (source / "model.zip").stat().st_mtime_ns == stamp
+    other = run("run_sb3.py", "--config", cfg, "--init-from", source, "--observation", "heightmap",
+                "--terrain", "gaps", "--timesteps", 128, "--out", tmp_path / "other", "--no-progress")
+    assert other.returncode == 2 and "--init-from" in other.stderr and "do not match" in other.stderr
+    both = run("run_sb3.py", "--init-from", source, "--resume", source, "--timesteps", 128)
+    assert both.returncode == 2 and "--init-from" in both.stderr
+
+
+@pytest.mark.slow
+def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
+    """training.eval_env sets the evaluation env alone: a fixed command there, a range in training."""
+    from utils.callbacks import PeriodicEvaluation
+
+    cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
+    cfg["env"]["task_options"] = {"command_m_s": [0.3, 2.3]}
+    cfg["training"]["eval_env"] = {"task_options": {"command_m_s": 1.0}}
+    seen = []
+    original = PeriodicEvaluation._on_step
+
+    def spy(self):
+        seen.append(self.env.unwrapped.config.task.command_range())
+        return original(self)
+
+    from utils.trainer import train
+    from utils.training import deep_merge, default_config
+
+    config = deep_merge(default_config("ppo"), cfg)
+    config["training"].update(timesteps=128, seed=0)
+    PeriodicEvaluation._on_step = spy
+    try:
+        train(config, tmp_path / "run", resuming=False, progress=False)
+    finally:
+        PeriodicEvaluation._on_step = original
+    assert seen and all(c == (1.0, 1.0) for c in seen)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from utils.training import algorithm_class, curriculum_config, make_env_fn, newest_checkpoint
+from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
 
 
 class SpaceMismatch(ValueError):
@@ -73,7 +73,9 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
                                 curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
-    eval_env = make_env_fn(config, 0, seed + 10_000, None)()
+    # training.eval_env: env settings the periodic evaluation overrides (e.g. one fixed command).
+    eval_config = deep_merge(config, {"env": t.get("eval_env") or {}})
+    eval_env = make_env_fn(eval_config, 0, seed + 10_000, None)()
     algo_cls = algorithm_class(config["algo"])
     norm = config.get("normalize", {})
     checkpoint_steps = None
@@ -92,12 +94,30 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             eval_env.close()
             raise SpaceMismatch(f"{model_path} does not match its config's spaces")
     else:
-        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
-                            clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
+        init = t.get("init_from")
+        if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
+            try:
+                venv = VecNormalize.load(str(Path(init["run"]) / "vecnormalize.pkl"), venv)
+            except (AssertionError, ValueError) as err:
+                venv.close()
+                eval_env.close()
+                raise SpaceMismatch(f"--init-from {init['run']}: its statistics do not match this config: {err}") \
+                    from None
+            venv.training = True
+        else:
+            venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
+                                clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
         hp = dict(config["hyperparams"])
         policy = hp.pop("policy", "MlpPolicy")
         model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
                          tensorboard_log=str(run / "tb"), **hp)
+        if init:
+            try:
+                model.set_parameters(str(Path(init["run"]) / "model.zip"), exact_match=True, device=t.get("device", "cpu"))
+            except (RuntimeError, ValueError) as err:
+                venv.close()
+                eval_env.close()
+                raise SpaceMismatch(f"--init-from {init['run']}: its model does not match this config: {err}") from None
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
