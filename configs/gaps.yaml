@@ -7,9 +7,11 @@ env:
   task: traverse
   task_options:
     weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
-              lateral_velocity: 0.5, heading: 1.0}   # the traverse terms with the progress clipped
-                                                     # and the heading held along the course:
+              lateral_velocity: 0.5, heading: 1.0, foot_edge: 0.3}
+    # the traverse terms with the progress clipped, the heading held along the course, and
+    # footholds on a gap's rim penalised (per foot and control step in contact):
     progress_clip_m_s: 1.0             # speed beyond 1 m/s earns nothing (steady gait over gaps)
+    edge_margin_m: 0.04                # a foot centre within 4 cm of a rim is half over the gap
   terrain: gaps
   terrain_options:
     num_gaps: 4

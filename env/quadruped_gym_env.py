@@ -207,6 +207,7 @@ class QuadrupedGymEnv(gym.Env):
         self._motor_strength = 1.0
         self._command = cfg.task.command_range()[0]
         self._needs_foot_velocity = "foot_slip" in self._task.weights
+        self._needs_foot_edges = "foot_edge" in self._task.weights
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
@@ -283,6 +284,7 @@ class QuadrupedGymEnv(gym.Env):
         pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=cid)
         pb.setTimeStep(self.config.robot.time_step_s, physicsClientId=cid)
         self._terrain = build_terrain(cid, instance, np.random.default_rng(self._layout_seed))
+        self._edges_x = instance.edges_x()
         self.robot = Quadruped(cid, self.config.robot)
         for link in [-1] + list(range(pb.getNumJoints(self.robot.uid, physicsClientId=cid))):
             pb.setCollisionFilterGroupMask(self.robot.uid, link, ROBOT_COLLISION_GROUP, -1, physicsClientId=cid)
@@ -367,6 +369,7 @@ class QuadrupedGymEnv(gym.Env):
             command_m_s=self._command_now(),
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
+            foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
             terrain_pitch_rad=self._level_pitch(state),
         ))
         self._previous_action = action
@@ -427,6 +430,14 @@ class QuadrupedGymEnv(gym.Env):
         if slope == 0.0:
             return 0.0
         return -float(np.arctan(np.tan(slope) * np.cos(state.base_rpy[2])))
+
+    def _foot_edge_distance(self) -> np.ndarray:
+        """Per foot, the distance along x (m) to the course's nearest edge (inf: none)."""
+        edges = self._edges_x
+        if edges.size == 0:
+            return np.full(4, np.inf)
+        x = self.robot.foot_positions_world()[:, 0]
+        return np.abs(x[:, None] - edges[None, :]).min(axis=1)
 
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,

@@ -46,6 +46,9 @@ class StepInfo:
     command_m_s: float
     terrain_height_m: float
     trunk_contact: bool = False
+    foot_edge_distance_m: np.ndarray | None = None
+    """Per foot, its distance along x (m) to the nearest edge of the course
+    (:meth:`env.terrain.TerrainInstance.edges_x`); filled only when a task weighs ``foot_edge``."""
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
     level on the ground under it, from the terrain's mean slope along the heading."""
@@ -118,6 +121,14 @@ def penalty_foot_slip(s: StepInfo, c: TaskConfig) -> float:
     return -float(np.sum(np.linalg.norm(s.foot_velocity_xy, axis=1) * s.foot_contact))
 
 
+def penalty_foot_edge(s: StepInfo, c: TaskConfig) -> float:
+    """Feet in contact closer than ``edge_margin_m`` along x to a gap rim or a step's nosing
+    (count): footholds half on nothing, the first thing to go wrong over gaps and stairs."""
+    if s.foot_edge_distance_m is None:
+        return 0.0
+    return -float(np.count_nonzero(s.foot_contact & (s.foot_edge_distance_m < c.edge_margin_m)))
+
+
 REWARD_TERMS = {
     "forward_progress": reward_forward_progress,
     "progress_clipped": reward_progress_clipped,
@@ -132,6 +143,7 @@ REWARD_TERMS = {
     "lateral_velocity": penalty_lateral_velocity,
     "height": penalty_height,
     "foot_slip": penalty_foot_slip,
+    "foot_edge": penalty_foot_edge,
 }
 
 DEFAULT_WEIGHTS = {
@@ -168,6 +180,7 @@ class TaskConfig:
         far past the finish platform's start (m; 0.2 m puts the hind feet across too)
         without a fall; the traverse task then ends the episode.
     progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
+    edge_margin_m: the ``foot_edge`` term counts feet in contact this close (m, along x) to an edge.
     """
 
     name: str = "forward"
@@ -183,6 +196,7 @@ class TaskConfig:
     success_bonus: float = 10.0
     finish_margin_m: float = 0.2
     progress_clip_m_s: float = 1.5
+    edge_margin_m: float = 0.04
     extra_weights: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -207,6 +221,8 @@ class TaskConfig:
                 and max(abs(lo), abs(hi)) <= self.command_limit_m_s):
             raise ValueError(f"tracking_sigma_m2_s2 and command_limit_m_s must be positive and the command range "
                              f"within ±command_limit_m_s, got {self.tracking_sigma_m2_s2}, {self.command_limit_m_s}")
+        if not (np.isfinite(self.edge_margin_m) and self.edge_margin_m > 0):
+            raise ValueError(f"edge_margin_m must be positive and finite, got {self.edge_margin_m}")
         if not (np.isfinite(self.finish_margin_m) and self.finish_margin_m >= 0 and self.progress_clip_m_s > 0):
             raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
                              f"{self.finish_margin_m}, {self.progress_clip_m_s}")

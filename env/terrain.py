@@ -172,6 +172,21 @@ class TerrainInstance:
         """x where the finish platform begins: reaching it is success."""
         return self.start_length_m + self.obstacle_length_m()
 
+    def edges_x(self) -> np.ndarray:
+        """x (m) of the course's edges across it, sorted: both rims of every gap and the nosing
+        of every step (up and down); none on flat ground, ramps or rough boxes. A foot planted
+        at an edge is half on nothing (the ``foot_edge`` reward term penalises it)."""
+        x0 = self.start_length_m
+        if self.name == "gaps":
+            starts = x0 + np.arange(self.num_gaps) * (self.gap_width + self.gap_spacing)
+            return np.sort(np.concatenate([starts, starts + self.gap_width]))
+        if self.name == "stairs" and self.num_stairs:
+            up = x0 + np.arange(self.num_stairs) * self.stair_depth
+            down_start = x0 + (self.num_stairs + 2) * self.stair_depth
+            down = down_start + np.arange(self.num_stairs) * self.stair_depth
+            return np.concatenate([up, down])
+        return np.zeros(0)
+
     def mean_slope_rad(self, x: float) -> float:
         """The ground's mean inclination along +x at ``x`` (rad, + rising): a ramp's angle, a
         flight of stairs' rise over run, 0 elsewhere (flat parts, gaps, rough boxes).

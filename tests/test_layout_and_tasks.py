@@ -162,3 +162,63 @@ def test_a_trunk_pitched_along_a_ramp_has_not_fallen():
     _, _, terminated, _, info = e.step(np.zeros(12))
     assert info["fell"] and terminated
     e.close()
+
+
+@pytest.mark.parametrize("name, options", [
+    ("gaps", {"gap_width": 0.15, "gap_spacing": 0.45, "num_gaps": 3}),
+    ("stairs", {"stair_height": 0.08, "stair_depth": 0.27, "num_stairs": 3}),
+])
+def test_course_edges_are_where_pybullet_finds_the_ground_step(name, options):
+    """Every edge of ``edges_x`` is a jump in the ground PyBullet's ray tests find (and nowhere
+    between two edges is there one)."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain=name, terrain_options=options)
+    e.reset(seed=0)
+    edges = e.terrain.instance.edges_x()
+    assert edges.size == (6 if name == "gaps" else 6)
+
+    def ground(x):
+        hit = pb.rayTest([x, 0.4, 2.0], [x, 0.4, -3.0], physicsClientId=e.robot.client_id)[0]
+        return hit[3][2] if hit[0] >= 0 else -np.inf
+
+    for x in edges:
+        assert abs(ground(x - 0.01) - ground(x + 0.01)) > 0.05
+    for a, b in zip(edges[:-1], edges[1:]):
+        xs = np.linspace(a + 0.01, b - 0.01, 7)
+        assert np.ptp([ground(x) for x in xs]) < 1e-6
+    flat = QuadrupedGymEnv(motor_control_mode="PD", terrain="slopes")
+    flat.reset(seed=0)
+    assert flat.terrain.instance.edges_x().size == 0
+    e.close()
+    flat.close()
+
+
+def test_foot_edge_counts_feet_in_contact_near_an_edge():
+    from env.tasks import penalty_foot_edge
+
+    c = TaskConfig(name="traverse", edge_margin_m=0.04)
+    contact = np.array([True, True, False, True])
+    near = np.array([0.01, 0.2, 0.0, 0.039])
+    assert penalty_foot_edge(_info(foot_contact=contact, foot_edge_distance_m=near), c) == -2.0
+    assert penalty_foot_edge(_info(foot_contact=contact), c) == 0.0  # no distances: not weighed
+    with pytest.raises(ValueError, match="edge_margin_m"):
+        TaskConfig(edge_margin_m=0.0)
+
+
+def test_foot_edge_in_the_env_fires_when_a_planted_foot_is_at_a_rim():
+    """The env's distances come from PyBullet's foot positions: the robot standing with a front
+    foot on a gap's rim is penalised, standing in the middle of a platform is not."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain="gaps", task="traverse",
+                        terrain_options={"gap_width": 0.2, "gap_spacing": 0.8, "num_gaps": 2},
+                        task_options={"weights": {"foot_edge": 1.0}})
+    e.reset(seed=0)
+    rim = e.terrain.instance.edges_x()[0]
+    front_x = e.robot.foot_positions_world()[0, 0] - e.state.base_position[0]
+    for base_x, expected in ((rim - front_x - 0.02, True), (rim + 0.2 + 0.4, False)):
+        e.robot.reset(base_position=np.array([base_x, 0.0, 0.3]))
+        e.sync_state()
+        hits = []
+        for _ in range(30):
+            _, _, _, _, info = e.step(np.zeros(12))
+            hits.append(info["reward_terms"]["foot_edge"])
+        assert (min(hits) < 0) == expected, (base_x, hits)
+    e.close()
