@@ -145,20 +145,31 @@ def report(args, storage_url: str, parser) -> int:
               f"{speed:.3f} ± {speed_half:.3f} m/s (95 % confidence intervals)")
     searched = sorted({k for t in complete for k in t.params if k != tuning.SEED_PARAM})
     if searched:
-        plot_params(complete, searched, objective, folder / "objective.png")
+        pruned = [t for t in study.trials if t.state == optuna.trial.TrialState.PRUNED and t.value is not None]
+        plot_params(complete, searched, objective, folder / "objective.png", pruned)
         print(f"wrote {folder}/objective.png")
     return 0
 
 
-def plot_params(trials, names, objective: str, path: Path) -> None:
+def plot_params(trials, names, objective: str, path: Path, pruned=()) -> None:
+    """The objective against each searched parameter: complete trials filled, pruned ones
+    hollow at their last reported value."""
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(4 * len(names), 3.4))
     for k, name in enumerate(names):
         ax = fig.add_subplot(1, len(names), k + 1)
         pts = [(t.params[name], t.value) for t in trials if name in t.params]
-        ax.scatter([p[0] for p in pts], [p[1] for p in pts])
+        ax.scatter([p[0] for p in pts], [p[1] for p in pts], label="complete")
+        cut = [(t.params[name], t.value) for t in pruned if name in t.params]
+        if cut:
+            ax.scatter([p[0] for p in cut], [p[1] for p in cut], facecolors="none", edgecolors="tab:gray",
+                       label="pruned (last value)")
+        if any(getattr(t.distributions.get(name), "log", False) for t in trials):
+            ax.set_xscale("log")  # searched on a log scale (e.g. a learning rate)
         ax.set_xlabel(name)
+        if k == 0 and cut:
+            ax.legend(fontsize=8)
         if k == 0:
             ax.set_ylabel(f"objective ({objective})")
         ax.grid(alpha=0.3)
