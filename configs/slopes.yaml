@@ -7,8 +7,9 @@ env:
   motor_control_mode: CPG
   task: traverse
   task_options:
-    weights: {forward_progress: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
+    weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
               lateral_velocity: 0.5, heading: 1.0}   # the traverse terms, heading held along the course
+    progress_clip_m_s: 1.2             # unclipped, the policy ran down the ramps at 1.8 m/s and fell at the foot
   terrain: slopes
   terrain_options:
     ramp_length_m: 2.0             # run of each ramp (m): up, a 1 m top, down
