@@ -30,6 +30,10 @@ RUN_OUT_M = 40.0
 """Flat ground after the finish platform, so a 10 s episode never runs off the end."""
 BEHIND_START_M = 5.0
 """Flat ground behind the start."""
+FLAT_WIDTH_M = 2 * RUN_OUT_M
+"""Width of the ``flat`` ground: the courses are ``course_width_m`` wide, but flat ground has no
+sides to walk off (a policy drifting 1.5 m sideways in 10 s on slippery ground must not fall
+off a 3 m strip)."""
 
 Number = float | int | tuple
 
@@ -227,7 +231,7 @@ def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generat
     built = BuiltTerrain(instance)
     builder = _Builder(client, instance, built)
     if instance.name == "flat":
-        builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0)
+        builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0, width=FLAT_WIDTH_M)
     elif instance.name == "gaps":
         _gaps(builder, instance)
     elif instance.name == "stairs":
