@@ -11,11 +11,13 @@ ROOT = Path(__file__).resolve().parent.parent
 MODEL = ROOT / "models" / "flat"
 
 
-def test_shipped_run_folder_is_complete_and_small():
-    for name in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json"):
-        path = MODEL / name
+@pytest.mark.parametrize("name", ["flat", "slopes"])
+def test_shipped_run_folder_is_complete_and_small(name):
+    folder = ROOT / "models" / name
+    for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
+        path = folder / file
         assert path.is_file(), f"{path} is missing"
-        assert path.stat().st_size < 10 * 1024 * 1024
+    assert sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) < 10 * 1024 * 1024
 
 
 @pytest.mark.slow
@@ -36,3 +38,18 @@ def test_shipped_policy_tracks_the_command(tmp_path):
     for episode in episodes:
         assert episode["length"] == 1000
         assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
+
+
+@pytest.mark.slow
+def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
+    """models/slopes on a 12° ramp up and down, two seeded episodes: both reach the finish without a fall."""
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / "slopes"), "--episodes", "2", "--seed", "321",
+         "--terrain-option", "slope_deg=12", "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    for episode in summary["per_episode"]:
+        assert episode["terrain_instance"]["slope_deg"] == 12.0 and episode["reached_finish"]
