@@ -5,7 +5,8 @@
 Random actions (CPG amplitudes low so the robot keeps moving), episodes of at most
 ``--episode-steps``, every reset on a new seed so terrains are redrawn (random ranges of
 every terrain parameter) and the world is rebuilt, randomisation with pushes on. Prints
-resident-memory growth (MB, after the first env so imports do not count), the number of NaN or inf values in observations and rewards
+resident-memory growth (MB) after the first env (so imports do not count) and after every
+terrain has been built once, the number of NaN or inf values in observations and rewards
 (must be 0), world rebuilds, and resets and steps per second. Not a unit test.
 """
 
@@ -48,7 +49,7 @@ def main(argv=None) -> int:
     rng = np.random.default_rng(args.seed)
     bad = rebuilds = resets = steps = 0
     start_rss, warm_rss, started = rss_mb(), None, time.perf_counter()
-    seen_rss, seen_steps = None, 0
+    seen_rss, seen_steps, last_terrain = None, 0, list(TERRAINS)[-1]
     for mode, terrain in combos:
         env = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain, terrain_options=TERRAINS[terrain],
                               observation="heightmap", task="traverse", randomization=RANDOMIZATION)
@@ -71,15 +72,15 @@ def main(argv=None) -> int:
         env.close()
         if warm_rss is None:
             warm_rss = rss_mb()  # after the first env: imports and PyBullet's own buffers are in
-        if terrain == list(TERRAINS)[-1] and seen_rss is None:
+        if terrain == last_terrain and seen_rss is None:
             seen_rss, seen_steps = rss_mb(), steps  # every terrain built once: PyBullet's high-water marks set
         print(f"{mode.value:<13} {terrain:<7} {done_here} steps, RSS {rss_mb():.1f} MB")
-    elapsed = time.perf_counter() - started
+    elapsed, end_rss = time.perf_counter() - started, rss_mb()
     print(f"{steps} steps, {resets} resets ({rebuilds} world rebuilds) in {elapsed / 60:.1f} min: "
           f"{steps / elapsed:.0f} steps/s, {resets / elapsed:.1f} resets/s; resident memory {start_rss:.1f} MB at the "
-          f"start, {warm_rss:.1f} MB after the first env, {rss_mb():.1f} MB at the end (growth after the first env "
-          f"{rss_mb() - warm_rss:+.1f} MB; over the last {steps - seen_steps} steps, after every terrain had been "
-          f"built once, {rss_mb() - seen_rss:+.1f} MB); NaN/inf in observations and rewards: {bad}")
+          f"start, {warm_rss:.1f} MB after the first env, {end_rss:.1f} MB at the end (growth after the first env "
+          f"{end_rss - warm_rss:+.1f} MB; over the last {steps - seen_steps} steps, after every terrain had been "
+          f"built once, {end_rss - seen_rss:+.1f} MB); NaN/inf in observations and rewards: {bad}")
     return 0 if bad == 0 else 1
 
 

@@ -174,7 +174,7 @@ def test_course_edges_are_where_pybullet_finds_the_ground_step(name, options):
     e = QuadrupedGymEnv(motor_control_mode="PD", terrain=name, terrain_options=options)
     e.reset(seed=0)
     edges = e.terrain.instance.edges_x()
-    assert edges.size == (6 if name == "gaps" else 6)
+    assert edges.size == 6  # 3 gaps × 2 rims; 3 steps up + 3 down
 
     def ground(x):
         hit = pb.rayTest([x, 0.4, 2.0], [x, 0.4, -3.0], physicsClientId=e.robot.client_id)[0]

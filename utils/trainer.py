@@ -79,6 +79,13 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     algo_cls = algorithm_class(config["algo"])
     norm = config.get("normalize", {})
     checkpoint_steps = None
+
+    def refuse(message: str):
+        """Close both envs and refuse a model or statistics file that does not fit the config."""
+        venv.close()
+        eval_env.close()
+        raise SpaceMismatch(message)
+
     if resuming:
         model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
         if from_checkpoint:
@@ -90,19 +97,14 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                               tensorboard_log=str(run / "tb"))
         if model.observation_space.shape != venv.observation_space.shape or \
                 model.action_space.shape != venv.action_space.shape:
-            venv.close()
-            eval_env.close()
-            raise SpaceMismatch(f"{model_path} does not match its config's spaces")
+            refuse(f"{model_path} does not match its config's spaces")
     else:
         init = t.get("init_from")
         if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
             try:
                 venv = VecNormalize.load(str(Path(init["run"]) / "vecnormalize.pkl"), venv)
             except (AssertionError, ValueError) as err:
-                venv.close()
-                eval_env.close()
-                raise SpaceMismatch(f"--init-from {init['run']}: its statistics do not match this config: {err}") \
-                    from None
+                refuse(f"--init-from {init['run']}: its statistics do not match this config: {err}")
             venv.training = True
         else:
             venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
@@ -115,9 +117,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             try:
                 model.set_parameters(str(Path(init["run"]) / "model.zip"), exact_match=True, device=t.get("device", "cpu"))
             except (RuntimeError, ValueError) as err:
-                venv.close()
-                eval_env.close()
-                raise SpaceMismatch(f"--init-from {init['run']}: its model does not match this config: {err}") from None
+                refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
