@@ -1,6 +1,7 @@
 # Gap crossing (run_sb3.py --config configs/gaps.yaml): merged over configs/ppo.yaml.
 # CPG actions with a per-leg foot-placement channel, a heightmap concentrated along the
-# feet's lines, the traverse task, and a legged_gym-style curriculum over the gap width.
+# feet's lines, each foot's distance to the rims ahead and behind, the traverse task, and a
+# legged_gym-style curriculum over the gap width.
 algo: ppo
 env:
   motor_control_mode: CPG
@@ -22,6 +23,7 @@ env:
     grid_x_m: [-0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4,
                0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9]
     grid_y_m: [-0.13, 0.0, 0.13]   # the feet's lines and the trunk's centre line
+    foot_edges: true               # per foot, the exact distances to the rims ahead and behind
   action_options:
     cpg: {coupling_strength: 4.0}
     initial_phase_noise_rad: 0.3

@@ -11,6 +11,12 @@ forward speed (1, m/s).
 trunk's yaw-aligned frame: x from ``grid_x_m`` (ahead and behind), y from ``grid_y_m``,
 measured with one batched PyBullet ray cast per control step.
 
+``foot_edges`` (an option of either preset) appends, per foot, the distance along the
+course (x, m) to the next edge ahead and from the last edge behind (a gap's rims, a
+step's nosing; clipped to ``edge_range_m``): the exact version of what the heightmap
+shows at its grid spacing, the input DeepTransition found most informative for gaps. It
+comes from the terrain's definition, not from a sensor (simulation only).
+
 :func:`build_layout` declares this order once, as a table of named groups (size,
 bounds, noise scale): it builds both the vector and the ``Box``, and
 ``env.unwrapped.observation_layout.slices`` maps each group to its slice.
@@ -39,6 +45,8 @@ class ObservationConfig:
         group by its typical magnitude (0 = off).
     grid_x_m / grid_y_m: heightmap sample coordinates (m) in the yaw-aligned trunk frame.
     heightmap_clip_m: heights relative to the trunk are clipped to ± this (m; a gap's pit is 1 m deep).
+    foot_edges: append the per-foot distances to the course's edges ahead and behind.
+    edge_range_m: those distances are clipped to [0, this] (m; also the value with no edge).
     linear_velocity_limit_m_s / angular_velocity_limit_rad_s: bounds of the base velocities.
     """
 
@@ -49,10 +57,14 @@ class ObservationConfig:
     angular_velocity_limit_rad_s: float = 40.0
     grid_x_m: tuple[float, ...] = (-0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9)
     grid_y_m: tuple[float, ...] = (-0.2, -0.1, 0.0, 0.1, 0.2)
+    foot_edges: bool = False
+    edge_range_m: float = 1.0
 
     def __post_init__(self) -> None:
         if self.preset not in OBSERVATION_PRESETS:
             raise ValueError(f"unknown observation preset {self.preset!r}; known: {', '.join(OBSERVATION_PRESETS)}")
+        if not (np.isfinite(self.edge_range_m) and self.edge_range_m > 0):
+            raise ValueError(f"edge_range_m must be positive, got {self.edge_range_m}")
         if not (np.isfinite(self.noise_std) and self.noise_std >= 0):
             raise ValueError(f"noise_std must be non-negative, got {self.noise_std}")
 
@@ -133,7 +145,20 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
         groups.append(_group("command", 1, command_limit_m_s))
     if config.preset == "heightmap":
         groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
+    if config.foot_edges:
+        groups.append(_group("foot_edges", 8, config.edge_range_m, 0.01, low=0.0))
     return ObservationLayout(groups)
+
+
+def edge_distances(foot_x: np.ndarray, edges_x: np.ndarray, range_m: float) -> np.ndarray:
+    """Per foot, the distance (m) to the next edge ahead, then from the last edge behind,
+    clipped to ``range_m`` (also the value where there is none): 4 ahead, then 4 behind."""
+    if edges_x.size == 0:
+        return np.full(2 * len(foot_x), range_m)
+    d = edges_x[None, :] - foot_x[:, None]
+    ahead = np.where(d > 0, d, np.inf).min(axis=1)
+    behind = np.where(d <= 0, -d, np.inf).min(axis=1)
+    return np.minimum(np.concatenate([ahead, behind]), range_m)
 
 
 @dataclass(frozen=True)

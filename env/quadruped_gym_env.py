@@ -27,7 +27,7 @@ import pybullet as pb
 from env import a1
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
 from env.camera import LiveView, capture_frame
-from env.observations import CPGBounds, ObservationConfig, build_layout
+from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
 from env.robot import Quadruped, RobotState
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
@@ -459,6 +459,9 @@ class QuadrupedGymEnv(gym.Env):
             values["command"] = self._command_now()
         if self._grid is not None:
             values["heightmap"] = self.heightmap()
+        if self.config.observation.foot_edges:
+            values["foot_edges"] = edge_distances(self.robot.foot_positions_world()[:, 0], self._edges_x,
+                                                  self.config.observation.edge_range_m)
         obs = self._layout.build(values)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:

@@ -222,3 +222,41 @@ def test_foot_edge_in_the_env_fires_when_a_planted_foot_is_at_a_rim():
             hits.append(info["reward_terms"]["foot_edge"])
         assert (min(hits) < 0) == expected, (base_x, hits)
     e.close()
+
+
+def test_edge_distances_ahead_and_behind_each_foot():
+    from env.observations import edge_distances
+
+    edges = np.array([1.0, 1.2, 1.8, 2.0])
+    feet = np.array([0.7, 1.1, 1.9, 2.5])
+    d = edge_distances(feet, edges, range_m=1.0)
+    np.testing.assert_allclose(d[:4], [0.3, 0.1, 0.1, 1.0])  # ahead; none ahead of the last foot
+    np.testing.assert_allclose(d[4:], [1.0, 0.1, 0.1, 0.5])  # behind; none behind the first foot
+    np.testing.assert_allclose(edge_distances(feet, edges, range_m=0.2)[:4], [0.2, 0.1, 0.1, 0.2])
+    np.testing.assert_array_equal(edge_distances(feet, np.array([]), range_m=0.5), np.full(8, 0.5))
+    with pytest.raises(ValueError, match="edge_range_m"):
+        ObservationConfig(foot_edges=True, edge_range_m=0.0)
+
+
+def test_foot_edges_observation_matches_pybullet_feet_and_the_course():
+    """The ``foot_edges`` group holds, for PyBullet's foot positions, the distances to the rims
+    of the built gaps; it is an option (off by default: the default layout is unchanged)."""
+    options = {"gap_width": 0.2, "gap_spacing": 0.6, "num_gaps": 2}
+    plain = QuadrupedGymEnv(motor_control_mode="CPG", terrain="gaps", observation="heightmap", terrain_options=options)
+    e = QuadrupedGymEnv(motor_control_mode="CPG", terrain="gaps", observation="heightmap", terrain_options=options,
+                        observation_options={"foot_edges": True, "edge_range_m": 1.5})
+    assert "foot_edges" not in plain.observation_layout
+    assert e.observation_space.shape[0] == plain.observation_space.shape[0] + 8
+    e.reset(seed=1)
+    for _ in range(20):
+        e.step(np.zeros(e.action_space.shape))
+    edges = e.terrain.instance.edges_x()
+    feet_x = e.robot.foot_positions_world()[:, 0]
+    got = e.raw_observation[e.observation_layout["foot_edges"]]
+    for leg in range(4):
+        ahead = edges[edges > feet_x[leg]]
+        assert got[leg] == pytest.approx(min(ahead[0] - feet_x[leg], 1.5), abs=1e-9)
+        assert got[4 + leg] == pytest.approx(1.5)  # the start platform: no edge behind
+    assert e.observation_space.contains(e.step(np.zeros(e.action_space.shape))[0])
+    e.close()
+    plain.close()
