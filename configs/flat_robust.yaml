@@ -14,3 +14,6 @@ training:
   timesteps: 3000000
   eval_freq: 100000
   eval_episodes: 8
+replay:
+  env:
+    randomization: {enabled: false}      # load_sb3.py replays at nominal conditions (--randomization sets them)

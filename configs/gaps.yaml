@@ -1,4 +1,5 @@
-# Gap crossing (run_sb3.py --config configs/gaps.yaml): merged over configs/ppo.yaml.
+# Gap crossing (run_sb3.py --config configs/gaps.yaml --init-from models/slopes): merged over
+# configs/ppo.yaml.
 # CPG actions with a per-leg foot-placement channel, a heightmap concentrated along the
 # feet's lines, each foot's distance to the rims ahead and behind, the traverse task, and a
 # legged_gym-style curriculum over the gap width.
@@ -20,9 +21,11 @@ env:
     gap_spacing: [0.3, 0.8]        # platform length between gaps (m), sampled per episode
   observation: heightmap
   observation_options:
-    grid_x_m: [-0.3, -0.25, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4,
-               0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9]
-    grid_y_m: [-0.13, 0.0, 0.13]   # the feet's lines and the trunk's centre line
+    # models/slopes' heightmap (13 x 3, 0.3 m behind to 0.9 m ahead on the feet's lines), so a
+    # run can start from that policy (--init-from models/slopes); the rims' exact distances
+    # come from foot_edges, appended after it
+    grid_x_m: [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+    grid_y_m: [-0.13, 0.0, 0.13]
     foot_edges: true               # per foot, the exact distances to the rims ahead and behind
   action_options:
     cpg: {coupling_strength: 4.0}

@@ -315,8 +315,8 @@ def test_init_from_starts_a_new_run_from_another_runs_weights_and_statistics(tmp
     init = yaml.safe_load((tuned / "config.yaml").read_text())["training"]["init_from"]
     assert init == {"run": str(source), "total_steps": 128}
     assert (source / "model.zip").stat().st_mtime_ns == stamp
-    other = run("run_sb3.py", "--config", cfg, "--init-from", source, "--observation", "heightmap",
-                "--terrain", "gaps", "--timesteps", 128, "--out", tmp_path / "other", "--no-progress")
+    other = run("run_sb3.py", "--config", cfg, "--init-from", source, "--mode", "PD",
+                "--timesteps", 128, "--out", tmp_path / "other", "--no-progress")
     assert other.returncode == 2 and "--init-from" in other.stderr and "do not match" in other.stderr
     both = run("run_sb3.py", "--init-from", source, "--resume", source, "--timesteps", 128)
     assert both.returncode == 2 and "--init-from" in both.stderr
@@ -348,3 +348,75 @@ def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
     finally:
         PeriodicEvaluation._on_step = original
     assert seen and all(c == (1.0, 1.0) for c in seen)
+
+
+def test_widen_first_layers_zero_columns_for_appended_inputs_only():
+    import gymnasium as gym
+    import torch
+
+    from utils.warm_start import WarmStartError, appended_inputs, widen_first_layers
+
+    old = gym.spaces.Box(-np.ones(3), np.ones(3))
+    new = gym.spaces.Box(np.r_[-np.ones(3), 0.0, 0.0], np.r_[np.ones(3), 1.0, 1.0])
+    assert appended_inputs(old, new) == 2 and appended_inputs(old, old) == 0
+    with pytest.raises(WarmStartError, match="leading"):
+        appended_inputs(old, gym.spaces.Box(-2 * np.ones(5), 2 * np.ones(5)))
+    with pytest.raises(WarmStartError, match="cannot grow"):
+        appended_inputs(new, old)
+    # A PPO first layer (obs → 4) and a SAC critic first layer (obs + 2 actions → 4).
+    src = {"pi.0.weight": torch.arange(12.0).reshape(4, 3), "q.0.weight": torch.arange(20.0).reshape(4, 5),
+           "pi.0.bias": torch.ones(4)}
+    dst = {"pi.0.weight": torch.full((4, 5), 7.0), "q.0.weight": torch.full((4, 7), 7.0), "pi.0.bias": torch.zeros(4)}
+    out = widen_first_layers(src, dst, 3, 5)
+    assert torch.equal(out["pi.0.weight"][:, :3], src["pi.0.weight"]) and not out["pi.0.weight"][:, 3:].any()
+    assert torch.equal(out["q.0.weight"][:, :3], src["q.0.weight"][:, :3])
+    assert torch.equal(out["q.0.weight"][:, 5:], src["q.0.weight"][:, 3:]) and not out["q.0.weight"][:, 3:5].any()
+    assert torch.equal(out["pi.0.bias"], src["pi.0.bias"])
+    with pytest.raises(WarmStartError, match="does not fit"):
+        widen_first_layers({"w": torch.zeros(4, 3)}, {"w": torch.zeros(5, 5)}, 3, 5)
+
+
+@pytest.mark.slow
+def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
+    """A source without the ``foot_edges`` group starts a run that has it: the new inputs'
+    weights are zero, so the policy acts as the source's; their normalisation starts at their bounds."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from utils.training import make_env_fn
+    from utils.warm_start import load_statistics
+
+    source, tuned = tmp_path / "source", tmp_path / "tuned"
+    cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
+    cfg["env"].update(terrain="gaps", observation="heightmap", observation_options={"grid_x_m": [0.0, 0.3], "grid_y_m": [0.0]})
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(yaml.safe_dump(cfg))
+    cfg["env"]["observation_options"]["foot_edges"] = True
+    edged = tmp_path / "edged.yaml"
+    edged.write_text(yaml.safe_dump(cfg))
+    first = run("run_sb3.py", "--config", plain, "--timesteps", 128, "--out", source, "--no-progress")
+    assert first.returncode == 0, first.stderr
+    second = run("run_sb3.py", "--config", edged, "--init-from", source, "--timesteps", 128, "--out", tuned,
+                 "--hp", "learning_rate=0.0", "--no-progress")
+    assert second.returncode == 0, second.stderr
+    assert "8 observation entries appended" in second.stdout
+    a = PPO.load(source / "model.zip", device="cpu")
+    b = PPO.load(tuned / "model.zip", device="cpu")
+    n = a.observation_space.shape[0]
+    assert b.observation_space.shape[0] == n + 8
+    sa, sb = a.policy.state_dict(), b.policy.state_dict()
+    for key in sa:
+        if sa[key].shape == sb[key].shape:
+            assert torch.equal(sa[key], sb[key]), key
+        else:
+            assert torch.equal(sb[key][:, :n], sa[key]) and not sb[key][:, n:].any(), key
+    obs = np.random.default_rng(0).uniform(-1, 1, (5, n + 8)).astype(np.float32)
+    np.testing.assert_allclose(a.predict(obs[:, :n], deterministic=True)[0], b.predict(obs, deterministic=True)[0],
+                               atol=1e-6)
+    venv = DummyVecEnv([make_env_fn(yaml.safe_load((tuned / "config.yaml").read_text()), 0, 0, None)])
+    stats, added = load_statistics(source / "vecnormalize.pkl", venv, {}, 0.99)
+    assert added == 8
+    np.testing.assert_allclose(stats.obs_rms.mean[n:], 0.5)  # foot_edges lie in [0, 1 m]
+    np.testing.assert_allclose(stats.obs_rms.var[n:], 0.25 ** 2)
+    venv.close()

@@ -17,6 +17,7 @@ from pathlib import Path
 import yaml
 
 from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
+from utils.warm_start import load_statistics, load_weights
 
 
 class SpaceMismatch(ValueError):
@@ -100,12 +101,16 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             refuse(f"{model_path} does not match its config's spaces")
     else:
         init = t.get("init_from")
+        added = 0
         if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
             try:
-                venv = VecNormalize.load(str(Path(init["run"]) / "vecnormalize.pkl"), venv)
+                venv, added = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv, norm,
+                                              config["hyperparams"].get("gamma", 0.99))
             except (AssertionError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its statistics do not match this config: {err}")
             venv.training = True
+            if added:
+                print(f"--init-from {init['run']}: {added} observation entries appended, their weights start at 0")
         else:
             venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
                                 clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
@@ -115,7 +120,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                          tensorboard_log=str(run / "tb"), **hp)
         if init:
             try:
-                model.set_parameters(str(Path(init["run"]) / "model.zip"), exact_match=True, device=t.get("device", "cpu"))
+                load_weights(model, Path(init["run"]) / "model.zip", algo_cls, t.get("device", "cpu"), added)
             except (RuntimeError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
 
