@@ -6,11 +6,12 @@ env:
   motor_control_mode: CPG
   task: traverse
   task_options:
-    weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
+    weights: {progress_tracking: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
               lateral_velocity: 0.5, heading: 1.0, foot_edge: 0.3}
-    # the traverse terms with the progress clipped, the heading held along the course, and
-    # footholds on a step's nosing penalised (per foot and control step in contact):
-    progress_clip_m_s: 1.0             # speed beyond 1 m/s earns nothing (a steady climb)
+    # the traverse terms with the progress rewarded around a target speed (rushing down a
+    # flight costs), the heading held along the course, and footholds on a step's nosing
+    # penalised (per foot and control step in contact):
+    progress_target_m_s: 0.8           # exp(-(v - 0.8)^2 / 0.25): 4.7 m of course in ~6 s
     edge_margin_m: 0.04
   terrain: stairs
   terrain_options:

@@ -64,6 +64,14 @@ def reward_progress_clipped(s: StepInfo, c: TaskConfig) -> float:
     return min(reward_forward_progress(s, c), c.progress_clip_m_s)
 
 
+def reward_progress_tracking(s: StepInfo, c: TaskConfig) -> float:
+    """exp(−(v − v_target)²/σ) on the forward speed over the step (v_target =
+    ``progress_target_m_s``, σ = ``tracking_sigma_m2_s2``): like ``progress_clipped`` it rewards
+    moving along the course, and unlike it, rushing past the target speed costs."""
+    err = reward_forward_progress(s, c) - c.progress_target_m_s
+    return float(np.exp(-err * err / c.tracking_sigma_m2_s2))
+
+
 def reward_velocity_tracking(s: StepInfo, c: TaskConfig) -> float:
     """exp(−‖v − v_cmd‖²/σ) on the planar body velocity, command along body x (σ =
     ``tracking_sigma_m2_s2``)."""
@@ -132,6 +140,7 @@ def penalty_foot_edge(s: StepInfo, c: TaskConfig) -> float:
 REWARD_TERMS = {
     "forward_progress": reward_forward_progress,
     "progress_clipped": reward_progress_clipped,
+    "progress_tracking": reward_progress_tracking,
     "velocity_tracking": reward_velocity_tracking,
     "alive": reward_alive,
     "energy": penalty_energy,
@@ -180,6 +189,7 @@ class TaskConfig:
         far past the finish platform's start (m; 0.2 m puts the hind feet across too)
         without a fall; the traverse task then ends the episode.
     progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
+    progress_target_m_s: the forward speed (m/s) the ``progress_tracking`` term peaks at.
     edge_margin_m: the ``foot_edge`` term counts feet in contact this close (m, along x) to an edge.
     """
 
@@ -196,6 +206,7 @@ class TaskConfig:
     success_bonus: float = 10.0
     finish_margin_m: float = 0.2
     progress_clip_m_s: float = 1.5
+    progress_target_m_s: float = 0.8
     edge_margin_m: float = 0.04
     extra_weights: dict = field(default_factory=dict)
 
@@ -223,6 +234,9 @@ class TaskConfig:
                              f"within ±command_limit_m_s, got {self.tracking_sigma_m2_s2}, {self.command_limit_m_s}")
         if not (np.isfinite(self.edge_margin_m) and self.edge_margin_m > 0):
             raise ValueError(f"edge_margin_m must be positive and finite, got {self.edge_margin_m}")
+        if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):
+            raise ValueError(f"progress_target_m_s must be finite and within ±command_limit_m_s, got "
+                             f"{self.progress_target_m_s}")
         if not (np.isfinite(self.finish_margin_m) and self.finish_margin_m >= 0 and self.progress_clip_m_s > 0):
             raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
                              f"{self.finish_margin_m}, {self.progress_clip_m_s}")

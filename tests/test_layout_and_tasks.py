@@ -260,3 +260,23 @@ def test_foot_edges_observation_matches_pybullet_feet_and_the_course():
     assert e.observation_space.contains(e.step(np.zeros(e.action_space.shape))[0])
     e.close()
     plain.close()
+
+
+def test_progress_terms_clip_or_track_the_forward_speed():
+    """progress_clipped pays the speed up to its clip; progress_tracking peaks at its target and
+    pays less for rushing past it (forward speed from the trunk's displacement over the step)."""
+    from env.tasks import reward_progress_clipped, reward_progress_tracking
+
+    c = TaskConfig(name="traverse", progress_clip_m_s=1.0, progress_target_m_s=0.8, tracking_sigma_m2_s2=0.25)
+
+    def moved(speed):
+        return _info(base_position=np.array([speed * 0.01, 0.0, 0.3]))
+
+    assert reward_progress_clipped(moved(0.5), c) == pytest.approx(0.5)
+    assert reward_progress_clipped(moved(1.7), c) == pytest.approx(1.0)
+    assert reward_progress_tracking(moved(0.8), c) == pytest.approx(1.0)
+    assert reward_progress_tracking(moved(1.3), c) == pytest.approx(np.exp(-0.25 / 0.25))
+    assert reward_progress_tracking(moved(1.8), c) < reward_progress_tracking(moved(1.3), c) < 1.0
+    assert reward_progress_tracking(moved(0.3), c) == pytest.approx(reward_progress_tracking(moved(1.3), c))
+    with pytest.raises(ValueError, match="progress_target_m_s"):
+        TaskConfig(progress_target_m_s=float("nan"))

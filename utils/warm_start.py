@@ -23,10 +23,13 @@ class WarmStartError(ValueError):
 
 def appended_inputs(source_space, target_space) -> int:
     """How many observation entries ``target_space`` appends to ``source_space`` (0: the same
-    space); WarmStartError unless the target is the source followed by new entries."""
+    size, as SB3 itself checks); WarmStartError unless the target is the source followed by
+    new entries with the source's bounds."""
     n_old, n_new = source_space.shape[0], target_space.shape[0]
     if n_new < n_old or len(source_space.shape) != 1 or len(target_space.shape) != 1:
         raise WarmStartError(f"observations {source_space.shape} cannot grow into {target_space.shape}")
+    if n_new == n_old:
+        return 0  # the same layout (its bounds may have been refined since the source was saved)
     same_bounds = np.allclose(source_space.low, target_space.low[:n_old]) and \
         np.allclose(source_space.high, target_space.high[:n_old])
     if not same_bounds:
