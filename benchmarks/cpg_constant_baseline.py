@@ -7,7 +7,7 @@ constant action whose speed is closest (its tracking error). The action space is
 one of a training config (default configs/ppo.yaml) or of a run folder's config.yaml::
 
     python benchmarks/cpg_constant_baseline.py --seeds 3
-    python benchmarks/cpg_constant_baseline.py --seeds 3 --config models/flat/config.yaml
+    python benchmarks/cpg_constant_baseline.py --seeds 3 --config models/flat_nominal/config.yaml
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-# Robust flat-ground walking (run_sb3.py --config configs/flat_robust.yaml --init-from models/flat):
+# Robust flat-ground walking (run_sb3.py --config configs/flat_robust.yaml --init-from models/flat_nominal):
 # the CPG velocity task of configs/ppo.yaml with domain randomisation and pushes at every
 # reset, wider than the conditions the policy must survive (benchmarks/robustness.py).
 env:

@@ -1,4 +1,4 @@
-"""The shipped flat-ground CPG policy replays and tracks commanded speeds."""
+"""The shipped policies replay: flat-ground tracking, the robust policy under load, slopes."""
 
 import json
 import subprocess
@@ -8,10 +8,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-MODEL = ROOT / "models" / "flat"
 
 
-@pytest.mark.parametrize("name", ["flat", "slopes"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
@@ -21,11 +20,12 @@ def test_shipped_run_folder_is_complete_and_small(name):
 
 
 @pytest.mark.slow
-def test_shipped_policy_tracks_the_command(tmp_path):
-    """Seeded episodes at three commanded speeds: no fall, each within ±0.15 m/s."""
+@pytest.mark.parametrize("name", ["flat", "flat_nominal"])
+def test_shipped_policy_tracks_the_command(tmp_path, name):
+    """Seeded episodes at three commanded speeds at nominal conditions: no fall, each within ±0.15 m/s."""
     commands = [0.5, 1.25, 2.0]
     result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(MODEL), "--episodes", "2", "--seed", "123", "--command",
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", "2", "--seed", "123", "--command",
          *map(str, commands), "--out", str(tmp_path)],
         cwd=ROOT, capture_output=True, text=True, timeout=600,
     )
@@ -53,3 +53,24 @@ def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
     assert summary["falls"] == 0 and summary["success_rate"] == 1.0
     for episode in summary["per_episode"]:
         assert episode["terrain_instance"]["slope_deg"] == 12.0 and episode["reached_finish"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("setting", ["added_mass_kg_range=6", "friction_range=0.4", "motor_strength_range=0.85"])
+def test_shipped_robust_policy_walks_under_load_and_on_slippery_ground(tmp_path, setting):
+    """models/flat (the robust policy) at 1.0 m/s with 6 kg on its trunk, on friction 0.4 or with 85 % motor
+    strength (everything else nominal): two seeded 10 s episodes each, no fall, still walking."""
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / "flat"), "--episodes", "2", "--seed", "456",
+         "--command", "1.0", "--randomization", setting, "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["falls"] == 0
+    key, value = setting.split("=")
+    drawn_key = {"added_mass_kg_range": "added_mass_kg", "friction_range": "friction",
+                 "motor_strength_range": "motor_strength"}[key]
+    for episode in summary["per_episode"]:
+        assert episode["length"] == 1000 and episode["forward_speed_m_s"] > 0.5
+        assert episode["randomization"][drawn_key] == pytest.approx(float(value))

@@ -1,12 +1,12 @@
 - start: 0
   status: interrupted
-  steps: 2924544
-  total_steps: 2924544
-  wall_minutes: 75.85
-  steps_per_s: 642.6
+  steps: 1744304
+  total_steps: 1744304
+  wall_minutes: 98.7
+  steps_per_s: 294.5
 - start: 1
-  status: finished
-  steps: 1101824
-  total_steps: 4026368
-  wall_minutes: 22.54
-  steps_per_s: 814.7
+  status: interrupted
+  steps: 421280
+  total_steps: 2165584
+  wall_minutes: 18.5
+  steps_per_s: 379.6

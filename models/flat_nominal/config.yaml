@@ -7,53 +7,25 @@ env:
     - 0.3
     - 2.3
     command_ramp_s: 1.0
+  terrain: flat
+  terrain_options: {}
+  observation: default
+  max_episode_steps: 1000
   action_options:
     cpg:
       coupling_strength: 4.0
     initial_phase_noise_rad: 0.3
   initial_joint_noise_rad: 0.05
-  terrain: flat
-  terrain_options: {}
-  observation: default
-  max_episode_steps: 1000
-  randomization:
-    enabled: true
-    friction_range:
-    - 0.25
-    - 1.25
-    added_mass_kg_range:
-    - 0.0
-    - 14.0
-    payload_offset_m_range:
-    - -0.05
-    - 0.05
-    motor_strength_range:
-    - 0.75
-    - 1.15
-    push_interval_s: 2.0
-    push_velocity_m_s:
-    - 0.0
-    - 0.7
-replay:
-  env:
-    initial_joint_noise_rad: 0.02
-    action_options:
-      initial_phase_noise_rad: 0.1
 training:
-  timesteps: 2000000
+  timesteps: 1100000
   n_envs: 8
   vec: dummy
   torch_threads: 1
   device: cpu
   checkpoint_freq: 100000
-  eval_freq: 100000
-  eval_episodes: 8
-  eval_metric: return
-  eval_env: {}
-  seed: 2
-  init_from:
-    run: models/flat
-    total_steps: 4026368
+  eval_freq: 50000
+  eval_episodes: 4
+  seed: 1
 normalize:
   norm_obs: true
   norm_reward: true
@@ -79,3 +51,8 @@ hyperparams:
       - 256
       - 256
     log_std_init: -1.0
+replay:
+  env:
+    initial_joint_noise_rad: 0.02
+    action_options:
+      initial_phase_noise_rad: 0.1
