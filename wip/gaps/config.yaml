@@ -7,7 +7,6 @@ env:
     - 0.3
     - 2.3
     command_ramp_s: 1.0
-    progress_clip_m_s: 1.0
     weights:
       progress_clipped: 1.0
       alive: 0.05
@@ -16,6 +15,9 @@ env:
       yaw_rate: 0.05
       lateral_velocity: 0.5
       heading: 1.0
+      foot_edge: 0.3
+    progress_clip_m_s: 1.0
+    edge_margin_m: 0.04
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -36,34 +38,23 @@ env:
   observation_options:
     grid_x_m:
     - -0.3
-    - -0.25
     - -0.2
-    - -0.15
     - -0.1
-    - -0.05
     - 0.0
-    - 0.05
     - 0.1
-    - 0.15
     - 0.2
-    - 0.25
     - 0.3
-    - 0.35
     - 0.4
-    - 0.45
     - 0.5
-    - 0.55
     - 0.6
-    - 0.65
     - 0.7
-    - 0.75
     - 0.8
-    - 0.85
     - 0.9
     grid_y_m:
     - -0.13
     - 0.0
     - 0.13
+    foot_edges: true
 replay:
   env:
     initial_joint_noise_rad: 0.02
@@ -73,7 +64,7 @@ replay:
       gap_width: 0.2
       gap_spacing: 0.6
 training:
-  timesteps: 5000000
+  timesteps: 6000000
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -81,7 +72,12 @@ training:
   checkpoint_freq: 100000
   eval_freq: 100000
   eval_episodes: 8
-  seed: 1
+  eval_metric: success
+  eval_env: {}
+  seed: 12
+  init_from:
+    run: models/slopes
+    total_steps: 2106000
 normalize:
   norm_obs: true
   norm_reward: true
