@@ -7,15 +7,17 @@ env:
     - 0.3
     - 2.3
     command_ramp_s: 1.0
-    progress_clip_m_s: 1.0
     weights:
-      forward_progress: 1.0
+      progress_clipped: 1.0
       alive: 0.05
       energy: 0.004
       orientation: 0.5
       yaw_rate: 0.05
       lateral_velocity: 0.5
       heading: 1.0
+      foot_edge: 0.3
+    progress_clip_m_s: 1.0
+    edge_margin_m: 0.04
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -76,7 +78,7 @@ replay:
       stair_height: 0.1
       stair_depth: 0.3
 training:
-  timesteps: 5000000
+  timesteps: 2000000
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -84,7 +86,12 @@ training:
   checkpoint_freq: 100000
   eval_freq: 100000
   eval_episodes: 8
-  seed: 1
+  eval_metric: success
+  eval_env: {}
+  seed: 4
+  init_from:
+    run: wip/stairs
+    total_steps: 3330632
 normalize:
   norm_obs: true
   norm_reward: true
