@@ -356,11 +356,11 @@ def test_widen_first_layers_zero_columns_for_appended_inputs_only():
 
     from utils.warm_start import WarmStartError, appended_inputs, widen_first_layers
 
-    old = gym.spaces.Box(-np.ones(3), np.ones(3))
-    new = gym.spaces.Box(np.r_[-np.ones(3), 0.0, 0.0], np.r_[np.ones(3), 1.0, 1.0])
+    old = gym.spaces.Box(-np.ones(3, np.float32), np.ones(3, np.float32))
+    new = gym.spaces.Box(np.r_[-np.ones(3), 0.0, 0.0].astype(np.float32), np.r_[np.ones(3), 1.0, 1.0].astype(np.float32))
     assert appended_inputs(old, new) == 2 and appended_inputs(old, old) == 0
     with pytest.raises(WarmStartError, match="leading"):
-        appended_inputs(old, gym.spaces.Box(-2 * np.ones(5), 2 * np.ones(5)))
+        appended_inputs(old, gym.spaces.Box(-2 * np.ones(5, np.float32), 2 * np.ones(5, np.float32)))
     with pytest.raises(WarmStartError, match="cannot grow"):
         appended_inputs(new, old)
     # A PPO first layer (obs → 4) and a SAC critic first layer (obs + 2 actions → 4).
