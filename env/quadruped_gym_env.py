@@ -212,6 +212,7 @@ class QuadrupedGymEnv(gym.Env):
         self._targets: Targets | None = None
         self._randomization: dict = {}
         self._next_push_s = np.inf
+        self._foot_x_step, self._foot_x_now = -1, np.zeros(4)
         self.raw_observation = np.zeros(self._layout.size)
 
     def _cpg_bounds(self) -> CPGBounds | None:
@@ -256,6 +257,7 @@ class QuadrupedGymEnv(gym.Env):
         self._task.reset(None if instance.name == "flat" else instance.finish_x)
         self._targets = None
         self._steps = 0
+        self._foot_x_step = -1
         obs = self._observation()
         return obs, self._reset_info()
 
@@ -436,8 +438,16 @@ class QuadrupedGymEnv(gym.Env):
         edges = self._edges_x
         if edges.size == 0:
             return np.full(4, np.inf)
-        x = self.robot.foot_positions_world()[:, 0]
+        x = self._foot_x()
         return np.abs(x[:, None] - edges[None, :]).min(axis=1)
+
+    def _foot_x(self) -> np.ndarray:
+        """World x (m) of the four feet, read from PyBullet once per control step (the
+        ``foot_edge`` reward and the ``foot_edges`` observation both use it)."""
+        if self._foot_x_step != self._steps:
+            self._foot_x_now = self.robot.foot_positions_world()[:, 0]
+            self._foot_x_step = self._steps
+        return self._foot_x_now
 
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
@@ -460,8 +470,7 @@ class QuadrupedGymEnv(gym.Env):
         if self._grid is not None:
             values["heightmap"] = self.heightmap()
         if self.config.observation.foot_edges:
-            values["foot_edges"] = edge_distances(self.robot.foot_positions_world()[:, 0], self._edges_x,
-                                                  self.config.observation.edge_range_m)
+            values["foot_edges"] = edge_distances(self._foot_x(), self._edges_x, self.config.observation.edge_range_m)
         obs = self._layout.build(values)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:
@@ -548,4 +557,5 @@ class QuadrupedGymEnv(gym.Env):
         """Re-read the robot state after the robot was moved directly (tests, scripted set-ups)."""
         pb.performCollisionDetection(physicsClientId=self._client)
         self._state = self.robot.read_state()
+        self._foot_x_step = -1
         return self._state
