@@ -415,7 +415,7 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     np.testing.assert_allclose(a.predict(obs[:, :n], deterministic=True)[0], b.predict(obs, deterministic=True)[0],
                                atol=1e-6)
     venv = DummyVecEnv([make_env_fn(yaml.safe_load((tuned / "config.yaml").read_text()), 0, 0, None)])
-    stats, added = load_statistics(source / "vecnormalize.pkl", venv, {}, 0.99)
+    stats, added = load_statistics(source / "vecnormalize.pkl", venv, 0.99)
     assert added == 8
     np.testing.assert_allclose(stats.obs_rms.mean[n:], 0.5)  # foot_edges lie in [0, 1 m]
     np.testing.assert_allclose(stats.obs_rms.var[n:], 0.25 ** 2)

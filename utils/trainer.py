@@ -104,7 +104,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         added = 0
         if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
             try:
-                venv, added = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv, norm,
+                venv, added = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv,
                                               config["hyperparams"].get("gamma", 0.99))
             except (AssertionError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its statistics do not match this config: {err}")

@@ -63,7 +63,7 @@ def widen_first_layers(source_state: dict, target_state: dict, n_old: int, n_new
     return out
 
 
-def load_statistics(path: Path, venv, norm: dict, gamma: float):
+def load_statistics(path: Path, venv, gamma: float):
     """``venv`` wrapped in the source's VecNormalize statistics, extended to appended entries.
     Returns (the VecNormalize, number of appended entries)."""
     from stable_baselines3.common.vec_env import VecNormalize
