@@ -103,13 +103,14 @@ class CPGParams:
         return 1.0 / period
 
 
-def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None):
+def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None, z_shift=0.0):
     """The foot map in the leg's sagittal plane: x and z (m), each shaped like r and θ.
 
     ``step_scale`` (scalar or per leg) multiplies d_step; unequal left and right
     values steer (used by the closed-loop heading correction). ``x_shift`` (m) adds to
-    the stride centre and ``clearance_m`` replaces g_c (scalars or per leg; the env's
-    optional foot-placement and swing-height channels).
+    the stride centre, ``clearance_m`` replaces g_c and ``z_shift`` (m, + = foot higher,
+    leg shorter) moves the whole trajectory up or down (scalars or per leg; the env's
+    optional foot-placement, swing-height and foot-height channels).
     """
     sin_t = np.sin(theta)
     # Scalars stay Python floats (the env's hot path); per-leg values broadcast.
@@ -122,6 +123,8 @@ def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_
     z = np.where(sin_t > 0, clearance, params.g_p_m)
     z *= sin_t
     z += -params.h_m
+    if not (isinstance(z_shift, float) and z_shift == 0.0):
+        z += np.asarray(z_shift)
     return x, z
 
 

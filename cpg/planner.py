@@ -12,8 +12,9 @@ substep's r, θ to foot positions with :func:`cpg.hopf.foot_targets`:
 - ``mu``/``omega`` per leg from a policy, or ``None`` for the gait's own μ and
   ω_swing/ω_stance;
 - ``step_scale`` per leg multiplies d_step (a hand-tuned gait's ramp and heading
-  correction), ``x_shift`` (m) moves the stride centre and ``clearance_m`` sets g_c per
-  leg (the optional foot-placement and swing-height action channels).
+  correction), ``x_shift`` (m) moves the stride centre, ``clearance_m`` sets g_c and
+  ``z_shift`` (m) raises the whole foot path per leg (the optional foot-placement,
+  swing-height and foot-height action channels).
 """
 
 from __future__ import annotations
@@ -42,7 +43,8 @@ class CPGPlanner:
             theta = theta + rng.uniform(-phase_noise_rad, phase_noise_rad, 4)
         self.network.reset(theta=theta, r=None if amplitude is None else np.full(4, float(amplitude)))
 
-    def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None) -> tuple[np.ndarray, np.ndarray]:
+    def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None,
+             z_shift=0.0) -> tuple[np.ndarray, np.ndarray]:
         """Foot targets of the next control step in the legs' sagittal planes: x and z (m),
         (substeps, 4) each (y is :attr:`foot_y`); the network moves on."""
         if self.params.model == "polar":
@@ -52,7 +54,7 @@ class CPGPlanner:
             for k in range(self.substeps):
                 self.network.step(mu, omega)
                 r[k], theta[k] = self.network.r, self.network.theta
-        return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m)
+        return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift)
 
     @property
     def foot_y(self) -> np.ndarray:

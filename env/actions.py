@@ -17,7 +17,10 @@
   this order after μ and ω: ``cpg_foot_x_offset_m`` > 0 adds a per-leg shift of the
   stride centre a · that (m, DeepTransition's foot-placement channel), so a policy can
   choose where a foot lands; ``cpg_clearance_range_m`` adds a per-leg swing height
-  g_c mapped onto that range (m), so a policy can lift a foot over a riser.
+  g_c mapped onto that range (m), so a policy can lift a foot over a riser;
+  ``cpg_foot_z_offset_m`` > 0 adds a per-leg shift a · that (m, + = foot higher, leg
+  shorter) of the whole foot path, so a policy can keep the trunk level with its front
+  and hind feet on different steps.
   ``cpg_action="stride_scale"`` replaces μ and ω by 4 per-leg stride scales s = 1 + a
   ∈ [0, 2] on d_step: the oscillators run the gait's own μ, ω_swing and ω_stance and
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
@@ -69,8 +72,9 @@ class ActionConfig:
     cpg: the CPG-mode oscillator and foot-trajectory parameters (a ``CPGParams`` or a dict
         of its fields overriding these defaults, e.g. ``{"coupling_strength": 4.0}``).
     initial_phase_noise_rad: CPG phases start on the trot table ± this, uniform per leg (rad).
-    cpg_foot_x_offset_m / cpg_clearance_range_m: optional per-leg foot-placement (± m) and
-        swing-height (m range) channels (module docstring).
+    cpg_foot_x_offset_m / cpg_clearance_range_m / cpg_foot_z_offset_m: optional per-leg
+        foot-placement (± m), swing-height (m range) and foot-height (± m) channels
+        (module docstring).
     cpg_action: ``modulate`` (μ and ω per leg, CPG-RL) or ``stride_scale`` (the gait's own
         frequencies, per-leg stride scales; the hand-tuned gaits).
     cpg_cartesian_pd: CPG mode adds Cartesian PD on the foot targets to the joint PD.
@@ -88,6 +92,7 @@ class ActionConfig:
     cpg_start_pose: bool = False
     cpg_foot_x_offset_m: float = 0.0
     cpg_clearance_range_m: tuple[float, float] | None = None
+    cpg_foot_z_offset_m: float = 0.0
     cpg_action: str = "modulate"
     cpg_cartesian_pd: bool = False
 
@@ -114,6 +119,8 @@ class ActionConfig:
             raise ValueError(f"unknown cpg_action {self.cpg_action!r}; known: {', '.join(CPG_ACTIONS)}")
         if not (np.isfinite(self.cpg_foot_x_offset_m) and 0 <= self.cpg_foot_x_offset_m <= 0.15):
             raise ValueError(f"cpg_foot_x_offset_m must lie in [0, 0.15] m, got {self.cpg_foot_x_offset_m}")
+        if not (np.isfinite(self.cpg_foot_z_offset_m) and 0 <= self.cpg_foot_z_offset_m <= 0.12):
+            raise ValueError(f"cpg_foot_z_offset_m must lie in [0, 0.12] m, got {self.cpg_foot_z_offset_m}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -123,8 +130,9 @@ class ActionConfig:
 
     def cpg_channels(self) -> tuple[str, ...]:
         """Names of the CPG action groups of 4 (one per leg), in action order."""
-        extra = ("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0) + ("clearance",) * (
-            self.cpg_clearance_range_m is not None)
+        extra = (("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0)
+                 + ("clearance",) * (self.cpg_clearance_range_m is not None)
+                 + ("foot_z_offset",) * (self.cpg_foot_z_offset_m > 0))
         return (("mu", "omega") if self.cpg_action == "modulate" else ("stride_scale",)) + extra
 
     def action_size(self, mode: "MotorControlMode") -> int:
@@ -191,6 +199,7 @@ class ActionMapper:
         self._stride_slice = _group(channels, "stride_scale")
         self._x_slice = _group(channels, "foot_x_offset")
         self._clearance_slice = _group(channels, "clearance")
+        self._z_slice = _group(channels, "foot_z_offset")
         if config.cpg_clearance_range_m is not None:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
@@ -261,4 +270,5 @@ class ActionMapper:
         x_shift = 0.0 if self._x_slice is None else action[self._x_slice] * self.config.cpg_foot_x_offset_m
         clearance = None if self._clearance_slice is None else (
             self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
-        return self.planner.plan(mu, omega, step_scale, x_shift, clearance)
+        z_shift = 0.0 if self._z_slice is None else action[self._z_slice] * self.config.cpg_foot_z_offset_m
+        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)

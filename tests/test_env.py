@@ -34,6 +34,9 @@ def test_check_env_passes_without_warnings(mode, terrain):
     {"terrain": "stairs", "observation": "heightmap",
      "action_options": {"cpg_foot_x_offset_m": 0.05, "cpg_clearance_range_m": (0.03, 0.16), "cpg_cartesian_pd": True}},
     {"terrain": "slopes", "task": "velocity", "action_options": {"cpg_action": "stride_scale"}},
+    {"terrain": "stairs", "observation": "heightmap", "task": "traverse",
+     "action_options": {"cpg_action": "stride_scale", "cpg_foot_x_offset_m": 0.07,
+                        "cpg_clearance_range_m": (0.04, 0.16), "cpg_foot_z_offset_m": 0.08}},
 ])
 def test_check_env_passes_with_the_optional_cpg_channels(kwargs):
     e = QuadrupedGymEnv(motor_control_mode="CPG", **kwargs)

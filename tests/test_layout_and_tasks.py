@@ -125,6 +125,38 @@ def test_foot_placement_and_clearance_channels_move_the_feet():
     e.close()
 
 
+def _stand_in_place(options: dict, z_action: np.ndarray, seconds: float = 1.5):
+    """Trunk position and pitch (PyBullet) after stepping in place (stride scale 0)."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", action_options=options)
+    e.reset(seed=3)
+    action = np.concatenate([-np.ones(4), z_action])
+    for _ in range(int(seconds / e.config.control_dt)):
+        e.step(action)
+    pos, quat = e.robot.base_pose()
+    feet = e.targets.feet
+    e.close()
+    return np.asarray(pos), pb.getEulerFromQuaternion(quat)[1], feet
+
+
+def test_foot_height_channel_shifts_the_whole_foot_path_and_tilts_the_trunk():
+    opts = {"cpg_action": "stride_scale", "cpg_foot_z_offset_m": 0.05, "initial_phase_noise_rad": 0.0,
+            "cpg": {"gait": "trot", "omega_swing_rad_s": 60.0, "omega_stance_rad_s": 30.0, "coupling_strength": 2.0}}
+    assert QuadrupedGymEnv(motor_control_mode="CPG", action_options=opts).action_space.shape == (8,)
+    low, _, feet_up = _stand_in_place(opts, np.ones(4))
+    high, _, feet_down = _stand_in_place(opts, -np.ones(4))
+    np.testing.assert_allclose(feet_up[..., 2] - feet_down[..., 2], 0.10, atol=1e-12)
+    np.testing.assert_allclose(feet_up[..., 0], feet_down[..., 0], atol=1e-12)
+    # Physics: feet 5 cm higher in the legs' frames -> trunk 5 cm lower (and the reverse).
+    assert 0.07 < high[2] - low[2] < 0.13, (high, low)
+    # Front feet up, hind feet down: the nose goes down by about atan(0.10 / 0.37 m).
+    _, pitch, _ = _stand_in_place(opts, np.array([1.0, 1.0, -1.0, -1.0]))
+    assert 0.18 < pitch < 0.36, pitch
+    with pytest.raises(ValueError, match="cpg_foot_z_offset_m"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_foot_z_offset_m": 0.5})
+    with pytest.raises(ValueError, match="cpg_foot_z_offset_m"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_foot_z_offset_m": float("nan")})
+
+
 def test_mean_slope_of_the_courses():
     from env.terrain import TerrainConfig
 
