@@ -2,7 +2,8 @@
 # merged over configs/ppo.yaml. The CPG runs the trot-fast preset's parameters and the policy
 # sets, per leg, a stride scale 1 + a (cpg_action: stride_scale) and a stride-centre shift of
 # +-7 cm; action 0 is the open-loop trot-fast, which crosses 5 cm gaps and some 10 cm ones by
-# itself. Observation, task and curriculum as configs/gaps.yaml.
+# itself. Observation, task and curriculum as configs/gaps.yaml, plus the feet's predicted
+# touchdown points relative to the rims (landing_edges).
 algo: ppo
 env:
   motor_control_mode: CPG
@@ -22,6 +23,7 @@ env:
     grid_x_m: [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
     grid_y_m: [-0.13, 0.0, 0.13]
     foot_edges: true
+    landing_edges: true            # where each foot will touch down next, relative to the rims
   action_options:
     cpg: {gait: trot, omega_swing_rad_s: 79.07, omega_stance_rad_s: 40.50, d_step_m: 0.089, h_m: 0.226,
           g_c_m: 0.087, coupling_strength: 2.0, x_offset_m: 0.02}   # cpg/presets.py trot-fast

@@ -204,6 +204,7 @@ class ActionMapper:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
         self._planar = config.cpg.y_offset_m == 0.0
+        self._last_channels = (1.0, 0.0, None)  # stride scale, x shift, ω of the last control step
 
     @property
     def network(self):
@@ -228,6 +229,7 @@ class ActionMapper:
         if self.planner is not None:
             amplitude = np.sqrt(self.config.mu_range[0]) if self._stride_slice is None else None
             self.planner.reset(rng, self.config.initial_phase_noise_rad, amplitude)
+            self._last_channels = (1.0, 0.0, None if self._stride_slice is not None else np.full(4, self._omega_offset))
 
     def start_pose(self) -> tuple[np.ndarray, float] | None:
         """With ``cpg_start_pose`` (CPG mode, after :meth:`reset`): the joint angles (12,) the
@@ -259,6 +261,22 @@ class ActionMapper:
             q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return Targets(q.reshape(self.substeps, 12).tolist(), cartesian_pd=self.config.cpg_cartesian_pd, xz=(x, z), y=y)
 
+    def touchdowns(self) -> tuple[np.ndarray, np.ndarray]:
+        """CPG mode: per leg, the foot's x (m, leg frame) at its next touchdown (θ = π) and the
+        time (s) until then, from the network's state and the last control step's channels
+        (the frequencies as commanded, without the coupling's pull; a prediction)."""
+        net, p = self.planner.network, self.config.cpg
+        step_scale, x_shift, omega = self._last_channels
+        x_td = p.d_step_m * np.asarray(step_scale) * net.r + p.x_offset_m + np.asarray(x_shift)
+        if omega is None:
+            w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)
+        else:
+            w_swing = w_stance = np.maximum(np.asarray(omega), 1e-3)
+        theta = np.mod(net.theta, 2 * np.pi)
+        in_swing = theta < np.pi
+        t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
+        return x_td, t_td
+
     def _cpg_feet(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         mu = omega = None
         step_scale = 1.0
@@ -271,4 +289,5 @@ class ActionMapper:
         clearance = None if self._clearance_slice is None else (
             self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
         z_shift = 0.0 if self._z_slice is None else action[self._z_slice] * self.config.cpg_foot_z_offset_m
+        self._last_channels = (step_scale, x_shift, omega)
         return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)

@@ -16,10 +16,15 @@ course (x, m) to the next edge ahead and from the last edge behind (a gap's rims
 step's nosing; clipped to ``edge_range_m``): the exact version of what the heightmap
 shows at its grid spacing, the input DeepTransition found most informative for gaps. It
 comes from the terrain's definition, not from a sensor (simulation only).
+``landing_edges`` (CPG mode) appends the same 8 distances for where each foot is predicted
+to touch down next: its hip's world x, plus the trunk's forward velocity times the time
+until the oscillator reaches touchdown (θ = π), plus the foot's x at touchdown in the leg
+frame (d_step · scale · r + offsets, from the last action). Whether a foot will land in a
+gap is then one input rather than something the policy must compose from θ, r and speed.
 
 :func:`build_layout` declares this order once, as a table of named groups (size,
 bounds, noise scale): it builds both the vector and the ``Box``, and
-``env.unwrapped.observation_layout.slices`` maps each group to its slice.
+``env.unwrapped.observation_layout`` maps each group to its slice.
 
 Values are clipped to the bounds after noise (the bounds are physical: joint limits
 with margin, motor speed limits with margin); a test checks raw observations of
@@ -46,6 +51,7 @@ class ObservationConfig:
     grid_x_m / grid_y_m: heightmap sample coordinates (m) in the yaw-aligned trunk frame.
     heightmap_clip_m: heights relative to the trunk are clipped to ± this (m; a gap's pit is 1 m deep).
     foot_edges: append the per-foot distances to the course's edges ahead and behind.
+    landing_edges: append those distances for the feet's predicted next touchdown points (CPG mode).
     edge_range_m: those distances are clipped to [0, this] (m; also the value with no edge).
     linear_velocity_limit_m_s / angular_velocity_limit_rad_s: bounds of the base velocities.
     """
@@ -58,6 +64,7 @@ class ObservationConfig:
     grid_x_m: tuple[float, ...] = (-0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9)
     grid_y_m: tuple[float, ...] = (-0.2, -0.1, 0.0, 0.1, 0.2)
     foot_edges: bool = False
+    landing_edges: bool = False
     edge_range_m: float = 1.0
 
     def __post_init__(self) -> None:
@@ -147,6 +154,10 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
         groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
     if config.foot_edges:
         groups.append(_group("foot_edges", 8, config.edge_range_m, 0.01, low=0.0))
+    if config.landing_edges:
+        if cpg is None:
+            raise ValueError("the landing_edges observation needs motor_control_mode CPG")
+        groups.append(_group("landing_edges", 8, config.edge_range_m, 0.01, low=0.0))
     return ObservationLayout(groups)
 
 

@@ -449,6 +449,17 @@ class QuadrupedGymEnv(gym.Env):
             self._foot_x_step = self._steps
         return self._foot_x_now
 
+    def predicted_touchdown_x(self) -> np.ndarray:
+        """CPG mode: world x (m) where each foot is predicted to touch down next (see
+        :mod:`env.observations`, ``landing_edges``): hip x + forward speed · time to touchdown
+        + the foot's x at touchdown in its leg frame, along the trunk's heading."""
+        s = self._state
+        x_leg, t_td = self._mapper.touchdowns()
+        yaw = s.base_rpy[2]
+        c, si = np.cos(yaw), np.sin(yaw)
+        hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
+        return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
+
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
                                   physicsClientId=self._client)
@@ -471,6 +482,9 @@ class QuadrupedGymEnv(gym.Env):
             values["heightmap"] = self.heightmap()
         if self.config.observation.foot_edges:
             values["foot_edges"] = edge_distances(self._foot_x(), self._edges_x, self.config.observation.edge_range_m)
+        if self.config.observation.landing_edges:
+            values["landing_edges"] = edge_distances(self.predicted_touchdown_x(), self._edges_x,
+                                                     self.config.observation.edge_range_m)
         obs = self._layout.build(values)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:

@@ -29,7 +29,8 @@ def test_check_env_passes_without_warnings(mode, terrain):
 
 @pytest.mark.parametrize("kwargs", [
     {"terrain": "gaps", "observation": "heightmap", "task": "traverse",
-     "observation_options": {"grid_x_m": [-0.2, 0.0, 0.2, 0.4, 0.6], "grid_y_m": [-0.13, 0.13], "foot_edges": True},
+     "observation_options": {"grid_x_m": [-0.2, 0.0, 0.2, 0.4, 0.6], "grid_y_m": [-0.13, 0.13], "foot_edges": True,
+                             "landing_edges": True},
      "action_options": {"cpg_foot_x_offset_m": 0.07}},
     {"terrain": "stairs", "observation": "heightmap",
      "action_options": {"cpg_foot_x_offset_m": 0.05, "cpg_clearance_range_m": (0.03, 0.16), "cpg_cartesian_pd": True}},

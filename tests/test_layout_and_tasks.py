@@ -4,7 +4,7 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from env.observations import ObservationConfig, build_layout
+from env.observations import ObservationConfig, build_layout, edge_distances
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import StepInfo, Task, TaskConfig
 
@@ -155,6 +155,41 @@ def test_foot_height_channel_shifts_the_whole_foot_path_and_tilts_the_trunk():
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_foot_z_offset_m": 0.5})
     with pytest.raises(ValueError, match="cpg_foot_z_offset_m"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_foot_z_offset_m": float("nan")})
+
+
+def test_landing_edges_predict_where_the_feet_touch_down():
+    """The predicted next touchdown x of each foot against where PyBullet's foot lands
+    (first contact after the prediction), over a trot-fast run; and the observation group."""
+    cpg = {"gait": "trot", "omega_swing_rad_s": 79.07, "omega_stance_rad_s": 40.5, "d_step_m": 0.089, "h_m": 0.226,
+           "g_c_m": 0.087, "coupling_strength": 2.0, "x_offset_m": 0.02}
+    e = QuadrupedGymEnv(motor_control_mode="CPG", terrain="gaps", terrain_options={"gap_width": 0.1},
+                        action_options={"cpg": cpg, "cpg_action": "stride_scale", "cpg_foot_x_offset_m": 0.07},
+                        observation_options={"foot_edges": True, "landing_edges": True})
+    obs, _ = e.reset(seed=1)
+    group = e.observation_layout["landing_edges"]
+    action = np.zeros(e.action_space.shape)
+    predicted, contact, foot_x = [], [], []
+    for _ in range(250):
+        predicted.append(e.predicted_touchdown_x())
+        obs, *_ = e.step(action)
+        contact.append(e.robot.read_state().foot_contact.copy())
+        foot_x.append(e.robot.foot_positions_world()[:, 0])
+    np.testing.assert_allclose(obs[group], np.clip(edge_distances(e.predicted_touchdown_x(), e._edges_x, 1.0), 0, 1),
+                               atol=1e-5)
+    predicted, contact, foot_x = np.array(predicted), np.array(contact), np.array(foot_x)
+    errors = []
+    for leg in range(4):
+        touchdowns = np.flatnonzero(contact[1:, leg] & ~contact[:-1, leg]) + 1
+        for t0 in range(80, 200, 5):
+            later = touchdowns[touchdowns > t0]
+            if later.size:
+                errors.append(predicted[t0, leg] - foot_x[later[0], leg])
+    errors = np.abs(errors)
+    assert len(errors) > 60
+    assert np.median(errors) < 0.035 and np.percentile(errors, 75) < 0.06, np.percentile(errors, [50, 75, 90])
+    with pytest.raises(ValueError, match="landing_edges"):
+        QuadrupedGymEnv(motor_control_mode="PD", observation_options={"landing_edges": True})
+    e.close()
 
 
 def test_mean_slope_of_the_courses():
