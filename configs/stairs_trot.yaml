@@ -4,7 +4,8 @@
 # (cpg_action: stride_scale), a +-7 cm stride-centre shift, the swing height (4-16 cm)
 # and a +-8 cm shift of the whole foot path (cpg_foot_z_offset_m: front feet up and hind
 # feet down keep the trunk level across a riser). Heightmap along the feet's lines plus
-# the feet's distances to the step edges; traverse task; curriculum over step height.
+# the feet's distances to the step edges, now and at their predicted touchdowns; traverse
+# task; curriculum over step height.
 algo: ppo
 env:
   motor_control_mode: CPG
@@ -24,6 +25,7 @@ env:
     grid_x_m: [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
     grid_y_m: [-0.13, 0.0, 0.13]
     foot_edges: true
+    landing_edges: true            # where each foot will touch down next, relative to the nosings
   action_options:
     cpg: {gait: trot, omega_swing_rad_s: 60.0, omega_stance_rad_s: 30.0, d_step_m: 0.07, h_m: 0.24,
           g_c_m: 0.08, coupling_strength: 2.0, x_offset_m: 0.02}

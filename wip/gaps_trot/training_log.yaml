@@ -13,3 +13,18 @@
   - 1
   - 0
   - 0
+- start: 1
+  status: interrupted
+  steps: 1921024
+  total_steps: 3460320
+  wall_minutes: 51.48
+  steps_per_s: 621.9
+  curriculum_levels:
+  - 0
+  - 3
+  - 3
+  - 2
+  - 0
+  - 0
+  - 0
+  - 0
