@@ -208,11 +208,12 @@ class QuadrupedGymEnv(gym.Env):
         self._command = cfg.task.command_range()[0]
         self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._needs_foot_edges = "foot_edge" in self._task.weights
+        self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
         self._next_push_s = np.inf
-        self._foot_x_step, self._foot_x_now = -1, np.zeros(4)
+        self._foot_x_step, self._feet_now = -1, np.zeros((4, 3))
         self.raw_observation = np.zeros(self._layout.size)
 
     def _cpg_bounds(self) -> CPGBounds | None:
@@ -372,6 +373,7 @@ class QuadrupedGymEnv(gym.Env):
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
+            lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
         ))
         self._previous_action = action
@@ -442,12 +444,15 @@ class QuadrupedGymEnv(gym.Env):
         return np.abs(x[:, None] - edges[None, :]).min(axis=1)
 
     def _foot_x(self) -> np.ndarray:
-        """World x (m) of the four feet, read from PyBullet once per control step (the
-        ``foot_edge`` reward and the ``foot_edges`` observation both use it)."""
+        """World x (m) of the four feet (the ``foot_edge`` reward and the ``foot_edges`` observation)."""
+        return self._feet_world()[:, 0]
+
+    def _feet_world(self) -> np.ndarray:
+        """World positions (m), (4, 3), of the feet, read from PyBullet once per control step."""
         if self._foot_x_step != self._steps:
-            self._foot_x_now = self.robot.foot_positions_world()[:, 0]
+            self._feet_now = self.robot.foot_positions_world()
             self._foot_x_step = self._steps
-        return self._foot_x_now
+        return self._feet_now
 
     def predicted_touchdown_x(self) -> np.ndarray:
         """CPG mode: world x (m) where each foot is predicted to touch down next (see

@@ -49,6 +49,8 @@ class StepInfo:
     foot_edge_distance_m: np.ndarray | None = None
     """Per foot, its distance along x (m) to the nearest edge of the course
     (:meth:`env.terrain.TerrainInstance.edges_x`); filled only when a task weighs ``foot_edge``."""
+    lowest_foot_z_m: float = 0.0
+    """The lowest foot's world z (m); filled only when the task sets ``fall_foot_depth_m``."""
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
     level on the ground under it, from the terrain's mean slope along the heading."""
@@ -184,6 +186,9 @@ class TaskConfig:
     base_height_target_m: desired trunk height above the terrain (m).
     fall_height_m: terminate when the trunk is closer than this to the terrain (m).
     fall_tilt_rad: terminate when |roll| or |pitch| exceeds this (rad).
+    fall_foot_depth_m: also a fall when a foot is this far below z = 0, the level of the
+        courses' lowest platforms (m; only a gap's pit is lower): a robot wedged in a gap
+        with its legs in it and its trunk on the rim. None (default): not tested.
     success_bonus: reward added once when the traverse task succeeds.
     finish_margin_m: on non-flat terrain an episode succeeds when the trunk origin is this
         far past the finish platform's start (m; 0.2 m puts the hind feet across too)
@@ -203,6 +208,7 @@ class TaskConfig:
     base_height_target_m: float = 0.28
     fall_height_m: float = 0.12
     fall_tilt_rad: float = 0.8
+    fall_foot_depth_m: float | None = None
     success_bonus: float = 10.0
     finish_margin_m: float = 0.2
     progress_clip_m_s: float = 1.5
@@ -228,6 +234,9 @@ class TaskConfig:
                              f"{self.command_ramp_s}, {self.command_ramp_start_m_s}")
         if not (0 < self.fall_tilt_rad < np.pi and self.fall_height_m > 0):
             raise ValueError("fall_tilt_rad must be in (0, π) and fall_height_m positive")
+        if self.fall_foot_depth_m is not None and not (np.isfinite(self.fall_foot_depth_m)
+                                                       and self.fall_foot_depth_m > 0):
+            raise ValueError(f"fall_foot_depth_m must be positive and finite (or None), got {self.fall_foot_depth_m}")
         if not (self.tracking_sigma_m2_s2 > 0 and self.command_limit_m_s > 0
                 and max(abs(lo), abs(hi)) <= self.command_limit_m_s):
             raise ValueError(f"tracking_sigma_m2_s2 and command_limit_m_s must be positive and the command range "
@@ -295,7 +304,8 @@ class Task:
     def fallen(self, s: StepInfo) -> bool:
         """The one fall test: trunk too close to the terrain under it (or far below the start
         level), tilted beyond ``fall_tilt_rad`` in roll or in pitch against the ground's mean
-        slope (a ramp or a flight of stairs), or touching anything."""
+        slope (a ramp or a flight of stairs), touching anything, or (``fall_foot_depth_m``)
+        with a foot down a gap."""
         c = self.config
         roll, pitch = s.base_rpy[0], s.base_rpy[1]
         return bool(
@@ -304,6 +314,7 @@ class Task:
             or abs(roll) > c.fall_tilt_rad
             or abs(pitch - s.terrain_pitch_rad) > c.fall_tilt_rad
             or s.trunk_contact
+            or (c.fall_foot_depth_m is not None and s.lowest_foot_z_m < -c.fall_foot_depth_m)
         )
 
     def step(self, s: StepInfo) -> StepOutcome:

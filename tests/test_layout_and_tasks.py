@@ -88,6 +88,34 @@ def test_the_task_owns_the_fall_test_and_success():
     assert flat.step(_info(base_position=np.array([30.0, 0.0, 0.3]))).success
 
 
+def test_a_foot_down_a_gap_is_a_fall_only_when_asked_for():
+    deep = Task(TaskConfig(name="traverse", fall_foot_depth_m=0.05))
+    deep.reset(finish_x=3.0)
+    assert deep.fallen(_info(lowest_foot_z_m=-0.06)) and not deep.fallen(_info(lowest_foot_z_m=-0.04))
+    assert not Task(TaskConfig(name="traverse")).fallen(_info(lowest_foot_z_m=-0.5))
+    with pytest.raises(ValueError, match="fall_foot_depth_m"):
+        TaskConfig(name="traverse", fall_foot_depth_m=-0.1)
+    # Physics: the robot stood with its front feet over a 25 cm gap drops them in.
+    outcomes = {}
+    for depth in (None, 0.05):
+        e = QuadrupedGymEnv(motor_control_mode="PD", task="traverse", terrain="gaps",
+                            terrain_options={"num_gaps": 1, "gap_width": 0.25},
+                            task_options={"fall_foot_depth_m": depth})
+        _, info = e.reset(seed=0)
+        gap_centre = e._edges_x[0] + 0.125
+        e.robot.reset(base_position=np.array([gap_centre - 0.19, 0.0, 0.305]))
+        e.sync_state()
+        for k in range(60):
+            _, _, terminated, _, info = e.step(np.zeros(12))
+            if terminated:
+                break
+        outcomes[depth] = (terminated, info["fell"], e.robot.foot_positions_world()[:2, 2].min())
+        e.close()
+    terminated, fell, front_z = outcomes[0.05]
+    assert terminated and fell and front_z < -0.05, outcomes
+    assert not outcomes[None][0], outcomes
+
+
 def test_velocity_task_on_terrain_reports_success_in_the_env():
     e = QuadrupedGymEnv(motor_control_mode="PD", task="velocity", terrain="gaps", terrain_options={"num_gaps": 1})
     _, info = e.reset(seed=0)
