@@ -13,7 +13,7 @@ env:
               lateral_velocity: 0.5, heading: 1.0, foot_edge: 0.3}
     progress_clip_m_s: 1.2             # the trot runs ~1.45 m/s
     edge_margin_m: 0.04
-    fall_foot_depth_m: 0.05            # a foot 5 cm down a gap ends the episode (wedged, not walking)
+    fall_foot_depth_m: 0.12            # a foot 12 cm down a gap ends the episode (wedged; 5 cm also ends dips a robot recovers from)
   terrain: gaps
   terrain_options:
     num_gaps: 4
