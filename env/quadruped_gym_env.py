@@ -213,7 +213,7 @@ class QuadrupedGymEnv(gym.Env):
         self._targets: Targets | None = None
         self._randomization: dict = {}
         self._next_push_s = np.inf
-        self._foot_x_step, self._feet_now = -1, np.zeros((4, 3))
+        self._feet_step, self._feet_now = -1, np.zeros((4, 3))
         self.raw_observation = np.zeros(self._layout.size)
 
     def _cpg_bounds(self) -> CPGBounds | None:
@@ -258,7 +258,7 @@ class QuadrupedGymEnv(gym.Env):
         self._task.reset(None if instance.name == "flat" else instance.finish_x)
         self._targets = None
         self._steps = 0
-        self._foot_x_step = -1
+        self._feet_step = -1
         obs = self._observation()
         return obs, self._reset_info()
 
@@ -449,9 +449,9 @@ class QuadrupedGymEnv(gym.Env):
 
     def _feet_world(self) -> np.ndarray:
         """World positions (m), (4, 3), of the feet, read from PyBullet once per control step."""
-        if self._foot_x_step != self._steps:
+        if self._feet_step != self._steps:
             self._feet_now = self.robot.foot_positions_world()
-            self._foot_x_step = self._steps
+            self._feet_step = self._steps
         return self._feet_now
 
     def predicted_touchdown_x(self) -> np.ndarray:
@@ -576,5 +576,5 @@ class QuadrupedGymEnv(gym.Env):
         """Re-read the robot state after the robot was moved directly (tests, scripted set-ups)."""
         pb.performCollisionDetection(physicsClientId=self._client)
         self._state = self.robot.read_state()
-        self._foot_x_step = -1
+        self._feet_step = -1
         return self._state
