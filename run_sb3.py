@@ -61,6 +61,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--init-from", type=Path, metavar="RUN",
                    help="a new run that starts from RUN's model and statistics (fine-tuning, e.g. with "
                         "randomisation); its observation and action spaces must match")
+    p.add_argument("--reset-log-std", action="store_true",
+                   help="with --init-from (PPO): the action noise restarts at this config's "
+                        "policy_kwargs.log_std_init instead of the source's learnt one, to explore again")
     p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams")
     p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
     p.add_argument("--device", help="torch device (default cpu)")
@@ -156,8 +159,17 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     config = deep_merge(config, overrides)
     config["algo"] = algo
     config["training"].setdefault("seed", 0)
+    if args.reset_log_std and not args.init_from:
+        parser.error("--reset-log-std goes with --init-from")
+    if args.reset_log_std and algo != "ppo":
+        parser.error("--reset-log-std: only PPO has a state-independent action noise to reset")
     if args.init_from:
         config["training"]["init_from"] = _init_source(args.init_from, algo, parser)
+        if args.reset_log_std:
+            log_std = config["hyperparams"].get("policy_kwargs", {}).get("log_std_init")
+            if log_std is None:
+                parser.error("--reset-log-std needs hyperparams.policy_kwargs.log_std_init in the config")
+            config["training"]["init_from"]["log_std_init"] = float(log_std)
     if args.out:
         out = args.out
         if out.exists() and any(out.iterdir()):

@@ -323,6 +323,36 @@ def test_init_from_starts_a_new_run_from_another_runs_weights_and_statistics(tmp
 
 
 @pytest.mark.slow
+def test_reset_log_std_restarts_the_action_noise_and_keeps_the_weights(tmp_path):
+    """--init-from --reset-log-std: every weight is the source's, the noise is the new config's
+    log_std_init (not the source's ~-1.0); without --init-from, or for SAC, exit 2."""
+    import torch
+    from stable_baselines3 import PPO
+
+    source = tmp_path / "source"
+    cfg = tiny_config(tmp_path, "ppo")
+    first = run("run_sb3.py", "--config", cfg, "--timesteps", 128, "--out", source, "--no-progress")
+    assert first.returncode == 0, first.stderr
+    tuned = tmp_path / "tuned"
+    second = run("run_sb3.py", "--config", cfg, "--init-from", source, "--reset-log-std", "--timesteps", 128,
+                 "--out", tuned, "--hp", "learning_rate=0.0",
+                 "--hp", "policy_kwargs={net_arch: [32, 32], log_std_init: -2.5}", "--no-progress")
+    assert second.returncode == 0, second.stderr
+    a = PPO.load(source / "model.zip", device="cpu").policy.state_dict()
+    b = PPO.load(tuned / "model.zip", device="cpu").policy.state_dict()
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a if k != "log_std")
+    assert abs(float(a["log_std"].mean()) + 1.0) < 0.05
+    assert torch.allclose(b["log_std"], torch.full_like(b["log_std"], -2.5))
+    init = yaml.safe_load((tuned / "config.yaml").read_text())["training"]["init_from"]
+    assert init["log_std_init"] == -2.5
+    alone = run("run_sb3.py", "--config", cfg, "--reset-log-std", "--timesteps", 128, "--out", tmp_path / "x")
+    assert alone.returncode == 2 and "goes with --init-from" in alone.stderr
+    sac = run("run_sb3.py", "--algo", "sac", "--init-from", source, "--reset-log-std", "--timesteps", 128,
+              "--out", tmp_path / "y")
+    assert sac.returncode == 2 and "only PPO" in sac.stderr
+
+
+@pytest.mark.slow
 def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
     """training.eval_env sets the evaluation env alone: a fixed command there, a range in training."""
     from utils.callbacks import PeriodicEvaluation

@@ -17,7 +17,7 @@ from pathlib import Path
 import yaml
 
 from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
-from utils.warm_start import load_statistics, load_weights
+from utils.warm_start import load_statistics, load_weights, reset_log_std
 
 
 class SpaceMismatch(ValueError):
@@ -123,6 +123,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                 load_weights(model, Path(init["run"]) / "model.zip", algo_cls, t.get("device", "cpu"), added)
             except (RuntimeError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
+            if "log_std_init" in init:
+                reset_log_std(model, init["log_std_init"])
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.

@@ -104,3 +104,20 @@ def load_weights(model, path: Path, algo_cls, device: str, added: int) -> None:
     n_old = source.observation_space.shape[0]
     n_new = model.observation_space.shape[0]
     model.policy.load_state_dict(widen_first_layers(source.policy.state_dict(), model.policy.state_dict(), n_old, n_new))
+
+
+def reset_log_std(model, log_std: float) -> None:
+    """Set a PPO policy's state-independent action noise to ``exp(log_std)`` on every action.
+
+    A long training lets PPO's noise shrink (``ent_coef`` 0): a fine-tuning that should
+    explore again (new terrain, a stalled curriculum) starts it afresh here, weights kept.
+    """
+    import torch
+
+    param = getattr(model.policy, "log_std", None)
+    if param is None:
+        raise WarmStartError(f"{type(model.policy).__name__} has no state-independent log_std to reset")
+    if not np.isfinite(log_std):
+        raise WarmStartError(f"log_std_init must be finite, got {log_std}")
+    with torch.no_grad():
+        param.fill_(float(log_std))

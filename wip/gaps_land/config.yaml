@@ -18,7 +18,7 @@ env:
       foot_edge: 0.3
     progress_clip_m_s: 1.2
     edge_margin_m: 0.04
-    fall_foot_depth_m: 0.05
+    fall_foot_depth_m: 0.12
   action_options:
     cpg:
       coupling_strength: 2.0

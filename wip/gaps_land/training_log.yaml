@@ -13,3 +13,18 @@
   - 0
   - 0
   - 0
+- start: 1
+  status: interrupted
+  steps: 767024
+  total_steps: 3421352
+  wall_minutes: 30.38
+  steps_per_s: 420.8
+  curriculum_levels:
+  - 1
+  - 0
+  - 1
+  - 2
+  - 3
+  - 1
+  - 0
+  - 0
