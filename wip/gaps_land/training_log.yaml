@@ -28,3 +28,18 @@
   - 1
   - 0
   - 0
+- start: 2
+  status: interrupted
+  steps: 2200000
+  total_steps: 5621352
+  wall_minutes: 55.54
+  steps_per_s: 660.2
+  curriculum_levels:
+  - 1
+  - 0
+  - 0
+  - 3
+  - 4
+  - 0
+  - 0
+  - 0
