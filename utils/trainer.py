@@ -124,7 +124,10 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             except (RuntimeError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
             if "log_std_init" in init:
-                reset_log_std(model, init["log_std_init"])
+                try:
+                    reset_log_std(model, init["log_std_init"])
+                except ValueError as err:
+                    refuse(f"--reset-log-std: {err}")
 
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
