@@ -81,6 +81,10 @@ class ActionConfig:
     cpg_start_pose: CPG mode: episodes start in the pose the oscillators command at t = 0
         (IK of their foot targets, trunk lowered until the lowest foot touches the ground)
         instead of the nominal stance, so the first control step does not jerk the legs.
+    foothold_margin_m: CPG mode, > 0 turns on foothold adaptation (:mod:`env.footholds`): a
+        swinging foot predicted to touch down in a gap, or within this distance (m) of a rim
+        or a step nosing, is moved to the nearer safe border, by at most
+        ``foothold_max_shift_m`` (m), on top of the policy's own stride shift. 0: off.
     """
 
     joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
@@ -95,6 +99,8 @@ class ActionConfig:
     cpg_foot_z_offset_m: float = 0.0
     cpg_action: str = "modulate"
     cpg_cartesian_pd: bool = False
+    foothold_margin_m: float = 0.0
+    foothold_max_shift_m: float = 0.10
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -121,6 +127,10 @@ class ActionConfig:
             raise ValueError(f"cpg_foot_x_offset_m must lie in [0, 0.15] m, got {self.cpg_foot_x_offset_m}")
         if not (np.isfinite(self.cpg_foot_z_offset_m) and 0 <= self.cpg_foot_z_offset_m <= 0.12):
             raise ValueError(f"cpg_foot_z_offset_m must lie in [0, 0.12] m, got {self.cpg_foot_z_offset_m}")
+        if not (np.isfinite(self.foothold_margin_m) and 0 <= self.foothold_margin_m <= 0.2):
+            raise ValueError(f"foothold_margin_m must lie in [0, 0.2] m (0: off), got {self.foothold_margin_m}")
+        if not (np.isfinite(self.foothold_max_shift_m) and 0 < self.foothold_max_shift_m <= 0.2):
+            raise ValueError(f"foothold_max_shift_m must lie in (0, 0.2] m, got {self.foothold_max_shift_m}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -242,8 +252,9 @@ class ActionMapper:
         lowering = float(feet_base[:, 2].min() - NOMINAL_FEET_M[:, 2].min())
         return q, lowering
 
-    def targets(self, action: np.ndarray) -> Targets:
-        """The targets of one control step for a validated action."""
+    def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None) -> Targets:
+        """The targets of one control step for a validated action; CPG mode adds
+        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation)."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
             return Targets([q.tolist()] * self.substeps)
@@ -251,7 +262,7 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z = self._cpg_feet(action)
+        x, z = self._cpg_feet(action, extra_x_shift_m)
         y = self.planner.foot_y
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
@@ -261,12 +272,16 @@ class ActionMapper:
             q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return Targets(q.reshape(self.substeps, 12).tolist(), cartesian_pd=self.config.cpg_cartesian_pd, xz=(x, z), y=y)
 
-    def touchdowns(self) -> tuple[np.ndarray, np.ndarray]:
+    def touchdowns(self, action: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """CPG mode: per leg, the foot's x (m, leg frame) at its next touchdown (θ = π) and the
-        time (s) until then, from the network's state and the last control step's channels
-        (the frequencies as commanded, without the coupling's pull; a prediction)."""
+        time (s) until then, from the network's state and the last control step's channels,
+        or those of ``action`` (the frequencies as commanded, without the coupling's pull; a
+        prediction)."""
         net, p = self.planner.network, self.config.cpg
-        step_scale, x_shift, omega = self._last_channels
+        if action is None:
+            step_scale, x_shift, omega = self._last_channels
+        else:
+            _, omega, step_scale, x_shift, _, _ = self._channels(action)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)
@@ -277,7 +292,16 @@ class ActionMapper:
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
         return x_td, t_td
 
-    def _cpg_feet(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None) -> tuple[np.ndarray, np.ndarray]:
+        mu, omega, step_scale, x_shift, clearance, z_shift = self._channels(action)
+        if extra_x_shift_m is not None:
+            x_shift = x_shift + np.asarray(extra_x_shift_m)
+        self._last_channels = (step_scale, x_shift, omega)
+        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
+
+    def _channels(self, action: np.ndarray):
+        """μ, ω, stride scale, x shift (m), swing height (m) and foot height shift (m) of a
+        CPG action (None / scalars where a channel is off)."""
         mu = omega = None
         step_scale = 1.0
         if self._stride_slice is None:
@@ -289,5 +313,4 @@ class ActionMapper:
         clearance = None if self._clearance_slice is None else (
             self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
         z_shift = 0.0 if self._z_slice is None else action[self._z_slice] * self.config.cpg_foot_z_offset_m
-        self._last_channels = (step_scale, x_shift, omega)
-        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
+        return mu, omega, step_scale, x_shift, clearance, z_shift

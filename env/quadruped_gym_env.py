@@ -27,6 +27,7 @@ import pybullet as pb
 from env import a1
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
 from env.camera import LiveView, capture_frame
+from env.footholds import FootholdGuard
 from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
 from env.robot import Quadruped, RobotState
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
@@ -215,6 +216,12 @@ class QuadrupedGymEnv(gym.Env):
         self._next_push_s = np.inf
         self._feet_step, self._feet_now = -1, np.zeros((4, 3))
         self.raw_observation = np.zeros(self._layout.size)
+        self._footholds = None
+        if cfg.action.foothold_margin_m > 0:
+            if cfg.motor_control_mode is not MotorControlMode.CPG:
+                raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
+            self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m)
+        self._keep_out = np.zeros((0, 2))
 
     def _cpg_bounds(self) -> CPGBounds | None:
         cfg = self.config.action
@@ -238,6 +245,8 @@ class QuadrupedGymEnv(gym.Env):
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
         self._mapper.reset(rng)
+        if self._footholds is not None:
+            self._footholds.reset()
         pose = self._mapper.start_pose()
         if pose is None:
             self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
@@ -288,6 +297,7 @@ class QuadrupedGymEnv(gym.Env):
         pb.setTimeStep(self.config.robot.time_step_s, physicsClientId=cid)
         self._terrain = build_terrain(cid, instance, np.random.default_rng(self._layout_seed))
         self._edges_x = instance.edges_x()
+        self._keep_out = instance.keep_out_x(self.config.action.foothold_margin_m)
         self.robot = Quadruped(cid, self.config.robot)
         for link in [-1] + list(range(pb.getNumJoints(self.robot.uid, physicsClientId=cid))):
             pb.setCollisionFilterGroupMask(self.robot.uid, link, ROBOT_COLLISION_GROUP, -1, physicsClientId=cid)
@@ -349,7 +359,8 @@ class QuadrupedGymEnv(gym.Env):
     # -------------------------------------------------------------------- step
     def step(self, action):
         action = self._mapper.validate(action)
-        self._targets = targets = self._mapper.targets(self._delayed(action))
+        applied = self._delayed(action)
+        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied))
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state
@@ -454,16 +465,24 @@ class QuadrupedGymEnv(gym.Env):
             self._feet_step = self._steps
         return self._feet_now
 
-    def predicted_touchdown_x(self) -> np.ndarray:
+    def predicted_touchdown_x(self, action: np.ndarray | None = None) -> np.ndarray:
         """CPG mode: world x (m) where each foot is predicted to touch down next (see
         :mod:`env.observations`, ``landing_edges``): hip x + forward speed · time to touchdown
-        + the foot's x at touchdown in its leg frame, along the trunk's heading."""
+        + the foot's x at touchdown in its leg frame, along the trunk's heading; with the last
+        control step's channels, or ``action``'s (without foothold adaptation)."""
         s = self._state
-        x_leg, t_td = self._mapper.touchdowns()
+        x_leg, t_td = self._mapper.touchdowns(action)
         yaw = s.base_rpy[2]
         c, si = np.cos(yaw), np.sin(yaw)
         hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
         return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
+
+    def _foothold_shift(self, action: np.ndarray) -> np.ndarray | None:
+        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action``, or None when off."""
+        if self._footholds is None:
+            return None
+        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action), self._keep_out)
+        return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
     def _foot_velocity_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,

@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as pb
 
+from env.footholds import keep_out_intervals
+
 TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random")
 TERRAIN_COLLISION_GROUP = 1
 """Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
@@ -190,6 +192,19 @@ class TerrainInstance:
             down = down_start + np.arange(self.num_stairs) * self.stair_depth
             return np.concatenate([up, down])
         return np.zeros(0)
+
+    def gaps_x(self) -> np.ndarray:
+        """(N, 2) x (m) of where every gap begins and ends; (0, 2) on terrain without gaps."""
+        if self.name != "gaps" or not self.num_gaps:
+            return np.zeros((0, 2))
+        starts = self.start_length_m + np.arange(self.num_gaps) * (self.gap_width + self.gap_spacing)
+        return np.stack([starts, starts + self.gap_width], axis=1)
+
+    def keep_out_x(self, margin_m: float) -> np.ndarray:
+        """Merged (K, 2) x intervals (m) a foot should not touch down in: every gap widened by
+        ``margin_m`` at both rims and every step nosing ± ``margin_m`` (foothold adaptation)."""
+        steps = self.edges_x() if self.name == "stairs" else np.zeros(0)
+        return keep_out_intervals(steps, self.gaps_x(), margin_m)
 
     def mean_slope_rad(self, x: float) -> float:
         """The ground's mean inclination along +x at ``x`` (rad, + rising): a ramp's angle, a

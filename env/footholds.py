@@ -1,0 +1,99 @@
+"""Foothold adaptation: move a swinging foot's touchdown out of a gap or off a step's edge.
+
+The CPG predicts where each foot will touch down (``ActionMapper.touchdowns``); this module
+shifts a predicted touchdown that falls inside a keep-out interval of the course (a gap
+widened by a margin on both rims, or a step nosing ± the margin) to the nearer border of
+that interval, as model-based foothold adaptation does on a known or perceived terrain
+map. Pure numpy; the env adds the shift to the policy's own stride-centre shift.
+
+Per leg the shift is chosen during swing (θ in [0, π)) and held through the following
+stance, so the planted foot's stride stays where it landed; the side (short of the gap or
+past it) is fixed at the first swing step that needs a shift, so a prediction that
+wanders across the middle of a gap does not flip the foot between rims.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def keep_out_intervals(edges_x: np.ndarray, gaps: np.ndarray, margin_m: float) -> np.ndarray:
+    """Merged, sorted keep-out intervals (K, 2) along x (m): every gap (N, 2) widened by
+    ``margin_m`` on both sides and every step edge in ``edges_x`` ± ``margin_m``."""
+    parts = [np.asarray(gaps, dtype=float).reshape(-1, 2) + np.array([-margin_m, margin_m])]
+    edges = np.asarray(edges_x, dtype=float).reshape(-1)
+    parts.append(np.stack([edges - margin_m, edges + margin_m], axis=1))
+    intervals = np.concatenate(parts)
+    if intervals.size == 0:
+        return np.zeros((0, 2))
+    intervals = intervals[np.argsort(intervals[:, 0])]
+    merged = [intervals[0].copy()]
+    for lo, hi in intervals[1:]:
+        if lo <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], hi)
+        else:
+            merged.append(np.array([lo, hi]))
+    return np.array(merged)
+
+
+def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m: float,
+                          side: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per foot, the x shift (m) that moves a predicted touchdown ``x_pred`` (4,) out of the
+    keep-out interval it falls in, and the side taken (−1 short of it, +1 past it, 0 none).
+
+    The nearer border wins unless ``side`` (4,) already fixes it for that foot; a border
+    farther than ``max_shift_m`` is replaced by the other one, and if both are, the shift
+    is ``max_shift_m`` towards the nearer (the foot lands as close to safe as it can reach).
+    """
+    x_pred = np.asarray(x_pred, dtype=float)
+    shift, taken = np.zeros_like(x_pred), np.zeros(x_pred.shape, dtype=int)
+    if keep_out.size == 0:
+        return shift, taken
+    side = np.zeros(x_pred.shape, dtype=int) if side is None else np.asarray(side, dtype=int)
+    for i, x in enumerate(x_pred):
+        inside = np.nonzero((keep_out[:, 0] < x) & (x < keep_out[:, 1]))[0]
+        if inside.size == 0:
+            continue
+        lo, hi = keep_out[inside[0]]
+        back, ahead = lo - x, hi - x
+        if side[i] == 0:
+            want = -1 if -back <= ahead else 1
+        else:
+            want = int(side[i])
+        chosen = back if want < 0 else ahead
+        if abs(chosen) > max_shift_m:
+            other = ahead if want < 0 else back
+            if abs(other) <= max_shift_m:
+                want, chosen = -want, other
+            else:
+                want = 1 if ahead <= -back else -1
+                chosen = want * max_shift_m
+        shift[i], taken[i] = chosen, want
+    return shift, taken
+
+
+class FootholdGuard:
+    """The per-leg state of foothold adaptation over an episode (see the module docstring)."""
+
+    def __init__(self, max_shift_m: float):
+        self.max_shift_m = float(max_shift_m)
+        self.reset()
+
+    def reset(self) -> None:
+        self.shift_m = np.zeros(4)
+        self._side = np.zeros(4, dtype=int)
+        self._was_swing = np.zeros(4, dtype=bool)
+
+    def update(self, theta: np.ndarray, x_pred: np.ndarray, keep_out: np.ndarray) -> np.ndarray:
+        """The world-x shift (m), (4,), of every foot for the coming control step, given the
+        oscillator phases ``theta`` and the touchdowns predicted without this shift."""
+        swing = np.mod(theta, 2 * np.pi) < np.pi
+        lift_off = swing & ~self._was_swing
+        self._side[lift_off] = 0
+        self.shift_m[lift_off] = 0.0
+        shift, taken = touchdown_corrections(x_pred, keep_out, self.max_shift_m, self._side)
+        self.shift_m[swing] = shift[swing]
+        keep = swing & (taken != 0)
+        self._side[keep] = taken[keep]
+        self._was_swing = swing
+        return self.shift_m.copy()
