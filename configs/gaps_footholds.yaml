@@ -2,7 +2,7 @@
 # configs/gaps_trot.yaml (trot-fast preset, per-leg stride scale 1 + a and +-7 cm stride shift,
 # 13 x 3 heightmap + foot_edges + landing_edges, gap curriculum 5-40 cm) plus foothold adaptation:
 # a swinging foot predicted to touch down in a gap or within 5 cm of a rim is moved to the nearer
-# safe border by up to 12 cm (env/footholds.py). The policy learns on top of that correction.
+# safe border by up to 15 cm (env/footholds.py). The policy learns on top of that correction.
 algo: ppo
 env:
   motor_control_mode: CPG
@@ -30,7 +30,8 @@ env:
     cpg_action: stride_scale
     cpg_foot_x_offset_m: 0.07
     foothold_margin_m: 0.05        # a swinging foot predicted within 5 cm of a rim or in a gap moves to the nearer safe side
-    foothold_max_shift_m: 0.12     # by at most 12 cm (env/footholds.py)
+    foothold_max_shift_m: 0.15     # by at most 15 cm (env/footholds.py)
+    foothold_min_step_m: 0.08      # a foot less than 8 cm before the keep-out goes across, not short
     initial_phase_noise_rad: 0.3
   initial_joint_noise_rad: 0.05
 curriculum:

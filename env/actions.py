@@ -84,7 +84,9 @@ class ActionConfig:
     foothold_margin_m: CPG mode, > 0 turns on foothold adaptation (:mod:`env.footholds`): a
         swinging foot predicted to touch down in a gap, or within this distance (m) of a rim
         or a step nosing, is moved to the nearer safe border, by at most
-        ``foothold_max_shift_m`` (m), on top of the policy's own stride shift. 0: off.
+        ``foothold_max_shift_m`` (m), on top of the policy's own stride shift; a foot that
+        would advance less than ``foothold_min_step_m`` (m) by stopping short goes across
+        instead. 0: off.
     """
 
     joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
@@ -101,6 +103,7 @@ class ActionConfig:
     cpg_cartesian_pd: bool = False
     foothold_margin_m: float = 0.0
     foothold_max_shift_m: float = 0.10
+    foothold_min_step_m: float = 0.08
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -131,6 +134,8 @@ class ActionConfig:
             raise ValueError(f"foothold_margin_m must lie in [0, 0.2] m (0: off), got {self.foothold_margin_m}")
         if not (np.isfinite(self.foothold_max_shift_m) and 0 < self.foothold_max_shift_m <= 0.2):
             raise ValueError(f"foothold_max_shift_m must lie in (0, 0.2] m, got {self.foothold_max_shift_m}")
+        if not (np.isfinite(self.foothold_min_step_m) and 0 <= self.foothold_min_step_m <= 0.3):
+            raise ValueError(f"foothold_min_step_m must lie in [0, 0.3] m, got {self.foothold_min_step_m}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):

@@ -37,13 +37,16 @@ def keep_out_intervals(edges_x: np.ndarray, gaps: np.ndarray, margin_m: float) -
 
 
 def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m: float,
-                          side: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                          side: np.ndarray | None = None, x_now: np.ndarray | None = None,
+                          min_step_m: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Per foot, the x shift (m) that moves a predicted touchdown ``x_pred`` (4,) out of the
     keep-out interval it falls in, and the side taken (−1 short of it, +1 past it, 0 none).
 
-    The nearer border wins unless ``side`` (4,) already fixes it for that foot; a border
-    farther than ``max_shift_m`` is replaced by the other one, and if both are, the shift
-    is ``max_shift_m`` towards the nearer (the foot lands as close to safe as it can reach).
+    The nearer border wins unless ``side`` (4,) already fixes it for that foot, or unless
+    stopping short would leave the foot, now at ``x_now`` (4,), less than ``min_step_m`` of
+    forward step (a foot already at the rim must go across, or the robot stalls there); a
+    border farther than ``max_shift_m`` is replaced by the other one, and if both are, the
+    shift is ``max_shift_m`` towards the nearer (the foot lands as close to safe as it can).
     """
     x_pred = np.asarray(x_pred, dtype=float)
     shift, taken = np.zeros_like(x_pred), np.zeros(x_pred.shape, dtype=int)
@@ -57,7 +60,8 @@ def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m:
         lo, hi = keep_out[inside[0]]
         back, ahead = lo - x, hi - x
         if side[i] == 0:
-            want = -1 if -back <= ahead else 1
+            too_short = x_now is not None and lo - x_now[i] < min_step_m
+            want = -1 if -back <= ahead and not too_short else 1
         else:
             want = int(side[i])
         chosen = back if want < 0 else ahead
@@ -75,8 +79,9 @@ def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m:
 class FootholdGuard:
     """The per-leg state of foothold adaptation over an episode (see the module docstring)."""
 
-    def __init__(self, max_shift_m: float):
+    def __init__(self, max_shift_m: float, min_step_m: float = 0.0):
         self.max_shift_m = float(max_shift_m)
+        self.min_step_m = float(min_step_m)
         self.reset()
 
     def reset(self) -> None:
@@ -84,14 +89,17 @@ class FootholdGuard:
         self._side = np.zeros(4, dtype=int)
         self._was_swing = np.zeros(4, dtype=bool)
 
-    def update(self, theta: np.ndarray, x_pred: np.ndarray, keep_out: np.ndarray) -> np.ndarray:
+    def update(self, theta: np.ndarray, x_pred: np.ndarray, keep_out: np.ndarray,
+               x_now: np.ndarray | None = None) -> np.ndarray:
         """The world-x shift (m), (4,), of every foot for the coming control step, given the
-        oscillator phases ``theta`` and the touchdowns predicted without this shift."""
+        oscillator phases ``theta``, the touchdowns predicted without this shift and where
+        the feet are now (world x, m)."""
         swing = np.mod(theta, 2 * np.pi) < np.pi
         lift_off = swing & ~self._was_swing
         self._side[lift_off] = 0
         self.shift_m[lift_off] = 0.0
-        shift, taken = touchdown_corrections(x_pred, keep_out, self.max_shift_m, self._side)
+        shift, taken = touchdown_corrections(x_pred, keep_out, self.max_shift_m, self._side, x_now,
+                                             self.min_step_m)
         self.shift_m[swing] = shift[swing]
         keep = swing & (taken != 0)
         self._side[keep] = taken[keep]

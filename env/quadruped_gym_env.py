@@ -220,7 +220,7 @@ class QuadrupedGymEnv(gym.Env):
         if cfg.action.foothold_margin_m > 0:
             if cfg.motor_control_mode is not MotorControlMode.CPG:
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
-            self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m)
+            self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
 
     def _cpg_bounds(self) -> CPGBounds | None:
@@ -481,7 +481,8 @@ class QuadrupedGymEnv(gym.Env):
         """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action``, or None when off."""
         if self._footholds is None:
             return None
-        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action), self._keep_out)
+        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action), self._keep_out,
+                                       self._feet_world()[:, 0])
         return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
     def _foot_velocity_xy(self) -> np.ndarray:

@@ -47,6 +47,15 @@ def test_corrections_take_the_nearer_border_within_reach():
     assert side[0] == -1
 
 
+def test_a_foot_already_at_the_rim_goes_across_instead_of_stopping_short():
+    ko = np.array([[1.0, 1.3]])
+    # Nearer border behind, but the foot is 3 cm before it: stopping short would stall it.
+    shift, side = touchdown_corrections(np.array([1.1, 1.1]), ko, 0.25, x_now=np.array([0.97, 0.8]),
+                                        min_step_m=0.08)
+    np.testing.assert_allclose(shift, [0.2, -0.1])
+    np.testing.assert_array_equal(side, [1, -1])
+
+
 def test_guard_shifts_in_swing_and_holds_the_shift_through_stance():
     guard = FootholdGuard(max_shift_m=0.2)
     ko = np.array([[1.0, 1.3]])
