@@ -66,6 +66,14 @@ def reward_progress_clipped(s: StepInfo, c: TaskConfig) -> float:
     return min(reward_forward_progress(s, c), c.progress_clip_m_s)
 
 
+def penalty_overspeed(s: StepInfo, c: TaskConfig) -> float:
+    """(v − ``progress_clip_m_s``)² for a forward speed over the step above the clip (m²/s²),
+    0 below it: ``progress_clipped`` pays nothing for rushing, this makes it cost (a trot that
+    runs down a flight of stairs at 1.8 m/s rolls over at its foot)."""
+    excess = max(reward_forward_progress(s, c) - c.progress_clip_m_s, 0.0)
+    return -excess * excess
+
+
 def reward_progress_tracking(s: StepInfo, c: TaskConfig) -> float:
     """exp(−(v − v_target)²/σ) on the forward speed over the step (v_target =
     ``progress_target_m_s``, σ = ``tracking_sigma_m2_s2``): like ``progress_clipped`` it rewards
@@ -143,6 +151,7 @@ REWARD_TERMS = {
     "forward_progress": reward_forward_progress,
     "progress_clipped": reward_progress_clipped,
     "progress_tracking": reward_progress_tracking,
+    "overspeed": penalty_overspeed,
     "velocity_tracking": reward_velocity_tracking,
     "alive": reward_alive,
     "energy": penalty_energy,

@@ -287,6 +287,16 @@ def test_course_edges_are_where_pybullet_finds_the_ground_step(name, options):
     flat.close()
 
 
+def test_overspeed_costs_only_the_speed_above_the_clip():
+    from env.tasks import penalty_overspeed, reward_progress_clipped
+
+    c = TaskConfig(name="traverse", progress_clip_m_s=0.9)
+    for speed, expected in ((0.5, 0.0), (0.9, 0.0), (1.4, -0.25), (-1.0, 0.0)):
+        info = _info(base_position=np.array([speed * 0.01, 0.0, 0.3]), previous_base_position=np.zeros(3), dt=0.01)
+        assert penalty_overspeed(info, c) == pytest.approx(expected)
+        assert reward_progress_clipped(info, c) == pytest.approx(min(speed, 0.9))
+
+
 def test_foot_edge_counts_feet_in_contact_near_an_edge():
     from env.tasks import penalty_foot_edge
 
