@@ -77,7 +77,7 @@ replay:
       stair_height: 0.1
       stair_depth: 0.3
 training:
-  timesteps: 6000000
+  timesteps: 5000000
   n_envs: 8
   vec: dummy
   torch_threads: 1

@@ -15,3 +15,20 @@
   - 0
   - 0
   - 0
+- start: 1
+  status: interrupted
+  steps: 1930264
+  total_steps: 5401664
+  wall_minutes: 54.36
+  steps_per_s: 591.9
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 5
+  - 2
+  - 1
+  - 0
+  - 0
+  - 0
