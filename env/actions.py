@@ -87,6 +87,10 @@ class ActionConfig:
         ``foothold_max_shift_m`` (m), on top of the policy's own stride shift; a foot that
         would advance less than ``foothold_min_step_m`` (m) by stopping short goes across
         instead. 0: off.
+    heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
+        straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
+        multiplies the stride scales of the left legs by 1 + k and of the right legs by
+        1 − k to steer back to the course line y = 0, on top of the policy's. 0: off.
     """
 
     joint_range_rad: tuple[float, float, float] = (0.3, 0.8, 0.8)
@@ -104,6 +108,7 @@ class ActionConfig:
     foothold_margin_m: float = 0.0
     foothold_max_shift_m: float = 0.10
     foothold_min_step_m: float = 0.08
+    heading_assist_gain_per_rad: float = 0.0
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -134,6 +139,9 @@ class ActionConfig:
             raise ValueError(f"foothold_margin_m must lie in [0, 0.2] m (0: off), got {self.foothold_margin_m}")
         if not (np.isfinite(self.foothold_max_shift_m) and 0 < self.foothold_max_shift_m <= 0.2):
             raise ValueError(f"foothold_max_shift_m must lie in (0, 0.2] m, got {self.foothold_max_shift_m}")
+        if not (np.isfinite(self.heading_assist_gain_per_rad) and 0 <= self.heading_assist_gain_per_rad <= 10):
+            raise ValueError(f"heading_assist_gain_per_rad must lie in [0, 10] (0: off), "
+                             f"got {self.heading_assist_gain_per_rad}")
         if not (np.isfinite(self.foothold_min_step_m) and 0 <= self.foothold_min_step_m <= 0.3):
             raise ValueError(f"foothold_min_step_m must lie in [0, 0.3] m, got {self.foothold_min_step_m}")
         if self.cpg_clearance_range_m is not None:
@@ -257,9 +265,11 @@ class ActionMapper:
         lowering = float(feet_base[:, 2].min() - NOMINAL_FEET_M[:, 2].min())
         return q, lowering
 
-    def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None) -> Targets:
+    def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
+                step_factor: np.ndarray | None = None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
-        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation)."""
+        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation)
+        and multiplies the stride scales by ``step_factor`` (4,) (heading assist)."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
             return Targets([q.tolist()] * self.substeps)
@@ -267,7 +277,7 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z = self._cpg_feet(action, extra_x_shift_m)
+        x, z = self._cpg_feet(action, extra_x_shift_m, step_factor)
         y = self.planner.foot_y
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
@@ -297,10 +307,12 @@ class ActionMapper:
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
         return x_td, t_td
 
-    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None) -> tuple[np.ndarray, np.ndarray]:
+    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None) -> tuple[np.ndarray, np.ndarray]:
         mu, omega, step_scale, x_shift, clearance, z_shift = self._channels(action)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
+        if step_factor is not None:
+            step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         self._last_channels = (step_scale, x_shift, omega)
         return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
 

@@ -24,6 +24,7 @@ import gymnasium as gym
 import numpy as np
 import pybullet as pb
 
+from cpg.heading import HeadingCorrection
 from env import a1
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
 from env.camera import LiveView, capture_frame
@@ -222,6 +223,11 @@ class QuadrupedGymEnv(gym.Env):
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
             self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
+        self._heading = None
+        if cfg.action.heading_assist_gain_per_rad > 0:
+            if cfg.motor_control_mode is not MotorControlMode.CPG:
+                raise ValueError("the heading assist (heading_assist_gain_per_rad > 0) needs motor_control_mode CPG")
+            self._heading = HeadingCorrection(enabled=True, yaw_gain_per_rad=cfg.action.heading_assist_gain_per_rad)
 
     def _cpg_bounds(self) -> CPGBounds | None:
         cfg = self.config.action
@@ -360,7 +366,9 @@ class QuadrupedGymEnv(gym.Env):
     def step(self, action):
         action = self._mapper.validate(action)
         applied = self._delayed(action)
-        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied))
+        steer = None if self._heading is None else self._heading.step_scale(self._state.base_position[1],
+                                                                            self._state.base_rpy[2])
+        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied), steer)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state

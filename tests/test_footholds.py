@@ -1,4 +1,4 @@
-"""Foothold adaptation: the keep-out maths (pure numpy) and what the simulated trot does with it."""
+"""Foothold adaptation and the heading assist: the maths (pure numpy) and what the simulated trot does with them."""
 
 import numpy as np
 import pytest
@@ -121,3 +121,31 @@ def test_foothold_options_are_checked():
                                                                    "foothold_max_shift_m": 0.0})
     with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
         QuadrupedGymEnv(motor_control_mode="PD", action_options={"foothold_margin_m": 0.05})
+
+
+def _turning_run(gain: float) -> tuple[float, float]:
+    """Yaw (rad) and lateral position (m) after 3 s of a trot whose left strides the action
+    makes 20 % longer than its right ones (so it turns right)."""
+    options = {"cpg": TROT_FAST, "cpg_action": "stride_scale", "initial_phase_noise_rad": 0.0}
+    if gain:
+        options["heading_assist_gain_per_rad"] = gain
+    e = QuadrupedGymEnv(motor_control_mode="CPG", action_options=options)
+    e.reset(seed=0)
+    action = np.array([-0.1, 0.1, -0.1, 0.1])
+    for _ in range(300):
+        _, _, terminated, _, info = e.step(action)
+        assert not terminated
+    yaw, y = float(e.state.base_rpy[2]), float(e.state.base_position[1])
+    e.close()
+    return yaw, y
+
+
+def test_heading_assist_straightens_a_turning_trot_in_pybullet():
+    yaw_open, y_open = _turning_run(0.0)
+    yaw_assist, y_assist = _turning_run(1.0)
+    assert abs(yaw_open) > 0.3, yaw_open
+    assert abs(yaw_assist) < 0.3 * abs(yaw_open) and abs(y_assist) < 0.5 * abs(y_open), (yaw_assist, y_assist, y_open)
+    with pytest.raises(ValueError, match="heading_assist_gain_per_rad"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"heading_assist_gain_per_rad": -1.0})
+    with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
+        QuadrupedGymEnv(motor_control_mode="PD", action_options={"heading_assist_gain_per_rad": 1.0})
