@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 #: Rooms from the bottom up; a module may import its own room and the ones below it.
 ROOMS = [
     ("cpg",),
-    ("env.a1", "env.kinematics", "env.control"),
+    ("env.a1", "env.kinematics", "env.control", "env.footholds"),
     ("env.robot", "env.terrain", "env.camera"),
     ("env.actions", "env.observations", "env.tasks"),
     ("env", "env.quadruped_gym_env", "env.curriculum"),
@@ -22,7 +22,7 @@ ROOMS = [
     ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks", "a1_description"),
 ]
 PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks", "a1_description"}
-PURE = ("cpg", "env.a1", "env.kinematics", "env.control")
+PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds")
 """Rooms that never import the simulator (they test in milliseconds)."""
 
 
