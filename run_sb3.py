@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import datetime
 import shlex
+import signal
 import sys
 from pathlib import Path
 
@@ -220,6 +221,8 @@ def main(argv=None) -> int:
     except SpaceMismatch as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    if result.status == "interrupted":
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # more Ctrl-Cs while it exits: nothing left to stop
     print(f"{result.status}: {result.steps} steps in {result.minutes:.1f} min ({result.steps_per_s:.0f} steps/s), "
           f"total {result.total_steps}; saved {run}/model.zip and vecnormalize.pkl")
     return 0

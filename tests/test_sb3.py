@@ -118,9 +118,11 @@ def _ignore_sigint():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("background", [False, True], ids=["foreground", "sigint-ignored-like-nohup"])
-def test_sigint_saves_a_usable_model(tmp_path, background):
-    """Ctrl-C saves the model, also for a job started in the background (which inherits an ignored SIGINT)."""
+@pytest.mark.parametrize("background, repeat", [(False, False), (True, False), (False, True)],
+                         ids=["foreground", "sigint-ignored-like-nohup", "ctrl-c-pressed-again-while-saving"])
+def test_sigint_saves_a_usable_model(tmp_path, background, repeat):
+    """Ctrl-C saves the model, also for a job started in the background (which inherits an ignored SIGINT),
+    and more Ctrl-Cs while it saves do not cut the model, statistics or training log short."""
     out = tmp_path / "run"
     cfg = tiny_config(tmp_path, "ppo")
     proc = subprocess.Popen([sys.executable, "run_sb3.py", "--config", str(cfg), "--timesteps", "1000000",
@@ -130,9 +132,19 @@ def test_sigint_saves_a_usable_model(tmp_path, background):
     while time.time() < deadline and not list((out / "checkpoints").glob("model_*_steps.zip")):
         time.sleep(0.5)
     proc.send_signal(signal.SIGINT)
+    while repeat and proc.poll() is None:
+        time.sleep(0.02)
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 0, stderr
-    assert "interrupted" in stdout
+    if repeat:
+        # The interpreter's own shutdown restores the default SIGINT action, so a Ctrl-C that
+        # lands after everything is written may still end the process by the signal.
+        assert proc.returncode in (0, -signal.SIGINT), stderr
+        assert "Traceback" not in stderr, stderr
+    else:
+        assert proc.returncode == 0, stderr
+        assert "interrupted" in stdout
     assert (out / "model.zip").is_file() and (out / "vecnormalize.pkl").is_file()
     assert yaml.safe_load((out / "training_log.yaml").read_text())[0]["status"] == "interrupted"
     replay = run("load_sb3.py", out, "--episodes", 1)

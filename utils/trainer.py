@@ -155,28 +155,34 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     target = int(t["timesteps"]) + (steps_before if resuming else 0)
     status = "finished"
     try:
-        model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
-                    reset_num_timesteps=not resuming, tb_log_name="run")
-        if model.num_timesteps < target:
-            status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
-    except (KeyboardInterrupt, _Stop):
-        status = "interrupted"
+        try:
+            model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
+                        reset_num_timesteps=not resuming, tb_log_name="run")
+            if model.num_timesteps < target:
+                status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
+        except (KeyboardInterrupt, _Stop):
+            status = "interrupted"
+        finally:
+            # A second Ctrl-C (or kill) while the model, statistics and log are written must
+            # not cut them short: ignored until the function returns.
+            for sig in previous:
+                signal.signal(sig, signal.SIG_IGN)
+            save_model_and_statistics(model, run / "model.zip", run / "vecnormalize.pkl")
+            venv.close()
+            eval_env.close()
+        elapsed = time.time() - started
+        trained = model.num_timesteps - steps_before
+        log_path = run / "training_log.yaml"
+        history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
+        entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
+                 "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
+        if curriculum_log is not None and curriculum_log.levels:
+            from env.curriculum import level_histogram
+
+            entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
+        history.append(entry)
+        log_path.write_text(yaml.safe_dump(history, sort_keys=False))
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-        save_model_and_statistics(model, run / "model.zip", run / "vecnormalize.pkl")
-        venv.close()
-        eval_env.close()
-    elapsed = time.time() - started
-    trained = model.num_timesteps - steps_before
-    log_path = run / "training_log.yaml"
-    history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
-    entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
-             "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
-    if curriculum_log is not None and curriculum_log.levels:
-        from env.curriculum import level_histogram
-
-        entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
-    history.append(entry)
-    log_path.write_text(yaml.safe_dump(history, sort_keys=False))
     return TrainingResult(status, int(trained), int(model.num_timesteps), elapsed / 60, evaluation)
