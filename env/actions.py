@@ -287,16 +287,19 @@ class ActionMapper:
             q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return Targets(q.reshape(self.substeps, 12).tolist(), cartesian_pd=self.config.cpg_cartesian_pd, xz=(x, z), y=y)
 
-    def touchdowns(self, action: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def touchdowns(self, action: np.ndarray | None = None,
+                   step_factor: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """CPG mode: per leg, the foot's x (m, leg frame) at its next touchdown (θ = π) and the
         time (s) until then, from the network's state and the last control step's channels,
-        or those of ``action`` (the frequencies as commanded, without the coupling's pull; a
-        prediction)."""
+        or those of ``action`` with its stride scales times ``step_factor`` (the frequencies
+        as commanded, without the coupling's pull; a prediction)."""
         net, p = self.planner.network, self.config.cpg
         if action is None:
             step_scale, x_shift, omega = self._last_channels
         else:
             _, omega, step_scale, x_shift, _, _ = self._channels(action)
+            if step_factor is not None:
+                step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)

@@ -97,7 +97,6 @@ class FootholdGuard:
         swing = np.mod(theta, 2 * np.pi) < np.pi
         lift_off = swing & ~self._was_swing
         self._side[lift_off] = 0
-        self.shift_m[lift_off] = 0.0
         shift, taken = touchdown_corrections(x_pred, keep_out, self.max_shift_m, self._side, x_now,
                                              self.min_step_m)
         self.shift_m[swing] = shift[swing]

@@ -303,7 +303,8 @@ class QuadrupedGymEnv(gym.Env):
         pb.setTimeStep(self.config.robot.time_step_s, physicsClientId=cid)
         self._terrain = build_terrain(cid, instance, np.random.default_rng(self._layout_seed))
         self._edges_x = instance.edges_x()
-        self._keep_out = instance.keep_out_x(self.config.action.foothold_margin_m)
+        if self._footholds is not None:
+            self._keep_out = instance.keep_out_x(self.config.action.foothold_margin_m)
         self.robot = Quadruped(cid, self.config.robot)
         for link in [-1] + list(range(pb.getNumJoints(self.robot.uid, physicsClientId=cid))):
             pb.setCollisionFilterGroupMask(self.robot.uid, link, ROBOT_COLLISION_GROUP, -1, physicsClientId=cid)
@@ -368,7 +369,7 @@ class QuadrupedGymEnv(gym.Env):
         applied = self._delayed(action)
         steer = None if self._heading is None else self._heading.step_scale(self._state.base_position[1],
                                                                             self._state.base_rpy[2])
-        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied), steer)
+        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied, steer), steer)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state
@@ -473,24 +474,27 @@ class QuadrupedGymEnv(gym.Env):
             self._feet_step = self._steps
         return self._feet_now
 
-    def predicted_touchdown_x(self, action: np.ndarray | None = None) -> np.ndarray:
+    def predicted_touchdown_x(self, action: np.ndarray | None = None,
+                              step_factor: np.ndarray | None = None) -> np.ndarray:
         """CPG mode: world x (m) where each foot is predicted to touch down next (see
         :mod:`env.observations`, ``landing_edges``): hip x + forward speed · time to touchdown
         + the foot's x at touchdown in its leg frame, along the trunk's heading; with the last
-        control step's channels, or ``action``'s (without foothold adaptation)."""
+        control step's channels, or ``action``'s (with the heading assist's ``step_factor``,
+        without foothold adaptation)."""
         s = self._state
-        x_leg, t_td = self._mapper.touchdowns(action)
+        x_leg, t_td = self._mapper.touchdowns(action, step_factor)
         yaw = s.base_rpy[2]
         c, si = np.cos(yaw), np.sin(yaw)
         hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
         return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
 
-    def _foothold_shift(self, action: np.ndarray) -> np.ndarray | None:
-        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action``, or None when off."""
+    def _foothold_shift(self, action: np.ndarray, step_factor: np.ndarray | None) -> np.ndarray | None:
+        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action`` (and the
+        heading assist's ``step_factor``), or None when off."""
         if self._footholds is None:
             return None
-        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action), self._keep_out,
-                                       self._feet_world()[:, 0])
+        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action, step_factor),
+                                       self._keep_out, self._feet_world()[:, 0])
         return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
     def _foot_velocity_xy(self) -> np.ndarray:

@@ -184,8 +184,7 @@ class TerrainInstance:
         at an edge is half on nothing (the ``foot_edge`` reward term penalises it)."""
         x0 = self.start_length_m
         if self.name == "gaps":
-            starts = x0 + np.arange(self.num_gaps) * (self.gap_width + self.gap_spacing)
-            return np.sort(np.concatenate([starts, starts + self.gap_width]))
+            return np.sort(self.gaps_x().ravel())
         if self.name == "stairs" and self.num_stairs:
             up = x0 + np.arange(self.num_stairs) * self.stair_depth
             down_start = x0 + (self.num_stairs + 2) * self.stair_depth
