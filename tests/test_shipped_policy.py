@@ -1,4 +1,4 @@
-"""The shipped policies replay: flat-ground tracking, the robust policy under load, slopes."""
+"""The shipped policies replay: flat-ground tracking, the robust policy under load, slopes, stairs."""
 
 import json
 import subprocess
@@ -10,13 +10,32 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
         path = folder / file
         assert path.is_file(), f"{path} is missing"
     assert sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) < 10 * 1024 * 1024
+
+
+@pytest.mark.parametrize("config", ["stairs_calm.yaml", "gaps_from_stairs.yaml"])
+def test_configs_that_start_from_models_stairs_match_its_spaces(config):
+    """The configs documented as ``--init-from models/stairs`` (its last stage, and gaps from it)
+    build envs whose observation and action spaces are the shipped policy's."""
+    import yaml
+
+    from utils.training import deep_merge, default_config, load_yaml, make_env_fn
+
+    shipped = yaml.safe_load((ROOT / "models" / "stairs" / "config.yaml").read_text())
+    fresh = deep_merge(default_config("ppo"), load_yaml(ROOT / "configs" / config))
+    envs = [make_env_fn(c, 0, 0, None)() for c in (shipped, fresh)]
+    try:
+        assert envs[0].observation_space == envs[1].observation_space
+        assert envs[0].action_space == envs[1].action_space
+    finally:
+        for e in envs:
+            e.close()
 
 
 @pytest.mark.slow
@@ -53,6 +72,24 @@ def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
     assert summary["falls"] == 0 and summary["success_rate"] == 1.0
     for episode in summary["per_episode"]:
         assert episode["terrain_instance"]["slope_deg"] == 12.0 and episode["reached_finish"]
+
+
+@pytest.mark.slow
+def test_shipped_stairs_policy_climbs_and_descends_6_cm_steps(tmp_path):
+    """models/stairs over 4 steps of 6 cm up, a landing and 4 down (0.30 m treads), two seeded
+    episodes: both pass the finish line without a fall, on the stairs the episode asked for."""
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / "stairs"), "--episodes", "2", "--seed", "321",
+         "--terrain-option", "stair_height=0.06", "--terrain-option", "stair_depth=0.3", "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    for episode in summary["per_episode"]:
+        instance = episode["terrain_instance"]
+        assert instance["name"] == "stairs" and instance["stair_height"] == 0.06 and instance["num_stairs"] == 4
+        assert episode["reached_finish"]
 
 
 @pytest.mark.slow
