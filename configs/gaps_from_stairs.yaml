@@ -3,6 +3,8 @@
 # gaps configs' fall test (a foot 12 cm down a gap) and curriculum over the gap width. Zero-shot,
 # models/stairs crosses 10 cm gaps in 6 of 10 and 20 cm gaps in 0 of 10 (seeds 60000-60009);
 # wip/gaps_land, trained on gaps on the fast trot: 4 and 2 of 10 (seeds 50000-50009).
+# models/gaps is this config in two stages: learning rate 3e-4 for 2.32 M steps, then
+# --hp learning_rate=0.0001 for 700 k (models/gaps/README.md).
 algo: ppo
 env:
   motor_control_mode: CPG

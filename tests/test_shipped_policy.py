@@ -1,4 +1,4 @@
-"""The shipped policies replay: flat-ground tracking, the robust policy under load, slopes, stairs."""
+"""The shipped policies replay: flat-ground tracking, the robust policy under load, slopes, stairs, gaps."""
 
 import json
 import subprocess
@@ -10,7 +10,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs", "gaps"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
@@ -90,6 +90,24 @@ def test_shipped_stairs_policy_climbs_and_descends_6_cm_steps(tmp_path):
         instance = episode["terrain_instance"]
         assert instance["name"] == "stairs" and instance["stair_height"] == 0.06 and instance["num_stairs"] == 4
         assert episode["reached_finish"]
+
+
+@pytest.mark.slow
+def test_shipped_gaps_policy_crosses_15_cm_gaps(tmp_path):
+    """models/gaps over 4 gaps of 15 cm with 0.6 m platforms, two seeded episodes: both pass the
+    finish line without a fall (no foot 12 cm down a gap), on the gaps the episode asked for."""
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / "gaps"), "--episodes", "2", "--seed", "321",
+         "--terrain-option", "gap_width=0.15", "--terrain-option", "gap_spacing=0.6", "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    for episode in summary["per_episode"]:
+        instance = episode["terrain_instance"]
+        assert instance["name"] == "gaps" and instance["gap_width"] == 0.15 and instance["num_gaps"] == 4
+        assert instance["gap_spacing"] == 0.6 and episode["reached_finish"]
 
 
 @pytest.mark.slow
