@@ -59,16 +59,22 @@ def test_shipped_policy_tracks_the_command(tmp_path, name):
         assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
 
 
-@pytest.mark.slow
-def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
-    """models/slopes on a 12° ramp up and down, two seeded episodes: both reach the finish without a fall."""
+def _replay_on_terrain(tmp_path, name, *terrain_options):
+    """``load_sb3.py models/<name>`` for two seeded episodes with these terrain options; its eval.json."""
+    options = [arg for option in terrain_options for arg in ("--terrain-option", option)]
     result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / "slopes"), "--episodes", "2", "--seed", "321",
-         "--terrain-option", "slope_deg=12", "--out", str(tmp_path)],
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", "2", "--seed", "321", *options,
+         "--out", str(tmp_path)],
         cwd=ROOT, capture_output=True, text=True, timeout=600,
     )
     assert result.returncode == 0, result.stderr
-    summary = json.loads((tmp_path / "eval.json").read_text())
+    return json.loads((tmp_path / "eval.json").read_text())
+
+
+@pytest.mark.slow
+def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
+    """models/slopes on a 12° ramp up and down, two seeded episodes: both reach the finish without a fall."""
+    summary = _replay_on_terrain(tmp_path, "slopes", "slope_deg=12")
     assert summary["falls"] == 0 and summary["success_rate"] == 1.0
     for episode in summary["per_episode"]:
         assert episode["terrain_instance"]["slope_deg"] == 12.0 and episode["reached_finish"]
@@ -78,13 +84,7 @@ def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
 def test_shipped_stairs_policy_climbs_and_descends_6_cm_steps(tmp_path):
     """models/stairs over 4 steps of 6 cm up, a landing and 4 down (0.30 m treads), two seeded
     episodes: both pass the finish line without a fall, on the stairs the episode asked for."""
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / "stairs"), "--episodes", "2", "--seed", "321",
-         "--terrain-option", "stair_height=0.06", "--terrain-option", "stair_depth=0.3", "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    summary = json.loads((tmp_path / "eval.json").read_text())
+    summary = _replay_on_terrain(tmp_path, "stairs", "stair_height=0.06", "stair_depth=0.3")
     assert summary["falls"] == 0 and summary["success_rate"] == 1.0
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
@@ -96,13 +96,7 @@ def test_shipped_stairs_policy_climbs_and_descends_6_cm_steps(tmp_path):
 def test_shipped_gaps_policy_crosses_15_cm_gaps(tmp_path):
     """models/gaps over 4 gaps of 15 cm with 0.6 m platforms, two seeded episodes: both pass the
     finish line without a fall (no foot 12 cm down a gap), on the gaps the episode asked for."""
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / "gaps"), "--episodes", "2", "--seed", "321",
-         "--terrain-option", "gap_width=0.15", "--terrain-option", "gap_spacing=0.6", "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    summary = json.loads((tmp_path / "eval.json").read_text())
+    summary = _replay_on_terrain(tmp_path, "gaps", "gap_width=0.15", "gap_spacing=0.6")
     assert summary["falls"] == 0 and summary["success_rate"] == 1.0
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
