@@ -2,6 +2,7 @@
 
     python run_sb3.py --algo ppo --mode CPG --task velocity --timesteps 1000000 --seed 0
     python run_sb3.py --resume runs/20261213-170000-ppo-CPG --timesteps 500000 [--command 0.3 2.3]
+    python run_sb3.py --recipe recipes/gaps.yaml --out runs/gaps [--from-stage gaps_stairs] [--dry-run]
 
 Defaults come from configs/<algo>.yaml, then --config FILE, then the flags. Ctrl-C or
 SIGTERM stops training and saves the model and its VecNormalize statistics first.
@@ -30,6 +31,7 @@ from utils.training import (
     newest_checkpoint,
     deep_merge,
     default_config,
+    load_config,
     load_yaml,
     make_env_fn,
     parse_key_values,
@@ -70,7 +72,51 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--device", help="torch device (default cpu)")
     p.add_argument("--torch-threads", type=int, help="torch threads (default 1: fastest here)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r = p.add_argument_group("recipes (every stage of a shipped policy, resumable: the same command continues)")
+    r.add_argument("--recipe", type=Path, help="recipes/<name>.yaml: train its stages in order into --out")
+    r.add_argument("--dry-run", action="store_true", help="with --recipe: print the resolved stages and exit")
+    r.add_argument("--budget-scale", type=float, default=1.0, metavar="F",
+                   help="with --recipe: multiply every stage's steps (and its selection episodes) by F, e.g. "
+                        "0.001 for a smoke test")
+    r.add_argument("--from-stage", metavar="NAME",
+                   help="with --recipe: start at this stage, from the shipped model of the stage before it")
     return p
+
+
+RECIPE_EXCLUSIVE = ("algo", "mode", "task", "terrain", "observation", "command", "timesteps", "n_envs", "vec",
+                    "seed", "resume", "init_from", "config", "device", "torch_threads")
+
+
+def run_recipe(args, parser) -> int:
+    """``--recipe``: resolve and check every stage (exit 2 on bad input), then train them."""
+    from utils import recipes
+
+    given = [f"--{k.replace('_', '-')}" for k in RECIPE_EXCLUSIVE if getattr(args, k) not in (None, False)]
+    given += [f"--{k.replace('_', '-')}" for k in ("terrain_option", "task_option", "hp") if getattr(args, k)]
+    if given or args.from_checkpoint or args.reset_log_std:
+        parser.error(f"--recipe sets every stage itself; {', '.join(given) or '--from-checkpoint/--reset-log-std'} "
+                     "cannot be combined with it (edit the recipe, or run the stage's config directly)")
+    if args.out is None and not args.dry_run:
+        parser.error("--recipe needs --out DIR (the same DIR continues an interrupted recipe)")
+    try:
+        plan = recipes.plan(recipes.load_recipe(args.recipe), args.out or Path("runs") / args.recipe.stem,
+                            args.budget_scale, args.from_stage)
+    except (recipes.RecipeError, ValueError, TypeError) as err:
+        parser.error(str(err))
+    print(plan.describe())
+    if args.dry_run:
+        return 0
+    try:
+        final = recipes.run(plan, command_line=shlex.join([sys.executable, *sys.argv]), progress=not args.no_progress)
+    except KeyboardInterrupt as err:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        print(f"interrupted: {err or 'the same command continues the recipe'}", file=sys.stderr)
+        return 130
+    except recipes.RecipeError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(f"recipe {plan.recipe.name} finished: {final} (lineage in {plan.out / 'lineage.json'})")
+    return 0
 
 
 def key_values(items: list[str], what: str, parser) -> dict:
@@ -143,6 +189,12 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
                                     "hyperparams": overrides.get("hyperparams", {})})
         if "timesteps" not in overrides["training"]:
             parser.error("--resume needs --timesteps (how many more env steps to train)")
+        from utils.recipes import check_hyperparams
+
+        try:
+            check_hyperparams(config["algo"], config["hyperparams"])
+        except ValueError as err:
+            parser.error(f"invalid --hp: {err}")
         try:
             check_model_files(*files)
         except RunFolderError as err:
@@ -152,7 +204,7 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     config = default_config(algo)
     if args.config:
         try:
-            config = deep_merge(config, load_yaml(args.config))
+            config = deep_merge(config, load_config(args.config))
         except ValueError as err:
             parser.error(str(err))
         if config.get("algo", algo) != algo:
@@ -207,11 +259,21 @@ def _validate(config: dict, parser) -> None:
     t = config["training"]
     if int(t["timesteps"]) <= 0 or int(t["n_envs"]) <= 0:
         parser.error("--timesteps and --n-envs must be positive")
+    from utils.recipes import check_hyperparams
+
+    try:
+        check_hyperparams(config["algo"], config["hyperparams"])
+    except ValueError as err:
+        parser.error(f"invalid --hp or hyperparams: {err}")
 
 
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.recipe is not None:
+        return run_recipe(args, parser)
+    if args.dry_run or args.from_stage or args.budget_scale != 1.0:
+        parser.error("--dry-run, --from-stage and --budget-scale go with --recipe")
     config, run, resuming = resolve(args, parser)
     from utils.trainer import SpaceMismatch, train
 

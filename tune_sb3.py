@@ -22,7 +22,7 @@ from pathlib import Path
 
 import yaml
 
-from utils.training import default_config, deep_merge, load_yaml
+from utils.training import default_config, deep_merge, load_config
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -62,7 +62,7 @@ def main(argv=None) -> int:
     config = default_config(args.algo)
     try:
         if args.config:
-            config = deep_merge(config, load_yaml(args.config))
+            config = deep_merge(config, load_config(args.config))
         config["algo"] = config.get("algo", args.algo)
         config["training"].setdefault("seed", 0)
         space = tuning.load_space(args.space) if args.space else None

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import QuadrupedGymEnv
-from utils.training import default_config, env_kwargs, load_yaml
+from utils.training import env_kwargs, resolve_config_file
 
 
 def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 1000) -> tuple[float, bool]:
@@ -40,7 +40,7 @@ def main() -> None:
     parser.add_argument("--config", type=Path, help="YAML with an env section (default configs/ppo.yaml)")
     parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
     args = parser.parse_args()
-    config = load_yaml(args.config) if args.config else default_config("ppo")
+    config = resolve_config_file(args.config)
     kwargs = {k: v for k, v in env_kwargs(config).items() if k in ("action_options", "initial_joint_noise_rad")}
     env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", **kwargs)
     rows = []

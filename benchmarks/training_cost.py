@@ -23,7 +23,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.training import deep_merge, default_config, load_yaml, make_env_fn
+from utils.training import deep_merge, default_config, load_config, make_env_fn
 
 GOAL_SPEED_M_S = 0.8
 COMMAND_M_S = 1.0
@@ -122,7 +122,7 @@ def main() -> None:
     parser.add_argument("--label", default="", help="variant name appended to the mode in results, e.g. coupled")
     parser.add_argument("--out", type=Path, default=Path("results/training_cost"))
     args = parser.parse_args()
-    extra = load_yaml(args.config) if args.config else {}
+    extra = load_config(args.config) if args.config else {}
     torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     for mode in args.modes:

@@ -1,40 +1,12 @@
-# Stair climbing on top of a hand-set trot (run_sb3.py --config configs/stairs_trot.yaml):
-# merged over configs/ppo.yaml. The CPG runs a 4.8 Hz trot (about 0.6 m/s open-loop on
-# flat ground, no fall in 5 seeds) and the policy sets, per leg, a stride scale 1 + a
-# (cpg_action: stride_scale), a +-7 cm stride-centre shift, the swing height (4-16 cm)
-# and a +-8 cm shift of the whole foot path (cpg_foot_z_offset_m: front feet up and hind
-# feet down keep the trunk level across a riser). Heightmap along the feet's lines plus
-# the feet's distances to the step edges, now and at their predicted touchdowns; traverse
-# task; curriculum over step height.
-algo: ppo
+# Stairs, first stage (recipes/stairs.yaml): the trot base on 4 steps up, a landing, 4 down,
+# with a curriculum over the step height.
+extends: terrain_trot.yaml
 env:
-  motor_control_mode: CPG
-  task: traverse
-  task_options:
-    weights: {progress_clipped: 1.0, alive: 0.05, energy: 0.004, orientation: 0.5, yaw_rate: 0.05,
-              lateral_velocity: 0.5, heading: 1.0, foot_edge: 0.3}
-    progress_clip_m_s: 0.9             # 4.7 m of course in ~6 s; faster earns nothing
-    edge_margin_m: 0.04
   terrain: stairs
   terrain_options:
     num_stairs: 4                  # 4 up, a landing, 4 down
     stair_depth: [0.22, 0.35]      # tread (m), sampled per episode
     stair_height: [0.04, 0.12]     # periodic evaluation during training (the curriculum sets training heights)
-  observation: heightmap
-  observation_options:
-    grid_x_m: [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
-    grid_y_m: [-0.13, 0.0, 0.13]
-    foot_edges: true
-    landing_edges: true            # where each foot will touch down next, relative to the nosings
-  action_options:
-    cpg: {gait: trot, omega_swing_rad_s: 60.0, omega_stance_rad_s: 30.0, d_step_m: 0.07, h_m: 0.24,
-          g_c_m: 0.08, coupling_strength: 2.0, x_offset_m: 0.02}
-    cpg_action: stride_scale
-    cpg_foot_x_offset_m: 0.07
-    cpg_clearance_range_m: [0.04, 0.16]
-    cpg_foot_z_offset_m: 0.08
-    initial_phase_noise_rad: 0.3
-  initial_joint_noise_rad: 0.05
 curriculum:
   parameter: stair_height
   low: 0.02
@@ -43,15 +15,4 @@ curriculum:
   demote_speed_m_s: 0.4
 replay:
   env:
-    initial_joint_noise_rad: 0.02
-    action_options: {initial_phase_noise_rad: 0.1}
     terrain_options: {stair_height: 0.10, stair_depth: 0.30}
-training:
-  timesteps: 6000000
-  eval_freq: 100000
-  eval_episodes: 8
-  eval_metric: success
-hyperparams:
-  policy_kwargs:
-    net_arch: {pi: [256, 256], vf: [256, 256]}
-    log_std_init: -1.5             # explore around the trot (stride scale 1 +- 0.22)

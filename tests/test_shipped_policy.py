@@ -25,10 +25,10 @@ def test_configs_that_start_from_models_stairs_match_its_spaces(config):
     build envs whose observation and action spaces are the shipped policy's."""
     import yaml
 
-    from utils.training import deep_merge, default_config, load_yaml, make_env_fn
+    from utils.training import make_env_fn, resolve_config_file
 
     shipped = yaml.safe_load((ROOT / "models" / "stairs" / "config.yaml").read_text())
-    fresh = deep_merge(default_config("ppo"), load_yaml(ROOT / "configs" / config))
+    fresh = resolve_config_file(ROOT / "configs" / config)
     envs = [make_env_fn(c, 0, 0, None)() for c in (shipped, fresh)]
     try:
         assert envs[0].observation_space == envs[1].observation_space

@@ -45,12 +45,16 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
 class LoadedPolicy:
     """A run folder's model and statistics, ready to act on raw observations."""
 
-    def __init__(self, run: Path, best: bool = False, deterministic: bool = True):
+    def __init__(self, run: Path, best: bool = False, deterministic: bool = True,
+                 files: tuple[Path, Path] | None = None):
+        """``files``: (model, statistics) to load instead of the folder's own, e.g. a checkpoint."""
         from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
         self.run = check_run_folder(run)
         self.model_path = self.run / ("best/best_model.zip" if best else "model.zip")
         self.stats_path = self.run / ("best/vecnormalize.pkl" if best else "vecnormalize.pkl")
+        if files is not None:
+            self.model_path, self.stats_path = Path(files[0]), Path(files[1])
         for path in (self.model_path, self.stats_path):
             if not path.is_file():
                 raise RunFolderError(f"{path} is missing")
@@ -107,6 +111,24 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
     finally:
         env.close()
     return rows, first
+
+
+def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> list[dict]:
+    """Seeded episodes without the gait log (checkpoint selection): success, fall, return,
+    distance and length per seed, in ``config``'s env with exact resets."""
+    from utils.rollouts import policy_episode
+
+    env = make_env_fn(config, 0, seeds[0], None)()
+    try:
+        policy.check_spaces(env)
+        rows = []
+        for seed in seeds:
+            log = policy_episode(env, policy.act, seed, record=False)
+            rows.append({"seed": seed, "success": log["is_success"], "fell": log["fell"], "return": float(log["return"]),
+                         "distance_m": log["distance_m"], "length": int(log["length"])})
+    finally:
+        env.close()
+    return rows
 
 
 def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, deterministic: bool) -> dict:

@@ -19,7 +19,9 @@ from pathlib import Path
 import yaml
 
 ALGOS = ("ppo", "sac")
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
+ROOT = Path(__file__).resolve().parent.parent
+"""The project's root folder: recipes name their configs and start folders relative to it."""
+CONFIG_DIR = ROOT / "configs"
 REQUIRED_RUN_FILES = ("config.yaml", "model.zip", "vecnormalize.pkl")
 
 
@@ -27,15 +29,37 @@ class RunFolderError(ValueError):
     """A run folder that is missing, incomplete or does not match what was asked for."""
 
 
+class Replace(dict):
+    """A mapping that replaces the inherited one instead of merging into it (``!replace`` in a
+    config file: ``terrain_options: !replace {gap_width: 0.2}`` drops the parent's stair fields)."""
+
+
+class _ConfigLoader(yaml.SafeLoader):
+    """YAML's safe loader plus the ``!replace`` tag."""
+
+
+_ConfigLoader.add_constructor("!replace", lambda loader, node: Replace(loader.construct_mapping(node, deep=True)))
+
+
 def deep_merge(base: dict, override: dict) -> dict:
-    """Recursively merge ``override`` into a copy of ``base``."""
+    """Recursively merge ``override`` into a copy of ``base``: mappings merge key by key, lists
+    and scalars replace, and a :class:`Replace` mapping replaces the whole inherited mapping."""
     out = copy.deepcopy(base)
     for key, value in (override or {}).items():
-        if isinstance(value, dict) and isinstance(out.get(key), dict):
+        if isinstance(value, dict) and not isinstance(value, Replace) and isinstance(out.get(key), dict):
             out[key] = deep_merge(out[key], value)
         else:
-            out[key] = copy.deepcopy(value)
+            out[key] = plain(value)
     return out
+
+
+def plain(value):
+    """``value`` with every :class:`Replace` turned back into a plain dict (what run folders store)."""
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [plain(v) for v in value]
+    return copy.deepcopy(value)
 
 
 def algorithm_class(name: str):
@@ -55,13 +79,47 @@ def default_config(algo: str) -> dict:
 
 
 def load_yaml(path: Path) -> dict:
+    """One YAML mapping as written (``!replace`` mappings kept as :class:`Replace`, ``extends`` not followed)."""
     try:
-        data = yaml.safe_load(Path(path).read_text())
+        data = yaml.load(Path(path).read_text(), Loader=_ConfigLoader)
     except (OSError, yaml.YAMLError) as err:
         raise ValueError(f"cannot read config {path}: {err}") from None
     if not isinstance(data, dict):
         raise ValueError(f"config {path} must hold a mapping at the top level")
     return data
+
+
+def load_config(path: Path, _chain: tuple = ()) -> dict:
+    """A config file with its ``extends:`` chain resolved (not yet merged over the algorithm's
+    defaults): ``extends: <path>`` (relative to the file that names it) is loaded first and this
+    file deep-merged over it (:func:`deep_merge`: lists replace, ``!replace`` mappings replace).
+    Chains are followed to the end; a cycle or a missing parent is a ValueError naming the chain."""
+    path = Path(path)
+    key = path.resolve()
+    if key in _chain:
+        names = " -> ".join(str(p) for p in (*_chain, key))
+        raise ValueError(f"config extends itself in a cycle: {names}")
+    if not path.is_file():
+        if _chain:
+            raise ValueError(f"{_chain[-1]} extends {path}, which does not exist")
+        raise ValueError(f"config {path} does not exist")
+    data = load_yaml(path)
+    parent = data.pop("extends", None)
+    if parent is None:
+        return data
+    if not isinstance(parent, str) or not parent:
+        raise ValueError(f"{path}: extends must name one config file, got {parent!r}")
+    return deep_merge(load_config(path.parent / parent, (*_chain, key)), data)
+
+
+def resolve_config_file(path: Path | None, algo: str | None = None) -> dict:
+    """What a config file trains with: the algorithm's defaults (``configs/<algo>.yaml``; the
+    algorithm named in the file, else ``algo``, else ppo) with the file's extends chain merged over them."""
+    data = load_config(path) if path is not None else {}
+    name = data.get("algo") or algo or "ppo"
+    if algo is not None and data.get("algo", algo) != algo:
+        raise ValueError(f"config {path} is for {data['algo']}, not {algo}")
+    return plain(deep_merge(default_config(name), {**data, "algo": name}))
 
 
 def parse_key_values(items: list[str], what: str) -> dict:

@@ -1,0 +1,22 @@
+# models/slopes: ramps up and down, CPG mu/omega + per-leg foot x-offset (configs/slopes.yaml).
+name: slopes
+description: 20 degree ramps up and down, from scratch.
+shipped: models/slopes
+stages:
+  - name: slopes_unclipped
+    config: configs/slopes.yaml
+    overrides:
+      env: {task_options: {weights: {forward_progress: 1.0, progress_clipped: 0.0}}}
+    seed: 1
+    steps: 1537240
+    start: scratch
+    note: the first start rewarded unclipped forward progress (reconstructed as forward_progress 1, progress_clipped 0); 96.7 min
+  - name: slopes_clipped
+    config: configs/slopes.yaml
+    overrides:
+      env: {task_options: {weights: {forward_progress: 0.0, progress_clipped: 1.0}, progress_clip_m_s: 1.2}}
+    seed: 1
+    steps: 568760
+    start: previous
+    resume: true
+    note: --resume with progress clipped at 1.2 m/s (25.3 min); the final weights were kept (10/10 on seeds 45000-45009)

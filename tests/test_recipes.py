@@ -1,0 +1,262 @@
+"""Config inheritance, recipes (one command per shipped policy, resumable) and checkpoint selection."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from utils import recipes
+from utils.training import load_config, load_yaml, resolve_config_file
+
+ROOT = Path(__file__).resolve().parent.parent
+SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps"}
+# Keys the algorithm defaults gained after a policy was trained, at values that change nothing.
+ADDED_SINCE = {"training.eval_env": {}, "training.eval_metric": "return"}
+
+
+def run(script: str, *args, timeout=900):
+    return subprocess.run([sys.executable, script, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def flat(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict) and v:
+            out.update(flat(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def write(path: Path, data) -> Path:
+    path.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data)
+    return path
+
+
+def test_extends_merges_deeply_replaces_lists_and_follows_chains(tmp_path):
+    write(tmp_path / "a.yaml", {"env": {"terrain": "gaps", "terrain_options": {"gap_width": 0.1, "num_gaps": 2},
+                                        "task_options": {"weights": {"alive": 1.0, "energy": 0.1}}},
+                                "hyperparams": {"policy_kwargs": {"net_arch": [64, 64]}}})
+    write(tmp_path / "b.yaml", {"extends": "a.yaml", "env": {"task_options": {"weights": {"energy": 0.5}}},
+                                "hyperparams": {"policy_kwargs": {"net_arch": [32]}}})
+    write(tmp_path / "c.yaml", "extends: b.yaml\nenv:\n  terrain: stairs\n  terrain_options: !replace {stair_height: 0.1}\n")
+    c = load_config(tmp_path / "c.yaml")
+    assert c["env"]["task_options"]["weights"] == {"alive": 1.0, "energy": 0.5}   # merged two levels down
+    assert c["hyperparams"]["policy_kwargs"]["net_arch"] == [32]                    # lists replace
+    assert c["env"]["terrain_options"] == {"stair_height": 0.1}                     # !replace drops the parent's keys
+    assert "extends" not in c
+    resolved = resolve_config_file(tmp_path / "c.yaml")
+    assert resolved["algo"] == "ppo" and resolved["hyperparams"]["n_steps"] == 512  # over configs/ppo.yaml
+    assert type(resolved["env"]["terrain_options"]) is dict
+
+
+def test_extends_refuses_cycles_and_missing_parents(tmp_path):
+    write(tmp_path / "x.yaml", {"extends": "y.yaml"})
+    write(tmp_path / "y.yaml", {"extends": "z.yaml"})
+    write(tmp_path / "z.yaml", {"extends": "x.yaml"})
+    with pytest.raises(ValueError, match="cycle"):
+        load_config(tmp_path / "x.yaml")
+    write(tmp_path / "m.yaml", {"extends": "nowhere.yaml"})
+    with pytest.raises(ValueError, match="nowhere.yaml, which does not exist"):
+        load_config(tmp_path / "m.yaml")
+    result = run("run_sb3.py", "--config", tmp_path / "x.yaml", "--timesteps", 10)
+    assert result.returncode == 2 and "cycle" in result.stderr
+
+
+@pytest.mark.parametrize("path", sorted(p.name for p in (ROOT / "configs").glob("*.yaml") if p.name != "space_flat.yaml"))
+def test_every_config_resolves_and_builds_its_env(path):
+    from utils.training import make_env_fn
+
+    config = resolve_config_file(ROOT / "configs" / path)
+    make_env_fn(config, 0, 0, None, curriculum=True)().close()
+
+
+@pytest.mark.parametrize("name", sorted(SHIPPED))
+def test_each_shipped_policy_is_what_its_recipe_resolves_to_today(name):
+    """A shipped run folder's config.yaml is its recipe's last stage resolved now, but for where the
+    run started (init_from) and how many steps it was asked for (timesteps): the config rewrite
+    changed nothing silently."""
+    recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
+    assert recipe.shipped == f"models/{SHIPPED[name]}"
+    saved = flat(load_yaml(ROOT / "models" / SHIPPED[name] / "config.yaml"))
+    now = flat(recipes.stage_config(recipe.stages[-1]))
+    for d in (saved, now):
+        for key in [k for k in d if k.startswith("training.init_from") or k == "training.timesteps"]:
+            del d[key]
+    for key, value in ADDED_SINCE.items():
+        if key not in saved and now.get(key) == value:
+            del now[key]
+    assert now == saved
+    assert f"recipes/{name}.yaml" in (ROOT / "models" / SHIPPED[name] / "README.md").read_text()
+
+
+def test_prefix_recipes_are_the_first_stages_of_the_ones_after_them():
+    """stairs is the start of gaps and flat_nominal the start of flat (so running gaps and flat end to
+    end runs every stage of stairs and flat_nominal too)."""
+    for before, after in (("stairs", "gaps"), ("flat_nominal", "flat")):
+        a = recipes.load_recipe(ROOT / "recipes" / f"{before}.yaml")
+        b = recipes.load_recipe(ROOT / "recipes" / f"{after}.yaml")
+        assert [recipes.stage_config(s) for s in a.stages] == [recipes.stage_config(s) for s in b.stages[:len(a.stages)]]
+        assert b.stages[len(a.stages) - 1].shipped == a.shipped
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "recipes").glob("*.yaml")))
+def test_every_recipe_dry_runs(name):
+    result = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--dry-run")
+    assert result.returncode == 0, result.stderr
+    assert "final:" in result.stdout
+
+
+def _recipe(tmp_path, stages, **top):
+    return write(tmp_path / "r.yaml", {"name": "r", **top, "stages": stages})
+
+
+def _tiny_stage(**kw):
+    return {"name": "a", "config": "configs/ppo.yaml", "seed": 0, "steps": 1024,
+            "overrides": {"env": {"max_episode_steps": 100}}, **kw}
+
+
+@pytest.mark.parametrize("stages, extra, message", [
+    ([_tiny_stage(colour="red")], [], "unknown stage keys ['colour']"),
+    ([_tiny_stage(config="configs/nosuch.yaml")], [], "config configs/nosuch.yaml does not exist"),
+    ([_tiny_stage(start="models/nosuch")], [], "run folder"),
+    ([_tiny_stage(), _tiny_stage(name="b", overrides={"env": {"motor_control_mode": "PD"}})], [], "actions"),
+    ([_tiny_stage(overrides={"env": {"observation": "heightmap"}}), _tiny_stage(name="b")], [], "observations"),
+    ([_tiny_stage(hp={"nosuch_param": 3})], [], "nosuch_param"),
+    ([_tiny_stage()], ["--budget-scale", "0"], "--budget-scale must be positive"),
+    ([_tiny_stage(), _tiny_stage(name="b")], ["--from-stage", "b"], "no shipped model"),
+    ([_tiny_stage(), _tiny_stage(name="b")], ["--from-stage", "c"], "is not a stage"),
+    ([_tiny_stage(), _tiny_stage(name="a")], [], "unique"),
+    ([_tiny_stage(resume=True)], [], "start: previous"),
+])
+def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message):
+    result = run("run_sb3.py", "--recipe", _recipe(tmp_path, stages), "--out", tmp_path / "out", *extra)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert message in result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_recipe_flags_that_conflict_exit_2(tmp_path):
+    result = run("run_sb3.py", "--recipe", "recipes/gaps.yaml", "--out", tmp_path / "o", "--seed", 3)
+    assert result.returncode == 2 and "--seed" in result.stderr
+    result = run("run_sb3.py", "--dry-run")
+    assert result.returncode == 2 and "go with --recipe" in result.stderr
+
+
+def test_unknown_hyperparameter_exits_2_before_training(tmp_path):
+    result = run("run_sb3.py", "--hp", "nosuch_param=3", "--timesteps", 10, "--out", tmp_path / "o")
+    assert result.returncode == 2 and "nosuch_param" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_from_stage_starts_from_the_shipped_model_of_the_stage_before():
+    result = run("run_sb3.py", "--recipe", "recipes/gaps.yaml", "--from-stage", "gaps_stairs", "--dry-run")
+    assert result.returncode == 0, result.stderr
+    assert "skipped (--from-stage)" in result.stdout
+    assert "gaps_stairs: configs/gaps_from_stairs.yaml, seed 71, 2,317,968 steps, init-from models/stairs" in result.stdout
+
+
+def _replays(folder: Path, tmp_path: Path):
+    replay = run("load_sb3.py", folder, "--episodes", 1, "--out", tmp_path / "replay")
+    assert replay.returncode == 0, replay.stderr
+    return json.loads((tmp_path / "replay" / "eval.json").read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["flat", "slopes", "gaps"])
+def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
+    """flat runs flat_nominal's stages first and gaps runs stairs' (checked by the prefix test)."""
+    out = tmp_path / name
+    result = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
+                 "--no-progress", timeout=1200)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    lineage = json.loads((out / "lineage.json").read_text())
+    recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
+    assert list(lineage["stages"]) == [s.name for s in recipe.stages]
+    for stage in recipe.stages:
+        record = lineage["stages"][stage.name]
+        assert record["status"] == "done" and record["steps"] > 0 and record["wall_minutes"] > 0
+        assert len(record["config_hash"]) == 16 and record["git_commit"]
+        if stage.select:
+            assert record["selection"]["scores"] and record["selection"]["episodes"] >= 1
+    summary = _replays(out / "final", tmp_path)
+    assert summary["episodes"] == 1
+    assert load_yaml(out / "final" / "config.yaml")["env"] == load_yaml(out / f"{len(recipe.stages):02d}-"
+                                                                          f"{recipe.stages[-1].name}" / "config.yaml")["env"]
+    again = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
+                "--no-progress")
+    assert again.returncode == 0 and again.stdout.count("done earlier") == len(recipe.stages)
+
+
+@pytest.mark.slow
+def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_path):
+    stages = [_tiny_stage(steps=2048, overrides={"env": {"max_episode_steps": 100}, "training": {"n_envs": 2}},
+                          hp={"n_steps": 128, "batch_size": 128, "n_epochs": 1}),
+              _tiny_stage(name="b", steps=40960, start="previous",
+                          overrides={"env": {"max_episode_steps": 100},
+                                     "training": {"n_envs": 2, "checkpoint_freq": 2048, "eval_freq": 100000}},
+                          hp={"n_steps": 128, "batch_size": 128, "n_epochs": 1},
+                          select={"seed": 7, "episodes": 1, "from_steps": 30000})]
+    recipe = _recipe(tmp_path, stages)
+    out = tmp_path / "out"
+    command = [sys.executable, "run_sb3.py", "--recipe", str(recipe), "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    folder = out / "02-b" / "checkpoints"
+    while time.time() < deadline and len(list(folder.glob("model_vecnormalize_*_steps.pkl"))) < 2:
+        time.sleep(0.3)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert not (out / "02-b" / "model.zip").exists(), "the stage finished before it was killed"
+    killed_at = max(int(p.stem.split("_")[2]) for p in folder.glob("model_vecnormalize_*_steps.pkl"))
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "stage a: done earlier" in result.stdout
+    lineage = json.loads((out / "lineage.json").read_text())
+    starts = lineage["stages"]["b"]["starts"]
+    assert [s["status"] for s in starts] == ["killed", "finished"]
+    assert starts[1]["kind"].startswith("resumed from checkpoint") and starts[1]["at_stage_steps"] >= killed_at
+    assert starts[1]["remaining"] == 40960 - starts[1]["at_stage_steps"]
+    log = yaml.safe_load((out / "02-b" / "training_log.yaml").read_text())
+    assert log[-1]["total_steps"] >= 40960 and len(log) == 1   # one logged start: the killed one never saved
+    assert lineage["stages"]["b"]["selection"]["chosen_steps"] >= 30000
+    _replays(out / "final", tmp_path)
+
+
+@pytest.mark.slow
+def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_folder(tmp_path):
+    from utils.selection import SelectionConfig, candidates, select_checkpoint
+
+    cfg = write(tmp_path / "c.yaml", {"env": {"max_episode_steps": 60},
+                                      "training": {"n_envs": 2, "checkpoint_freq": 256, "eval_freq": 100000},
+                                      "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1}})
+    out = tmp_path / "run"
+    trained = run("run_sb3.py", "--config", cfg, "--timesteps", 768, "--out", out, "--no-progress")
+    assert trained.returncode == 0, trained.stderr
+    assert [c[0] for c in candidates(out)] == [256, 512, 768]
+    result = run("benchmarks/select_checkpoint.py", out, "--seeds", 900, "--episodes", 2, "--out", tmp_path / "best")
+    assert result.returncode == 0, result.stderr
+    table = json.loads((tmp_path / "best" / "selection.json").read_text())
+    assert [r["steps"] for r in table["candidates"]] == [256, 512, 768]
+    assert all(r["episodes"] == 2 for r in table["candidates"])
+    _replays(tmp_path / "best", tmp_path)
+    # A second selection with the same settings reuses the cached scores (no episode is run again).
+    again = select_checkpoint(out, SelectionConfig(seed=900, episodes=2, metric="success"), tmp_path / "best2",
+                              log=lambda *_: None)
+    assert again["candidates"] == table["candidates"]
+    refused = run("benchmarks/select_checkpoint.py", tmp_path / "nosuch", "--seeds", 900)
+    assert refused.returncode == 2 and "does not exist" in refused.stderr
+
+
+def test_wilson_interval_brackets_the_rate():
+    from utils.selection import wilson_interval
+
+    lo, hi = wilson_interval(8, 10)
+    assert lo < 0.8 < hi and round(lo, 2) == 0.49 and round(hi, 2) == 0.94
+    lo, hi = wilson_interval(80, 100)
+    assert 0.71 < lo < 0.72 and 0.86 < hi < 0.87

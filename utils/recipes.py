@@ -1,0 +1,552 @@
+"""Recipes: the ordered training stages that make a shipped policy, run by one command.
+
+A recipe (``recipes/<name>.yaml``) is a list of stages; ``python run_sb3.py --recipe FILE
+--out DIR`` trains each stage in its own run folder ``DIR/<NN>-<stage>/`` and copies the last
+stage's output to ``DIR/final/``. The same command continues an interrupted recipe:
+finished stages are skipped, the running one resumes from its newest checkpoint (or from
+the model a Ctrl-C saved), a selection resumes with the candidates it has not scored.
+``DIR/lineage.json`` records per stage the resolved config and its hash, the git commit,
+where it started, its steps, wall time and steps/s per start, and the selection scores.
+
+Recipe keys: ``name``, ``description``, ``shipped`` (the folder the recipe's final policy
+was shipped as), ``after`` (another recipe whose stages come first, e.g. gaps after
+stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
+
+- ``name``; ``config`` (a config file, relative to the project root; ``extends`` chains
+  and the algorithm's defaults resolved), ``overrides`` (a mapping deep-merged over it),
+  ``hp`` (hyperparameter overrides), ``seed``, ``steps`` (env steps of this stage);
+- ``start``: ``scratch``, ``previous`` (the stage before: its selected or final model) or a
+  run folder such as ``models/stairs``; ``resume: true`` continues the previous stage's
+  training (its optimiser and step count, ``run_sb3.py --resume``) instead of starting a
+  new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
+- ``select``: score the stage's checkpoints and continue from the best
+  (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``,
+  ``from_steps``, ``terrain_options``);
+- ``shipped``: the folder this stage's output was shipped as (``--from-stage`` takes it as
+  the start of the stage after); ``note``: what the record cannot show (e.g. a stage that
+  originally ran in two starts, so it does not reproduce bit for bit).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import inspect
+import json
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from utils.selection import SelectionConfig, replayable_copy, select_checkpoint, total_steps
+from utils.training import (
+    ROOT,
+    RunFolderError,
+    algorithm_class,
+    check_model_files,
+    check_run_folder,
+    deep_merge,
+    load_yaml,
+    make_env_fn,
+    newest_checkpoint,
+    plain,
+    resolve_config_file,
+)
+
+STAGE_KEYS = ("name", "config", "overrides", "hp", "seed", "steps", "start", "resume", "reset_log_std", "select",
+              "shipped", "note")
+RECIPE_KEYS = ("name", "description", "shipped", "after", "stages")
+IGNORED_IN_HASH = ("init_from", "timesteps")
+"""Training fields that say where a run started and how long it was asked to run, not what it trains."""
+
+
+class RecipeError(ValueError):
+    """A recipe that cannot run as written (named file, stage and reason)."""
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One training stage (see the module docstring for the keys)."""
+
+    name: str
+    config: str
+    seed: int
+    steps: int
+    start: str = "previous"
+    overrides: dict = field(default_factory=dict)
+    hp: dict = field(default_factory=dict)
+    resume: bool = False
+    reset_log_std: bool = False
+    select: SelectionConfig | None = None
+    shipped: str | None = None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Recipe:
+    name: str
+    path: Path
+    stages: tuple[Stage, ...]
+    description: str = ""
+    shipped: str | None = None
+
+
+def _path(value: str) -> Path:
+    p = Path(value)
+    return p if p.is_absolute() else ROOT / p
+
+
+def load_recipe(path: Path, _chain: tuple = ()) -> Recipe:
+    """Parse and check a recipe file (keys, types, names; files exist); RecipeError otherwise."""
+    path = Path(path)
+    if path.resolve() in _chain:
+        raise RecipeError(f"recipe {path} comes after itself (after: cycle)")
+    try:
+        data = load_yaml(path)
+    except ValueError as err:
+        raise RecipeError(str(err)) from None
+    unknown = set(data) - set(RECIPE_KEYS)
+    if unknown:
+        raise RecipeError(f"{path}: unknown recipe keys {sorted(unknown)}; known: {', '.join(RECIPE_KEYS)}")
+    stages: list[Stage] = []
+    if data.get("after"):
+        before = load_recipe(_path(data["after"]), (*_chain, path.resolve()))
+        stages += before.stages
+        if before.shipped and stages and stages[-1].shipped is None:
+            stages[-1] = dataclasses.replace(stages[-1], shipped=before.shipped)
+    raw = data.get("stages")
+    if not isinstance(raw, list) or not raw:
+        raise RecipeError(f"{path}: a recipe needs a non-empty list of stages")
+    for k, item in enumerate(raw):
+        stages.append(_stage(path, k, item, first=not stages))
+    names = [s.name for s in stages]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise RecipeError(f"{path}: stage names must be unique, repeated: {', '.join(duplicates)}")
+    shipped = data.get("shipped")
+    if shipped and stages[-1].shipped is None:
+        stages[-1] = dataclasses.replace(stages[-1], shipped=shipped)
+    return Recipe(str(data.get("name") or path.stem), path, tuple(stages), str(data.get("description") or ""),
+                  shipped)
+
+
+def _stage(path: Path, k: int, item, first: bool) -> Stage:
+    where = f"{path}: stage {k + 1}"
+    if not isinstance(item, dict):
+        raise RecipeError(f"{where} must be a mapping of stage keys")
+    unknown = set(item) - set(STAGE_KEYS)
+    if unknown:
+        raise RecipeError(f"{where}: unknown stage keys {sorted(unknown)}; known: {', '.join(STAGE_KEYS)}")
+    for key in ("name", "config", "seed", "steps"):
+        if key not in item:
+            raise RecipeError(f"{where}: missing stage key {key!r}")
+    name = str(item["name"])
+    where = f"{path}: stage {name!r}"
+    if not name or "/" in name:
+        raise RecipeError(f"{where}: a stage name must be non-empty without '/'")
+    if not _path(item["config"]).is_file():
+        raise RecipeError(f"{where}: config {item['config']} does not exist")
+    try:
+        seed, steps = int(item["seed"]), int(item["steps"])
+    except (TypeError, ValueError):
+        raise RecipeError(f"{where}: seed and steps must be integers") from None
+    if steps <= 0:
+        raise RecipeError(f"{where}: steps must be positive, got {steps}")
+    start = str(item.get("start", "scratch" if first else "previous"))
+    if start == "previous" and first:
+        raise RecipeError(f"{where}: the first stage has no previous stage to start from")
+    if start not in ("scratch", "previous"):
+        try:
+            check_run_folder(_path(start))
+            check_model_files(_path(start) / "model.zip", _path(start) / "vecnormalize.pkl")
+        except RunFolderError as err:
+            raise RecipeError(f"{where}: start {start}: {err}") from None
+    resume = bool(item.get("resume", False))
+    if resume and start != "previous":
+        raise RecipeError(f"{where}: resume continues the previous stage's training: it needs start: previous")
+    for key in ("overrides", "hp"):
+        if not isinstance(item.get(key, {}), dict):
+            raise RecipeError(f"{where}: {key} must be a mapping")
+    select = None
+    if item.get("select") is not None:
+        if not isinstance(item["select"], dict):
+            raise RecipeError(f"{where}: select must be a mapping")
+        try:
+            select = SelectionConfig.from_dict(item["select"])
+        except (TypeError, ValueError) as err:
+            raise RecipeError(f"{where}: {err}") from None
+    return Stage(name, str(item["config"]), seed, steps, start, dict(item.get("overrides") or {}),
+                 dict(item.get("hp") or {}), resume, bool(item.get("reset_log_std", False)), select,
+                 item.get("shipped"), str(item.get("note") or ""))
+
+
+def stage_config(stage: Stage, budget_scale: float = 1.0) -> dict:
+    """The full config a stage trains with (without ``init_from``, which the runner fills in)."""
+    try:
+        config = resolve_config_file(_path(stage.config))
+    except ValueError as err:
+        raise RecipeError(f"stage {stage.name!r}: {err}") from None
+    config = deep_merge(config, stage.overrides)
+    config = deep_merge(config, {"hyperparams": stage.hp, "training": {"seed": stage.seed, "timesteps": stage.steps}})
+    if budget_scale != 1.0:
+        config["training"] = scaled_training(config, budget_scale)
+    check_hyperparams(config["algo"], config["hyperparams"])
+    return plain(config)
+
+
+def scaled_training(config: dict, factor: float) -> dict:
+    """The training section with steps, checkpoint and evaluation intervals and evaluation
+    episodes scaled by ``factor`` (``--budget-scale``; at least one PPO rollout each, and
+    fewer envs when the stage is shorter than one rollout of all of them)."""
+    t = dict(config["training"])
+    hp = config["hyperparams"]
+    t["timesteps"] = max(1, round(int(t["timesteps"]) * factor))
+    if config["algo"] == "ppo":
+        # A stage shorter than one rollout of all its envs trains fewer envs (at least 2), so
+        # smoke tests stay short; the networks and statistics do not depend on the env count.
+        n_steps = int(hp.get("n_steps", 2048))
+        t["n_envs"] = min(int(t["n_envs"]), max(2, -(-t["timesteps"] // n_steps)))
+        floor = t["n_envs"] * n_steps
+    else:
+        floor = 1000
+    for key in ("checkpoint_freq", "eval_freq"):
+        t[key] = max(floor, round(int(t[key]) * factor))
+    t["eval_episodes"] = max(1, round(int(t["eval_episodes"]) * factor))
+    return t
+
+
+def check_hyperparams(algo: str, hyperparams: dict) -> None:
+    """ValueError naming the keys the algorithm's constructor does not take."""
+    cls = algorithm_class(algo)
+    accepted = set(inspect.signature(cls.__init__).parameters) - {"self", "env"}
+    unknown = sorted(set(hyperparams) - accepted)
+    if unknown:
+        raise ValueError(f"{cls.__name__} takes no hyperparameter {', '.join(unknown)}; it takes: "
+                         f"{', '.join(sorted(accepted))}")
+
+
+def config_hash(config: dict) -> str:
+    """sha256 (first 16 hex digits) of a config without the fields that say where and how long a run went."""
+    training = {k: v for k, v in config.get("training", {}).items() if k not in IGNORED_IN_HASH}
+    canonical = json.dumps({**config, "training": training}, sort_keys=True, default=str)
+    return hashlib.sha256(canonical.encode()).hexdigest()[:16]
+
+
+def _spaces(config: dict) -> tuple:
+    e = make_env_fn(config, 0, 0, None)()
+    try:
+        return e.observation_space, e.action_space
+    finally:
+        e.close()
+
+
+@dataclass
+class Plan:
+    """A recipe resolved for one run: the stages to train, their configs, where each starts."""
+
+    recipe: Recipe
+    out: Path
+    budget_scale: float
+    first: int
+    configs: list[dict]
+    starts: list[str]
+
+    def folder(self, k: int) -> Path:
+        return self.out / f"{k + 1:02d}-{self.recipe.stages[k].name}"
+
+    def describe(self) -> str:
+        lines = [f"recipe {self.recipe.name} ({self.recipe.path}), {len(self.recipe.stages)} stages, "
+                 f"budget scale {self.budget_scale:g}, out {self.out}"]
+        for k, stage in enumerate(self.recipe.stages):
+            if k < self.first:
+                lines.append(f"  {k + 1:2d}. {stage.name}: skipped (--from-stage)")
+                continue
+            c = self.configs[k]
+            how = "resume" if stage.resume else ("new run" if self.starts[k] == "scratch" else "init-from")
+            lines.append(f"  {k + 1:2d}. {stage.name}: {stage.config}, seed {stage.seed}, "
+                         f"{c['training']['timesteps']:,} steps, {how} {self.starts[k]}, config {config_hash(c)}")
+            for label, value in (("overrides", stage.overrides), ("hp", stage.hp)):
+                if value:
+                    lines.append(f"      {label}: {json.dumps(plain(value), default=str)}")
+            if stage.reset_log_std:
+                lines.append(f"      reset_log_std to {c['hyperparams']['policy_kwargs']['log_std_init']}")
+            if stage.select:
+                s = stage.select.scaled(self.budget_scale) if self.budget_scale != 1 else stage.select
+                lines.append(f"      select by {s.metric} on seeds {s.seed}-{s.seed + s.episodes - 1} "
+                             f"({s.episodes} episodes per checkpoint from {s.from_steps:,} steps)"
+                             + (f", terrain {s.terrain_options}" if s.terrain_options else ""))
+            if stage.note:
+                lines.append(f"      note: {stage.note}")
+        lines.append(f"  final: {self.out / 'final'}" + (f" (shipped as {self.recipe.shipped})"
+                                                         if self.recipe.shipped else ""))
+        return "\n".join(lines)
+
+
+def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str | None = None,
+         check_spaces: bool = True) -> Plan:
+    """Resolve every stage's config and start, and check that each stage's spaces fit its start
+    (RecipeError before anything trains)."""
+    if not budget_scale > 0:
+        raise RecipeError(f"--budget-scale must be positive, got {budget_scale}")
+    names = [s.name for s in recipe.stages]
+    first = 0
+    if from_stage is not None:
+        if from_stage not in names:
+            raise RecipeError(f"--from-stage {from_stage!r} is not a stage of {recipe.path}; stages: {', '.join(names)}")
+        first = names.index(from_stage)
+    configs, starts = [None] * len(names), [None] * len(names)
+    for k in range(first, len(names)):
+        stage = recipe.stages[k]
+        configs[k] = stage_config(stage, budget_scale)
+        if stage.start == "previous" and k == first and k > 0:
+            before = recipe.stages[k - 1]
+            if not before.shipped:
+                raise RecipeError(f"--from-stage {from_stage}: the stage before it ({before.name}) has no shipped "
+                                  "model to start from; start at an earlier stage")
+            if stage.resume:
+                raise RecipeError(f"--from-stage {from_stage}: this stage resumes {before.name}'s training, which "
+                                  "a shipped folder cannot continue; start at an earlier stage")
+            try:
+                check_run_folder(_path(before.shipped))
+            except RunFolderError as err:
+                raise RecipeError(f"--from-stage {from_stage}: {err}") from None
+            starts[k] = before.shipped
+        else:
+            starts[k] = stage.start
+        if stage.reset_log_std:
+            if configs[k]["algo"] != "ppo" or starts[k] == "scratch":
+                raise RecipeError(f"stage {stage.name!r}: reset_log_std needs a PPO stage that starts from a model")
+            if configs[k]["hyperparams"].get("policy_kwargs", {}).get("log_std_init") is None:
+                raise RecipeError(f"stage {stage.name!r}: reset_log_std needs hyperparams.policy_kwargs.log_std_init")
+    result = Plan(recipe, Path(out), float(budget_scale), first, configs, starts)
+    if check_spaces:
+        _check_spaces(result)
+    return result
+
+
+def _check_spaces(p: Plan) -> None:
+    from utils.warm_start import WarmStartError, appended_inputs
+
+    cache: dict[str, tuple] = {}
+
+    def spaces_of(config):
+        key = config_hash(config)
+        if key not in cache:
+            cache[key] = _spaces(config)
+        return cache[key]
+
+    for k in range(p.first, len(p.recipe.stages)):
+        stage, start = p.recipe.stages[k], p.starts[k]
+        if start == "scratch":
+            continue
+        if start == "previous":
+            source, label = p.configs[k - 1], f"stage {p.recipe.stages[k - 1].name!r}"
+        else:
+            source, label = load_yaml(_path(start) / "config.yaml"), start
+        if source.get("algo") != p.configs[k]["algo"]:
+            raise RecipeError(f"stage {stage.name!r} trains {p.configs[k]['algo']}, its start {label} is "
+                              f"{source.get('algo')}")
+        try:
+            (src_obs, src_act), (obs, act) = spaces_of(source), spaces_of(p.configs[k])
+        except (ValueError, TypeError) as err:
+            raise RecipeError(f"stage {stage.name!r}: invalid env settings: {err}") from None
+        if src_act.shape != act.shape:
+            raise RecipeError(f"stage {stage.name!r}: actions {act.shape} do not match its start {label}'s "
+                              f"{src_act.shape}")
+        try:
+            added = appended_inputs(src_obs, obs)
+        except WarmStartError as err:
+            raise RecipeError(f"stage {stage.name!r}: observations do not match its start {label}: {err}") from None
+        if added and stage.resume:
+            raise RecipeError(f"stage {stage.name!r} resumes {label}, whose observations {src_obs.shape} differ "
+                              f"from {obs.shape}")
+
+
+def git_commit() -> str:
+    """The project's commit (``+dirty`` with uncommitted changes), or ``unknown`` outside git."""
+    try:
+        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                               capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return sha.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+
+
+class Lineage:
+    """``<out>/lineage.json``: what every stage of a recipe run did, written after each change."""
+
+    def __init__(self, path: Path, recipe: Recipe, budget_scale: float):
+        self.path = Path(path)
+        self.data = json.loads(self.path.read_text()) if self.path.is_file() else {}
+        if self.data and self.data.get("budget_scale") != budget_scale:
+            raise RecipeError(f"{self.path} was run at --budget-scale {self.data.get('budget_scale')}, not "
+                              f"{budget_scale}: continue it with the same command or use another --out")
+        if self.data and self.data.get("recipe_name") != recipe.name:
+            raise RecipeError(f"{self.path} belongs to recipe {self.data.get('recipe_name')!r}, not {recipe.name!r}")
+        self.data.setdefault("recipe_name", recipe.name)
+        self.data.setdefault("recipe", str(recipe.path))
+        self.data["budget_scale"] = budget_scale
+        self.data.setdefault("stages", {})
+
+    def stage(self, name: str) -> dict:
+        return self.data["stages"].setdefault(name, {"status": "pending", "starts": []})
+
+    def save(self) -> None:
+        tmp = self.path.with_suffix(".partial.json")
+        tmp.write_text(json.dumps(self.data, indent=2, default=str))
+        tmp.replace(self.path)
+
+
+def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> Path:
+    """Train every stage of the plan in order (see the module docstring); returns ``<out>/final``."""
+    from utils.trainer import train
+
+    p.out.mkdir(parents=True, exist_ok=True)
+    lineage = Lineage(p.out / "lineage.json", p.recipe, p.budget_scale)
+    previous_output: Path | None = None
+    for k in range(p.first, len(p.recipe.stages)):
+        stage, config, folder = p.recipe.stages[k], p.configs[k], p.folder(k)
+        record = lineage.stage(stage.name)
+        start = p.starts[k]
+        source = previous_output if start == "previous" else (None if start == "scratch" else _path(start))
+        if record["status"] == "done" and record.get("output") and Path(record["output"]).is_dir():
+            log(f"stage {stage.name}: done earlier ({record['output']})")
+            previous_output = Path(record["output"])
+            continue
+        record.update({"folder": str(folder), "config_file": stage.config, "config_hash": config_hash(config),
+                       "seed": stage.seed, "steps_planned": int(config["training"]["timesteps"]),
+                       "start": str(source) if source else "scratch", "how": _how(stage, source)})
+        record["git_commit"] = git_commit()
+        if stage.note:
+            record["note"] = stage.note
+        lineage.save()
+        _train_stage(stage, config, folder, source, record, lineage, command_line, progress, log, train)
+        output = folder
+        if stage.select is not None:
+            selection = stage.select.scaled(p.budget_scale) if p.budget_scale != 1 else stage.select
+            log(f"stage {stage.name}: selecting among its checkpoints ({selection.episodes} episodes each)")
+            record["status"] = "selecting"
+            lineage.save()
+            table = select_checkpoint(folder, selection, folder / "selected", log=log)
+            record["selection"] = {"seeds": [selection.seed, selection.seed + selection.episodes - 1],
+                                   "episodes": selection.episodes, "metric": selection.metric,
+                                   "terrain_options": selection.terrain_options,
+                                   "scores": [{k2: r[k2] for k2 in ("steps", "successes", "episodes", "return_mean",
+                                                                     "falls")} for r in table["candidates"]],
+                                   "chosen_steps": table["chosen_steps"]}
+            output = folder / "selected"
+        record.update({"status": "done", "output": str(output)})
+        _totals(record, folder)
+        lineage.save()
+        log(f"stage {stage.name}: done, {record['steps']:,} steps in {record['wall_minutes']:.1f} min -> {output}")
+        previous_output = output
+    final = replayable_copy(previous_output, previous_output / "model.zip", previous_output / "vecnormalize.pkl",
+                            p.out / "final")
+    shutil.copy2(p.out / "lineage.json", final / "lineage.json")
+    lineage.data["final"] = str(final)
+    lineage.save()
+    shutil.copy2(p.out / "lineage.json", final / "lineage.json")
+    return final
+
+
+def _how(stage: Stage, source: Path | None) -> str:
+    if source is None:
+        return "scratch"
+    if stage.resume:
+        return "resume"
+    return "init_from" + (" with reset_log_std" if stage.reset_log_std else "")
+
+
+def _train_stage(stage, config, folder, source, record, lineage, command_line, progress, log, train) -> None:
+    """Train (or continue) one stage's run folder up to its planned steps."""
+    planned = int(config["training"]["timesteps"])
+    base = int(record.get("base_steps", 0))
+    while True:
+        done_steps = _trained(folder) - base
+        if (folder / "model.zip").is_file() and done_steps >= planned:
+            return
+        checkpoint = newest_checkpoint(folder)
+        model_steps = total_steps(folder) - base if (folder / "model.zip").is_file() else -1
+        ckpt_steps = checkpoint[2] - base if checkpoint else -1
+        run_config = deep_merge(config, {})
+        if ckpt_steps > max(model_steps, 0) or (checkpoint and model_steps < 0):
+            resuming, from_checkpoint, already = True, True, ckpt_steps
+            kind = f"resumed from checkpoint at {ckpt_steps:,} stage steps"
+        elif model_steps >= 0:
+            resuming, from_checkpoint, already = True, False, model_steps
+            kind = f"resumed from model.zip at {model_steps:,} stage steps"
+        elif stage.resume:
+            _copy_for_resume(source, folder)
+            base = total_steps(folder)
+            record["base_steps"] = base
+            resuming, from_checkpoint, already = True, False, 0
+            kind = f"resumed {source} at its {base:,} steps"
+        else:
+            if folder.exists():
+                shutil.rmtree(folder)  # the recipe's own folder with no model or checkpoint yet: start it again
+            resuming, from_checkpoint, already = False, False, 0
+            kind = "new run" + (f" from {source}" if source else "")
+            if source is not None:
+                run_config["training"]["init_from"] = {"run": str(source), "total_steps": total_steps(source) or None}
+                if stage.reset_log_std:
+                    run_config["training"]["init_from"]["log_std_init"] = float(
+                        config["hyperparams"]["policy_kwargs"]["log_std_init"])
+        remaining = planned - already
+        run_config["training"]["timesteps"] = remaining
+        record["status"] = "training"
+        _close_killed_start(record, folder)
+        record["starts"].append({"kind": kind, "at_stage_steps": already, "remaining": remaining,
+                                 "git_commit": git_commit(), "started_at": time.time()})
+        lineage.save()
+        log(f"stage {stage.name}: {kind}, {remaining:,} steps to go in {folder}")
+        result = train(run_config, folder, resuming, command_line=command_line, from_checkpoint=from_checkpoint,
+                       progress=progress)
+        record["starts"][-1].update({"status": result.status, "steps": result.steps,
+                                     "wall_minutes": round(result.minutes, 2),
+                                     "steps_per_s": round(result.steps_per_s, 1)})
+        lineage.save()
+        if result.status == "interrupted":
+            raise KeyboardInterrupt(f"stage {stage.name} interrupted; the same command continues it")
+
+
+def _close_killed_start(record: dict, folder: Path) -> None:
+    """A start that never reported (the process was killed): its wall time up to its newest
+    checkpoint, so the stage's total still counts it."""
+    if not record["starts"] or "status" in record["starts"][-1]:
+        return
+    last = record["starts"][-1]
+    checkpoint = newest_checkpoint(folder)
+    last["status"] = "killed"
+    if checkpoint is not None and "started_at" in last:
+        last["wall_minutes"] = round(max(checkpoint[0].stat().st_mtime - last["started_at"], 0.0) / 60, 2)
+        last["steps"] = max(checkpoint[2] - int(record.get("base_steps", 0)) - int(last["at_stage_steps"]), 0)
+
+
+def _trained(folder: Path) -> int:
+    return total_steps(folder) if (folder / "model.zip").is_file() else 0
+
+
+def _copy_for_resume(source: Path, folder: Path) -> None:
+    """A fresh run folder holding ``source``'s model, statistics, training log and curriculum
+    levels, so the stage continues that training (``--resume``) without touching ``source``."""
+    if folder.exists():
+        shutil.rmtree(folder)
+    folder.mkdir(parents=True)
+    for name in ("model.zip", "vecnormalize.pkl", "training_log.yaml", "curriculum.yaml", "command.txt"):
+        if (source / name).is_file():
+            shutil.copy2(source / name, folder / name)
+    if (source / "eval").is_dir():
+        shutil.copytree(source / "eval", folder / "eval")
+
+
+def _totals(record: dict, folder: Path) -> None:
+    """Steps, wall time and steps/s of the stage from its run folder's training log."""
+    base = int(record.get("base_steps", 0))
+    steps = sum(int(s.get("steps", 0)) for s in record["starts"])
+    minutes = sum(float(s.get("wall_minutes", 0.0)) for s in record["starts"])
+    record.update({"steps": steps, "total_steps": total_steps(folder), "stage_steps": total_steps(folder) - base,
+                   "wall_minutes": round(minutes, 2), "steps_per_s": round(steps / max(minutes * 60, 1e-9), 1)})

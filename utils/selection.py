@@ -1,0 +1,183 @@
+"""Checkpoint selection: score every checkpoint of a run on named seeds, keep the best.
+
+Adjacent checkpoints of one run swing by ±15 % on 20 episodes, so a choice needs many
+episodes per candidate (80 or more) on seeds that are neither trained on nor held out for
+the final figure. :func:`select_checkpoint` scores the candidates (the run's checkpoints
+from ``from_steps`` on, and its final ``model.zip``), caches each score in
+``<run>/selection.json`` (a restarted selection does not score a checkpoint twice), and
+writes the best as a replayable run folder (:func:`replayable_copy`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import yaml
+
+from utils.training import RunFolderError, check_model_files, check_run_folder, load_yaml
+
+METRICS = ("success", "return")
+RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml")
+
+
+@dataclass(frozen=True)
+class SelectionConfig:
+    """How a stage's checkpoints are scored.
+
+    seed: the first selection seed (episodes use ``seed … seed + episodes − 1``); keep it
+        away from the held-out seeds a policy's final figure is measured on.
+    episodes: episodes per candidate.
+    metric: ``success`` (success rate, mean return breaking ties) or ``return``.
+    from_steps: only checkpoints at or after this many steps of the run are candidates
+        (the final model always is).
+    terrain_options: terrain settings of the scored episodes over the run's replay settings.
+    """
+
+    seed: int
+    episodes: int = 80
+    metric: str = "success"
+    from_steps: int = 0
+    terrain_options: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.metric not in METRICS:
+            raise ValueError(f"selection metric must be one of {', '.join(METRICS)}, got {self.metric!r}")
+        if int(self.episodes) < 1:
+            raise ValueError(f"selection episodes must be at least 1, got {self.episodes}")
+        if int(self.from_steps) < 0:
+            raise ValueError(f"selection from_steps must be >= 0, got {self.from_steps}")
+        if not isinstance(self.terrain_options, dict):
+            raise ValueError(f"selection terrain_options must be a mapping, got {self.terrain_options!r}")
+
+    @classmethod
+    def from_dict(cls, section: dict) -> "SelectionConfig":
+        known = {"seed", "episodes", "metric", "from_steps", "terrain_options"}
+        unknown = set(section) - known
+        if unknown:
+            raise ValueError(f"unknown selection keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
+        if "seed" not in section:
+            raise ValueError("a selection needs its seed (the first of the selection seeds)")
+        return cls(**section)
+
+    def scaled(self, factor: float) -> "SelectionConfig":
+        """The same selection with ``episodes`` scaled (at least one) and ``from_steps`` scaled."""
+        return SelectionConfig(self.seed, max(1, round(self.episodes * factor)), self.metric,
+                               int(self.from_steps * factor), dict(self.terrain_options))
+
+
+def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
+    """(steps, model, statistics) of the run's checkpoints at or after ``from_steps`` and of its
+    final model, sorted by steps (the final model last when a checkpoint has its step count)."""
+    run = Path(run)
+    rows = []
+    for model in Path(run, "checkpoints").glob("model_*_steps.zip"):
+        try:
+            steps = int(model.stem.split("_")[1])
+        except (IndexError, ValueError):
+            continue
+        stats = model.with_name(f"model_vecnormalize_{steps}_steps.pkl")
+        if stats.is_file() and steps >= from_steps:
+            rows.append((steps, model, stats))
+    final_steps = total_steps(run)
+    if (run / "model.zip").is_file() and (run / "vecnormalize.pkl").is_file() and \
+            not any(steps == final_steps for steps, _, _ in rows):
+        rows.append((final_steps, run / "model.zip", run / "vecnormalize.pkl"))
+    return sorted(rows, key=lambda r: r[0])
+
+
+def total_steps(run: Path) -> int:
+    """The run's total env steps after its last start (``training_log.yaml``), 0 if unknown."""
+    path = Path(run) / "training_log.yaml"
+    history = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
+    return int(history[-1]["total_steps"]) if history else 0
+
+
+def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> dict:
+    """One candidate on the selection seeds: successes, success rate, mean return, falls."""
+    from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
+
+    policy = LoadedPolicy(run, files=(model, stats))
+    config = replay_config(policy.config, None, dict(selection.terrain_options))
+    seeds = [selection.seed + k for k in range(int(selection.episodes))]
+    rows = episode_outcomes(policy, config, seeds)
+    successes = sum(r["success"] for r in rows)
+    return {"successes": int(successes), "episodes": len(rows), "success_rate": successes / len(rows),
+            "return_mean": sum(r["return"] for r in rows) / len(rows), "falls": int(sum(r["fell"] for r in rows))}
+
+
+def rank_key(row: dict, metric: str) -> tuple:
+    """Sort key of a scored candidate (higher is better; later checkpoints win exact ties)."""
+    if metric == "success":
+        return row["success_rate"], row["return_mean"], row["steps"]
+    return row["return_mean"], row["steps"]
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % Wilson score interval of a success rate (what 10 episodes can and cannot separate)."""
+    if n <= 0:
+        return 0.0, 1.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None = None, log=print) -> dict:
+    """Score every candidate of ``run`` (cached in ``<run>/selection.json``), write the best as a
+    replayable folder ``dest`` (default ``<run>/selected``) and return the table."""
+    run = check_run_folder(run)
+    cache_path = run / "selection.json"
+    cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
+    key = json.dumps(asdict(selection), sort_keys=True)
+    scored = {int(k): v for k, v in cache.get(key, {}).items()}
+    rows = []
+    pool = candidates(run, int(selection.from_steps))
+    if not pool:
+        raise RunFolderError(f"{run} has no checkpoint at or after {selection.from_steps} steps and no final model")
+    for steps, model, stats in pool:
+        check_model_files(model, stats)
+        if steps not in scored:
+            scored[steps] = {**score(run, model, stats, selection), "model": str(model.relative_to(run)),
+                             "statistics": str(stats.relative_to(run))}
+            cache[key] = {str(k): v for k, v in sorted(scored.items())}
+            cache_path.write_text(json.dumps(cache, indent=2))
+        row = {"steps": steps, **scored[steps]}
+        rows.append(row)
+        log(f"  {run.name} @ {steps:>9} steps: {row['successes']}/{row['episodes']} successes, "
+            f"return {row['return_mean']:.1f}, falls {row['falls']}")
+    best = max(rows, key=lambda r: rank_key(r, selection.metric))
+    dest = Path(dest) if dest is not None else run / "selected"
+    replayable_copy(run, run / best["model"], run / best["statistics"], dest)
+    table = {"run": str(run), "selection": asdict(selection), "candidates": rows, "chosen_steps": best["steps"],
+             "chosen_model": best["model"], "folder": str(dest)}
+    (dest / "selection.json").write_text(json.dumps(table, indent=2))
+    return table
+
+
+def replayable_copy(run: Path, model: Path, stats: Path, dest: Path) -> Path:
+    """A run folder at ``dest`` with ``run``'s config and the given model and statistics as its
+    ``model.zip`` and ``vecnormalize.pkl`` (plus the training log, command lines and curriculum
+    levels): what ``load_sb3.py`` replays and what ``--init-from`` starts from. ``dest`` is
+    replaced if it already holds such a copy, refused if it holds anything else."""
+    run, dest = Path(run), Path(dest)
+    if dest.exists() and any(dest.iterdir()) and not (dest / "config.yaml").is_file():
+        raise RunFolderError(f"{dest} exists and is not a run folder: nothing is overwritten")
+    tmp = dest.with_name(dest.name + ".partial")
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir(parents=True)
+    config = load_yaml(run / "config.yaml")
+    (tmp / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    shutil.copy2(model, tmp / "model.zip")
+    shutil.copy2(stats, tmp / "vecnormalize.pkl")
+    for name in RUN_FILES_COPIED:
+        if (run / name).is_file():
+            shutil.copy2(run / name, tmp / name)
+    if dest.exists():
+        shutil.rmtree(dest)
+    tmp.rename(dest)
+    return dest
