@@ -48,6 +48,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="RandomizationConfig field, repeatable; a number fixes it (added_mass_kg_range=6 is "
                         "exactly 6 kg), a,b is a range; every field not named stays nominal (terrain friction, "
                         "no payload, motor strength 1, no pushes)")
+    p.add_argument("--episode-seconds", type=float, metavar="S",
+                   help="time limit of each episode (default: the policy's own, e.g. 10 s); a mixed course "
+                        "needs longer (configs/terrain_mixed.yaml: 23 s)")
     p.add_argument("--settle", type=float, default=1.0, help="seconds ignored before measuring speed (default 1)")
     return p
 
@@ -74,7 +77,9 @@ def resolve(args, parser):
             parser.error("--command values must be finite")
     # The config's replay section holds env settings for replay that differ from training,
     # e.g. the env's standard start-state noise where training randomised it more widely.
-    config = replay_config(policy.config, args.terrain, options, args.as_trained)
+    if args.episode_seconds is not None and not args.episode_seconds > 0:
+        parser.error("--episode-seconds must be positive")
+    config = replay_config(policy.config, args.terrain, options, args.as_trained, args.episode_seconds)
     if args.randomization:
         try:
             fixed = RandomizationConfig.nominal(**parse_key_values(args.randomization, "--randomization"))

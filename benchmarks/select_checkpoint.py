@@ -46,7 +46,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, help="folder of the best candidate (default RUN/selected)")
     args = p.parse_args(argv)
     try:
-        run = check_run_folder(args.run)
+        run = args.run
+        if not (run / "config.yaml").is_file():
+            check_run_folder(run)  # names what is missing
         selection = SelectionConfig(args.seeds, args.episodes, args.metric, args.from_steps,
                                     parse_key_values(args.terrain_option, "--terrain-option"))
     except (RunFolderError, ValueError) as err:

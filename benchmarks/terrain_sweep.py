@@ -28,26 +28,36 @@ import numpy as np
 
 from cpg.heading import HeadingCorrection
 from cpg.presets import PRESET_NAMES, get_preset
-from env.terrain import TERRAIN_NAMES, TerrainConfig
+from env.terrain import TERRAIN_NAMES, TerrainConfig, difficulty_options
 from utils import plots
 from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils.training import RunFolderError, parse_key_values
+from utils.training import RunFolderError, check_run_folder, parse_key_values
 
 COLUMNS = ("policy", "terrain", "parameter", "value", "episodes", "successes", "falls", "success_rate",
            "distance_mean_m", "speed_mean_m_s")
 
 
-def policy_rows(run: str, terrain: str, parameter: str, values, options: dict, seeds, command: float) -> list[dict]:
+def policy_rows(run: str, terrain: str, parameter: str, values, options: dict, seeds, command: float,
+                episode_seconds: float | None = None) -> list[dict]:
     policy = LoadedPolicy(Path(run))
     commands = [command] if policy.config["env"].get("task") == "velocity" else None
     rows = []
     for value in values:
-        config = replay_config(policy.config, terrain, {**options, parameter: value})
+        config = replay_config(policy.config, terrain, sweep_options(options, parameter, value),
+                               episode_seconds=episode_seconds)
         episodes, _ = evaluate_episodes(policy, config, seeds, commands)
         rows.append(_row(run, terrain, parameter, value, [(e["success"], e["fell"], e["distance_m"],
                                                            e["forward_speed_m_s"]) for e in episodes]))
     return rows
+
+
+def sweep_options(options: dict, parameter: str, value: float) -> dict:
+    """The terrain options of one sweep point: ``difficulty`` sets the fields of
+    :data:`env.terrain.DIFFICULTY_RANGES` together, any other parameter is one terrain field."""
+    if parameter == "difficulty":
+        return {**options, **difficulty_options(value)}
+    return {**options, parameter: value}
 
 
 def _preset_episode(job):
@@ -59,10 +69,11 @@ def _preset_episode(job):
     return m["reached_finish"], m["fell"], m["distance_m"], m["forward_speed_m_s"]
 
 
-def preset_rows(name: str, terrain: str, parameter: str, values, options: dict, seeds, pool) -> list[dict]:
+def preset_rows(name: str, terrain: str, parameter: str, values, options: dict, seeds, pool,
+                duration: float = 10.0) -> list[dict]:
     rows = []
     for value in values:
-        jobs = [(name, terrain, {**options, parameter: value}, seed, 10.0) for seed in seeds]
+        jobs = [(name, terrain, sweep_options(options, parameter, value), seed, duration) for seed in seeds]
         rows.append(_row(f"preset:{name}", terrain, parameter, value, pool.map(_preset_episode, jobs)))
     return rows
 
@@ -86,7 +97,9 @@ def markdown(rows: list[dict]) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--terrain", required=True, choices=[t for t in TERRAIN_NAMES if t != "flat"])
-    parser.add_argument("--parameter", required=True, help="terrain field to sweep, e.g. gap_width")
+    parser.add_argument("--parameter", required=True,
+                        help="terrain field to sweep, e.g. gap_width, or difficulty (gap width, step height and "
+                             "ramp angle together, 0-1)")
     parser.add_argument("--values", type=float, nargs="+", required=True)
     parser.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                         help="other terrain fields, fixed over the sweep (repeatable)")
@@ -95,6 +108,9 @@ def main(argv=None) -> int:
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=50_000, help="first evaluation seed")
     parser.add_argument("--command", type=float, default=1.0, help="m/s, for velocity-task policies")
+    parser.add_argument("--episode-seconds", type=float, default=None,
+                        help="time limit per episode (default: each policy's own; presets 10 s); a mixed course "
+                             "needs longer, e.g. 23")
     parser.add_argument("--workers", type=int, default=2, help="processes for the preset rollouts")
     parser.add_argument("--out", type=Path, default=None, help="default results/terrain_sweep/<terrain>")
     args = parser.parse_args(argv)
@@ -103,7 +119,13 @@ def main(argv=None) -> int:
     try:
         options = parse_key_values(args.terrain_option, "--terrain-option")
         for value in args.values:
-            TerrainConfig(name=args.terrain, **{**options, args.parameter: value})
+            TerrainConfig(name=args.terrain, **sweep_options(options, args.parameter, value))
+        if args.episode_seconds is not None and not args.episode_seconds > 0:
+            raise ValueError("--episode-seconds must be positive")
+        for run in args.policy:
+            check_run_folder(Path(run))
+    except RunFolderError as err:
+        parser.error(str(err))
     except (ValueError, TypeError) as err:
         parser.error(f"invalid terrain: {err}")
     out = args.out or Path("results") / "terrain_sweep" / args.terrain
@@ -112,13 +134,15 @@ def main(argv=None) -> int:
     rows = []
     try:
         for run in args.policy:
-            rows += policy_rows(run, args.terrain, args.parameter, args.values, options, seeds, args.command)
+            rows += policy_rows(run, args.terrain, args.parameter, args.values, options, seeds, args.command,
+                                args.episode_seconds)
     except RunFolderError as err:
         parser.error(str(err))
     if args.preset:
         with mp.Pool(args.workers) as pool:
             for name in args.preset:
-                rows += preset_rows(name, args.terrain, args.parameter, args.values, options, seeds, pool)
+                rows += preset_rows(name, args.terrain, args.parameter, args.values, options, seeds, pool,
+                                    args.episode_seconds or 10.0)
     with open(out / "sweep.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
         writer.writeheader()

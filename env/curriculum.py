@@ -13,6 +13,12 @@ Levels map one terrain parameter to values of rising difficulty (for example gap
 - a robot promoted past the top level restarts at a random level, so the top stays in
   the mix without forgetting the rest.
 
+With ``parameter: difficulty`` one level sets several fields together (legged_gym's
+``difficulty = level / num_levels``): each field of ``ranges`` (default
+:data:`env.terrain.DIFFICULTY_RANGES`: gap width, step height, ramp angle) goes from its easy
+to its hard end as the difficulty goes from 0 to 1, so every section of a mixed course gets
+harder at once.
+
 Start levels are drawn uniformly from ``0 … start_level_max`` (default: the lower half).
 :class:`CurriculumWrapper` applies the rule around one env; the run folder keeps the
 levels (``curriculum.yaml``) so ``run_sb3.py --resume`` continues from them.
@@ -26,7 +32,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from env.terrain import TerrainConfig
+from env.terrain import DIFFICULTY_RANGES, NON_NUMERIC_FIELDS, TerrainConfig, difficulty_options
 
 
 @dataclass(frozen=True)
@@ -34,9 +40,12 @@ class CurriculumConfig:
     """The ``curriculum:`` section of a training config.
 
     parameter: the terrain field the levels set (e.g. ``gap_width``, ``stair_height``,
-        ``slope_deg``); every other terrain option stays as configured.
+        ``slope_deg``), or ``difficulty`` (every field of ``ranges`` at once); every other
+        terrain option stays as configured.
     values: the parameter per level, easiest first; or give ``low``, ``high`` and
-        ``num_levels`` for evenly spaced values.
+        ``num_levels`` for evenly spaced values (difficulty: 0 … 1 in ``num_levels`` by default).
+    ranges: with ``difficulty``, the easy and hard end of each field it sets
+        (``{gap_width: [0.05, 0.30], ...}``; default :data:`env.terrain.DIFFICULTY_RANGES`).
     start_level_max: start levels are uniform in 0 … this (default ``num_levels // 2 - 1``).
     promote_fraction: fraction of the course that counts as solving a level.
     demote_fraction: fraction of the commanded distance below which the level drops.
@@ -53,11 +62,24 @@ class CurriculumConfig:
     promote_fraction: float = 0.5
     demote_fraction: float = 0.5
     demote_speed_m_s: float = 0.5
+    ranges: dict | None = None
 
     def __post_init__(self) -> None:
-        names = {f.name for f in dataclasses.fields(TerrainConfig)} - {"name", "course_width_m", "max_course_length_m"}
-        if self.parameter not in names:
-            raise ValueError(f"unknown curriculum parameter {self.parameter!r}; terrain fields: {', '.join(sorted(names))}")
+        names = {f.name for f in dataclasses.fields(TerrainConfig)} - {*NON_NUMERIC_FIELDS, "course_width_m",
+                                                                        "max_course_length_m"}
+        if self.parameter != "difficulty" and self.parameter not in names:
+            raise ValueError(f"unknown curriculum parameter {self.parameter!r}; terrain fields: {', '.join(sorted(names))}"
+                             ", or difficulty")
+        if self.ranges is not None and self.parameter != "difficulty":
+            raise ValueError("curriculum ranges go with parameter: difficulty")
+        if self.parameter == "difficulty":
+            ranges = {k: tuple(float(x) for x in v) for k, v in (self.ranges or DIFFICULTY_RANGES).items()}
+            if any(len(v) != 2 for v in ranges.values()):
+                raise ValueError(f"curriculum ranges must map fields to [easy, hard], got {self.ranges}")
+            object.__setattr__(self, "ranges", ranges)
+            if not self.values and self.low is None and self.high is None:
+                object.__setattr__(self, "low", 0.0)
+                object.__setattr__(self, "high", 1.0)
         if not self.values:
             if self.low is None or self.high is None or int(self.num_levels) < 2:
                 raise ValueError("a curriculum needs values, or low, high and num_levels >= 2")
@@ -71,6 +93,9 @@ class CurriculumConfig:
         if not 0 <= top < len(values):
             raise ValueError(f"start_level_max must lie in [0, {len(values) - 1}], got {self.start_level_max}")
         object.__setattr__(self, "start_level_max", top)
+        if self.parameter == "difficulty":
+            for v in values:
+                difficulty_options(v, self.ranges)  # ValueError outside [0, 1] or on an unknown field
         if not (0 < self.promote_fraction <= 1 and 0 <= self.demote_fraction <= 1 and self.demote_speed_m_s >= 0):
             raise ValueError("promote_fraction must lie in (0, 1], demote_fraction in [0, 1], demote_speed_m_s >= 0")
 
@@ -85,6 +110,8 @@ class CurriculumConfig:
 
     def terrain_at(self, terrain: TerrainConfig, level: int) -> TerrainConfig:
         """``terrain`` with the parameter set to the level's value (validated)."""
+        if self.parameter == "difficulty":
+            return dataclasses.replace(terrain, **difficulty_options(self.values[level], self.ranges))
         return dataclasses.replace(terrain, **{self.parameter: self.values[level]})
 
     def validate(self, terrain: TerrainConfig) -> None:

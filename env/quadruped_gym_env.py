@@ -245,7 +245,7 @@ class QuadrupedGymEnv(gym.Env):
         if seed is not None or self._terrain is None:
             self._layout_seed = int(rng.integers(2**31))
         instance = self.config.terrain.sample(rng)
-        redraw_layout = self.config.terrain.name == "random" and seed is not None
+        redraw_layout = "random" in (instance.name, *instance.sections) and seed is not None
         if self._terrain is None or self._terrain.instance != instance or redraw_layout or self._exact_reset:
             self._rebuild_world(instance)
         self._apply_randomization(rng)

@@ -1,4 +1,4 @@
-"""Terrains built into a PyBullet client from a seeded config: flat, gaps, stairs, slopes, random.
+"""Terrains built into a PyBullet client from a seeded config: flat, gaps, stairs, slopes, random, mixed.
 
 The robot starts at x = 0 on flat ground (the start platform, top at z = 0); the
 course begins ``start_length_m`` ahead along +x and ends with a finish platform.
@@ -10,7 +10,19 @@ between gaps), ``num_gaps``, ``stair_height`` (m), ``stair_depth`` (m),
 ``num_stairs`` (per flight: up, a landing, then down), ``slope_deg`` (degrees),
 ``ramp_length_m`` (m, along the slope's horizontal run), ``box_height_max_m`` and
 ``box_size_m`` (random rough boxes), ``start_length_m``, ``finish_length_m``,
-``course_width_m``, ``friction``.
+``course_width_m``, ``friction``, ``join_length_m`` (m of flat ground between two sections of
+a mixed course).
+
+``mixed`` is one course of obstacle sections, each built as its single terrain would be and
+joined by ``join_length_m`` of flat ground: ``sections`` lists them (``gaps``, ``stairs``,
+``slopes``, ``random``; default one each of the first three), ``section_order`` is
+``random`` (a seeded shuffle per episode) or ``fixed`` (as listed). Every section of one kind
+shares the episode's sampled fields (one gap width, one step height, ...). Every section
+starts and ends at z = 0, so the course is level between sections.
+
+The difficulty of a course (:func:`difficulty_options`) sets the gap width, step height and
+ramp angle together from one number in [0, 1], between easy and hard ends
+(:data:`DIFFICULTY_RANGES`), as legged_gym's terrain levels do.
 """
 
 from __future__ import annotations
@@ -23,7 +35,13 @@ import pybullet as pb
 
 from env.footholds import keep_out_intervals
 
-TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random")
+TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random", "mixed")
+SECTION_NAMES = ("gaps", "stairs", "slopes", "random")
+"""The terrains a ``mixed`` course can hold as sections."""
+SECTION_ORDERS = ("random", "fixed")
+DIFFICULTY_RANGES = {"gap_width": (0.05, 0.30), "stair_height": (0.02, 0.15), "slope_deg": (5.0, 30.0)}
+"""Easy (difficulty 0) and hard (difficulty 1) ends of the fields a difficulty sets: 5-30 cm gaps,
+2-15 cm steps, 5-30 degree ramps. Difficulty 0.6 is 20 cm, 9.8 cm and 20 degrees."""
 TERRAIN_COLLISION_GROUP = 1
 """Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
 PIT_DEPTH_M = 1.0
@@ -59,13 +77,28 @@ class TerrainConfig:
     finish_length_m: Number = 3.0
     course_width_m: float = 3.0
     friction: Number = 1.0
+    join_length_m: Number = 1.0
+    sections: tuple = ("gaps", "stairs", "slopes")
+    section_order: str = "random"
     max_course_length_m: float = 40.0
 
     def __post_init__(self) -> None:
         if self.name not in TERRAIN_NAMES:
             raise ValueError(f"unknown terrain {self.name!r}; known terrains: {', '.join(TERRAIN_NAMES)}")
+        sections = self.sections
+        if isinstance(sections, str):
+            sections = tuple(s.strip() for s in sections.split(","))
+        try:
+            sections = tuple(str(s) for s in sections)
+        except TypeError:
+            raise ValueError(f"sections must be a list of terrain names, got {self.sections!r}") from None
+        if not sections or any(s not in SECTION_NAMES for s in sections):
+            raise ValueError(f"sections must be a non-empty list of {', '.join(SECTION_NAMES)}, got {self.sections!r}")
+        object.__setattr__(self, "sections", sections)
+        if self.section_order not in SECTION_ORDERS:
+            raise ValueError(f"section_order must be one of {', '.join(SECTION_ORDERS)}, got {self.section_order!r}")
         for f in dataclasses.fields(self):
-            if f.name == "name":
+            if f.name in NON_NUMERIC_FIELDS:
                 continue
             lo, hi = _bounds(getattr(self, f.name), f.name)
             _check_value(f.name, lo)
@@ -83,14 +116,41 @@ class TerrainConfig:
         """Draw every range once; ``extreme`` takes the upper bounds (for validation)."""
         values = {}
         for f in dataclasses.fields(self):
-            if f.name in ("name", "course_width_m", "max_course_length_m"):
+            if f.name in NON_NUMERIC_FIELDS or f.name in ("course_width_m", "max_course_length_m"):
                 continue
             lo, hi = _bounds(getattr(self, f.name), f.name)
             value = hi if extreme else (lo if lo == hi else rng.uniform(lo, hi))
             if f.name in ("num_gaps", "num_stairs"):
                 value = int(round(value))
             values[f.name] = float(value) if not isinstance(value, int) else value
-        return TerrainInstance(name=self.name, course_width_m=self.course_width_m, **values)
+        sections = ()
+        if self.name == "mixed":
+            order = np.arange(len(self.sections))
+            if self.section_order == "random" and not extreme:
+                order = rng.permutation(len(self.sections))
+            sections = tuple(self.sections[i] for i in order)
+        return TerrainInstance(name=self.name, course_width_m=self.course_width_m, sections=sections, **values)
+
+
+NON_NUMERIC_FIELDS = ("name", "sections", "section_order")
+"""TerrainConfig fields that are not numbers or ranges."""
+
+
+def difficulty_options(difficulty: float, ranges: dict | None = None) -> dict:
+    """The terrain fields a difficulty in [0, 1] sets: each field at ``easy + d (hard − easy)``
+    (``ranges``: field -> (easy, hard); default :data:`DIFFICULTY_RANGES`)."""
+    d = float(difficulty)
+    if not (np.isfinite(d) and 0.0 <= d <= 1.0):
+        raise ValueError(f"difficulty must lie in [0, 1], got {difficulty}")
+    ranges = DIFFICULTY_RANGES if ranges is None else ranges
+    names = {f.name for f in dataclasses.fields(TerrainConfig)} - set(NON_NUMERIC_FIELDS)
+    out = {}
+    for name, ends in ranges.items():
+        if name not in names:
+            raise ValueError(f"difficulty range for unknown terrain field {name!r}")
+        easy, hard = (float(v) for v in ends)
+        out[name] = easy + d * (hard - easy)
+    return out
 
 
 def _bounds(value, name: str) -> tuple[float, float]:
@@ -122,6 +182,7 @@ _LIMITS = {
     "start_length_m": (0.8, 10.0),
     "finish_length_m": (0.5, 20.0),
     "friction": (0.05, 3.0),
+    "join_length_m": (0.0, 10.0),
 }
 
 
@@ -152,9 +213,45 @@ class TerrainInstance:
     finish_length_m: float
     course_width_m: float
     friction: float
+    join_length_m: float = 1.0
+    sections: tuple = ()
+
+    def section_length_m(self, name: str) -> float:
+        """Length along x of one obstacle section of terrain ``name`` with this instance's fields."""
+        return dataclasses.replace(self, name=name, sections=()).obstacle_length_m()
+
+    def section_spans(self) -> list[tuple[str, float, float]]:
+        """(terrain, x where it begins, x where it ends) of every obstacle section, in course order
+        (one span on a single terrain, none on flat ground)."""
+        if self.name == "flat":
+            return []
+        if self.name != "mixed":
+            return [(self.name, self.start_length_m, self.start_length_m + self.obstacle_length_m())]
+        spans, x = [], self.start_length_m
+        for k, name in enumerate(self.sections):
+            length = self.section_length_m(name)
+            spans.append((name, x, x + length))
+            x += length + (self.join_length_m if k < len(self.sections) - 1 else 0.0)
+        return spans
+
+    def section_at(self, x: float) -> str | None:
+        """The terrain of the section at ``x``, or of the next one ahead on the start platform and the
+        joins (what a foot placed there prepares for); the last section beyond the course; None on flat."""
+        spans = self.section_spans()
+        for name, _, end in spans:
+            if x < end:
+                return name
+        return spans[-1][0] if spans else None
+
+    def _local(self, name: str, x0: float) -> "TerrainInstance":
+        """This instance as the single terrain ``name`` whose obstacles begin at ``x0``."""
+        return dataclasses.replace(self, name=name, sections=(), start_length_m=x0)
 
     def obstacle_length_m(self) -> float:
         """Length along x of the obstacle section between start and finish platforms."""
+        if self.name == "mixed":
+            spans = self.section_spans()
+            return spans[-1][2] - self.start_length_m if spans else 0.0
         if self.name == "gaps":
             return self.num_gaps * self.gap_width + max(self.num_gaps - 1, 0) * self.gap_spacing
         if self.name == "stairs":
@@ -183,6 +280,9 @@ class TerrainInstance:
         of every step (up and down); none on flat ground, ramps or rough boxes. A foot planted
         at an edge is half on nothing (the ``foot_edge`` reward term penalises it)."""
         x0 = self.start_length_m
+        if self.name == "mixed":
+            parts = [self._local(n, a).edges_x() for n, a, _ in self.section_spans()]
+            return np.sort(np.concatenate(parts)) if parts else np.zeros(0)
         if self.name == "gaps":
             return np.sort(self.gaps_x().ravel())
         if self.name == "stairs" and self.num_stairs:
@@ -194,6 +294,9 @@ class TerrainInstance:
 
     def gaps_x(self) -> np.ndarray:
         """(N, 2) x (m) of where every gap begins and ends; (0, 2) on terrain without gaps."""
+        if self.name == "mixed":
+            parts = [self._local(n, a).gaps_x() for n, a, _ in self.section_spans() if n == "gaps"]
+            return np.concatenate(parts) if parts else np.zeros((0, 2))
         if self.name != "gaps" or not self.num_gaps:
             return np.zeros((0, 2))
         starts = self.start_length_m + np.arange(self.num_gaps) * (self.gap_width + self.gap_spacing)
@@ -202,7 +305,9 @@ class TerrainInstance:
     def keep_out_x(self, margin_m: float) -> np.ndarray:
         """Merged (K, 2) x intervals (m) a foot should not touch down in: every gap widened by
         ``margin_m`` at both rims and every step nosing ± ``margin_m`` (foothold adaptation)."""
-        steps = self.edges_x() if self.name == "stairs" else np.zeros(0)
+        spans = [(n, a) for n, a, _ in self.section_spans() if n == "stairs"]
+        parts = [self._local(n, a).edges_x() for n, a in spans]
+        steps = np.concatenate(parts) if parts else np.zeros(0)
         return keep_out_intervals(steps, self.gaps_x(), margin_m)
 
     def mean_slope_rad(self, x: float) -> float:
@@ -213,6 +318,11 @@ class TerrainInstance:
         ramp or a staircase is not taken for a fallen one.
         """
         x0 = self.start_length_m
+        if self.name == "mixed":
+            for name, start, end in self.section_spans():
+                if start <= x < end:
+                    return self._local(name, start).mean_slope_rad(x)
+            return 0.0
         if self.name == "slopes":
             up_end = x0 + self.ramp_length_m
             down_start = up_end + 1.0
@@ -246,14 +356,15 @@ def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generat
     builder = _Builder(client, instance, built)
     if instance.name == "flat":
         builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0, width=FLAT_WIDTH_M)
-    elif instance.name == "gaps":
-        _gaps(builder, instance)
-    elif instance.name == "stairs":
-        _stairs(builder, instance)
-    elif instance.name == "slopes":
-        _slopes(builder, instance)
-    else:
-        _random(builder, instance, rng)
+        return built
+    spans = instance.section_spans()
+    builder.box(-BEHIND_START_M, instance.start_length_m, 0.0)
+    for k, (name, x0, x1) in enumerate(spans):
+        if k and x0 - spans[k - 1][2] > 1e-6:
+            builder.box(spans[k - 1][2], x0, 0.0)  # the flat join
+        _SECTIONS[name](builder, instance, x0, rng)
+    end = spans[-1][2]
+    builder.box(end, end + instance.finish_length_m + RUN_OUT_M, 0.0)
     return built
 
 
@@ -293,21 +404,16 @@ def _colour(i: int) -> list[float]:
     return [shade, shade, shade + 0.05, 1.0]
 
 
-def _gaps(b: _Builder, t: TerrainInstance) -> None:
-    x = t.start_length_m
-    b.box(-BEHIND_START_M, x, 0.0)
-    for k in range(t.num_gaps):
-        x += t.gap_width
-        length = t.gap_spacing if k < t.num_gaps - 1 else t.finish_length_m + RUN_OUT_M
-        b.box(x, x + length, 0.0)
-        x += length
-    if t.num_gaps == 0:
-        b.box(x, x + t.finish_length_m + RUN_OUT_M, 0.0)
+def _gaps(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+    """The platforms between the gaps (the gaps are the space between boxes)."""
+    x += t.gap_width
+    for _ in range(max(t.num_gaps - 1, 0)):
+        b.box(x, x + t.gap_spacing, 0.0)
+        x += t.gap_spacing + t.gap_width
 
 
-def _stairs(b: _Builder, t: TerrainInstance) -> None:
-    x = t.start_length_m
-    b.box(-BEHIND_START_M, x, 0.0)
+def _stairs(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+    """``num_stairs`` steps up, a two-tread landing, the same steps down."""
     for k in range(t.num_stairs):
         b.box(x, x + t.stair_depth, (k + 1) * t.stair_height)
         x += t.stair_depth
@@ -317,13 +423,10 @@ def _stairs(b: _Builder, t: TerrainInstance) -> None:
     for k in range(t.num_stairs):
         b.box(x, x + t.stair_depth, (t.num_stairs - 1 - k) * t.stair_height)
         x += t.stair_depth
-    b.box(x, x + t.finish_length_m + RUN_OUT_M, 0.0)
 
 
-def _slopes(b: _Builder, t: TerrainInstance) -> None:
+def _slopes(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
     """Up ramp, 1 m flat top, down ramp. Ramps are thick boxes rotated about y."""
-    x = t.start_length_m
-    b.box(-BEHIND_START_M, x, 0.0)
     angle = np.radians(t.slope_deg)
     rise = t.ramp_length_m * np.tan(angle)
     thickness = 0.2
@@ -342,14 +445,11 @@ def _slopes(b: _Builder, t: TerrainInstance) -> None:
         b.register(body)
     top_x0 = x + t.ramp_length_m
     b.box(top_x0, top_x0 + 1.0, rise)
-    end = top_x0 + 1.0 + t.ramp_length_m
-    b.box(end, end + t.finish_length_m + RUN_OUT_M, 0.0)
 
 
-def _random(b: _Builder, t: TerrainInstance, rng: np.random.Generator) -> None:
-    x = t.start_length_m
-    b.box(-BEHIND_START_M, x, 0.0)
-    end = x + t.obstacle_length_m()
+def _random(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+    """Flat ground of the section's length with rough boxes of random heights on it."""
+    end = x + t.section_length_m("random")
     b.box(x, end, 0.0)
     n_x = int(np.ceil((end - x) / t.box_size_m))
     n_y = int(np.ceil(t.course_width_m / t.box_size_m))
@@ -361,4 +461,6 @@ def _random(b: _Builder, t: TerrainInstance, rng: np.random.Generator) -> None:
             y = -t.course_width_m / 2 + (j + 0.5) * t.box_size_m
             b.box(x + i * t.box_size_m, x + (i + 1) * t.box_size_m, height, y_center=y, y_width=t.box_size_m,
                   bottom_z=-0.05)
-    b.box(end, end + t.finish_length_m + RUN_OUT_M, 0.0)
+
+
+_SECTIONS = {"gaps": _gaps, "stairs": _stairs, "slopes": _slopes, "random": _random}

@@ -168,3 +168,23 @@ def test_training_with_a_curriculum_logs_and_resumes_levels(tmp_path):
         rows = (out / "monitor" / f"start1-env{rank}.monitor.csv").read_text().splitlines()
         header = rows[1].split(",")
         assert int(float(rows[2].split(",")[header.index("terrain_level")])) == level
+
+
+def test_difficulty_curriculum_sets_every_section_field_from_one_level():
+    from env.curriculum import CurriculumConfig
+    from env.terrain import TerrainConfig
+
+    c = CurriculumConfig.from_dict({"parameter": "difficulty", "num_levels": 6,
+                                    "ranges": {"gap_width": [0.05, 0.30], "stair_height": [0.02, 0.12]}})
+    assert c.values == pytest.approx((0.0, 0.2, 0.4, 0.6, 0.8, 1.0))
+    base = TerrainConfig(name="mixed", slope_deg=12.0)
+    t = c.terrain_at(base, 3)
+    assert t.gap_width == pytest.approx(0.20) and t.stair_height == pytest.approx(0.08)
+    assert t.slope_deg == 12.0 and t.sections == base.sections   # fields not in ranges stay as configured
+    default = CurriculumConfig.from_dict({"parameter": "difficulty", "num_levels": 2})
+    hard = default.terrain_at(base, 1)
+    assert (hard.gap_width, hard.stair_height, hard.slope_deg) == pytest.approx((0.30, 0.15, 30.0))
+    with pytest.raises(ValueError, match="difficulty"):
+        CurriculumConfig.from_dict({"parameter": "difficulty", "values": [0.0, 1.5]})
+    with pytest.raises(ValueError, match="ranges go with"):
+        CurriculumConfig.from_dict({"parameter": "gap_width", "low": 0.1, "high": 0.2, "ranges": {}})

@@ -122,3 +122,106 @@ def test_flat_ground_has_no_sides_to_walk_off(client):
     build_terrain(client, TerrainConfig(name="gaps").sample(np.random.default_rng(0)), np.random.default_rng(0))
     hit = pb.rayTest([1.0, 2.5, 1.0], [1.0, 2.5, -3.0], physicsClientId=client)[0]
     assert hit[0] >= 0 and hit[3][2] < -0.5  # beyond the course's side: the pit floor
+
+
+def _profile_expected(inst, xs):
+    """The course height the instance's own description implies at each x (NaN in a gap)."""
+    z = np.zeros_like(xs)
+    for name, x0, x1 in inst.section_spans():
+        inside = (xs >= x0) & (xs < x1)
+        u = xs[inside] - x0
+        if name == "gaps":
+            period = inst.gap_width + inst.gap_spacing
+            z[inside] = np.where((u % period) < inst.gap_width, np.nan, 0.0)
+        elif name == "stairs":
+            n, d, h = inst.num_stairs, inst.stair_depth, inst.stair_height
+            k = np.floor(u / d)
+            z[inside] = np.where(k < n, (k + 1) * h, np.where(k < n + 2, n * h, (2 * n + 1 - k) * h))
+        elif name == "slopes":
+            r, t = inst.ramp_length_m, np.tan(np.radians(inst.slope_deg))
+            z[inside] = np.where(u < r, u * t, np.where(u < r + 1.0, r * t, (2 * r + 1.0 - u) * t))
+    return z
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_mixed_course_sections_match_their_single_terrains(client, seed):
+    """Every section of a mixed course has the height profile its fields describe (gaps, step
+    risers, ramp angles), at the x its span says, with flat joins between sections."""
+    inst = build(client, seed, name="mixed", gap_width=(0.1, 0.25), gap_spacing=(0.4, 0.7), num_gaps=3,
+                 stair_height=(0.05, 0.12), stair_depth=(0.25, 0.35), num_stairs=3, slope_deg=(10, 25),
+                 ramp_length_m=1.5, join_length_m=0.8)
+    assert sorted(inst.sections) == ["gaps", "slopes", "stairs"]
+    spans = inst.section_spans()
+    assert spans[0][1] == pytest.approx(inst.start_length_m)
+    for (_, _, end), (_, start, _) in zip(spans, spans[1:]):
+        assert start - end == pytest.approx(0.8)
+    assert inst.finish_x == pytest.approx(spans[-1][2])
+    xs = np.arange(0.0, inst.finish_x + 1.0, 0.002)
+    expected = _profile_expected(inst, xs)
+    z = heights_along_x(client, xs)
+    edges_x = np.concatenate([[a, b] for n, a, b in spans])
+    away = np.min(np.abs(xs[:, None] - np.concatenate([edges_x, inst.edges_x()])[None, :]), axis=1) > 0.01
+    gap = np.isnan(expected)
+    assert np.all(z[gap & away] < -0.5)
+    np.testing.assert_allclose(z[~gap & away], expected[~gap & away], atol=0.005)
+    # The fall test's ground slope is the ramp's on the ramps, the flight's on the stairs, 0 between.
+    name_at = [inst.section_at(x) for x in xs]
+    for name, x0, x1 in spans:
+        mid = (x0 + x1) / 2
+        assert inst.section_at(mid) == name and name_at[np.searchsorted(xs, mid)] == name
+    slopes = next(s for s in spans if s[0] == "slopes")
+    assert inst.mean_slope_rad(slopes[1] + 0.5) == pytest.approx(np.radians(inst.slope_deg))
+    assert inst.mean_slope_rad(spans[0][1] - 0.3) == 0.0
+
+
+def test_mixed_course_edges_and_gaps_are_those_of_its_sections(client):
+    inst = build(client, 3, name="mixed", sections=["stairs", "gaps"], section_order="fixed", gap_width=0.2,
+                 num_gaps=2, stair_height=0.1, num_stairs=2, stair_depth=0.3)
+    (_, s0, s1), (_, g0, g1) = inst.section_spans()
+    assert inst.sections == ("stairs", "gaps") and s0 == pytest.approx(inst.start_length_m)
+    np.testing.assert_allclose(inst.gaps_x(), [[g0, g0 + 0.2], [g0 + 0.8, g0 + 1.0]])
+    stair_edges = s0 + np.array([0.0, 0.3, 1.2, 1.5])
+    np.testing.assert_allclose(inst.edges_x(), np.sort(np.concatenate([stair_edges, inst.gaps_x().ravel()])))
+    # Measured: the risers and rims are where edges_x says.
+    xs = np.arange(s0 - 0.2, g1 + 0.2, 0.001)
+    z = heights_along_x(client, xs)
+    jumps = xs[1:][np.abs(np.diff(np.nan_to_num(z, nan=-1.0))) > 0.02]
+    np.testing.assert_allclose(jumps, inst.edges_x(), atol=0.002)
+    assert inst.section_at(0.0) == "stairs" and inst.section_at(g0 - 0.1) == "gaps"
+    assert inst.section_at(inst.finish_x + 5) == "gaps"
+    keep_out = inst.keep_out_x(0.05)
+    assert any(a <= s0 <= b for a, b in keep_out) and any(a <= g0 + 0.1 <= b for a, b in keep_out)
+
+
+def test_mixed_section_order_is_seeded():
+    config = TerrainConfig(name="mixed", sections=["gaps", "stairs", "slopes", "random"])
+    orders = {config.sample(np.random.default_rng(s)).sections for s in range(30)}
+    assert len(orders) > 5
+    assert config.sample(np.random.default_rng(7)).sections == config.sample(np.random.default_rng(7)).sections
+    fixed = TerrainConfig(name="mixed", sections="slopes,gaps", section_order="fixed")
+    assert fixed.sample(np.random.default_rng(0)).sections == ("slopes", "gaps")
+
+
+@pytest.mark.parametrize("options, message", [
+    ({"name": "mixed", "sections": []}, "non-empty"),
+    ({"name": "mixed", "sections": ["gaps", "lava"]}, "sections must be"),
+    ({"name": "mixed", "section_order": "sorted"}, "section_order"),
+    ({"name": "mixed", "join_length_m": -1}, "join_length_m"),
+    ({"name": "mixed", "sections": ["slopes"] * 6, "ramp_length_m": 3.0}, "long"),
+])
+def test_impossible_mixed_courses(options, message):
+    with pytest.raises(ValueError, match=message):
+        TerrainConfig(**options)
+
+
+def test_difficulty_sets_every_section_field_together():
+    from env.terrain import DIFFICULTY_RANGES, difficulty_options
+
+    assert difficulty_options(0.0) == {k: v[0] for k, v in DIFFICULTY_RANGES.items()}
+    mid = difficulty_options(0.6)
+    assert mid["gap_width"] == pytest.approx(0.20) and mid["slope_deg"] == pytest.approx(20.0)
+    assert difficulty_options(1.0, {"gap_width": (0.1, 0.4)}) == {"gap_width": pytest.approx(0.4)}
+    with pytest.raises(ValueError, match="difficulty"):
+        difficulty_options(1.5)
+    with pytest.raises(ValueError, match="unknown terrain field"):
+        difficulty_options(0.5, {"lava_depth": (0, 1)})

@@ -27,8 +27,9 @@ from utils.training import (
 
 
 def replay_config(config: dict, terrain: str | None = None, terrain_options: dict | None = None,
-                  as_trained: bool = False) -> dict:
-    """The env settings replay uses (see the module docstring); ``terrain`` resets the options."""
+                  as_trained: bool = False, episode_seconds: float | None = None) -> dict:
+    """The env settings replay uses (see the module docstring); ``terrain`` resets the options;
+    ``episode_seconds`` replaces the time limit (e.g. a 10 s policy on a longer mixed course)."""
     overrides = {} if as_trained else deep_merge({}, config.get("replay", {}).get("env", {}))
     if terrain:
         overrides["terrain"] = terrain
@@ -39,6 +40,11 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
     out = deep_merge(config, {"env": overrides})
     if terrain:
         out["env"]["terrain_options"] = overrides.get("terrain_options", {})
+    if episode_seconds is not None:
+        if not (np.isfinite(episode_seconds) and episode_seconds > 0):
+            raise ValueError(f"episode seconds must be positive, got {episode_seconds}")
+        control_dt = float(out["env"].get("time_step", 0.001)) * int(out["env"].get("action_repeat", 10))
+        out["env"]["max_episode_steps"] = int(round(episode_seconds / control_dt))
     return out
 
 
@@ -50,7 +56,9 @@ class LoadedPolicy:
         """``files``: (model, statistics) to load instead of the folder's own, e.g. a checkpoint."""
         from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-        self.run = check_run_folder(run)
+        self.run = check_run_folder(run) if files is None else Path(run)
+        if files is not None and not (self.run / "config.yaml").is_file():
+            raise RunFolderError(f"{self.run} has no config.yaml")
         self.model_path = self.run / ("best/best_model.zip" if best else "model.zip")
         self.stats_path = self.run / ("best/vecnormalize.pkl" if best else "vecnormalize.pkl")
         if files is not None:

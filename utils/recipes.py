@@ -22,6 +22,10 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
 - ``select``: score the stage's checkpoints and continue from the best
   (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``,
   ``from_steps``, ``terrain_options``);
+- ``distill``: instead of PPO, DAgger from teachers into a student that starts from
+  ``start`` (:class:`utils.distillation.DistillConfig`; ``steps`` caps the samples; a
+  teacher may be ``stage:<name>``, that stage's output, or its ``shipped`` folder when the
+  run starts after it);
 - ``shipped``: the folder this stage's output was shipped as (``--from-stage`` takes it as
   the start of the stage after); ``note``: what the record cannot show (e.g. a stage that
   originally ran in two starts, so it does not reproduce bit for bit).
@@ -57,7 +61,7 @@ from utils.training import (
 )
 
 STAGE_KEYS = ("name", "config", "overrides", "hp", "seed", "steps", "start", "resume", "reset_log_std", "select",
-              "shipped", "note")
+              "distill", "shipped", "note")
 RECIPE_KEYS = ("name", "description", "shipped", "after", "stages")
 IGNORED_IN_HASH = ("init_from", "timesteps")
 """Training fields that say where a run started and how long it was asked to run, not what it trains."""
@@ -81,6 +85,7 @@ class Stage:
     resume: bool = False
     reset_log_std: bool = False
     select: SelectionConfig | None = None
+    distill: object = None
     shipped: str | None = None
     note: str = ""
 
@@ -178,8 +183,27 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
             select = SelectionConfig.from_dict(item["select"])
         except (TypeError, ValueError) as err:
             raise RecipeError(f"{where}: {err}") from None
+    distill = None
+    if item.get("distill") is not None:
+        from utils.distillation import DistillConfig
+
+        if not isinstance(item["distill"], dict):
+            raise RecipeError(f"{where}: distill must be a mapping")
+        if start == "scratch" or resume or item.get("reset_log_std"):
+            raise RecipeError(f"{where}: a distill stage starts its student from a model (start: previous or a "
+                              "run folder) and neither resumes nor resets the action noise")
+        try:
+            distill = DistillConfig.from_dict(item["distill"])
+        except (TypeError, ValueError) as err:
+            raise RecipeError(f"{where}: {err}") from None
+        for teacher in distill.teachers.values():
+            if not str(teacher).startswith("stage:"):
+                try:
+                    check_run_folder(_path(teacher))
+                except RunFolderError as err:
+                    raise RecipeError(f"{where}: distill teacher {teacher}: {err}") from None
     return Stage(name, str(item["config"]), seed, steps, start, dict(item.get("overrides") or {}),
-                 dict(item.get("hp") or {}), resume, bool(item.get("reset_log_std", False)), select,
+                 dict(item.get("hp") or {}), resume, bool(item.get("reset_log_std", False)), select, distill,
                  item.get("shipped"), str(item.get("note") or ""))
 
 
@@ -321,6 +345,20 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
                 raise RecipeError(f"stage {stage.name!r}: reset_log_std needs a PPO stage that starts from a model")
             if configs[k]["hyperparams"].get("policy_kwargs", {}).get("log_std_init") is None:
                 raise RecipeError(f"stage {stage.name!r}: reset_log_std needs hyperparams.policy_kwargs.log_std_init")
+    for k in range(first, len(names)):
+        stage = recipe.stages[k]
+        if stage.distill is None:
+            continue
+        for key, teacher in stage.distill.teachers.items():
+            if not str(teacher).startswith("stage:"):
+                continue
+            ref = str(teacher)[len("stage:"):]
+            if ref not in names[:k]:
+                raise RecipeError(f"stage {stage.name!r}: distill teacher {key} names {teacher}, not an earlier stage")
+            j = names.index(ref)
+            if j < first and not recipe.stages[j].shipped:
+                raise RecipeError(f"stage {stage.name!r}: distill teacher {teacher} is skipped (--from-stage) and "
+                                  "has no shipped folder")
     result = Plan(recipe, Path(out), float(budget_scale), first, configs, starts)
     if check_spaces:
         _check_spaces(result)
@@ -363,6 +401,22 @@ def _check_spaces(p: Plan) -> None:
         if added and stage.resume:
             raise RecipeError(f"stage {stage.name!r} resumes {label}, whose observations {src_obs.shape} differ "
                               f"from {obs.shape}")
+        if stage.distill is not None:
+            if added:
+                raise RecipeError(f"stage {stage.name!r}: a distilled student needs its start's observations "
+                                  f"{src_obs.shape} unchanged, its env gives {obs.shape}")
+            names = [s.name for s in p.recipe.stages]
+            for key, teacher in stage.distill.teachers.items():
+                if str(teacher).startswith("stage:"):
+                    j = names.index(str(teacher)[len("stage:"):])
+                    t_config = p.configs[j] if j >= p.first else load_yaml(_path(p.recipe.stages[j].shipped) /
+                                                                           "config.yaml")
+                else:
+                    t_config = load_yaml(_path(teacher) / "config.yaml")
+                t_obs, t_act = spaces_of(t_config)
+                if t_obs.shape != obs.shape or t_act.shape != act.shape:
+                    raise RecipeError(f"stage {stage.name!r}: distill teacher {key} ({teacher}) acts on "
+                                      f"{t_obs.shape} -> {t_act.shape}, the student on {obs.shape} -> {act.shape}")
 
 
 def git_commit() -> str:
@@ -424,7 +478,10 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
         if stage.note:
             record["note"] = stage.note
         lineage.save()
-        _train_stage(stage, config, folder, source, record, lineage, command_line, progress, log, train)
+        if stage.distill is not None:
+            _distill_stage(p, k, config, folder, source, record, lineage, command_line, log)
+        else:
+            _train_stage(stage, config, folder, source, record, lineage, command_line, progress, log, train)
         output = folder
         if stage.select is not None:
             selection = stage.select.scaled(p.budget_scale) if p.budget_scale != 1 else stage.select
@@ -453,7 +510,45 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
     return final
 
 
+def _distill_stage(p: Plan, k: int, config, folder, source, record, lineage, command_line, log) -> None:
+    """Distil the stage's teachers into a student from ``source`` (continuing a saved round)."""
+    from utils.distillation import distill
+
+    stage = p.recipe.stages[k]
+    if (folder / "model.zip").is_file() and (folder / "distill_log.yaml").is_file() and \
+            record.get("status") in ("selecting", "distilled"):
+        return
+    d = stage.distill.scaled(p.budget_scale)
+    names = [s.name for s in p.recipe.stages]
+    teachers = {}
+    for key, teacher in d.teachers.items():
+        if str(teacher).startswith("stage:"):
+            j = names.index(str(teacher)[len("stage:"):])
+            ref = lineage.stage(names[j])
+            teachers[key] = Path(ref["output"]) if ref.get("output") else _path(p.recipe.stages[j].shipped)
+        else:
+            teachers[key] = _path(teacher)
+    record["teachers"] = {key: str(v) for key, v in teachers.items()}
+    record["status"] = "training"
+    _close_killed_start(record, folder)
+    record["starts"].append({"kind": "distillation" + (" (continued)" if (folder / "distill_state").is_dir() else ""),
+                             "at_stage_steps": 0, "remaining": int(config["training"]["timesteps"]),
+                             "git_commit": git_commit(), "started_at": time.time()})
+    lineage.save()
+    log(f"stage {stage.name}: distilling {', '.join(f'{a}={b}' for a, b in record['teachers'].items())} into a "
+        f"student from {source}")
+    entry = distill(config, d, source, folder, teachers, stage.seed, int(config["training"]["timesteps"]),
+                    command_line, log)
+    record["starts"][-1].update({"status": "finished", "steps": entry["steps"], "wall_minutes": entry["wall_minutes"],
+                                 "steps_per_s": entry["steps_per_s"]})
+    record["distillation_samples"] = entry["distillation_samples"]
+    record["status"] = "distilled"
+    lineage.save()
+
+
 def _how(stage: Stage, source: Path | None) -> str:
+    if stage.distill is not None:
+        return "distill"
     if source is None:
         return "scratch"
     if stage.resume:

@@ -129,7 +129,9 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, flo
 def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None = None, log=print) -> dict:
     """Score every candidate of ``run`` (cached in ``<run>/selection.json``), write the best as a
     replayable folder ``dest`` (default ``<run>/selected``) and return the table."""
-    run = check_run_folder(run)
+    run = Path(run)
+    if not (run / "config.yaml").is_file():
+        check_run_folder(run)  # names what is missing (a folder that does not exist, or no config)
     cache_path = run / "selection.json"
     cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
     key = json.dumps(asdict(selection), sort_keys=True)
