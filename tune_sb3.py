@@ -68,8 +68,15 @@ def main(argv=None) -> int:
         space = tuning.load_space(args.space) if args.space else None
         if space:
             tuning.check_space(config, space)
+        from utils.recipes import check_hyperparams
+
+        check_hyperparams(config["algo"], config["hyperparams"])
     except ValueError as err:
         parser.error(str(err))
+    eval_freq = int(config["training"]["eval_freq"])
+    if args.timesteps < eval_freq:
+        parser.error(f"--timesteps {args.timesteps} is below the evaluation interval training.eval_freq={eval_freq}: "
+                     "no trial would be evaluated (train longer, or lower eval_freq in --config)")
     objective = args.objective or tuning.default_objective(config)
     args.out.mkdir(parents=True, exist_ok=True)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -105,6 +112,10 @@ def main(argv=None) -> int:
         print("interrupted: the running trial saved its run folder", file=sys.stderr)
         return 130
     print(f"study {args.study}: {len(study.trials)} trials in {storage_url}")
+    states = [t.state for t in study.trials]
+    if states and all(s == optuna.trial.TrialState.FAIL for s in states):
+        print(f"error: every trial of study {args.study} failed (see its run folders under {args.out})", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -14,5 +14,3 @@ curriculum: !replace
 replay:
   env:
     terrain_options: !replace {slope_deg: 20.0}
-hyperparams:
-  learning_rate: 1.0e-4

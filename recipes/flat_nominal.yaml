@@ -17,4 +17,9 @@ stages:
     steps: 1101824
     start: previous
     resume: true
-    note: --resume with --task-option command_ramp_s=1.0 (22.5 min)
+    select: {seed: 6000, episodes: 80, metric: success, from_steps: 3200000}
+    note: >-
+      --resume with --task-option command_ramp_s=1.0 (22.5 min). The shipped weights are its
+      3,224,544-step checkpoint (300,000 steps into this stage), chosen by hand by falls over 75
+      episodes at 7 commands in the training start states; this selection scores success (no
+      fall) on 80 episodes at commands drawn from the training range instead

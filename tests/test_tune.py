@@ -177,3 +177,25 @@ def test_bad_input_exits_2_before_training(tmp_path, space, storage, message):
     result = run("tune_sb3.py", "--config", cfg, "--space", path, "--study", "bad", "--out", tmp_path / "out", *extra)
     assert result.returncode == 2 and message in result.stderr
     assert not list((tmp_path / "out").rglob("trial-*"))
+
+
+def test_timesteps_below_the_evaluation_interval_exit_2(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    result = run("tune_sb3.py", "--config", cfg, "--seeds", 0, "--study", "short", "--timesteps", 64,
+                 "--out", tmp_path / "out")
+    assert result.returncode == 2 and "below the evaluation interval" in result.stderr
+    assert not list((tmp_path / "out").rglob("trial-*"))
+
+
+@pytest.mark.slow
+def test_a_study_whose_every_trial_failed_exits_non_zero(tmp_path):
+    """Trials whose sampled evaluation interval lies beyond their budget fail; the study says so."""
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    space = tmp_path / "space.yaml"
+    space.write_text(yaml.safe_dump({"training.eval_freq": {"type": "int", "low": 100000, "high": 200000}}))
+    result = run("tune_sb3.py", "--config", cfg, "--space", space, "--study", "doomed", "--n-trials", 2,
+                 "--timesteps", 256, "--out", tmp_path / "out")
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert "every trial of study doomed failed" in result.stderr

@@ -136,7 +136,7 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
     state_dir = run / "distill_state"
     torch.set_num_threads(int(config["training"].get("torch_threads", 1)))
     torch.manual_seed(seed)
-    state, model, vecnorm = _load_state(state_dir, source)
+    state, model, vecnorm = _load_state(state_dir, source, config)
     policies = {name: LoadedPolicy(path) for name, path in teachers.items()}
     params = [*model.policy.mlp_extractor.policy_net.parameters(), *model.policy.action_net.parameters()]
     optimiser = torch.optim.Adam(params, lr=float(d.learning_rate))
@@ -247,29 +247,30 @@ def _regress(model, vecnorm, optimiser, state, d, seed) -> float:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-            losses.append(float(loss))
+            losses.append(float(loss.detach()))
     model.policy.eval()
     with torch.no_grad():
         return float(torch.nn.functional.mse_loss(_mean(model, x), labels))
 
 
-def _load_state(state_dir: Path, source: Path):
+def _load_state(state_dir: Path, source: Path, config: dict):
+    """(state, student, statistics): a saved round's, or a fresh start from ``source``."""
     from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+    state = _State()
+    folder = Path(source)
     if (state_dir / "state.pkl").is_file():
         with open(state_dir / "state.pkl", "rb") as f:
             saved = pickle.load(f)
         data = np.load(state_dir / "data.npz")
         state = _State(saved["round"], [data["observations"]], [data["labels"]], saved["log"], saved["samples"])
-        model = PPO.load(str(state_dir / "model.zip"), device="cpu")
-        with open(state_dir / "vecnormalize.pkl", "rb") as f:
-            vecnorm = pickle.load(f)
-        return state, model, vecnorm
-    model = PPO.load(str(Path(source) / "model.zip"), device="cpu")
-    with open(Path(source) / "vecnormalize.pkl", "rb") as f:
-        vecnorm = pickle.load(f)
+        folder = state_dir
+    model = PPO.load(str(folder / "model.zip"), device="cpu")
+    # A venv of the student's env, so the statistics pickle again as VecNormalize writes them.
+    vecnorm = VecNormalize.load(str(folder / "vecnormalize.pkl"), DummyVecEnv([make_env_fn(config, 0, 0, None)]))
     vecnorm.training = False
-    return _State(), model, vecnorm
+    return state, model, vecnorm
 
 
 def _save_state(state_dir: Path, state: _State, model, vecnorm) -> None:
@@ -280,8 +281,7 @@ def _save_state(state_dir: Path, state: _State, model, vecnorm) -> None:
     tmp.mkdir(parents=True)
     np.savez(tmp / "data.npz", observations=np.concatenate(state.observations), labels=np.concatenate(state.labels))
     model.save(str(tmp / "model.zip"))
-    with open(tmp / "vecnormalize.pkl", "wb") as f:
-        pickle.dump(vecnorm, f)
+    vecnorm.save(str(tmp / "vecnormalize.pkl"))
     with open(tmp / "state.pkl", "wb") as f:
         pickle.dump({"round": state.round, "log": state.log, "samples": state.samples}, f)
     if state_dir.exists():
@@ -302,6 +302,7 @@ def _save_run(run: Path, model, vecnorm, state: _State) -> None:
             model.save(path)
 
     save_model_and_statistics(_Holder(), run / "model.zip", run / "vecnormalize.pkl")
+    vecnorm.venv.close()
     (run / "distill_log.yaml").write_text(yaml.safe_dump(state.log, sort_keys=False))
 
 

@@ -153,16 +153,22 @@ def foot_trajectories(log: dict, path, seconds: float = 1.0, start_s: float = 1.
 
 
 def success_curves(rows: list[dict], path, parameter: str, terrain: str) -> Path:
-    """Success rate against a terrain parameter, one line per policy (rows of the terrain sweep)."""
+    """Success rate against a terrain parameter, one line per policy (rows of the terrain sweep),
+    with 95 % Wilson intervals as error bars (10 episodes cannot separate 80 % from 50 %)."""
+    from utils.selection import wilson_interval
+
     fig = Figure(figsize=(7, 4.5))
     ax = fig.add_subplot(1, 1, 1)
     for policy in dict.fromkeys(r["policy"] for r in rows):
         mine = sorted((r for r in rows if r["policy"] == policy), key=lambda r: r["value"])
-        ax.plot([r["value"] for r in mine], [r["success_rate"] for r in mine], marker="o", label=policy)
+        rate = np.array([r["success_rate"] for r in mine])
+        bounds = np.array([wilson_interval(r["successes"], r["episodes"]) for r in mine])
+        ax.errorbar([r["value"] for r in mine], rate, yerr=[rate - bounds[:, 0], bounds[:, 1] - rate], marker="o",
+                    capsize=3, label=policy)
     ax.set_xlabel(f"{parameter} ({terrain})")
     ax.set_ylabel("success rate")
     ax.set_ylim(-0.03, 1.03)
     ax.grid(alpha=0.3)
     ax.legend()
-    ax.set_title(f"{terrain}: success (finish reached without a fall) against difficulty")
+    ax.set_title(f"{terrain}: success (finish reached without a fall), 95 % intervals", fontsize=10)
     return _save(fig, path)

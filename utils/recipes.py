@@ -290,11 +290,19 @@ class Plan:
                 continue
             c = self.configs[k]
             how = "resume" if stage.resume else ("new run" if self.starts[k] == "scratch" else "init-from")
+            if stage.distill is not None:
+                how = "distill a student from"
             lines.append(f"  {k + 1:2d}. {stage.name}: {stage.config}, seed {stage.seed}, "
                          f"{c['training']['timesteps']:,} steps, {how} {self.starts[k]}, config {config_hash(c)}")
             for label, value in (("overrides", stage.overrides), ("hp", stage.hp)):
                 if value:
                     lines.append(f"      {label}: {json.dumps(plain(value), default=str)}")
+            if stage.distill is not None:
+                d = stage.distill.scaled(self.budget_scale)
+                lines.append(f"      teachers: {', '.join(f'{a}={b}' for a, b in d.teachers.items())}; {d.rounds} "
+                             f"rounds ({d.teacher_rounds} driven by the teachers), {d.episodes_per_course} episodes "
+                             f"on each of {len(d.courses)} courses, {d.epochs} epochs; at most "
+                             f"{c['training']['timesteps']:,} samples")
             if stage.reset_log_std:
                 lines.append(f"      reset_log_std to {c['hyperparams']['policy_kwargs']['log_std_init']}")
             if stage.select:

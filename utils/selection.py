@@ -33,7 +33,8 @@ class SelectionConfig:
     episodes: episodes per candidate.
     metric: ``success`` (success rate, mean return breaking ties) or ``return``.
     from_steps: only checkpoints at or after this many steps of the run are candidates
-        (the final model always is).
+        (the final model always is); a resumed stage counts from the start of the run it
+        continues.
     terrain_options: terrain settings of the scored episodes over the run's replay settings.
     """
 

@@ -1,0 +1,40 @@
+# models/terrain: one policy for gaps, stairs, slopes and the mixed course. A slopes teacher in
+# models/stairs' action space, then DAgger from the three specialists into one student, then PPO
+# on the mixed course with the difficulty curriculum.
+name: terrain
+description: One policy for every terrain, distilled from the specialists and fine-tuned on the mixed course.
+shipped: models/terrain
+stages:
+  - name: slopes_teacher
+    config: configs/slopes_from_stairs.yaml
+    seed: 82
+    steps: 800000
+    start: models/stairs
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, terrain_options: {slope_deg: 25.0}}
+  - name: distill
+    config: configs/terrain_mixed.yaml
+    seed: 91
+    steps: 1000000                 # the cap on distillation samples
+    start: models/stairs           # the student's first weights and statistics
+    distill:
+      teachers: {gaps: models/gaps, stairs: models/stairs, slopes: "stage:slopes_teacher"}
+      courses:
+        - {terrain: mixed}         # the config's training course (difficulty ranges as its terrain_options)
+        - {terrain: gaps, terrain_options: !replace {num_gaps: 4, gap_width: [0.1, 0.3], gap_spacing: [0.3, 0.8]},
+           max_episode_steps: 1000}
+        - {terrain: stairs, terrain_options: !replace {num_stairs: 4, stair_height: [0.04, 0.14],
+                                                      stair_depth: [0.22, 0.35]}, max_episode_steps: 1000}
+        - {terrain: slopes, terrain_options: !replace {ramp_length_m: 2.0, slope_deg: [10.0, 30.0]},
+           max_episode_steps: 1000}
+      rounds: 12
+      teacher_rounds: 1
+      episodes_per_course: 8
+      epochs: 8
+  - name: finetune
+    config: configs/terrain_mixed.yaml
+    hp: {learning_rate: 1.0e-4}
+    overrides: {training: {checkpoint_freq: 250000}}
+    seed: 93
+    steps: 1500000
+    start: previous
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 250000}
