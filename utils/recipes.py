@@ -568,6 +568,15 @@ def _train_stage(stage, config, folder, source, record, lineage, command_line, p
     """Train (or continue) one stage's run folder up to its planned steps."""
     planned = int(config["training"]["timesteps"])
     base = int(record.get("base_steps", 0))
+    if not record["starts"] and (folder / "training_log.yaml").is_file() and not stage.resume:
+        # A run folder trained before this recipe ran (copied into place): its logged starts count.
+        for entry in yaml.safe_load((folder / "training_log.yaml").read_text()) or []:
+            record["starts"].append({"kind": "trained before the recipe ran (its training_log.yaml)",
+                                     "at_stage_steps": int(entry["total_steps"]) - int(entry["steps"]),
+                                     "status": entry["status"], "steps": int(entry["steps"]),
+                                     "wall_minutes": float(entry["wall_minutes"]),
+                                     "steps_per_s": float(entry["steps_per_s"])})
+        lineage.save()
     while True:
         done_steps = _trained(folder) - base
         if (folder / "model.zip").is_file() and done_steps >= planned:
