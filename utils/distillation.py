@@ -29,7 +29,7 @@ import numpy as np
 import yaml
 
 from env.terrain import SECTION_NAMES
-from utils.training import RunFolderError, check_run_folder, deep_merge, make_env_fn
+from utils.training import RunFolderError, check_run_folder, deep_merge, make_env_fn, total_steps
 
 TEACHER_KEYS = (*SECTION_NAMES, "flat", "default")
 
@@ -181,7 +181,7 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
     _save_run(run, model, vecnorm, state)
     elapsed = time.time() - started
     steps = state.samples - samples_before
-    source_steps = _total_steps(source)
+    source_steps = total_steps(source)
     entry = {"start": 0, "status": "finished", "steps": int(steps), "total_steps": int(source_steps + state.samples),
              "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(steps / max(elapsed, 1e-9), 1),
              "distillation_samples": int(state.samples)}
@@ -305,8 +305,3 @@ def _save_run(run: Path, model, vecnorm, state: _State) -> None:
     vecnorm.venv.close()
     (run / "distill_log.yaml").write_text(yaml.safe_dump(state.log, sort_keys=False))
 
-
-def _total_steps(run: Path) -> int:
-    path = Path(run) / "training_log.yaml"
-    history = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
-    return int(history[-1]["total_steps"]) if history else 0

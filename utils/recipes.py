@@ -45,7 +45,7 @@ from pathlib import Path
 
 import yaml
 
-from utils.selection import SelectionConfig, replayable_copy, select_checkpoint, total_steps
+from utils.selection import SelectionConfig, replayable_copy, select_checkpoint
 from utils.training import (
     ROOT,
     RunFolderError,
@@ -58,6 +58,7 @@ from utils.training import (
     newest_checkpoint,
     plain,
     resolve_config_file,
+    total_steps,
 )
 
 STAGE_KEYS = ("name", "config", "overrides", "hp", "seed", "steps", "start", "resume", "reset_log_std", "select",

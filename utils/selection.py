@@ -18,7 +18,7 @@ from pathlib import Path
 
 import yaml
 
-from utils.training import RunFolderError, check_model_files, check_run_folder, load_yaml
+from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
 METRICS = ("success", "return")
 RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml")
@@ -74,27 +74,12 @@ def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
     """(steps, model, statistics) of the run's checkpoints at or after ``from_steps`` and of its
     final model, sorted by steps (the final model last when a checkpoint has its step count)."""
     run = Path(run)
-    rows = []
-    for model in Path(run, "checkpoints").glob("model_*_steps.zip"):
-        try:
-            steps = int(model.stem.split("_")[1])
-        except (IndexError, ValueError):
-            continue
-        stats = model.with_name(f"model_vecnormalize_{steps}_steps.pkl")
-        if stats.is_file() and steps >= from_steps:
-            rows.append((steps, model, stats))
+    rows = [(steps, model, stats) for model, stats, steps in checkpoints(run) if steps >= from_steps]
     final_steps = total_steps(run)
     if (run / "model.zip").is_file() and (run / "vecnormalize.pkl").is_file() and \
             not any(steps == final_steps for steps, _, _ in rows):
         rows.append((final_steps, run / "model.zip", run / "vecnormalize.pkl"))
     return sorted(rows, key=lambda r: r[0])
-
-
-def total_steps(run: Path) -> int:
-    """The run's total env steps after its last start (``training_log.yaml``), 0 if unknown."""
-    path = Path(run) / "training_log.yaml"
-    history = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
-    return int(history[-1]["total_steps"]) if history else 0
 
 
 def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> dict:

@@ -195,18 +195,31 @@ class _EnvFactory:
         return e
 
 
-def newest_checkpoint(run: Path) -> tuple[Path, Path, int] | None:
-    """(model, statistics, steps) of a run folder's newest complete checkpoint, or None."""
-    best = None
+def checkpoints(run: Path) -> list[tuple[Path, Path, int]]:
+    """(model, statistics, steps) of every complete checkpoint of a run folder, oldest first."""
+    rows = []
     for model in Path(run, "checkpoints").glob("model_*_steps.zip"):
         try:
             steps = int(model.stem.split("_")[1])
         except (IndexError, ValueError):
             continue
         stats = model.with_name(f"model_vecnormalize_{steps}_steps.pkl")
-        if stats.is_file() and (best is None or steps > best[2]):
-            best = (model, stats, steps)
-    return best
+        if stats.is_file():
+            rows.append((model, stats, steps))
+    return sorted(rows, key=lambda r: r[2])
+
+
+def newest_checkpoint(run: Path) -> tuple[Path, Path, int] | None:
+    """(model, statistics, steps) of a run folder's newest complete checkpoint, or None."""
+    rows = checkpoints(run)
+    return rows[-1] if rows else None
+
+
+def total_steps(run: Path) -> int:
+    """The run's total env steps after its last start (``training_log.yaml``), 0 if unknown."""
+    path = Path(run) / "training_log.yaml"
+    history = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
+    return int(history[-1]["total_steps"]) if history else 0
 
 
 def check_model_files(model_path: Path, stats_path: Path) -> None:
