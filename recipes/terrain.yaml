@@ -35,6 +35,6 @@ stages:
     hp: {learning_rate: 1.0e-4}
     overrides: {training: {checkpoint_freq: 250000}}
     seed: 93
-    steps: 1500000
+    steps: 1000000
     start: previous
-    select: {seed: 45000, episodes: 80, metric: success, from_steps: 250000}
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000}

@@ -439,3 +439,55 @@ def test_nominal_randomization_fixes_only_what_is_named():
         RandomizationConfig.nominal(gravity=3)
     with pytest.raises(ValueError, match="push_interval_s"):
         RandomizationConfig(push_interval_s=-1.0)
+
+
+def test_mixed_course_in_the_env_heightmap_fall_slope_and_success():
+    """On a mixed course the heightmap sees each section where its span says, the fall test
+    measures pitch against the ramp under the trunk, and success is the one finish line."""
+    e = QuadrupedGymEnv(terrain="mixed", task="traverse", observation="heightmap",
+                        terrain_options={"sections": ["stairs", "slopes"], "section_order": "fixed",
+                                         "stair_height": 0.1, "num_stairs": 2, "stair_depth": 0.3,
+                                         "slope_deg": 15.0, "ramp_length_m": 1.5, "join_length_m": 1.0})
+    _, info = e.reset(seed=0)
+    inst = e.terrain.instance
+    assert info["terrain"]["sections"] == ("stairs", "slopes")
+    (_, s0, s1), (_, r0, r1) = inst.section_spans()
+    assert r0 - s1 == pytest.approx(1.0) and info["finish_x"] == pytest.approx(r1)
+    grid = e.config.observation.grid_points
+    e.robot.reset(base_position=np.array([s0 - 0.35, 0.0, 0.305]))
+    z = e.sync_state().base_position[2]
+    heights = e.heightmap() + z
+    ahead = grid[:, 0] + s0 - 0.35
+    np.testing.assert_allclose(heights[ahead < s0 - 0.01], 0.0, atol=1e-6)
+    np.testing.assert_allclose(heights[(ahead > s0 + 0.01) & (ahead < s0 + 0.29)], 0.1, atol=1e-6)
+    # Pitched along the 15 degree ramp at its middle: not a fall; nose down 1 rad against the ramp
+    # (0.74 rad below level, but 1 rad off the ramp's slope): a fall.
+    slope = np.radians(15.0)
+    x = r0 + 0.75
+    z = 0.75 * np.tan(slope) + 0.3
+    for pitch, fell in ((-slope, False), (-slope + 1.0, True)):
+        e.reset(seed=0)
+        e.robot.reset(base_position=np.array([x, 0.0, z]), base_orientation=pb.getQuaternionFromEuler([0, pitch, 0]))
+        e.sync_state()
+        _, _, terminated, _, step_info = e.step(np.zeros(12))
+        assert step_info["fell"] == fell
+    e.reset(seed=0)
+    e.robot.reset(base_position=np.array([inst.finish_x + 0.5, 0.0, 0.305]))
+    e.sync_state()
+    _, _, terminated, _, step_info = e.step(np.zeros(12))
+    assert terminated and step_info["is_success"]
+    e.close()
+
+
+def test_mixed_course_sections_reorder_with_the_seed():
+    e = QuadrupedGymEnv(terrain="mixed", terrain_options={"gap_width": 0.1, "stair_height": 0.05})
+    orders = set()
+    for seed in range(8):
+        _, info = e.reset(seed=seed)
+        orders.add(info["terrain"]["sections"])
+        assert sorted(info["terrain"]["sections"]) == ["gaps", "slopes", "stairs"]
+    assert len(orders) >= 3
+    _, again = e.reset(seed=3)
+    _, first = QuadrupedGymEnv(terrain="mixed", terrain_options={"gap_width": 0.1, "stair_height": 0.05}).reset(seed=3)
+    assert again["terrain"] == first["terrain"]
+    e.close()

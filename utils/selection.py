@@ -120,7 +120,8 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
         check_run_folder(run)  # names what is missing (a folder that does not exist, or no config)
     cache_path = run / "selection.json"
     cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
-    key = json.dumps(asdict(selection), sort_keys=True)
+    # Scores depend on the seeds, episodes, metric and terrain, not on which candidates are scored.
+    key = json.dumps({k: v for k, v in asdict(selection).items() if k != "from_steps"}, sort_keys=True)
     scored = {int(k): v for k, v in cache.get(key, {}).items()}
     rows = []
     pool = candidates(run, int(selection.from_steps))
