@@ -23,13 +23,22 @@ def commands(page: Path) -> list[str]:
     """``python <script> ...`` lines of the page's fenced code blocks (continuations joined) and
     inline code spans, without the ones that hold placeholders."""
     text = page.read_text()
-    found = []
-    for block in re.findall(r"```(?:bash|sh)?\n(.*?)```", text, flags=re.S):
-        for line in block.replace("\\\n", " ").splitlines():
-            line = line.strip()
-            if line.startswith("python "):
-                found.append(line)
-    prose = re.sub(r"```.*?```", "", text, flags=re.S)
+    found, prose, block, language = [], [], None, ""
+    for line in text.splitlines():
+        if line.startswith("```"):
+            if block is None:
+                block, language = [], line[3:].strip()
+            else:
+                if language in ("", "bash", "sh"):
+                    for command in "\n".join(block).replace("\\\n", " ").splitlines():
+                        if command.strip().startswith("python "):
+                            found.append(command.strip())
+                block = None
+        elif block is not None:
+            block.append(line)
+        else:
+            prose.append(line)
+    prose = "\n".join(prose)
     found += [m.strip() for m in re.findall(r"`(python [^`]+)`", prose.replace("\n", " "))]
     return [c for c in found if not PLACEHOLDER.search(c)]
 

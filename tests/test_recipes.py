@@ -168,7 +168,7 @@ def _replays(folder: Path, tmp_path: Path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["flat", "slopes", "gaps"])
+@pytest.mark.parametrize("name", ["flat", "slopes", "gaps", "terrain"])
 def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
     """flat runs flat_nominal's stages first and gaps runs stairs' (checked by the prefix test)."""
     out = tmp_path / name
@@ -260,3 +260,50 @@ def test_wilson_interval_brackets_the_rate():
     assert lo < 0.8 < hi and round(lo, 2) == 0.49 and round(hi, 2) == 0.94
     lo, hi = wilson_interval(80, 100)
     assert 0.71 < lo < 0.72 and 0.86 < hi < 0.87
+
+
+@pytest.mark.slow
+def test_a_distill_stage_labels_each_section_with_its_teacher_and_writes_a_run_folder(tmp_path):
+    """DAgger from two shipped teachers into a student on a short mixed course: the data set
+    grows every round, the student rounds are driven by the student, the output replays."""
+    recipe = write(tmp_path / "d.yaml", """
+name: d
+stages:
+  - name: student
+    config: configs/terrain_mixed.yaml
+    overrides: {env: {max_episode_steps: 80}}
+    seed: 5
+    steps: 100000
+    start: models/stairs
+    distill:
+      teachers: {gaps: models/gaps, default: models/stairs}
+      courses:
+        - {terrain: mixed, terrain_options: {gap_width: 0.1, stair_height: 0.05, slope_deg: 10.0, start_length_m: 0.8}}
+        - {terrain: gaps, terrain_options: !replace {gap_width: 0.1}}
+      rounds: 3
+      teacher_rounds: 1
+      episodes_per_course: 2
+      epochs: 2
+""")
+    out = tmp_path / "out"
+    result = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")
+    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
+    log = yaml.safe_load((out / "01-student" / "distill_log.yaml").read_text())
+    assert [r["driver"] for r in log] == ["teachers", "student", "student"]
+    samples = [r["samples"] for r in log]
+    assert samples[0] > 0 and samples[0] < samples[1] < samples[2] <= 3 * 2 * 2 * 80
+    lineage = json.loads((out / "lineage.json").read_text())
+    assert lineage["stages"]["student"]["distillation_samples"] == samples[-1]
+    assert lineage["stages"]["student"]["how"] == "distill"
+    _replays(out / "final", tmp_path)
+    from utils.distillation import DistillConfig
+
+    d = DistillConfig(teachers={"gaps": "models/gaps", "stairs": "models/stairs"}, courses=[{}])
+    assert d.teacher_for("gaps") == "gaps" and d.teacher_for("stairs") == "stairs"
+    with pytest.raises(ValueError, match="no distill teacher for slopes"):
+        d.teacher_for("slopes")
+    bad = write(tmp_path / "bad.yaml", {"name": "b", "stages": [{
+        "name": "s", "config": "configs/terrain_mixed.yaml", "seed": 0, "steps": 10, "start": "models/stairs",
+        "distill": {"teachers": {"slopes": "models/slopes"}, "courses": [{}]}}]})
+    refused = run("run_sb3.py", "--recipe", bad, "--out", tmp_path / "b", "--dry-run")
+    assert refused.returncode == 2 and "distill teacher slopes" in refused.stderr   # mu/omega actions: 8, not 16
