@@ -40,7 +40,10 @@ def main() -> None:
     parser.add_argument("--config", type=Path, help="YAML with an env section (default configs/ppo.yaml)")
     parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
     args = parser.parse_args()
-    config = resolve_config_file(args.config)
+    try:
+        config = resolve_config_file(args.config)
+    except ValueError as err:
+        parser.error(str(err))
     kwargs = {k: v for k, v in env_kwargs(config).items() if k in ("action_options", "initial_joint_noise_rad")}
     env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", **kwargs)
     rows = []

@@ -122,7 +122,10 @@ def main() -> None:
     parser.add_argument("--label", default="", help="variant name appended to the mode in results, e.g. coupled")
     parser.add_argument("--out", type=Path, default=Path("results/training_cost"))
     args = parser.parse_args()
-    extra = load_config(args.config) if args.config else {}
+    try:
+        extra = load_config(args.config) if args.config else {}
+    except ValueError as err:
+        parser.error(str(err))
     torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     for mode in args.modes:

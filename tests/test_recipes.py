@@ -307,3 +307,14 @@ stages:
         "distill": {"teachers": {"slopes": "models/slopes"}, "courses": [{}]}}]})
     refused = run("run_sb3.py", "--recipe", bad, "--out", tmp_path / "b", "--dry-run")
     assert refused.returncode == 2 and "distill teacher slopes" in refused.stderr   # mu/omega actions: 8, not 16
+
+
+def test_terrain_targets_refuses_a_missing_policy_and_runs_a_small_table(tmp_path):
+    refused = run("benchmarks/terrain_targets.py", "--policy", "models/nosuch")
+    assert refused.returncode == 2 and "does not exist" in refused.stderr
+    result = run("benchmarks/terrain_targets.py", "--policy", "models/stairs", "--courses", "stairs_10cm", "flat",
+                 "--episodes", 1, "--flat-episodes", 1, "--workers", 1, "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    rows = json.loads((tmp_path / "targets.json").read_text())["rows"]
+    assert [(r["course"], r["episodes"]) for r in rows] == [("stairs_10cm", 1), ("flat", 1)]
+    assert all(0 <= r["ci95_low"] <= r["success_rate"] <= r["ci95_high"] <= 1 for r in rows)

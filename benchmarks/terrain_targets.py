@@ -1,0 +1,111 @@
+"""The terrain targets table: policies on the mixed course, each specialist's own course, one
+notch past every specialist, and flat ground, on held-out seeds.
+
+    python benchmarks/terrain_targets.py --policy models/terrain models/gaps models/stairs models/slopes \
+        --episodes 100 --seed 50000 --workers 2
+
+Courses (:data:`COURSES`): the target mixed course (4 × 20 cm gaps on 0.6 m platforms, 4 × 10 cm
+steps up and down on 0.30 m treads, a 20° ramp up and down, 1 m joins, random order, 23 s);
+20 cm gaps, 10 cm stairs and 20° ramps on their own courses (10 s, as the specialists were
+measured); 30 cm gaps, 15 cm steps and 30° ramps; flat ground (10 s). Every episode starts from
+the env's standard start states in a freshly built world (``load_sb3.py``'s evaluation) and
+succeeds when the trunk passes the finish line without a fall (flat ground: no fall). Writes
+``targets.csv`` and ``targets.json`` (successes, falls, speed, 95 % Wilson interval per policy
+and course) to ``--out`` and prints the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import multiprocessing as mp
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from utils.selection import wilson_interval  # noqa: E402
+from utils.training import RunFolderError, check_run_folder  # noqa: E402
+
+MIXED = {"sections": ["gaps", "stairs", "slopes"], "section_order": "random", "num_gaps": 4, "gap_width": 0.2,
+         "gap_spacing": 0.6, "num_stairs": 4, "stair_height": 0.1, "stair_depth": 0.3, "ramp_length_m": 2.0,
+         "slope_deg": 20.0, "join_length_m": 1.0}
+COURSES = {
+    "mixed": ("mixed", MIXED, 23.0),
+    "gaps_20cm": ("gaps", {"num_gaps": 4, "gap_width": 0.2, "gap_spacing": 0.6}, 10.0),
+    "stairs_10cm": ("stairs", {"num_stairs": 4, "stair_height": 0.1, "stair_depth": 0.3}, 10.0),
+    "slopes_20deg": ("slopes", {"slope_deg": 20.0, "ramp_length_m": 2.0}, 10.0),
+    "gaps_30cm": ("gaps", {"num_gaps": 4, "gap_width": 0.3, "gap_spacing": 0.6}, 10.0),
+    "stairs_15cm": ("stairs", {"num_stairs": 4, "stair_height": 0.15, "stair_depth": 0.3}, 10.0),
+    "slopes_30deg": ("slopes", {"slope_deg": 30.0, "ramp_length_m": 2.0}, 10.0),
+    "flat": ("flat", {}, 10.0),
+}
+COLUMNS = ("policy", "course", "episodes", "successes", "success_rate", "ci95_low", "ci95_high", "falls",
+           "speed_mean_m_s")
+
+
+def course_row(job) -> dict:
+    """One policy on one course: the episodes' outcomes summarised."""
+    import numpy as np
+
+    from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
+
+    run, course, seeds = job
+    terrain, options, seconds = COURSES[course]
+    policy = LoadedPolicy(Path(run))
+    config = replay_config(policy.config, terrain, dict(options), episode_seconds=seconds)
+    commands = [1.0] if policy.config["env"].get("task") == "velocity" else None
+    episodes, _ = evaluate_episodes(policy, config, seeds, commands)
+    successes = int(sum(e["success"] for e in episodes))
+    lo, hi = wilson_interval(successes, len(episodes))
+    speeds = [e["forward_speed_m_s"] for e in episodes]
+    return {"policy": run, "course": course, "episodes": len(episodes), "successes": successes,
+            "success_rate": successes / len(episodes), "ci95_low": lo, "ci95_high": hi,
+            "falls": int(sum(e["fell"] for e in episodes)), "speed_mean_m_s": float(np.nanmean(speeds)),
+            "seeds": [seeds[0], seeds[-1]]}
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--policy", nargs="+", required=True, help="run folders")
+    p.add_argument("--courses", nargs="+", default=list(COURSES), choices=list(COURSES))
+    p.add_argument("--episodes", type=int, default=100)
+    p.add_argument("--flat-episodes", type=int, default=20, help="episodes on flat ground")
+    p.add_argument("--seed", type=int, default=50_000, help="first held-out seed")
+    p.add_argument("--workers", type=int, default=2, help="processes (one policy and course each)")
+    p.add_argument("--out", type=Path, default=Path("results/terrain_targets"))
+    args = p.parse_args(argv)
+    if args.episodes < 1 or args.flat_episodes < 1 or args.workers < 1:
+        p.error("--episodes, --flat-episodes and --workers must be positive")
+    for run in args.policy:
+        try:
+            check_run_folder(Path(run))
+        except RunFolderError as err:
+            p.error(f"--policy: {err}")
+    args.out.mkdir(parents=True, exist_ok=True)
+    jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))))
+            for run in args.policy for course in args.courses]
+    with mp.get_context("spawn").Pool(args.workers) as pool:
+        rows = pool.map(course_row, jobs, chunksize=1)
+    with open(args.out / "targets.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    (args.out / "targets.json").write_text(json.dumps({"courses": {k: {"terrain": v[0], "options": v[1],
+                                                                         "episode_seconds": v[2]}
+                                                                     for k, v in COURSES.items()},
+                                                        "rows": rows}, indent=2))
+    print("| policy | " + " | ".join(args.courses) + " |\n|---|" + "---|" * len(args.courses))
+    for run in args.policy:
+        cells = []
+        for course in args.courses:
+            r = next(r for r in rows if r["policy"] == run and r["course"] == course)
+            cells.append(f"{r['successes']}/{r['episodes']} ({r['ci95_low']:.0%}–{r['ci95_high']:.0%})")
+        print(f"| {run} | " + " | ".join(cells) + " |")
+    print(f"wrote {args.out}/targets.csv, targets.json")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
