@@ -37,4 +37,4 @@ stages:
     seed: 93
     steps: 1000000
     start: previous
-    select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000}
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, include_start: true}

@@ -251,6 +251,17 @@ def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_fo
     assert again["candidates"] == table["candidates"]
     refused = run("benchmarks/select_checkpoint.py", tmp_path / "nosuch", "--seeds", 900)
     assert refused.returncode == 2 and "does not exist" in refused.stderr
+    # A fine-tuning's start is a candidate at 0 steps with include_start.
+    tuned = tmp_path / "tuned"
+    assert run("run_sb3.py", "--config", cfg, "--init-from", out, "--timesteps", 256, "--out", tuned,
+               "--no-progress").returncode == 0
+    table = select_checkpoint(tuned, SelectionConfig(seed=900, episodes=2, include_start=True), tmp_path / "best3",
+                              log=lambda *_: None)
+    assert [r["steps"] for r in table["candidates"]] == [0, 256]
+    assert table["candidates"][0]["model"] == str((out / "model.zip").resolve())
+    with pytest.raises(Exception, match="init_from"):
+        select_checkpoint(out, SelectionConfig(seed=900, episodes=1, include_start=True), tmp_path / "b4",
+                          log=lambda *_: None)
 
 
 def test_wilson_interval_brackets_the_rate():

@@ -309,7 +309,8 @@ class Plan:
             if stage.select:
                 s = stage.select.scaled(self.budget_scale) if self.budget_scale != 1 else stage.select
                 lines.append(f"      select by {s.metric} on seeds {s.seed}-{s.seed + s.episodes - 1} "
-                             f"({s.episodes} episodes per checkpoint from {s.from_steps:,} steps)"
+                             f"({s.episodes} episodes per checkpoint from {s.from_steps:,} steps"
+                             + (", and the model it started from)" if s.include_start else ")")
                              + (f", terrain {s.terrain_options}" if s.terrain_options else ""))
             if stage.note:
                 lines.append(f"      note: {stage.note}")
@@ -501,6 +502,7 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
             record["selection"] = {"seeds": [selection.seed, selection.seed + selection.episodes - 1],
                                    "episodes": selection.episodes, "metric": selection.metric,
                                    "terrain_options": selection.terrain_options,
+                                   "include_start": selection.include_start,
                                    "scores": [{k2: r[k2] for k2 in ("steps", "successes", "episodes", "return_mean",
                                                                      "falls")} for r in table["candidates"]],
                                    "chosen_steps": table["chosen_steps"]}

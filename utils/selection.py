@@ -36,6 +36,8 @@ class SelectionConfig:
         (the final model always is); a resumed stage counts from the start of the run it
         continues.
     terrain_options: terrain settings of the scored episodes over the run's replay settings.
+    include_start: the model the run started from (``--init-from``) is a candidate too, at 0
+        steps, so a fine-tuning that made its start worse keeps the start.
     """
 
     seed: int
@@ -43,6 +45,7 @@ class SelectionConfig:
     metric: str = "success"
     from_steps: int = 0
     terrain_options: dict = field(default_factory=dict)
+    include_start: bool = False
 
     def __post_init__(self) -> None:
         if self.metric not in METRICS:
@@ -56,7 +59,7 @@ class SelectionConfig:
 
     @classmethod
     def from_dict(cls, section: dict) -> "SelectionConfig":
-        known = {"seed", "episodes", "metric", "from_steps", "terrain_options"}
+        known = {"seed", "episodes", "metric", "from_steps", "terrain_options", "include_start"}
         unknown = set(section) - known
         if unknown:
             raise ValueError(f"unknown selection keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
@@ -67,7 +70,7 @@ class SelectionConfig:
     def scaled(self, factor: float) -> "SelectionConfig":
         """The same selection with ``episodes`` scaled (at least one) and ``from_steps`` scaled."""
         return SelectionConfig(self.seed, max(1, round(self.episodes * factor)), self.metric,
-                               int(self.from_steps * factor), dict(self.terrain_options))
+                               int(self.from_steps * factor), dict(self.terrain_options), self.include_start)
 
 
 def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
@@ -121,17 +124,23 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
     cache_path = run / "selection.json"
     cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
     # Scores depend on the seeds, episodes, metric and terrain, not on which candidates are scored.
-    key = json.dumps({k: v for k, v in asdict(selection).items() if k != "from_steps"}, sort_keys=True)
+    key = json.dumps({k: v for k, v in asdict(selection).items() if k not in ("from_steps", "include_start")},
+                     sort_keys=True)
     scored = {int(k): v for k, v in cache.get(key, {}).items()}
     rows = []
     pool = candidates(run, int(selection.from_steps))
+    if selection.include_start:
+        start = start_of(run)
+        if start is None:
+            raise RunFolderError(f"{run}: include_start needs the run's training.init_from folder, which is gone")
+        pool.insert(0, (0, start / "model.zip", start / "vecnormalize.pkl"))
     if not pool:
         raise RunFolderError(f"{run} has no checkpoint at or after {selection.from_steps} steps and no final model")
     for steps, model, stats in pool:
         check_model_files(model, stats)
         if steps not in scored:
-            scored[steps] = {**score(run, model, stats, selection), "model": str(model.relative_to(run)),
-                             "statistics": str(stats.relative_to(run))}
+            scored[steps] = {**score(run, model, stats, selection), "model": _name(model, run),
+                             "statistics": _name(stats, run)}
             cache[key] = {str(k): v for k, v in sorted(scored.items())}
             cache_path.write_text(json.dumps(cache, indent=2))
         row = {"steps": steps, **scored[steps]}
@@ -140,11 +149,25 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
             f"return {row['return_mean']:.1f}, falls {row['falls']}")
     best = max(rows, key=lambda r: rank_key(r, selection.metric))
     dest = Path(dest) if dest is not None else run / "selected"
-    replayable_copy(run, run / best["model"], run / best["statistics"], dest)
+    replayable_copy(run, run / best["model"], run / best["statistics"], dest)  # absolute names stay absolute
     table = {"run": str(run), "selection": asdict(selection), "candidates": rows, "chosen_steps": best["steps"],
              "chosen_model": best["model"], "folder": str(dest)}
     (dest / "selection.json").write_text(json.dumps(table, indent=2))
     return table
+
+
+def start_of(run: Path) -> Path | None:
+    """The folder a run started from (``training.init_from.run``), if it still exists."""
+    source = (load_yaml(Path(run) / "config.yaml").get("training", {}).get("init_from") or {}).get("run")
+    return Path(source) if source and (Path(source) / "model.zip").is_file() else None
+
+
+def _name(path: Path, run: Path) -> str:
+    """A candidate's file relative to the run folder, or absolute when it lies outside (the start)."""
+    try:
+        return str(Path(path).relative_to(run))
+    except ValueError:
+        return str(Path(path).resolve())
 
 
 def replayable_copy(run: Path, model: Path, stats: Path, dest: Path) -> Path:
