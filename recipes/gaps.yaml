@@ -14,7 +14,7 @@ stages:
     config: configs/gaps_from_stairs.yaml
     hp: {learning_rate: 1.0e-4}
     seed: 75
-    steps: 1000000
+    steps: 800000
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000,
              terrain_options: {gap_width: 0.2, gap_spacing: 0.6}}
