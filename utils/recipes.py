@@ -605,11 +605,13 @@ def _train_stage(stage, config, folder, source, record, lineage, command_line, p
                 shutil.rmtree(folder)  # the recipe's own folder with no model or checkpoint yet: start it again
             resuming, from_checkpoint, already = False, False, 0
             kind = "new run" + (f" from {source}" if source else "")
-            if source is not None:
-                run_config["training"]["init_from"] = {"run": str(source), "total_steps": total_steps(source) or None}
-                if stage.reset_log_std:
-                    run_config["training"]["init_from"]["log_std_init"] = float(
-                        config["hyperparams"]["policy_kwargs"]["log_std_init"])
+        if source is not None and not stage.resume:
+            # Also when a start resumes the stage's own folder: config.yaml keeps where the stage began.
+            run_config["training"].setdefault("init_from", {"run": str(source),
+                                                            "total_steps": total_steps(source) or None})
+            if stage.reset_log_std:
+                run_config["training"]["init_from"]["log_std_init"] = float(
+                    config["hyperparams"]["policy_kwargs"]["log_std_init"])
         remaining = planned - already
         run_config["training"]["timesteps"] = remaining
         record["status"] = "training"
