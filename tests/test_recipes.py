@@ -225,6 +225,8 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
     log = yaml.safe_load((out / "02-b" / "training_log.yaml").read_text())
     assert log[-1]["total_steps"] >= 16384 and len(log) == 1   # one logged start: the killed one never saved
     assert lineage["stages"]["b"]["selection"]["chosen_steps"] >= 12000
+    # The resumed start's config.yaml still says where the stage began.
+    assert load_yaml(out / "02-b" / "config.yaml")["training"]["init_from"]["run"] == str(out / "01-a")
     _replays(out / "final", tmp_path)
 
 
