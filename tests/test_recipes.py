@@ -14,7 +14,8 @@ from utils import recipes
 from utils.training import load_config, load_yaml, resolve_config_file
 
 ROOT = Path(__file__).resolve().parent.parent
-SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps"}
+SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
+           "terrain": "terrain"}
 # Keys the algorithm defaults gained after a policy was trained, at values that change nothing.
 ADDED_SINCE = {"training.eval_env": {}, "training.eval_metric": "return"}
 
@@ -84,8 +85,12 @@ def test_each_shipped_policy_is_what_its_recipe_resolves_to_today(name):
     changed nothing silently."""
     recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
     assert recipe.shipped == f"models/{SHIPPED[name]}"
-    saved = flat(load_yaml(ROOT / "models" / SHIPPED[name] / "config.yaml"))
-    now = flat(recipes.stage_config(recipe.stages[-1]))
+    folder = ROOT / "models" / SHIPPED[name]
+    saved = flat(load_yaml(folder / "config.yaml"))
+    # A last stage whose selection kept the model it started from ships the stage before it.
+    selection = folder / "selection.json"
+    kept_start = selection.is_file() and json.loads(selection.read_text())["chosen_steps"] == 0
+    now = flat(recipes.stage_config(recipe.stages[-2 if kept_start else -1]))
     for d in (saved, now):
         for key in [k for k in d if k.startswith("training.init_from") or k == "training.timesteps"]:
             del d[key]
@@ -261,6 +266,9 @@ def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_fo
                               log=lambda *_: None)
     assert [r["steps"] for r in table["candidates"]] == [0, 256]
     assert table["candidates"][0]["model"] == str((out / "model.zip").resolve())
+    chosen_start = table["chosen_steps"] == 0
+    copied = load_yaml(tmp_path / "best3" / "config.yaml")["training"]
+    assert ("init_from" in copied) != chosen_start   # the start's own folder when the start won
     with pytest.raises(Exception, match="init_from"):
         select_checkpoint(out, SelectionConfig(seed=900, episodes=1, include_start=True), tmp_path / "b4",
                           log=lambda *_: None)

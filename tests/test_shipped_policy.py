@@ -10,7 +10,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs", "gaps"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs", "gaps", "terrain"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
@@ -102,6 +102,18 @@ def test_shipped_gaps_policy_crosses_15_cm_gaps(tmp_path):
         instance = episode["terrain_instance"]
         assert instance["name"] == "gaps" and instance["gap_width"] == 0.15 and instance["num_gaps"] == 4
         assert instance["gap_spacing"] == 0.6 and episode["reached_finish"]
+
+
+@pytest.mark.slow
+def test_shipped_terrain_policy_crosses_an_easy_mixed_course(tmp_path):
+    """models/terrain over 10 cm gaps, 5 cm stairs and 10 degree ramps in a seeded order (its own
+    23 s episodes), two seeds: both succeed without a fall, on the course asked for."""
+    summary = _replay_on_terrain(tmp_path, "terrain", "gap_width=0.1", "stair_height=0.05", "slope_deg=10")
+    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    for episode in summary["per_episode"]:
+        instance = episode["terrain_instance"]
+        assert instance["name"] == "mixed" and sorted(instance["sections"]) == ["gaps", "slopes", "stairs"]
+        assert (instance["gap_width"], instance["stair_height"], instance["slope_deg"]) == (0.1, 0.05, 10.0)
 
 
 @pytest.mark.slow

@@ -21,7 +21,7 @@ import yaml
 from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
 METRICS = ("success", "return")
-RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml")
+RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml", "distill_log.yaml")
 
 
 @dataclass(frozen=True)
@@ -149,7 +149,11 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
             f"return {row['return_mean']:.1f}, falls {row['falls']}")
     best = max(rows, key=lambda r: rank_key(r, selection.metric))
     dest = Path(dest) if dest is not None else run / "selected"
-    replayable_copy(run, run / best["model"], run / best["statistics"], dest)  # absolute names stay absolute
+    if selection.include_start and best["steps"] == 0:
+        start = start_of(run)  # the fine-tuning did not beat its start: the start's own folder, as it was
+        replayable_copy(start, start / "model.zip", start / "vecnormalize.pkl", dest)
+    else:
+        replayable_copy(run, run / best["model"], run / best["statistics"], dest)
     table = {"run": str(run), "selection": asdict(selection), "candidates": rows, "chosen_steps": best["steps"],
              "chosen_model": best["model"], "folder": str(dest)}
     (dest / "selection.json").write_text(json.dumps(table, indent=2))
