@@ -11,6 +11,7 @@ stages:
     steps: 800000
     start: models/stairs
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, terrain_options: {slope_deg: 25.0}}
+    shipped: wip/slopes_teacher      # its selected 600 k checkpoint, so --from-stage distill can start without it
   - name: distill
     config: configs/terrain_mixed.yaml
     seed: 91
