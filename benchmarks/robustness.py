@@ -28,7 +28,7 @@ from cpg.presets import PRESET_NAMES, get_preset
 from env.quadruped_gym_env import RandomizationConfig
 from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils.training import RunFolderError, check_run_folder
+from utils.training import RunFolderError, check_run_folders
 
 #: factor -> (the RandomizationConfig field or "latency_ms", its values)
 FACTORS = {
@@ -138,11 +138,10 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be positive")
-    for run in args.policy:
-        try:
-            check_run_folder(Path(run))
-        except RunFolderError as err:
-            parser.error(f"--policy: {err}")
+    try:
+        check_run_folders(args.policy)
+    except RunFolderError as err:
+        parser.error(f"--policy: {err}")
     args.out.mkdir(parents=True, exist_ok=True)
     seeds = list(range(args.seed, args.seed + args.episodes))
     rows = []

@@ -32,7 +32,7 @@ from env.terrain import TERRAIN_NAMES, TerrainConfig, difficulty_options
 from utils import plots
 from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils.training import RunFolderError, check_run_folder, parse_key_values
+from utils.training import RunFolderError, check_run_folders, parse_key_values
 
 COLUMNS = ("policy", "terrain", "parameter", "value", "episodes", "successes", "falls", "success_rate",
            "distance_mean_m", "speed_mean_m_s")
@@ -122,8 +122,7 @@ def main(argv=None) -> int:
             TerrainConfig(name=args.terrain, **sweep_options(options, args.parameter, value))
         if args.episode_seconds is not None and not args.episode_seconds > 0:
             raise ValueError("--episode-seconds must be positive")
-        for run in args.policy:
-            check_run_folder(Path(run))
+        check_run_folders(args.policy)
     except RunFolderError as err:
         parser.error(str(err))
     except (ValueError, TypeError) as err:

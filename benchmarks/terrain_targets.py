@@ -26,7 +26,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from utils.selection import wilson_interval  # noqa: E402
-from utils.training import RunFolderError, check_run_folder  # noqa: E402
+from utils.training import RunFolderError, check_run_folders  # noqa: E402
 
 MIXED = {"sections": ["gaps", "stairs", "slopes"], "section_order": "random", "num_gaps": 4, "gap_width": 0.2,
          "gap_spacing": 0.6, "num_stairs": 4, "stair_height": 0.1, "stair_depth": 0.3, "ramp_length_m": 2.0,
@@ -78,11 +78,10 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     if args.episodes < 1 or args.flat_episodes < 1 or args.workers < 1:
         p.error("--episodes, --flat-episodes and --workers must be positive")
-    for run in args.policy:
-        try:
-            check_run_folder(Path(run))
-        except RunFolderError as err:
-            p.error(f"--policy: {err}")
+    try:
+        check_run_folders(args.policy)
+    except RunFolderError as err:
+        p.error(f"--policy: {err}")
     args.out.mkdir(parents=True, exist_ok=True)
     jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))))
             for run in args.policy for course in args.courses]

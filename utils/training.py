@@ -263,6 +263,12 @@ def check_run_folder(path: Path) -> Path:
     return path
 
 
+def check_run_folders(runs) -> None:
+    """:func:`check_run_folder` for each of several run folders (a benchmark's ``--policy``)."""
+    for run in runs:
+        check_run_folder(Path(run))
+
+
 def latest_run(root: Path = Path("runs")) -> Path:
     """The most recently modified complete run folder under ``root``."""
     candidates = [p for p in Path(root).glob("*") if p.is_dir() and all((p / n).is_file() for n in REQUIRED_RUN_FILES)]
