@@ -127,7 +127,6 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
     """Distil ``teachers`` into a student that starts from ``source``'s model and statistics;
     write the run folder ``run`` (see the module docstring). Returns the training-log entry."""
     import torch
-    from stable_baselines3 import PPO
 
     from utils.evaluation import LoadedPolicy
 
@@ -141,7 +140,6 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
     params = [*model.policy.mlp_extractor.policy_net.parameters(), *model.policy.action_net.parameters()]
     optimiser = torch.optim.Adam(params, lr=float(d.learning_rate))
     courses = d.course_configs(config)
-    low, high = None, None
     started = time.time()
     samples_before = state.samples
     with open(run / "command.txt", "a") as f:
@@ -238,7 +236,6 @@ def _regress(model, vecnorm, optimiser, state, d, seed) -> float:
     x = torch.as_tensor(vecnorm.normalize_obs(obs).astype(np.float32))
     rng = np.random.default_rng(seed)
     model.policy.train()
-    losses = []
     for _ in range(int(d.epochs)):
         order = rng.permutation(len(x))
         for start in range(0, len(x), int(d.batch_size)):
@@ -247,7 +244,6 @@ def _regress(model, vecnorm, optimiser, state, d, seed) -> float:
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-            losses.append(float(loss.detach()))
     model.policy.eval()
     with torch.no_grad():
         return float(torch.nn.functional.mse_loss(_mean(model, x), labels))
