@@ -1,13 +1,16 @@
-"""How training cost grows with the action space: steps and minutes to walk at 0.8 m/s.
+"""How training cost grows with the action space and the algorithm: steps and minutes to walk at 0.8 m/s.
 
-For each mode, PPO (configs/ppo.yaml) trains on flat ground with a fixed 1.0 m/s command
+For each mode, ``--algo`` (PPO, SAC, TQC or CrossQ with the defaults of configs/<algo>.yaml,
+``--config`` merged over them) trains on flat ground with a fixed 1.0 m/s command
 (no ramp); every --eval-every steps the deterministic policy runs --eval-episodes 10 s
 episodes and the first evaluation with mean speed >= 0.8 m/s and no fall is the goal. Writes
 <out>/<mode>.json (the evaluation curve, steps and minutes to the goal) and
-<out>/learning_curves.png with all modes measured so far::
+<out>/learning_curves.png with all modes measured so far. The final tracking error is the
+goal evaluation's ``abs(speed - 1.0)``::
 
     python benchmarks/training_cost.py --modes CPG PD CARTESIAN_PD --budget 1000000
     python benchmarks/training_cost.py --modes CPG --config my_env.yaml --label variant
+    python benchmarks/training_cost.py --algo sac --modes CPG --seed 0 --eval-every 10000 --label sac
 """
 
 from __future__ import annotations
@@ -19,11 +22,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.training import deep_merge, default_config, load_config, make_env_fn
+from utils.training import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, load_config, make_env_fn
 
 GOAL_SPEED_M_S = 0.8
 COMMAND_M_S = 1.0
@@ -60,7 +62,8 @@ class GoalEvaluation(BaseCallback):
             falls += int(info.get("fell", False))
             speeds.append((info["base_position"][0] - x0) / (steps * self._env.unwrapped.config.control_dt))
         point = {"steps": int(self.num_timesteps), "minutes": (time.time() - self._start) / 60,
-                 "speed_m_s": float(np.mean(speeds)), "falls": falls}
+                 "speed_m_s": float(np.mean(speeds)), "falls": falls,
+                 "tracking_error_m_s": float(abs(np.mean(speeds) - COMMAND_M_S))}
         self.curve.append(point)
         print(point, flush=True)
         if point["speed_m_s"] >= GOAL_SPEED_M_S and falls == 0:
@@ -69,19 +72,24 @@ class GoalEvaluation(BaseCallback):
         return True
 
 
-def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int, extra: dict) -> dict:
-    config = deep_merge(deep_merge(default_config("ppo"), extra), {
+def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int | None, extra: dict,
+          algo: str = "ppo") -> dict:
+    config = deep_merge(deep_merge(default_config(algo), extra), {
         "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S, "command_ramp_s": 0.0}},
     })
+    n_envs = int(n_envs or config["training"]["n_envs"])
+    norm = config.get("normalize", {})
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
+                        norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
                         gamma=config["hyperparams"]["gamma"])
     hp = dict(config["hyperparams"])
     hp.pop("policy")
-    model = PPO("MlpPolicy", venv, seed=seed, device="cpu", **hp)
+    model = algorithm_class(algo)("MlpPolicy", venv, seed=seed, device="cpu", **hp)
     callback = GoalEvaluation(config, every, episodes, seed)
     start = time.time()
     model.learn(budget, callback=callback)
-    return {"mode": mode, "env": config["env"], "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
+    return {"mode": mode, "algo": algo, "env": config["env"], "hyperparams": config["hyperparams"],
+            "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
             "wall_minutes": (time.time() - start) / 60, "seed": seed, "n_envs": n_envs}
 
 
@@ -116,9 +124,10 @@ def main() -> None:
     parser.add_argument("--budget", type=int, default=1_000_000, help="max env steps per mode")
     parser.add_argument("--eval-every", type=int, default=25_000)
     parser.add_argument("--eval-episodes", type=int, default=2)
-    parser.add_argument("--n-envs", type=int, default=8)
+    parser.add_argument("--algo", choices=ALGOS, default="ppo", help=f"off-policy: {', '.join(OFF_POLICY)}")
+    parser.add_argument("--n-envs", type=int, help="default: the algorithm config's training.n_envs")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--config", type=Path, help="YAML merged over configs/ppo.yaml (e.g. other env options)")
+    parser.add_argument("--config", type=Path, help="YAML merged over configs/<algo>.yaml (e.g. other env options)")
     parser.add_argument("--label", default="", help="variant name appended to the mode in results, e.g. coupled")
     parser.add_argument("--out", type=Path, default=Path("results/training_cost"))
     args = parser.parse_args()
@@ -126,10 +135,12 @@ def main() -> None:
         extra = load_config(args.config) if args.config else {}
     except ValueError as err:
         parser.error(str(err))
+    if extra.get("algo", args.algo) != args.algo:
+        parser.error(f"--config {args.config} is for {extra['algo']}, not --algo {args.algo}")
     torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     for mode in args.modes:
-        result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs, extra)
+        result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs, extra, args.algo)
         result["label"] = f"{mode}-{args.label}" if args.label else mode
         (args.out / f"{result['label']}.json").write_text(json.dumps(result, indent=2))
         goal = result["goal"]

@@ -34,8 +34,8 @@ stages:
   - name: finetune
     config: configs/terrain_mixed.yaml
     hp: {learning_rate: 1.0e-4}
-    overrides: {training: {checkpoint_freq: 250000}}
-    seed: 93
-    steps: 1000000
+    overrides: {training: {checkpoint_freq: 250000, critic_warmup_steps: 250000}}
+    seed: 94
+    steps: 2000000
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, include_start: true}

@@ -212,3 +212,53 @@ class AtomicCheckpoint(BaseCallback):
             save_model_and_statistics(self.model, self.folder / f"model_{steps}_steps.zip",
                                       self.folder / f"model_vecnormalize_{steps}_steps.pkl")
         return True
+
+
+class CriticWarmup(BaseCallback):
+    """Hold a PPO actor fixed for the first ``steps`` env steps of a run, training only the critic.
+
+    A fine-tuning that starts from another run's weights (a distilled student, a specialist
+    on new terrain) inherits a value network fitted to other returns; its first advantages are
+    noise, and PPO's first updates then move a good actor at random. With the actor's
+    parameters (``mlp_extractor.policy_net``, ``action_net``, ``log_std``) frozen, the updates
+    fit the critic alone; they are released at the first rollout after ``steps``. Steps count
+    from the run's total (a resumed run past the warm-up trains both at once).
+    """
+
+    def __init__(self, steps: int):
+        super().__init__()
+        if int(steps) < 0:
+            raise ValueError(f"critic_warmup_steps must be >= 0, got {steps}")
+        self.steps = int(steps)
+        self.frozen = False
+
+    def actor_parameters(self):
+        import torch
+
+        policy = self.model.policy
+        if not hasattr(policy, "action_net") or not hasattr(policy.mlp_extractor, "policy_net"):
+            raise ValueError(f"critic_warmup_steps needs an actor-critic policy, not {type(policy).__name__}")
+        params = list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters())
+        if isinstance(getattr(policy, "log_std", None), torch.nn.Parameter):
+            params.append(policy.log_std)
+        return params
+
+    def _set_frozen(self, frozen: bool) -> None:
+        for param in self.actor_parameters():
+            param.requires_grad_(not frozen)
+        self.frozen = frozen
+
+    def _on_training_start(self) -> None:
+        if self.model.num_timesteps < self.steps:
+            self._set_frozen(True)
+
+    def _on_rollout_start(self) -> None:
+        if self.frozen and self.model.num_timesteps >= self.steps:
+            self._set_frozen(False)
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_training_end(self) -> None:
+        if self.frozen:
+            self._set_frozen(False)

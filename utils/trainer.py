@@ -50,6 +50,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
 
     from utils.callbacks import (
         AtomicCheckpoint,
+        CriticWarmup,
         CurriculumLog,
         PeriodicEvaluation,
         ProgressBar,
@@ -140,6 +141,11 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     if curriculum is not None:
         curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
         callbacks.append(curriculum_log)
+    warmup = int(t.get("critic_warmup_steps", 0) or 0)
+    if warmup:
+        if config["algo"] != "ppo":
+            refuse(f"training.critic_warmup_steps is for PPO, not {config['algo']}")
+        callbacks.append(CriticWarmup(warmup))
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))

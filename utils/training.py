@@ -18,7 +18,9 @@ from pathlib import Path
 
 import yaml
 
-ALGOS = ("ppo", "sac")
+ALGOS = ("ppo", "sac", "tqc", "crossq")
+# Off-policy actor-critics with a replay buffer (TQC and CrossQ come from sb3-contrib).
+OFF_POLICY = ("sac", "tqc", "crossq")
 ROOT = Path(__file__).resolve().parent.parent
 """The project's root folder: recipes name their configs and start folders relative to it."""
 CONFIG_DIR = ROOT / "configs"
@@ -66,16 +68,21 @@ def algorithm_class(name: str):
     """The Stable-Baselines3 class of an algorithm name (the project's one algorithm table)."""
     from stable_baselines3 import PPO, SAC
 
-    classes = {"ppo": PPO, "sac": SAC}
-    if name not in classes:
+    if name not in ALGOS:
         raise ValueError(f"unknown algorithm {name!r}; known: {', '.join(ALGOS)}")
-    return classes[name]
+    if name in ("tqc", "crossq"):
+        try:
+            import sb3_contrib
+        except ImportError:
+            raise ValueError(f"algorithm {name!r} needs sb3-contrib: pip install -e \".[contrib]\"") from None
+        return {"tqc": sb3_contrib.TQC, "crossq": sb3_contrib.CrossQ}[name]
+    return {"ppo": PPO, "sac": SAC}[name]
 
 
 def default_config(algo: str) -> dict:
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGOS)}")
-    return yaml.safe_load((CONFIG_DIR / f"{algo}.yaml").read_text())
+    return plain(load_config(CONFIG_DIR / f"{algo}.yaml"))
 
 
 def load_yaml(path: Path) -> dict:

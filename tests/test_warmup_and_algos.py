@@ -1,0 +1,84 @@
+"""The critic warm-up of a fine-tuning, and the off-policy algorithm table (SAC, TQC, CrossQ)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from utils.training import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, make_env_fn
+
+
+def _tiny_ppo(net_arch):
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    torch.set_num_threads(1)
+    config = deep_merge(default_config("ppo"), {"env": {"max_episode_steps": 40}})
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, 0, None) for i in range(2)]))
+    return PPO("MlpPolicy", venv, n_steps=32, batch_size=64, n_epochs=2, seed=0, learning_rate=1e-3,
+               policy_kwargs={"net_arch": net_arch})
+
+
+def _actor_critic(model):
+    p = model.policy
+    actor = [t.detach().clone() for t in [*p.mlp_extractor.policy_net.parameters(), *p.action_net.parameters(),
+                                          p.log_std]]
+    critic = [t.detach().clone() for t in [*p.mlp_extractor.value_net.parameters(), *p.value_net.parameters()]]
+    return actor, critic
+
+
+def _changed(before, after):
+    return any(not np.allclose(a.numpy(), b.numpy()) for a, b in zip(before, after))
+
+
+def test_critic_warmup_holds_the_actor_then_releases_it():
+    """During the warm-up PPO's updates move the critic only; after it, both."""
+    from utils.callbacks import CriticWarmup
+
+    model = _tiny_ppo({"pi": [16], "vf": [16]})
+    warmup = CriticWarmup(128)
+    actor0, critic0 = _actor_critic(model)
+    model.learn(128, callback=warmup)
+    actor1, critic1 = _actor_critic(model)
+    assert not _changed(actor0, actor1), "the actor moved during the warm-up"
+    assert _changed(critic0, critic1), "the critic did not train during the warm-up"
+    model.learn(128, callback=CriticWarmup(128), reset_num_timesteps=False)
+    actor2, critic2 = _actor_critic(model)
+    assert _changed(actor1, actor2), "the actor stayed frozen after the warm-up"
+    assert all(t.requires_grad for t in model.policy.parameters())
+
+
+def test_trainer_refuses_critic_warmup_for_sac(tmp_path):
+    from utils.trainer import train
+
+    config = deep_merge(default_config("sac"), {"env": {"max_episode_steps": 40},
+                                                "training": {"seed": 0, "timesteps": 64, "n_envs": 1,
+                                                             "critic_warmup_steps": 32}})
+    with pytest.raises(ValueError, match="critic_warmup_steps is for PPO"):
+        train(config, tmp_path / "run", resuming=False, progress=False)
+
+
+@pytest.mark.parametrize("algo", OFF_POLICY)
+def test_off_policy_algorithms_learn_a_few_steps(algo):
+    """Every off-policy config trains from its defaults (a tiny buffer and budget) and acts in bounds."""
+    import torch
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    torch.set_num_threads(1)
+    config = deep_merge(default_config(algo), {"env": {"max_episode_steps": 40}})
+    assert config["algo"] == algo
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, 0, 0, None)]), norm_reward=False)
+    hp = {**config["hyperparams"], "learning_starts": 50, "buffer_size": 1000, "batch_size": 32}
+    hp.pop("policy")
+    model = algorithm_class(algo)("MlpPolicy", venv, seed=0, device="cpu", **hp)
+    model.learn(120)
+    assert model._n_updates > 0
+    action, _ = model.predict(venv.normalize_obs(venv.get_original_obs()), deterministic=True)
+    assert np.all(np.abs(action) <= 1.0 + 1e-6) and np.all(np.isfinite(action))
+
+
+def test_unknown_algorithm_is_named():
+    with pytest.raises(ValueError, match="unknown algorithm 'ddpg'.*ppo, sac, tqc, crossq"):
+        algorithm_class("ddpg")
+    assert ALGOS == ("ppo", "sac", "tqc", "crossq")
