@@ -4,7 +4,7 @@ env:
   motor_control_mode: CPG
   task: velocity
   task_options:
-    command_m_s: [0.5, 2.0]
+    command_m_s: [0.3, 2.3]        # as configs/ppo.yaml: a little wider than the 0.5-2.0 m/s to track
     command_ramp_s: 1.0            # the command rises from 0.5 m/s to it over the first 1 s
   action_options:
     cpg: {coupling_strength: 4.0}  # CPG mode: oscillators coupled to the trot table (see ppo.yaml)
@@ -14,6 +14,10 @@ env:
   terrain_options: {}
   observation: default
   max_episode_steps: 1000
+replay:                          # load_sb3.py replays in these env settings (--as-trained: the ones above)
+  env:
+    initial_joint_noise_rad: 0.02  # the env's standard start states; training widens them as randomisation
+    action_options: {initial_phase_noise_rad: 0.1}
 training:
   timesteps: 300000
   n_envs: 4

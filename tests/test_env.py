@@ -9,6 +9,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import env as env_pkg
+from env import a1
 from env.actions import MotorControlMode
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import TASK_NAMES
@@ -189,7 +190,10 @@ def test_fall_terminates_and_traverse_success_terminates():
     t.sync_state()
     _, reward, terminated, _, info = t.step(np.zeros(12))
     assert terminated and info["is_success"] and not info["fell"]
-    assert reward > t.config.task.success_bonus - 100
+    # The finishing step pays the weighted terms plus the success bonus, once.
+    weighted = sum(info["reward_weights"][k] * v for k, v in info["reward_terms"].items())
+    assert t.config.task.success_bonus > 0
+    assert reward == pytest.approx(weighted + t.config.task.success_bonus, abs=1e-9)
     e.close()
     t.close()
 
@@ -231,6 +235,78 @@ def test_randomisation_changes_friction_mass_and_strength():
         _, _, terminated, _, info = e.step(np.zeros(12))
     assert not terminated
     e.close()
+
+
+def _standing_normal_force(payload_kg: float) -> tuple[float, float]:
+    """(Σ ground normal forces on the robot after 1.5 s of standing, the mass PyBullet holds for
+    the robot and its payload) with a payload of ``payload_kg`` on the trunk."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", randomization={
+        "friction_range": None, "added_mass_kg_range": (payload_kg, payload_kg), "motor_strength_range": (1.0, 1.0)})
+    e.reset(seed=0)
+    cid, uid = e.client_id, e.robot.uid
+    forces = []
+    for k in range(150):
+        e.step(np.zeros(12))
+        if k >= 100:  # the mean over the last 0.5 s: standing still, the ground carries the weight
+            forces.append(sum(c[9] for c in pb.getContactPoints(bodyA=uid, physicsClientId=cid)))
+    masses = [pb.getDynamicsInfo(uid, link, physicsClientId=cid)[0] for link in range(-1, pb.getNumJoints(uid, physicsClientId=cid))]
+    payload = [pb.getDynamicsInfo(b, -1, physicsClientId=cid)[0] for b in range(pb.getNumBodies(physicsClientId=cid))
+               if b != uid and b not in e.terrain.body_ids]
+    e.close()
+    return float(np.mean(forces)), float(sum(masses) + sum(payload))
+
+
+def test_payload_is_carried_by_the_feet():
+    """A 5 kg payload: PyBullet holds its mass, and the standing feet carry (robot + payload)·g."""
+    force_0, mass_0 = _standing_normal_force(0.0)
+    force_5, mass_5 = _standing_normal_force(5.0)
+    g = 9.81
+    assert mass_0 == pytest.approx(a1.TOTAL_MASS_KG, abs=0.01)
+    assert mass_5 == pytest.approx(a1.TOTAL_MASS_KG + 5.0, abs=0.01)
+    assert force_0 == pytest.approx(a1.TOTAL_MASS_KG * g, rel=0.03)
+    assert force_5 == pytest.approx((a1.TOTAL_MASS_KG + 5.0) * g, rel=0.03)
+
+
+def _one_step(strength: float, action: np.ndarray, torques: np.ndarray | None = None):
+    """(joint velocities PyBullet reports 1 ms after a PD action at motor ``strength``, the
+    torques the env's controller sent), the robot held 1 m above the ground at rest (no contact:
+    the velocity change is linear in the torque). With ``torques`` the controller is bypassed
+    and exactly these are applied instead."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", action_repeat=1, randomization={
+        "friction_range": None, "added_mass_kg_range": (0.0, 0.0), "motor_strength_range": (strength, strength)})
+    e.reset(seed=3)
+    e.robot.reset(base_position=np.array([0.0, 0.0, 1.0]))
+    e.sync_state()
+    cid, uid, joints = e.client_id, e.robot.uid, e.robot.joint_ids
+    if torques is None:
+        e.step(action)
+        sent = e.state.joint_torque.copy()
+    else:
+        pb.setJointMotorControlArray(uid, joints, pb.TORQUE_CONTROL, forces=torques.tolist(), physicsClientId=cid)
+        pb.stepSimulation(physicsClientId=cid)
+        sent = torques
+    velocity = np.array([st[1] for st in pb.getJointStates(uid, joints, physicsClientId=cid)])
+    e.close()
+    return velocity, sent
+
+
+def test_motor_strength_scales_the_applied_torques():
+    """What PyBullet does with motor strength: from the same state the joints' velocity response
+    to a PD action is linear in the strength (half the strength, half the torque); a far target
+    at strength 0.5 saturates at half the torque limit, and those torques applied by hand move
+    the joints exactly as the env's step did."""
+    small = np.full(12, 0.05)
+    v = {s: _one_step(s, small)[0] for s in (0.25, 0.5, 1.0)}
+    response = v[1.0] - v[0.5]
+    assert np.abs(response).max() > 1e-3
+    np.testing.assert_allclose(v[0.5] - v[0.25], response / 2, rtol=1e-6, atol=1e-9)
+    far = np.ones(12)
+    saturated, sent = _one_step(0.5, far)
+    assert np.abs(sent).max() == pytest.approx(0.5 * a1.TORQUE_LIMIT_NM)
+    assert np.all(np.abs(sent) <= 0.5 * a1.TORQUE_LIMIT_NM + 1e-9)
+    assert np.sum(np.isclose(np.abs(sent), 0.5 * a1.TORQUE_LIMIT_NM)) >= 4
+    np.testing.assert_allclose(saturated, _one_step(1.0, far, torques=sent)[0], rtol=1e-9, atol=1e-12)
+    assert np.abs(_one_step(1.0, far)[1]).max() == pytest.approx(a1.TORQUE_LIMIT_NM)
 
 
 def test_action_latency_delays_actions():

@@ -61,16 +61,28 @@ def test_trot_contacts_follow_the_diagonal_pattern():
 
 
 def test_heading_correction_steers_back():
-    """Start yawed by 0.2 rad: open loop keeps the wrong heading, the correction removes it."""
+    """Start yawed by 0.2 rad: open loop keeps the wrong heading and walks off the start line;
+    the correction turns the trunk back and returns to the line (yaw read from PyBullet's base
+    orientation, the lateral offset from its base position)."""
+    import pybullet as pb
+
     params = get_preset("trot").params
-    open_loop = HeadingCorrection(enabled=False).step_scale(0.0, 0.2)
     closed = HeadingCorrection(enabled=True).step_scale(0.0, 0.2)
-    np.testing.assert_allclose(open_loop, 1.0)
     # Yawed left: left legs (FL, RL) take longer strides than right legs to turn right.
     assert closed[1] > 1 > closed[0] and closed[3] > 1 > closed[2]
-    log = run_cpg_rollout(params, RolloutConfig(duration_s=4.0, heading=HeadingCorrection(enabled=True)))
-    m = rollout_metrics(params, RolloutConfig(duration_s=4.0, heading=HeadingCorrection(enabled=True)), log)
-    assert m["heading_correction"] is True and m["fell"] is False
+    ends = {}
+    for enabled in (False, True):
+        config = RolloutConfig(duration_s=4.0, seed=0, initial_yaw_rad=0.2, heading=HeadingCorrection(enabled=enabled))
+        log = run_cpg_rollout(params, config)
+        assert np.isnan(log["fell_at"])
+        yaw = np.array([pb.getEulerFromQuaternion(q)[2] for q in log["base_orientation"]])
+        assert yaw[0] == pytest.approx(0.2, abs=0.01)
+        ends[enabled] = (abs(yaw[-1]), abs(log["base_position"][-1, 1]), log["base_position"][-1, 0])
+    (yaw_open, y_open, x_open), (yaw_closed, y_closed, x_closed) = ends[False], ends[True]
+    assert yaw_open > 0.12 and y_open > 0.1, "open loop should keep walking at the start yaw"
+    assert yaw_closed < yaw_open / 2.5, f"heading not corrected: |yaw| {yaw_closed:.3f} vs open loop {yaw_open:.3f}"
+    assert y_closed < y_open / 10, f"not back on the start line: |y| {y_closed:.3f} vs open loop {y_open:.3f} m"
+    assert x_closed > 0.8 * x_open
 
 
 @pytest.mark.parametrize(

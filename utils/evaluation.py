@@ -123,7 +123,8 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
 
 def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> list[dict]:
     """Seeded episodes without the gait log (checkpoint selection): success, fall, return,
-    distance and length per seed, in ``config``'s env with exact resets."""
+    distance, length, command and tracking error (``|settled speed − command|``, NaN without a
+    velocity command) per seed, in ``config``'s env with exact resets."""
     from utils.rollouts import policy_episode
 
     env = make_env_fn(config, 0, seeds[0], None)()
@@ -133,7 +134,8 @@ def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> li
         for seed in seeds:
             log = policy_episode(env, policy.act, seed, record=False)
             rows.append({"seed": seed, "success": log["is_success"], "fell": log["fell"], "return": float(log["return"]),
-                         "distance_m": log["distance_m"], "length": int(log["length"])})
+                         "distance_m": log["distance_m"], "length": int(log["length"]), "command": log["command"],
+                         "tracking_error_m_s": abs(log["settled_speed_m_s"] - log["command"])})
     finally:
         env.close()
     return rows

@@ -40,6 +40,8 @@ class RolloutConfig:
     randomization: the env's randomisation (a dict of ``RandomizationConfig`` fields, or
         False), e.g. a payload or pushes for the robustness benchmark.
     action_latency_steps: physics steps (1 ms each) the stride input takes effect late.
+    initial_yaw_rad: the trunk starts turned by this yaw about the vertical (rad), e.g. to see
+        the heading correction steer back.
     """
 
     duration_s: float = 10.0
@@ -54,8 +56,11 @@ class RolloutConfig:
     robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
     randomization: dict | bool = False
     action_latency_steps: int = 0
+    initial_yaw_rad: float = 0.0
 
     def __post_init__(self) -> None:
+        if not (np.isfinite(self.initial_yaw_rad) and abs(self.initial_yaw_rad) <= np.pi):
+            raise ValueError(f"initial_yaw_rad must be within +-pi, got {self.initial_yaw_rad}")
         if not (np.isfinite(self.duration_s) and self.duration_s > 0):
             raise ValueError(f"duration must be positive, got {self.duration_s}")
         lo, hi = self.friction_range
@@ -102,6 +107,11 @@ def run_cpg_rollout(params: CPGParams, config: RolloutConfig, gui: bool = False,
 def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> dict:
     dt = env.config.control_dt
     _, reset_info = env.reset(seed=config.seed)
+    if config.initial_yaw_rad:
+        start = env.state
+        env.robot.reset(joint_position=start.joint_position, base_position=start.base_position,
+                        base_orientation=np.array(pb.getQuaternionFromEuler([0.0, 0.0, config.initial_yaw_rad])))
+        env.sync_state()
     state = env.state
     yaw = state.base_rpy[2]
     log = {key: [] for key in LOG_KEYS}
@@ -192,7 +202,7 @@ POLICY_LOG_KEYS = ("t", "base_position", "base_orientation", "base_velocity", "j
 
 
 def policy_episode(env, act, seed: int | None, command: float | None = None, frame_callback=None,
-                   record: bool = True) -> dict:
+                   record: bool = True, settle_s: float = 1.0) -> dict:
     """One episode of ``act(observation) -> action`` in ``env`` (a time-limited QuadrupedGymEnv).
 
     The one policy rollout of the project (``load_sb3.py``, the periodic evaluation of
@@ -200,18 +210,24 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
     keyed by :data:`POLICY_LOG_KEYS` for the gait analysis; link positions come from the
     kinematic chain, not from extra PyBullet queries, so the episode is the env's own dynamics.
     Always: ``dt`` (control step, s), ``return``, ``length``, ``fell``, ``is_success``, ``reached_finish``, ``command``,
-    ``distance_m``, the episode's ``terrain`` instance, the ``randomization`` drawn at its reset
-    and its ``pushes`` (time s, Δv_x, Δv_y m/s).
+    ``distance_m``, ``settled_speed_m_s`` (forward base displacement / time after the first
+    ``settle_s``, as :func:`utils.gait_analysis.locomotion_metrics` measures it; NaN for an
+    episode that ends sooner), the episode's ``terrain`` instance, the ``randomization`` drawn
+    at its reset and its ``pushes`` (time s, Δv_x, Δv_y m/s).
     """
     base = env.unwrapped
     obs, reset_info = env.reset(seed=seed, options=None if command is None else {"command": command})
     log = {k: [] for k in POLICY_LOG_KEYS} if record else None
     total, steps, info, pushes = 0.0, 0, {}, []
     dt = base.config.control_dt
+    settle_steps = int(round(settle_s / dt)) + 1
+    settled_x = None
     while True:
         obs, reward, terminated, truncated, info = env.step(act(obs))
         total += reward
         steps += 1
+        if steps == settle_steps:
+            settled_x = float(base.state.base_position[0])
         if "push_velocity_m_s" in info:
             pushes.append([(steps - 1) * dt, *map(float, info["push_velocity_m_s"])])
         if record:
@@ -228,6 +244,8 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
                 "reached_finish": bool(info.get("reached_finish", False)),
                 "command": float(info.get("command", np.nan)) if base.config.task.name == "velocity" else float("nan"),
                 "distance_m": float(info.get("distance", 0.0)),
+                "settled_speed_m_s": float("nan") if settled_x is None or steps == settle_steps else
+                (float(base.state.base_position[0]) - settled_x) / ((steps - settle_steps) * dt),
                 "terrain": reset_info["terrain"], "dt": dt, "randomization": base.applied_randomization,
                 "pushes": pushes})
     return out

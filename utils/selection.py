@@ -20,7 +20,7 @@ import yaml
 
 from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
-METRICS = ("success", "return")
+METRICS = ("success", "return", "tracking")
 RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml", "distill_log.yaml")
 
 
@@ -31,7 +31,8 @@ class SelectionConfig:
     seed: the first selection seed (episodes use ``seed … seed + episodes − 1``); keep it
         away from the held-out seeds a policy's final figure is measured on.
     episodes: episodes per candidate.
-    metric: ``success`` (success rate, mean return breaking ties) or ``return``.
+    metric: ``success`` (success rate, mean return breaking ties), ``return``, or ``tracking``
+        (velocity task: success rate, then the lower mean tracking error after the 1 s settle).
     from_steps: only checkpoints at or after this many steps of the run are candidates
         (the final model always is); a resumed stage counts from the start of the run it
         continues.
@@ -94,14 +95,24 @@ def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> di
     seeds = [selection.seed + k for k in range(int(selection.episodes))]
     rows = episode_outcomes(policy, config, seeds)
     successes = sum(r["success"] for r in rows)
-    return {"successes": int(successes), "episodes": len(rows), "success_rate": successes / len(rows),
-            "return_mean": sum(r["return"] for r in rows) / len(rows), "falls": int(sum(r["fell"] for r in rows))}
+    out = {"successes": int(successes), "episodes": len(rows), "success_rate": successes / len(rows),
+           "return_mean": sum(r["return"] for r in rows) / len(rows), "falls": int(sum(r["fell"] for r in rows))}
+    errors = [r["tracking_error_m_s"] for r in rows if math.isfinite(r["tracking_error_m_s"])]
+    if errors:
+        out["tracking_error_mean_m_s"] = sum(errors) / len(errors)
+        out["tracking_error_max_m_s"] = max(errors)
+    elif selection.metric == "tracking":
+        raise ValueError("selection metric tracking needs a velocity command (task velocity) and episodes longer "
+                         "than the 1 s settle")
+    return out
 
 
 def rank_key(row: dict, metric: str) -> tuple:
     """Sort key of a scored candidate (higher is better; later checkpoints win exact ties)."""
     if metric == "success":
         return row["success_rate"], row["return_mean"], row["steps"]
+    if metric == "tracking":
+        return row["success_rate"], -row["tracking_error_mean_m_s"], row["steps"]
     return row["return_mean"], row["steps"]
 
 
@@ -146,7 +157,8 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
         row = {"steps": steps, **scored[steps]}
         rows.append(row)
         log(f"  {run.name} @ {steps:>9} steps: {row['successes']}/{row['episodes']} successes, "
-            f"return {row['return_mean']:.1f}, falls {row['falls']}")
+            f"return {row['return_mean']:.1f}, falls {row['falls']}" +
+            (f", tracking error {row['tracking_error_mean_m_s']:.3f} m/s" if "tracking_error_mean_m_s" in row else ""))
     best = max(rows, key=lambda r: rank_key(r, selection.metric))
     dest = Path(dest) if dest is not None else run / "selected"
     if selection.include_start and best["steps"] == 0:

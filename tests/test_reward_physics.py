@@ -1,0 +1,180 @@
+"""Every reward term recomputed from what PyBullet reports, over recorded episodes.
+
+``test_reward_reference.py`` pins the numbers the code produced before a refactor; this file
+checks the formulas: each term of ``env.tasks.REWARD_TERMS`` is rebuilt here from PyBullet's
+own joint states, base pose and velocity, link velocities, contact points and the terrain
+bodies' bounding boxes, never from the env's state record:
+
+- energy Σ|τ·q̇|·dt and torque Σ τ², with τ the joint PD law on the joint positions and
+  velocities PyBullet held before each 1 ms physics step (one physics step per control step);
+- orientation roll² + pitch², heading yaw², yaw rate and lateral velocity in the body frame,
+  velocity tracking, forward progress (and its clipped, tracking and overspeed forms) from the
+  base frame's pose (the COM pose less the inertial offset PyBullet holds);
+- height above the terrain under the trunk from the terrain boxes' AABBs;
+- foot slip from the feet's link velocities and ground contact points; foot edges from the
+  x-extents of the terrain boxes' tops.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from env import a1
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import REWARD_TERMS
+
+ALL_TERMS = {name: 1.0 for name in REWARD_TERMS}
+
+
+def _base_frame(uid: int, cid: int):
+    """(base frame origin, rotation matrix, world linear velocity, world angular velocity) from PyBullet."""
+    com, orn = pb.getBasePositionAndOrientation(uid, physicsClientId=cid)
+    rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+    inertial = np.array(pb.getDynamicsInfo(uid, -1, physicsClientId=cid)[3])
+    lin, ang = pb.getBaseVelocity(uid, physicsClientId=cid)
+    return np.array(com) - rot @ inertial, rot, np.array(lin), np.array(ang), orn
+
+
+def _terrain_boxes(env) -> list[tuple[np.ndarray, np.ndarray]]:
+    """AABBs of the terrain's boxes (the ground plane left out)."""
+    cid = env.client_id
+    boxes = []
+    for body in env.terrain.body_ids:
+        lo, hi = (np.array(v) for v in pb.getAABB(body, -1, physicsClientId=cid))
+        if hi[0] - lo[0] < 100:  # the plane's box is unbounded
+            boxes.append((lo, hi))
+    return boxes
+
+
+def _height_under(boxes, x: float, y: float) -> float:
+    tops = [hi[2] for lo, hi in boxes if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]]
+    return max(tops) if tops else 0.0
+
+
+def _feet_in_contact(env) -> np.ndarray:
+    cid, uid = env.client_id, env.robot.uid
+    links = {c[3] for c in pb.getContactPoints(bodyA=uid, physicsClientId=cid) if c[2] != uid}
+    return np.array([foot in links for foot in env.robot.foot_ids])
+
+
+def _reference_terms(env, c, before: dict, action, previous_action, command: float, boxes) -> dict:
+    """Each reward term from PyBullet's state after the step and ``before`` (the state before it)."""
+    uid, cid = env.robot.uid, env.client_id
+    pos, rot, lin, ang, orn = _base_frame(uid, cid)
+    roll, pitch, yaw = pb.getEulerFromQuaternion(orn)
+    v_body, w_body = rot.T @ lin, rot.T @ ang
+    dt = env.config.control_dt
+    speed = (pos[0] - before["pos"][0]) / dt
+    feet = pb.getLinkStates(uid, env.robot.foot_ids, computeLinkVelocity=1, physicsClientId=cid)
+    contact = _feet_in_contact(env)
+    foot_v = np.array([f[6][:2] for f in feet])
+    foot_x = np.array([f[4][0] for f in feet])
+    edges = np.unique(np.concatenate([[lo[0], hi[0]] for lo, hi in boxes])) if boxes else np.array([])
+    near_edge = np.abs(foot_x[:, None] - edges[None, :]).min(axis=1) < c.edge_margin_m if edges.size else \
+        np.zeros(4, bool)
+    return {
+        "forward_progress": speed,
+        "progress_clipped": min(speed, c.progress_clip_m_s),
+        "progress_tracking": np.exp(-(speed - c.progress_target_m_s) ** 2 / c.tracking_sigma_m2_s2),
+        "overspeed": -max(speed - c.progress_clip_m_s, 0.0) ** 2,
+        "velocity_tracking": np.exp(-((v_body[0] - command) ** 2 + v_body[1] ** 2) / c.tracking_sigma_m2_s2),
+        "alive": 1.0,
+        "energy": -before.get("energy", np.nan),
+        "torque": -before.get("torque_sq", np.nan),
+        "action_rate": -np.abs(action - previous_action).sum(),
+        "orientation": -(roll ** 2 + pitch ** 2),
+        "yaw_rate": -w_body[2] ** 2,
+        "heading": -yaw ** 2,
+        "lateral_velocity": -v_body[1] ** 2,
+        "height": -(pos[2] - _height_under(boxes, pos[0], pos[1]) - c.base_height_target_m) ** 2,
+        "foot_slip": -np.sum(np.linalg.norm(foot_v, axis=1) * contact),
+        "foot_edge": -float(np.count_nonzero(contact & near_edge)),
+    }
+
+
+def _pd_energy_and_torque(env, q, qd) -> tuple[float, float]:
+    """Σ|τ·q̇|·dt and Σ τ² of the joint PD law over the one physics step just taken."""
+    gains, limit = env.config.robot.joint_gains, env.config.robot.torque_limit_nm
+    q_des = np.array(env.targets.joint_rows[0])
+    tau = np.clip(gains.kp_nm_per_rad * (q_des - q) - gains.kd_nm_s_per_rad * qd, -limit, limit)
+    return float(np.sum(np.abs(tau * qd)) * env.config.robot.time_step_s), float(np.sum(tau * tau))
+
+
+def test_joint_pd_episode_terms_match_pybullet():
+    """PD mode on flat ground, one 1 ms physics step per control step, a smooth joint-target sweep:
+    energy, torque, the velocity and orientation terms, height and foot slip from PyBullet."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", task="velocity", action_repeat=1,
+                        task_options={"command_m_s": 0.8, "command_ramp_s": 0.0, "weights": ALL_TERMS})
+    e.reset(seed=4)
+    uid, cid = e.robot.uid, e.client_id
+    c = e.config.task
+    boxes = _terrain_boxes(e)
+    previous = np.zeros(12)
+    t = np.arange(12)
+    checked = {name: 0 for name in REWARD_TERMS}
+    for k in range(400):
+        action = 0.4 * np.sin(0.02 * k + t)
+        states = pb.getJointStates(uid, e.robot.joint_ids, physicsClientId=cid)
+        q, qd = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+        before = {"pos": _base_frame(uid, cid)[0]}
+        _, reward, terminated, _, info = e.step(action)
+        before["energy"], before["torque_sq"] = _pd_energy_and_torque(e, q, qd)
+        ref = _reference_terms(e, c, before, action, previous, 0.8, boxes)
+        for name, value in info["reward_terms"].items():
+            assert value == pytest.approx(ref[name], rel=1e-6, abs=1e-9), f"{name} at step {k}"
+            checked[name] += abs(ref[name]) > 1e-9 or name in ("foot_edge", "overspeed")
+        assert reward == pytest.approx(sum(info["reward_terms"].values()), rel=1e-9, abs=1e-9)
+        previous = action
+        if terminated:
+            break
+    assert k == 399, "the robot fell during a gentle joint sweep"
+    assert info["reward_terms"]["energy"] < 0 and info["reward_terms"]["torque"] < 0
+    nonzero = {name for name, n in checked.items() if n > 0}
+    assert {"energy", "torque", "orientation", "yaw_rate", "lateral_velocity", "height", "foot_slip",
+            "action_rate", "velocity_tracking", "forward_progress"} <= nonzero
+
+
+def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
+    """The trot (CPG mode, zero action) walking onto a flight of stairs: the height term against
+    the terrain boxes under the trunk, foot edges against the boxes' x-extents, foot slip against
+    the feet's link velocities, every other term as above (energy and torque aside: ten physics
+    steps per control step)."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", terrain="stairs",
+                        terrain_options={"stair_height": 0.06, "stair_depth": 0.3, "num_stairs": 3},
+                        action_options={"cpg": {"coupling_strength": 4.0}},
+                        task_options={"weights": ALL_TERMS, "edge_margin_m": 0.05})
+    _, info0 = e.reset(seed=2)
+    uid, cid = e.robot.uid, e.client_id
+    c = e.config.task
+    boxes = _terrain_boxes(e)
+    assert boxes, "the stairs course has no boxes"
+    start_x = _base_frame(uid, cid)[0][0]
+    previous = np.zeros(e.action_space.shape)
+    heights, edge_hits = [], 0
+    for k in range(600):
+        action = np.zeros(e.action_space.shape)
+        before = {"pos": _base_frame(uid, cid)[0]}
+        _, _, terminated, _, info = e.step(action)
+        ref = _reference_terms(e, c, before, action, previous, 0.0, boxes)
+        for name, value in info["reward_terms"].items():
+            if name in ("energy", "torque", "velocity_tracking"):
+                continue
+            # The CPG env's observation reads link states with forward kinematics after the step,
+            # which refreshes PyBullet's cached link velocities: foot slip agrees to 1 %, not 1e-6.
+            if name == "height":  # the env ray-casts the boxes: the same surface to 0.1 mm
+                assert np.sqrt(-value) == pytest.approx(np.sqrt(-ref[name]), abs=1e-4), f"height at step {k}"
+                continue
+            rel = 1e-2 if name == "foot_slip" else 1e-6
+            assert value == pytest.approx(ref[name], rel=rel, abs=1e-9), f"{name} at step {k}"
+        pos = _base_frame(uid, cid)[0]
+        heights.append(_height_under(boxes, pos[0], pos[1]))
+        edge_hits += ref["foot_edge"] < 0
+        previous = action
+        if terminated:
+            break
+    assert _base_frame(uid, cid)[0][0] - start_x > 1.0
+    assert max(heights) >= 0.06 - 1e-6, "the trunk never came over a step"
+    assert edge_hits > 0, "no foot ever stood near an edge: the foot_edge term was not exercised"
+    e.close()
