@@ -1,7 +1,7 @@
 """The open-loop baseline of the CPG action space: constant actions, no policy.
 
 Every learned CPG policy should beat this. For a grid of constant actions (the same μ
-and ω for all legs) it runs 10 s episodes on flat ground over several seeds, then
+and ω for all legs) it runs episodes (10 s, ``--duration``) on flat ground over several seeds, then
 reports the fastest action that never fell and, for each commanded speed, the
 constant action whose speed is closest (its tracking error). The action space is the
 one of a training config (default configs/ppo.yaml) or of a run folder's config.yaml::
@@ -36,6 +36,7 @@ def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 10
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--duration", type=float, default=10.0, help="episode length (s)")
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5, 2.0])
     parser.add_argument("--config", type=Path, help="YAML with an env section (default configs/ppo.yaml)")
     parser.add_argument("--out", type=Path, default=Path("results/cpg_constant_baseline.json"))
@@ -44,12 +45,15 @@ def main() -> None:
         config = resolve_config_file(args.config)
     except ValueError as err:
         parser.error(str(err))
+    if args.seeds < 1 or not args.duration > 0:
+        parser.error("--seeds must be at least 1 and --duration positive")
     kwargs = {k: v for k, v in env_kwargs(config).items() if k in ("action_options", "initial_joint_noise_rad")}
     env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", **kwargs)
     rows = []
     for mu, omega in itertools.product(np.linspace(-1, 1, 5), np.linspace(-0.6, 1.0, 9)):
         action = np.array([mu] * 4 + [omega] * 4)
-        results = [episode(env, action, seed) for seed in range(args.seeds)]
+        steps = max(1, int(round(args.duration / env.config.control_dt)))
+        results = [episode(env, action, seed, steps) for seed in range(args.seeds)]
         speeds = [s for s, _ in results]
         rows.append({"mu_action": float(mu), "omega_action": float(omega), "speed_mean_m_s": float(np.mean(speeds)),
                      "speed_min_m_s": float(np.min(speeds)), "falls": int(sum(f for _, f in results))})

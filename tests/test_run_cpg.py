@@ -163,3 +163,27 @@ def test_robustness_benchmark_rows_for_a_policy_and_a_preset(tmp_path):
     # A heavier payload slows the hand-tuned trot down (the physics, not a table).
     trot = {float(r["value"]): float(r["speed_mean_m_s"]) for r in rows if r["policy"] == "preset:trot"}
     assert trot[6.0] < trot[0.0]
+
+
+def _gait_table_speeds() -> dict:
+    """preset -> mean speed (m/s) of the measured gait table in docs/robot_and_cpg.md."""
+    rows = {}
+    for line in (ROOT / "docs" / "robot_and_cpg.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 10 and cells[1] in ("on", "off"):
+            rows[cells[0]] = float(cells[2].split()[0])
+    return rows
+
+
+@pytest.mark.parametrize("name", sorted(__import__("cpg.presets", fromlist=["PRESETS"]).PRESETS))
+def test_every_preset_walks_at_its_table_speed(name):
+    """Each preset, 3 s on flat ground (seed 0): no fall, and the speed after the 1 s settle within
+    30 % of its row in the documented gait table (10 s, seeds 0-4), heading correction as the preset says."""
+    table = _gait_table_speeds()
+    assert name in table, f"preset {name} has no row in the gait table of docs/robot_and_cpg.md"
+    preset = get_preset(name)
+    config = RolloutConfig(duration_s=3.0, seed=0, heading=HeadingCorrection(enabled=preset.heading_correction))
+    log = run_cpg_rollout(preset.params, config)
+    m = rollout_metrics(preset.params, config, log)
+    assert m["fell"] is False
+    assert m["forward_speed_m_s"] == pytest.approx(table[name], rel=0.3)

@@ -1,0 +1,84 @@
+"""Every benchmark runs end to end at a tiny size and writes or prints what its docstring says.
+
+The numbers are not checked here (they are measurements, quoted from full-size runs); the
+point is that the commands the docs show still run after a change.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
+
+
+def run(*args, timeout=600):
+    proc = subprocess.run([sys.executable, *map(str, args)], cwd=ROOT, capture_output=True, text=True, timeout=timeout,
+                          env={**__import__("os").environ, "MPLBACKEND": "Agg"})
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return proc.stdout
+
+
+def test_gait_table(tmp_path):
+    out = run("benchmarks/gait_table.py", "--seeds", 1, "--duration", 1.5, "--presets", "trot", "pace",
+              "--workers", 1, "--out", tmp_path)
+    rows = json.loads((tmp_path / "rows.json").read_text())
+    assert [r["preset"] for r in rows] == ["trot", "pace"]
+    table = (tmp_path / "table.md").read_text()
+    assert "| trot |" in table and "| pace |" in table and "| trot |" in out
+
+
+def test_robot_core():
+    out = run("benchmarks/robot_core.py")
+    for line in ("FK vs PyBullet", "Jacobian vs pybullet.calculateJacobian", "IK round trip", "standing 5 s, joint PD",
+                 "standing 5 s, Cartesian PD", "RMS error"):
+        assert line in out
+
+
+def test_env_throughput():
+    out = run("benchmarks/env_throughput.py", "--steps", 60, "--rounds", 1, "--reset-every", 30)
+    lines = [l.split() for l in out.splitlines() if l.split() and l.split()[0] in ("PD", "CPG", "CARTESIAN_PD")]
+    assert [l[0] for l in lines] == ["PD", "CPG", "CARTESIAN_PD"]
+    assert all(float(l[1]) > 0 and float(l[3]) > 0 for l in lines)
+
+
+def test_soak():
+    out = run("benchmarks/soak.py", "--steps", 600, "--episode-steps", 50)
+    assert "resets" in out and "RSS" in out
+
+
+def test_cpg_constant_baseline(tmp_path):
+    out = run("benchmarks/cpg_constant_baseline.py", "--seeds", 1, "--duration", 0.3, "--commands", 0.5,
+              "--out", tmp_path / "baseline.json")
+    summary = json.loads((tmp_path / "baseline.json").read_text())
+    assert len(summary["grid"]) == 45 and "constant actions never fell" in out
+
+
+def test_training_cost_ppo_and_sac(tmp_path):
+    run("benchmarks/training_cost.py", "--modes", "CPG", "--budget", 1024, "--eval-every", 512, "--eval-episodes", 1,
+        "--n-envs", 2, "--out", tmp_path)
+    cfg = tmp_path / "sac.yaml"
+    cfg.write_text(yaml.safe_dump({"algo": "sac", "hyperparams": {"learning_starts": 100, "buffer_size": 2000},
+                                   "env": {"max_episode_steps": 100}}))
+    run("benchmarks/training_cost.py", "--algo", "sac", "--config", cfg, "--modes", "CPG", "--budget", 400,
+        "--eval-every", 200, "--eval-episodes", 1, "--label", "sac", "--out", tmp_path)
+    ppo, sac = json.loads((tmp_path / "CPG.json").read_text()), json.loads((tmp_path / "CPG-sac.json").read_text())
+    assert ppo["algo"] == "ppo" and sac["algo"] == "sac"
+    assert len(ppo["curve"]) >= 1 and len(sac["curve"]) >= 1
+    assert all("tracking_error_m_s" in p for p in sac["curve"])
+    assert (tmp_path / "learning_curves.png").stat().st_size > 1000
+
+
+def test_offpolicy_throughput(tmp_path):
+    out = run("benchmarks/offpolicy_throughput.py", "--steps", 40, "--learning-starts", 100, "--only",
+              "sac-4env-utd0.25", "tqc-4env-utd0.25", "--out", tmp_path)
+    rows = json.loads((tmp_path / "offpolicy_throughput.json").read_text())
+    assert [r["variant"] for r in rows] == ["sac-4env-utd0.25", "tqc-4env-utd0.25"]
+    assert all(r["gradient_steps"] > 0 and r["utd"] == pytest.approx(0.25, abs=0.1) for r in rows)
+    assert "gradient steps/s" in out
