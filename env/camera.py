@@ -29,10 +29,12 @@ class LiveView:
     """The PyBullet window of ``--gui``: side panels hidden, the camera following the trunk,
     and the simulation paced to real time."""
 
-    def __init__(self, client: int, distance_m: float = 1.2, frame_s: float = 1.0 / 60.0):
+    def __init__(self, client: int, distance_m: float = 1.2, frame_s: float = 1.0 / 60.0,
+                 clock=time.perf_counter, sleep=time.sleep):
         self.client = client
         self.distance_m = distance_m
         self.frame_s = frame_s
+        self._clock, self._sleep = clock, sleep  # injectable, so the pacing rule is tested without a wall clock
         self._wall_start = None
         self._sim_start = 0.0
         self._last_update = -np.inf
@@ -47,10 +49,10 @@ class LiveView:
         pb.resetDebugVisualizerCamera(self.distance_m, CAMERA_YAW_DEG, CAMERA_PITCH_DEG,
                                       [float(target[0]), float(target[1]), CAMERA_TARGET_HEIGHT_M],
                                       physicsClientId=self.client)
-        now = time.perf_counter()
+        now = self._clock()
         if self._wall_start is None or sim_time_s < self._sim_start:
             self._wall_start, self._sim_start = now, sim_time_s
             return
         ahead = (sim_time_s - self._sim_start) - (now - self._wall_start)
         if ahead > 0:
-            time.sleep(ahead)
+            self._sleep(ahead)

@@ -1,6 +1,7 @@
 """The Gymnasium env: API conformance, reproducibility, bad input, rewards, bounds, termination."""
 
 import warnings
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -18,13 +19,47 @@ from env.terrain import TERRAIN_NAMES
 MODES = tuple(m.value for m in MotorControlMode)
 
 
+PROJECT_DIR = str(Path(__file__).resolve().parents[1])
+
+
+def _findings(caught) -> list[str]:
+    """Of recorded warnings, the findings about the env: gymnasium checker's own ("WARN: ...")
+    and any warning raised from this project's code. Deprecation notices one dependency raises
+    about another are not findings about the env, so a new release of either does not fail the suite."""
+    return [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in caught
+            if "WARN:" in str(w.message) or (w.filename.startswith(PROJECT_DIR) and "site-packages" not in w.filename
+                                              and ".venv" not in w.filename)]
+
+
+def _check_env_findings(e) -> list[str]:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        check_env(e, skip_render_check=True)
+    return _findings(caught)
+
+
+def test_check_env_findings_keep_the_checkers_warnings_and_drop_dependency_deprecations():
+    class Broken(QuadrupedGymEnv):
+        def step(self, action):  # a float64 observation far outside the declared float32 box
+            obs, reward, terminated, truncated, info = super().step(action)
+            return obs.astype(np.float64) + 1e6, reward, terminated, truncated, info
+
+    e = Broken(motor_control_mode="PD")
+    assert any("WARN:" in f for f in _check_env_findings(e))
+    e.close()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        warnings.warn_explicit("pkg_resources is deprecated", DeprecationWarning, gym.__file__, 1)
+        warnings.warn_explicit("overflow in exp", RuntimeWarning, str(Path(PROJECT_DIR) / "env" / "tasks.py"), 88)
+    found = _findings(caught)
+    assert len(found) == 1 and "overflow in exp" in found[0]
+
+
 @pytest.mark.parametrize("terrain", TERRAIN_NAMES)
 @pytest.mark.parametrize("mode", MODES)
 def test_check_env_passes_without_warnings(mode, terrain):
     e = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain)
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        check_env(e, skip_render_check=True)
+    assert _check_env_findings(e) == []
     e.close()
 
 
@@ -45,9 +80,7 @@ def test_check_env_passes_without_warnings(mode, terrain):
 ])
 def test_check_env_passes_with_the_optional_cpg_channels(kwargs):
     e = QuadrupedGymEnv(motor_control_mode="CPG", **kwargs)
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        check_env(e, skip_render_check=True)
+    assert _check_env_findings(e) == []
     e.close()
 
 
@@ -447,20 +480,43 @@ def test_cpg_start_pose_stands_on_the_ground_in_the_commanded_pose():
     assert lowest[True] == pytest.approx(lowest[False], abs=1e-3)
 
 
-def test_live_view_paces_the_simulation_to_real_time():
-    """--gui: the camera follows the trunk and a simulated second takes a wall-clock second."""
-    import time
+class _FakeClock:
+    """A wall clock that advances only by what the code sleeps plus a fixed cost per reading."""
 
+    def __init__(self, cost_s: float):
+        self.t, self.cost_s, self.sleeps = 100.0, cost_s, []
+
+    def __call__(self) -> float:
+        self.t += self.cost_s
+        return self.t
+
+    def sleep(self, seconds: float) -> None:
+        self.sleeps.append(seconds)
+        self.t += seconds
+
+
+@pytest.mark.parametrize("cost_s, paced", [(0.001, True), (0.05, False)], ids=["sim-faster-than-real", "sim-slower"])
+def test_live_view_paces_the_simulation_to_real_time(cost_s, paced):
+    """--gui: the view sleeps just enough that simulated time
+    never runs ahead of wall time (none when the simulation is slower than real time). A fake
+    clock stands in for the wall, so the rule is measured, not the machine's load."""
     from env.camera import LiveView
 
     client = pb.connect(pb.DIRECT)
-    view = LiveView(client, frame_s=0.0)
-    start = time.perf_counter()
+    clock = _FakeClock(cost_s)
+    view = LiveView(client, frame_s=0.0, clock=clock, sleep=clock.sleep)
+    start = None
     for k in range(31):
         view.update(np.array([0.05 * k, 0.0, 0.3]), k / 50.0)
-    elapsed = time.perf_counter() - start
+        start = clock.t if start is None else start
+        # after each update, the wall clock is at or past the simulated time since the first frame
+        assert clock.t - start >= k / 50.0 - 1e-9
     pb.disconnect(client)
-    assert 0.55 <= elapsed < 1.5  # 0.6 s simulated
+    if paced:
+        assert clock.t - start == pytest.approx(0.6, abs=2 * cost_s)  # 0.6 s simulated, 0.6 s of wall time
+        assert len(clock.sleeps) == 30
+    else:
+        assert clock.sleeps == []
 
 
 def test_pushes_change_the_trunk_velocity_at_the_drawn_times_and_stay_seeded():

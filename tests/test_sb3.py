@@ -89,11 +89,16 @@ def test_replay_section_sets_the_replay_env_unless_as_trained(tmp_path):
 
 
 def test_reloaded_policy_acts_the_same(tmp_path):
-    """Model and VecNormalize statistics saved and loaded the way the run folder does give the same actions."""
+    """A run folder saved the way training saves it (utils.callbacks.save_model_and_statistics),
+    loaded by the loader load_sb3.py uses (utils.evaluation.LoadedPolicy): the same deterministic
+    actions on raw observations as the model in memory with its live statistics, and the
+    statistics are frozen (acting does not update them)."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+    from utils.callbacks import save_model_and_statistics
+    from utils.evaluation import LoadedPolicy
     from utils.training import default_config, deep_merge, make_env_fn
 
     torch.set_num_threads(1)
@@ -101,16 +106,20 @@ def test_reloaded_policy_acts_the_same(tmp_path):
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, 0, None) for i in range(2)]))
     model = PPO("MlpPolicy", venv, n_steps=64, batch_size=64, n_epochs=1, seed=0, policy_kwargs={"net_arch": [32]})
     model.learn(128)
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    (run_dir / "config.yaml").write_text(yaml.safe_dump(config))
+    (run_dir / "training_log.yaml").write_text("[]\n")
+    save_model_and_statistics(model, run_dir / "model.zip", run_dir / "vecnormalize.pkl")
     raw = np.stack([make_env_fn(config, 5, 9, None)().reset(seed=s)[0] for s in range(4)])
+    venv.training = False
     before = model.predict(venv.normalize_obs(raw), deterministic=True)[0]
-    model.save(tmp_path / "model.zip")
-    venv.save(str(tmp_path / "vecnormalize.pkl"))
-    loaded_norm = VecNormalize.load(str(tmp_path / "vecnormalize.pkl"), DummyVecEnv([make_env_fn(config, 0, 0, None)]))
-    loaded_norm.training = False
-    loaded = PPO.load(tmp_path / "model.zip", device="cpu")
-    after = loaded.predict(loaded_norm.normalize_obs(raw), deterministic=True)[0]
+    loaded = LoadedPolicy(run_dir)
+    mean_before = loaded.vecnorm.obs_rms.mean.copy()
+    after = np.stack([loaded.act(o) for o in raw])
     np.testing.assert_allclose(after, before, atol=1e-6)
-    np.testing.assert_allclose(loaded_norm.obs_rms.mean, venv.obs_rms.mean)
+    np.testing.assert_array_equal(loaded.vecnorm.obs_rms.mean, mean_before)
+    np.testing.assert_allclose(loaded.vecnorm.obs_rms.mean, venv.obs_rms.mean)
 
 
 def _ignore_sigint():

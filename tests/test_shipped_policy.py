@@ -137,3 +137,9 @@ def test_shipped_robust_policy_walks_under_load_and_on_slippery_ground(tmp_path,
     for episode in summary["per_episode"]:
         assert episode["length"] == 1000 and episode["forward_speed_m_s"] > 0.5
         assert episode["randomization"][drawn_key] == pytest.approx(float(value))
+        # The torques sent stay under the scaled limit (tests/test_env.py shows PyBullet applies
+        # exactly those); at nominal strength this policy reaches the full 33.5 N·m at 1.0 m/s.
+        limit = 33.5 * (float(value) if key == "motor_strength_range" else 1.0)
+        assert episode["peak_joint_torque_nm"] <= limit + 1e-6
+        if key == "motor_strength_range":
+            assert episode["peak_joint_torque_nm"] == pytest.approx(limit, rel=1e-6)

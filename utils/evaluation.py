@@ -109,6 +109,8 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
             log = policy_episode(env, policy.act, seed, command, camera if k == 0 else None)
             metrics = locomotion_metrics(log, dt, settle_s=settle_s, table_phases=gait_phases("trot"))
             metrics["distance_after_settle_m"] = metrics.pop("distance_m")
+            # The largest torque the controller sent (the last physics substep of each control step).
+            metrics["peak_joint_torque_nm"] = float(np.max(np.abs(log["joint_torque"])))
             rows.append({
                 "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
                 "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
