@@ -4,7 +4,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install run test benchmark clean
+.PHONY: install run test benchmark sim2sim clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -19,10 +19,14 @@ run: $(STAMP)
 	MPLBACKEND=Agg $(PY) run_cpg.py --gait trot --duration 10 --seed 0 --out results/trot --video
 
 test: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest
+	MPLBACKEND=Agg $(PY) -m pytest -n 2
 
 benchmark: $(STAMP)
 	MPLBACKEND=Agg $(PY) benchmarks/gait_table.py --out results/gait_table
+
+sim2sim: $(STAMP)
+	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py models/flat --episodes 10 --commands 0.5 1.0 1.5 --out results/sim2sim
+	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py --preset trot trot-fast --episodes 5 --duration 10 --out results/sim2sim_cpg
 
 clean:
 	rm -rf $(VENV) results

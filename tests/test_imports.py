@@ -15,13 +15,14 @@ ROOT = Path(__file__).resolve().parent.parent
 ROOMS = [
     ("cpg",),
     ("env.a1", "env.kinematics", "env.control", "env.footholds"),
-    ("env.robot", "env.terrain", "env.camera"),
+    ("env.robot", "env.terrain", "env.camera", "env.mujoco_robot"),
     ("env.actions", "env.observations", "env.tasks"),
-    ("env", "env.quadruped_gym_env", "env.curriculum"),
+    ("env", "env.quadruped_gym_env", "env.curriculum", "env.mujoco_env"),
     ("utils",),
-    ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks", "a1_description"),
+    ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks", "a1_description"),
 ]
-PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks", "a1_description"}
+PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks",
+               "a1_description"}
 PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds")
 """Rooms that never import the simulator (they test in milliseconds)."""
 
@@ -48,7 +49,7 @@ def module_name(path: Path) -> str:
 def project_sources():
     for top in ("cpg", "env", "utils", "benchmarks", "a1_description"):
         yield from sorted((ROOT / top).rglob("*.py"))
-    for script in ("run_cpg.py", "run_sb3.py", "load_sb3.py", "tune_sb3.py"):
+    for script in ("run_cpg.py", "run_sb3.py", "load_sb3.py", "tune_sb3.py", "export_policy.py"):
         yield ROOT / script
 
 
@@ -98,7 +99,7 @@ LOADED = "import importlib, pkgutil, sys, {pkg}\n" \
 
 @pytest.mark.parametrize("package, forbidden", [
     ("cpg", ("env", "utils", "pybullet", "gymnasium", "run_cpg", "run_sb3", "load_sb3")),
-    ("env", ("utils", "run_cpg", "run_sb3", "load_sb3", "benchmarks", "stable_baselines3")),
+    ("env", ("utils", "run_cpg", "run_sb3", "load_sb3", "benchmarks", "stable_baselines3", "mujoco", "onnxruntime")),
     ("utils", ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
 ])
 def test_importing_a_package_in_a_fresh_interpreter_loads_no_higher_room(package, forbidden):

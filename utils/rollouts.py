@@ -42,6 +42,8 @@ class RolloutConfig:
     action_latency_steps: physics steps (1 ms each) the stride input takes effect late.
     initial_yaw_rad: the trunk starts turned by this yaw about the vertical (rad), e.g. to see
         the heading correction steer back.
+    simulator: ``pybullet`` (the default) or ``mujoco`` (:mod:`env.mujoco_env`, flat ground,
+        the optional extra).
     """
 
     duration_s: float = 10.0
@@ -57,8 +59,11 @@ class RolloutConfig:
     randomization: dict | bool = False
     action_latency_steps: int = 0
     initial_yaw_rad: float = 0.0
+    simulator: str = "pybullet"
 
     def __post_init__(self) -> None:
+        if self.simulator not in SIMULATORS:
+            raise ValueError(f"unknown simulator {self.simulator!r}; known: {', '.join(SIMULATORS)}")
         if not (np.isfinite(self.initial_yaw_rad) and abs(self.initial_yaw_rad) <= np.pi):
             raise ValueError(f"initial_yaw_rad must be within +-pi, got {self.initial_yaw_rad}")
         if not (np.isfinite(self.duration_s) and self.duration_s > 0):
@@ -68,6 +73,20 @@ class RolloutConfig:
             raise ValueError(f"friction_range must satisfy 0 < low <= high, got {self.friction_range}")
         if not isinstance(self.terrain, TerrainConfig):
             raise ValueError(f"terrain must be a TerrainConfig, got {self.terrain!r}")
+
+
+SIMULATORS = ("pybullet", "mujoco")
+
+
+def env_class(simulator: str):
+    """The env class of a simulator name: QuadrupedGymEnv (PyBullet) or its MuJoCo back end."""
+    if simulator == "pybullet":
+        return QuadrupedGymEnv
+    if simulator == "mujoco":
+        from env.mujoco_env import MujocoQuadrupedGymEnv
+
+        return MujocoQuadrupedGymEnv
+    raise ValueError(f"unknown simulator {simulator!r}; known: {', '.join(SIMULATORS)}")
 
 
 LOG_KEYS = (
@@ -82,7 +101,7 @@ def cpg_gait_env(params: CPGParams, config: RolloutConfig, gui: bool = False) ->
     """The env a hand-tuned gait runs in: CPG mode, stride-scale actions, 1 ms steps."""
     friction = np.random.default_rng(config.seed).uniform(*config.friction_range)
     robot = {f.name: getattr(config.robot, f.name) for f in dataclasses.fields(config.robot) if f.name != "time_step_s"}
-    return QuadrupedGymEnv(
+    return env_class(config.simulator)(
         motor_control_mode="CPG", task=config.task, terrain=dataclasses.replace(config.terrain, friction=friction),
         render_mode="human" if gui else None, time_step=config.robot.time_step_s, action_repeat=1,
         action_options={"cpg": params, "cpg_action": "stride_scale", "initial_phase_noise_rad": config.phase_noise_rad,
