@@ -173,7 +173,7 @@ def _replays(folder: Path, tmp_path: Path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["flat", "slopes", "gaps", "terrain"])
+@pytest.mark.parametrize("name", ["flat", "slopes", "gaps", "terrain", "flat_sac"])
 def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
     """flat runs flat_nominal's stages first and gaps runs stairs' (checked by the prefix test)."""
     out = tmp_path / name
