@@ -59,12 +59,20 @@ def test_shipped_policy_tracks_the_command(tmp_path, name):
         assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
 
 
+REPLAY_EPISODES, REPLAY_MIN_SUCCESSES = 10, 8
+"""The shipped terrain replays: 10 seeded episodes (seeds 321-330) on an easy course, at least 8
+successes. On seeds 321-360 the policies scored 40/40 (slopes 12 degrees, stairs 6 cm) and 38/40
+(gaps 10 cm, terrain's easy mixed course): at a true rate of 0.95, 8 of 10 fail to come up with
+probability 1 %, at 0.9 with 7 %; a policy that broke to 50 % passes with 5.5 %. Two fixed seeds
+that both had to succeed failed on another machine when one of them sat near a policy's edge."""
+
+
 def _replay_on_terrain(tmp_path, name, *terrain_options):
-    """``load_sb3.py models/<name>`` for two seeded episodes with these terrain options; its eval.json."""
+    """``load_sb3.py models/<name>`` for the replay episodes with these terrain options; its eval.json."""
     options = [arg for option in terrain_options for arg in ("--terrain-option", option)]
     result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", "2", "--seed", "321", *options,
-         "--out", str(tmp_path)],
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", str(REPLAY_EPISODES), "--seed",
+         "321", *options, "--out", str(tmp_path)],
         cwd=ROOT, capture_output=True, text=True, timeout=600,
     )
     assert result.returncode == 0, result.stderr
@@ -73,45 +81,42 @@ def _replay_on_terrain(tmp_path, name, *terrain_options):
 
 @pytest.mark.slow
 def test_shipped_slopes_policy_climbs_and_descends_a_12_degree_course(tmp_path):
-    """models/slopes on a 12° ramp up and down, two seeded episodes: both reach the finish without a fall."""
+    """models/slopes on a 12° ramp up and down: at least 8 of 10 seeded episodes reach the finish without a fall."""
     summary = _replay_on_terrain(tmp_path, "slopes", "slope_deg=12")
-    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    assert sum(e["success"] for e in summary["per_episode"]) >= REPLAY_MIN_SUCCESSES
     for episode in summary["per_episode"]:
-        assert episode["terrain_instance"]["slope_deg"] == 12.0 and episode["reached_finish"]
+        assert episode["terrain_instance"]["slope_deg"] == 12.0
 
 
 @pytest.mark.slow
 def test_shipped_stairs_policy_climbs_and_descends_6_cm_steps(tmp_path):
-    """models/stairs over 4 steps of 6 cm up, a landing and 4 down (0.30 m treads), two seeded
-    episodes: both pass the finish line without a fall, on the stairs the episode asked for."""
+    """models/stairs over 4 steps of 6 cm up, a landing and 4 down (0.30 m treads): at least 8 of 10
+    seeded episodes pass the finish line without a fall, on the stairs the episode asked for."""
     summary = _replay_on_terrain(tmp_path, "stairs", "stair_height=0.06", "stair_depth=0.3")
-    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    assert sum(e["success"] for e in summary["per_episode"]) >= REPLAY_MIN_SUCCESSES
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
         assert instance["name"] == "stairs" and instance["stair_height"] == 0.06 and instance["num_stairs"] == 4
-        assert episode["reached_finish"]
 
 
 @pytest.mark.slow
 def test_shipped_gaps_policy_crosses_10_cm_gaps(tmp_path):
-    """models/gaps over 4 gaps of 10 cm with 0.6 m platforms, two seeded episodes: both pass the
-    finish line without a fall (no foot 12 cm down a gap), on the gaps the episode asked for.
-    10 cm (10/10 in the gap-width sweep), not 15 cm (8/10): two fixed seeds of a policy rated
-    80 % there passed on one machine and failed on another."""
+    """models/gaps over 4 gaps of 10 cm with 0.6 m platforms: at least 8 of 10 seeded episodes pass
+    the finish line without a fall (no foot 12 cm down a gap), on the gaps the episode asked for."""
     summary = _replay_on_terrain(tmp_path, "gaps", "gap_width=0.1", "gap_spacing=0.6")
-    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    assert sum(e["success"] for e in summary["per_episode"]) >= REPLAY_MIN_SUCCESSES
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
         assert instance["name"] == "gaps" and instance["gap_width"] == 0.1 and instance["num_gaps"] == 4
-        assert instance["gap_spacing"] == 0.6 and episode["reached_finish"]
+        assert instance["gap_spacing"] == 0.6
 
 
 @pytest.mark.slow
 def test_shipped_terrain_policy_crosses_an_easy_mixed_course(tmp_path):
     """models/terrain over 10 cm gaps, 5 cm stairs and 10 degree ramps in a seeded order (its own
-    23 s episodes), two seeds: both succeed without a fall, on the course asked for."""
+    23 s episodes): at least 8 of 10 seeded episodes succeed, on the course asked for."""
     summary = _replay_on_terrain(tmp_path, "terrain", "gap_width=0.1", "stair_height=0.05", "slope_deg=10")
-    assert summary["falls"] == 0 and summary["success_rate"] == 1.0
+    assert sum(e["success"] for e in summary["per_episode"]) >= REPLAY_MIN_SUCCESSES
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
         assert instance["name"] == "mixed" and sorted(instance["sections"]) == ["gaps", "slopes", "stairs"]
