@@ -6,6 +6,9 @@ stages:
   - name: flat_sac
     config: configs/flat_sac.yaml
     seed: 11
-    steps: 600000
+    steps: 500000
     start: scratch
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 200000}
+    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 300000}
+    note: >-
+      planned at 600,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (77.3 min at
+      108 env steps/s beside two or three other jobs) to leave time for the selection

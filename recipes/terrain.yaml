@@ -34,8 +34,11 @@ stages:
   - name: finetune
     config: configs/terrain_mixed.yaml
     hp: {learning_rate: 1.0e-4}
-    overrides: {training: {checkpoint_freq: 250000, critic_warmup_steps: 250000}}
+    overrides: {training: {checkpoint_freq: 250000, critic_warmup_steps: 250000}}   # the actor held for 250 k steps
     seed: 94
-    steps: 2000000
+    steps: 1500000
     start: previous
-    select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, include_start: true}
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 750000, include_start: true}
+    note: >-
+      planned at 2,000,000 steps and stopped with Ctrl-C after the 1,500,000-step checkpoint (1,507,816
+      steps, 86.9 min at 289 env steps/s beside two or three other jobs) to leave time for the selection
