@@ -10,7 +10,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.mark.parametrize("name", ["flat", "flat_nominal", "slopes", "stairs", "gaps", "terrain"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "flat_sac", "slopes", "stairs", "gaps", "terrain"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
@@ -65,6 +65,28 @@ successes. On seeds 321-360 the policies scored 40/40 (slopes 12 degrees, stairs
 (gaps 10 cm, terrain's easy mixed course): at a true rate of 0.95, 8 of 10 fail to come up with
 probability 1 %, at 0.9 with 7 %; a policy that broke to 50 % passes with 5.5 %. Two fixed seeds
 that both had to succeed failed on another machine when one of them sat near a policy's edge."""
+
+
+@pytest.mark.slow
+def test_shipped_sac_policy_replays_its_eval(tmp_path):
+    """models/flat_sac, two seeds of its held-out evaluation at 0.75, 1.0 and 1.5 m/s: no fall, the
+    speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), within
+    0.15 m/s at 0.75 and 1.0 m/s (max error 0.042 and 0.053 over 10 seeds there)."""
+    commands = [0.75, 1.0, 1.5]
+    result = subprocess.run(
+        [sys.executable, "load_sb3.py", str(ROOT / "models" / "flat_sac"), "--episodes", "2", "--seed", "7000",
+         "--command", *map(str, commands), "--out", str(tmp_path)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600,
+    )
+    assert result.returncode == 0, result.stderr
+    replay = json.loads((tmp_path / "eval.json").read_text())
+    shipped = json.loads((ROOT / "models" / "flat_sac" / "eval.json").read_text())
+    recorded = {(e["seed"], e["command"]): e["forward_speed_m_s"] for e in shipped["per_episode"]}
+    assert replay["falls"] == 0
+    for episode in replay["per_episode"]:
+        assert episode["forward_speed_m_s"] == pytest.approx(recorded[(episode["seed"], episode["command"])], abs=0.01)
+        if episode["command"] <= 1.0:
+            assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
 
 
 def _replay_on_terrain(tmp_path, name, *terrain_options):
