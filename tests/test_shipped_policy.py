@@ -61,8 +61,8 @@ def test_shipped_policy_tracks_the_command(tmp_path, name):
 
 REPLAY_EPISODES, REPLAY_MIN_SUCCESSES = 10, 8
 """The shipped terrain replays: 10 seeded episodes (seeds 321-330) on an easy course, at least 8
-successes. On seeds 321-360 the policies scored 40/40 (slopes 12 degrees, stairs 6 cm) and 38/40
-(gaps 10 cm, terrain's easy mixed course): at a true rate of 0.95, 8 of 10 fail to come up with
+successes. On seeds 321-360 the policies scored 40/40 (slopes 12 degrees, stairs 6 cm, terrain's
+easy mixed course) and 38/40 (gaps 10 cm): at a true rate of 0.95, 8 of 10 fail to come up with
 probability 1 %, at 0.9 with 7 %; a policy that broke to 50 % passes with 5.5 %. Two fixed seeds
 that both had to succeed failed on another machine when one of them sat near a policy's edge."""
 

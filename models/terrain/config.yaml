@@ -111,12 +111,12 @@ replay:
       slope_deg: 20.0
       join_length_m: 1.0
 training:
-  timesteps: 1000000
+  timesteps: 2000000
   n_envs: 8
   vec: dummy
   torch_threads: 1
   device: cpu
-  checkpoint_freq: 100000
+  checkpoint_freq: 250000
   eval_freq: 100000
   eval_episodes: 8
   eval_metric: success
@@ -128,7 +128,11 @@ training:
       stair_depth: 0.3
       slope_deg: 20.0
       join_length_m: 1.0
-  seed: 91
+  critic_warmup_steps: 250000
+  seed: 94
+  init_from:
+    run: runs/terrain_v2/02-distill
+    total_steps: 1952652
 normalize:
   norm_obs: true
   norm_reward: true
@@ -138,7 +142,7 @@ hyperparams:
   n_steps: 512
   batch_size: 1024
   n_epochs: 10
-  learning_rate: 0.0003
+  learning_rate: 0.0001
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2

@@ -1,7 +1,18 @@
 - start: 0
-  status: finished
-  steps: 252652
-  total_steps: 1952652
-  wall_minutes: 12.68
-  steps_per_s: 332.1
-  distillation_samples: 252652
+  status: interrupted
+  steps: 1507816
+  total_steps: 1507816
+  wall_minutes: 86.85
+  steps_per_s: 289.4
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 2
+  - 2
+  - 0
+  - 3
+  - 1
