@@ -185,7 +185,8 @@ def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
     assert list(lineage["stages"]) == [s.name for s in recipe.stages]
     for stage in recipe.stages:
         record = lineage["stages"][stage.name]
-        assert record["status"] == "done" and record["steps"] > 0 and record["wall_minutes"] > 0
+        # wall minutes are rounded to 0.01: a stage of a hundred steps may take "0.0"
+        assert record["status"] == "done" and record["steps"] > 0 and record["wall_minutes"] >= 0
         assert len(record["config_hash"]) == 16 and record["git_commit"]
         if stage.select:
             assert record["selection"]["scores"] and record["selection"]["episodes"] >= 1
