@@ -32,6 +32,8 @@ class _PlaneWorld:
 class MujocoQuadrupedGymEnv(QuadrupedGymEnv):
     """See the module docstring; the constructor takes ``QuadrupedGymEnv``'s arguments."""
 
+    _world_friction = None  # the ground friction the MuJoCo model was compiled with
+
     def __init__(self, **kwargs):
         if kwargs.get("render_mode") is not None:
             raise ValueError("the MuJoCo back end renders nothing (render_mode must be None)")
@@ -57,8 +59,6 @@ class MujocoQuadrupedGymEnv(QuadrupedGymEnv):
             self._world_friction = friction
         self._terrain = _PlaneWorld(instance)
         self._edges_x = np.array([])
-
-    _world_friction = None
 
     def _foot_velocity_xy(self) -> np.ndarray:
         return self.robot.foot_velocities_world()[:, :2]

@@ -204,43 +204,37 @@ class MujocoQuadruped:
             foot_contact=contact, foot_normal_force=force, trunk_contact=trunk, non_foot_contact=other,
         )
 
-    def run_joint_pd(self, q_des_rows, kp: float, kd: float, torque_scale: float = 1.0) -> tuple[float, float]:
-        """Joint PD at every physics step (the law and clip of :meth:`env.robot.Quadruped.run_joint_pd`);
-        returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps)."""
+    def _run(self, n_rows: int, laws, limit: float) -> tuple[float, float]:
+        """One physics step per torque law ``law(q, dq) -> τ`` (unclipped), each clipped to
+        ±``limit``; returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps)."""
         mj, m, d = self._mj, self.model, self.data
-        limit = self.config.torque_limit_nm * torque_scale
-        kp, kd = kp * torque_scale, kd * torque_scale
         energy = torque_sq = 0.0
         tau = None
-        for row in q_des_rows:
+        for law in laws:
             q, dq = d.qpos[self._qadr], d.qvel[self._dadr]
-            tau = np.clip(kp * (np.asarray(row) - q) - kd * dq, -limit, limit)
+            tau = np.clip(law(q, dq), -limit, limit)
             energy += float(np.abs(tau * dq).sum())
             torque_sq += float(tau @ tau)
             d.qfrc_applied[self._dadr] = tau
             mj.mj_step(m, d)
         if tau is not None:
             self._last_torque = tau.copy()
-        return energy * self.time_step_s, torque_sq / max(len(q_des_rows), 1)
+        return energy * self.time_step_s, torque_sq / max(n_rows, 1)
+
+    def run_joint_pd(self, q_des_rows, kp: float, kd: float, torque_scale: float = 1.0) -> tuple[float, float]:
+        """Joint PD at every physics step (the law and clip of :meth:`env.robot.Quadruped.run_joint_pd`);
+        returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps)."""
+        kp, kd = kp * torque_scale, kd * torque_scale
+        laws = (lambda q, dq, row=row: kp * (np.asarray(row) - q) - kd * dq for row in q_des_rows)
+        return self._run(len(q_des_rows), laws, self.config.torque_limit_nm * torque_scale)
 
     def run_cartesian_pd(self, q_des_rows, feet_rows, joint_gains: a1.JointPDGains,
                          cartesian_gains: a1.CartesianPDGains, torque_scale: float = 1.0) -> tuple[float, float]:
         """Joint PD plus Cartesian PD (:func:`env.control.joint_plus_cartesian_pd_floats`) at every physics step."""
-        mj, m, d = self._mj, self.model, self.data
-        limit = self.config.torque_limit_nm * torque_scale
         kp, kd = joint_gains.kp_nm_per_rad * torque_scale, joint_gains.kd_nm_s_per_rad * torque_scale
         kp_c = tuple(torque_scale * g for g in cartesian_gains.kp_n_per_m)
         kd_c = tuple(torque_scale * g for g in cartesian_gains.kd_n_s_per_m)
-        energy = torque_sq = 0.0
-        tau = None
-        for row, feet in zip(q_des_rows, feet_rows):
-            q, dq = d.qpos[self._qadr], d.qvel[self._dadr]
-            law = control.joint_plus_cartesian_pd_floats(q.tolist(), dq.tolist(), row, feet, kp, kd, kp_c, kd_c)
-            tau = np.clip(np.asarray(law), -limit, limit)
-            energy += float(np.abs(tau * dq).sum())
-            torque_sq += float(tau @ tau)
-            d.qfrc_applied[self._dadr] = tau
-            mj.mj_step(m, d)
-        if tau is not None:
-            self._last_torque = tau.copy()
-        return energy * self.time_step_s, torque_sq / max(len(q_des_rows), 1)
+        law = control.joint_plus_cartesian_pd_floats
+        laws = (lambda q, dq, row=row, feet=feet: np.asarray(law(q.tolist(), dq.tolist(), row, feet, kp, kd, kp_c, kd_c))
+                for row, feet in zip(q_des_rows, feet_rows))
+        return self._run(len(q_des_rows), laws, self.config.torque_limit_nm * torque_scale)
