@@ -3,6 +3,9 @@
     python load_sb3.py models/flat --episodes 5 --command 1.5
     python load_sb3.py models/flat --episodes 3 --command 0.5 1.0 1.5 2.0
     python load_sb3.py --latest --terrain gaps --terrain-option gap_width=0.2 --video
+    python load_sb3.py models/omni --command 1.0,0.0,0.5 --command 0,0.3,0     # planar (vx,vy,yaw rate)
+    python load_sb3.py models/omni --command-schedule docs/figure_eight.txt   # a scripted drive
+    python load_sb3.py models/omni --gui --teleop                             # drive it with the keys
 
 Observations are normalised with the run's statistics (training=False,
 norm_reward=False); actions are deterministic unless --stochastic.
@@ -20,6 +23,7 @@ import numpy as np
 
 from env.quadruped_gym_env import RandomizationConfig
 from utils.evaluation import LoadedPolicy, evaluate_episodes, jsonable, replay_config, summarise
+from utils.rollouts import CommandSchedule
 from utils.training import RunFolderError, check_run_folder, latest_run, make_env_fn, parse_key_values
 
 
@@ -33,9 +37,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--terrain", help="terrain name (default: the training terrain)")
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain config field, repeatable, e.g. gap_width=0.2")
-    p.add_argument("--command", type=float, nargs="+", metavar="V",
-                   help="commanded forward speed(s) (m/s) for velocity-tracking policies; "
-                        "with several, --episodes runs per command and eval.json adds per_command")
+    p.add_argument("--command", nargs="+", metavar="V",
+                   help="commanded forward speed(s) (m/s) for velocity-tracking policies, or VX,VY,WZ (m/s, m/s, "
+                        "rad/s) for planar-command ones (a single number V there is V,0,0); with several, "
+                        "--episodes runs per command and eval.json adds per_command")
+    p.add_argument("--command-schedule", type=Path, metavar="FILE",
+                   help="planar-command policies: drive every episode by FILE's rows 't vx vy wz' (each held "
+                        "until the next row's t; the episode ends one row-gap after the last) and write the "
+                        "per-segment tracking errors to eval.json and the path to path.png")
+    p.add_argument("--teleop", action="store_true",
+                   help="with --gui, planar-command policies: arrow keys / WASD change vx and vy, Q / E the yaw "
+                        "rate, space stops; the command and the measured velocity are shown in the window")
+    p.add_argument("--gamepad", action="store_true",
+                   help="with --teleop: drive with a gamepad's sticks instead (needs pygame, the teleop extra)")
+    p.add_argument("--video-size", type=int, nargs=2, default=(1280, 720), metavar=("W", "H"),
+                   help="video frame size in pixels (default 1280 720)")
+    p.add_argument("--primitive-visuals", action="store_true",
+                   help="draw the robot's collision boxes and cylinders instead of the A1 meshes")
     p.add_argument("--stochastic", action="store_true", help="sample actions instead of the mean")
     p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/eval)")
     p.add_argument("--video", action="store_true", help="write video.mp4 of the first episode")
@@ -70,11 +88,36 @@ def resolve(args, parser):
         options = parse_key_values(args.terrain_option, "--terrain-option")
     except ValueError as err:
         parser.error(str(err))
+    planar = _planar(policy.config)
     if args.command is not None:
         if policy.config["env"].get("task") != "velocity":
             parser.error("--command applies to policies trained on the velocity task")
-        if not all(np.isfinite(c) for c in args.command):
-            parser.error("--command values must be finite")
+        try:
+            args.command = [parse_command(c, planar) for c in args.command]
+        except ValueError as err:
+            parser.error(f"--command: {err}")
+    args.schedule = None
+    if args.command_schedule is not None:
+        if not planar:
+            parser.error("--command-schedule needs a planar-command policy (its task sets command_vx_m_s, "
+                         "command_vy_m_s or command_yaw_rad_s)")
+        if args.command is not None or args.teleop:
+            parser.error("--command-schedule drives the command itself: drop --command / --teleop")
+        try:
+            args.schedule = CommandSchedule.from_text(args.command_schedule.read_text(),
+                                                      name=str(args.command_schedule))
+        except OSError as err:
+            parser.error(f"--command-schedule: cannot read {args.command_schedule}: {err}")
+        except ValueError as err:
+            parser.error(f"--command-schedule: {err}")
+        if args.episode_seconds is None:
+            args.episode_seconds = args.schedule.end_s
+    if args.teleop and not (args.gui and planar):
+        parser.error("--teleop needs --gui and a planar-command policy")
+    if args.gamepad and not args.teleop:
+        parser.error("--gamepad goes with --teleop")
+    if min(args.video_size) < 16 or max(args.video_size) > 4096:
+        parser.error(f"--video-size must lie in 16 ... 4096 pixels, got {args.video_size}")
     # The config's replay section holds env settings for replay that differ from training,
     # e.g. the env's standard start-state noise where training randomised it more widely.
     if args.episode_seconds is not None and not args.episode_seconds > 0:
@@ -86,6 +129,8 @@ def resolve(args, parser):
         except (ValueError, TypeError) as err:
             parser.error(f"invalid --randomization: {err}")
         config["env"]["randomization"] = {k: v for k, v in dataclasses.asdict(fixed).items() if k != "enabled"}
+    if (args.video or args.gui) and not args.primitive_visuals:  # the meshes are visual only: same physics
+        config["env"].setdefault("robot_options", {})["visual_meshes"] = True
     try:
         probe = make_env_fn(config, 0, 0, None)()
         policy.check_spaces(probe)
@@ -111,44 +156,119 @@ def main(argv=None) -> int:
     from utils.training import read_monitor_curves
 
     run = policy.run
+    planar = _planar(policy.config)
     camera = None
     if args.video:
         from utils.video import FollowCamera
 
-        camera = FollowCamera(out / "video.mp4")
+        camera = FollowCamera(out / "video.mp4", width=args.video_size[0], height=args.video_size[1])
     seeds = [args.seed + k for k in range(args.episodes)]
-    episodes, first = evaluate_episodes(policy, config, seeds, args.command, args.settle, camera, args.gui)
+    driver = _teleop_driver(args, config, parser) if args.teleop else None
+    episodes, first = evaluate_episodes(policy, config, seeds, args.command, args.settle, camera, args.gui,
+                                        schedule=args.schedule, step_callback=driver)
     summary = summarise(episodes, config, run, policy.model_path, policy.deterministic)
     summary["replay_env"] = {} if args.as_trained else config.get("replay", {}).get("env", {})
     summary["randomization"] = config["env"].get("randomization", False)
     if args.command and len(args.command) > 1:
         summary["per_command"] = {
-            str(c): {k: v for k, v in summarise([e for e in episodes if e["command"] == c], config, run,
-                                                 policy.model_path, policy.deterministic).items()
-                     if k not in ("per_episode", "run", "model")}
+            _command_key(c): {k: v for k, v in summarise([e for e in episodes if e["command"] == c], config, run,
+                                                          policy.model_path, policy.deterministic).items()
+                              if k not in ("per_episode", "run", "model")}
             for c in args.command
         }
+    if args.schedule is not None:
+        summary["schedule"] = schedule_summary(episodes, args.command_schedule)
+    if driver is not None:
+        summary["teleop_commands"] = driver.changes
     (out / "eval.json").write_text(json.dumps(summary, indent=2, default=jsonable))
     dt = first["dt"]
     steps, returns, lengths = read_monitor_curves(run / "monitor")
     plots.training_curves(steps, returns, lengths, out / "training_curves.png")
-    command = first["command"] if np.isfinite(first["command"]) else None
+    command = first["command"] if not isinstance(first["command"], list) and np.isfinite(first["command"]) else None
     plots.base_velocity(first["t"], first["base_velocity"], out / "base_velocity.png", command=command)
+    if planar:
+        plots.planar_path(first["base_position"], out / "path.png",
+                          title=f"{run.name}: trunk path" + (f" ({args.command_schedule.name})" if args.schedule else ""))
     plots.foot_trajectories(first, out / "foot_trajectories.png")
     plots.footfall(first["foot_contact"], dt, out / "footfall.png", start_s=min(args.settle, first["t"][-1] / 2),
                    title="policy footfall diagram (black: stance)")
     if camera is not None:
         camera.save()
-    command_text = "" if summary["command"] is None else (
-        f" (command {summary['command']})" if isinstance(summary["command"], float) else " (several commands)")
+    command_text = f" (schedule {args.command_schedule})" if args.schedule is not None else "" if summary["command"] is None else (
+        f" (command {summary['command']})" if isinstance(summary["command"], float) or
+        (planar and not isinstance(summary["command"][0], list)) else " (several commands)")
     print(f"{run}: {summary['episodes']} episodes, return {summary['return_mean']:.1f} ± {summary['return_std']:.1f}, "
           f"speed {summary['forward_speed_mean']:.3f} m/s{command_text}, falls {summary['falls']}, "
           f"success {summary['success_rate']:.2f}, CoT {summary['cost_of_transport_mean']:.2f}")
+    if planar:
+        print("  " + _planar_text(summary))
     for c, part in summary.get("per_command", {}).items():
+        if planar:
+            print(f"  command {c}: {_planar_text(part)}, falls {part['falls']}/{part['episodes']}")
+            continue
         print(f"  command {float(c):.2f} m/s: speed {part['forward_speed_mean']:.3f} ± {part['forward_speed_std']:.3f}, "
               f"max error {part['tracking_error_max_m_s']:.3f}, falls {part['falls']}/{part['episodes']}")
+    for seg in summary.get("schedule", {}).get("segments", []):
+        print(f"  {seg['t_start_s']:5.1f}-{seg['t_stop_s']:5.1f} s command {seg['command']}: mean error "
+              f"vx {seg['error_mean'][0]:.3f} vy {seg['error_mean'][1]:.3f} m/s, yaw {seg['error_mean'][2]:.3f} rad/s")
     print(f"wrote {out}/eval.json")
     return 0
+
+
+def _planar(config: dict) -> bool:
+    options = config["env"].get("task_options") or {}
+    return config["env"].get("task") == "velocity" and any(
+        options.get(name) is not None for name in ("command_vx_m_s", "command_vy_m_s", "command_yaw_rad_s"))
+
+
+def parse_command(text: str, planar: bool):
+    """``V`` (a forward speed; for a planar policy (V, 0, 0)) or ``VX,VY,WZ`` (planar only)."""
+    try:
+        values = [float(v) for v in str(text).split(",")]
+    except ValueError:
+        raise ValueError(f"{text!r} is not a number or VX,VY,WZ") from None
+    if len(values) not in (1, 3) or not all(np.isfinite(values)):
+        raise ValueError(f"{text!r}: a command is one finite number or three (VX,VY,WZ)")
+    if len(values) == 3 and not planar:
+        raise ValueError(f"{text!r}: this policy tracks a forward speed only (give one number)")
+    if planar:
+        return values + [0.0, 0.0] if len(values) == 1 else values
+    return values[0]
+
+
+def _command_key(command) -> str:
+    return ",".join(f"{c:g}" for c in command) if isinstance(command, list) else str(command)
+
+
+def _planar_text(part: dict) -> str:
+    return (f"mean |error| vx {part['tracking_error_mean_vx_m_s']:.3f} vy {part['tracking_error_mean_vy_m_s']:.3f} "
+            f"m/s, yaw {part['tracking_error_mean_yaw_rate_rad_s']:.3f} rad/s (max {part['tracking_error_max_vx_m_s']:.3f}"
+            f" / {part['tracking_error_max_vy_m_s']:.3f} / {part['tracking_error_max_yaw_rate_rad_s']:.3f})")
+
+
+def schedule_summary(episodes: list[dict], path: Path) -> dict:
+    """Per schedule segment, its command and the mean and max error per axis over the episodes."""
+    rows = [e["segments"] for e in episodes]
+    segments = []
+    for k, seg in enumerate(rows[0]):
+        errors = np.array([r[k]["error"] for r in rows], dtype=float)
+        segments.append({"segment": k, "t_start_s": seg["t_start_s"], "t_stop_s": seg["t_stop_s"],
+                         "command": seg["command"], "error_mean": np.nanmean(errors, axis=0).tolist(),
+                         "error_max": np.nanmax(errors, axis=0).tolist()})
+    return {"file": str(path), "segments": segments}
+
+
+def _teleop_driver(args, config: dict, parser):
+    from env.tasks import TaskConfig
+    from utils.teleop import GamepadTeleop, KeyboardTeleop, TeleopDriver
+
+    ranges = TaskConfig(name="velocity", **{k: v for k, v in (config["env"].get("task_options") or {}).items()
+                                            if k != "weights"}).planar_ranges()
+    try:
+        source = GamepadTeleop(ranges) if args.gamepad else KeyboardTeleop(ranges)
+    except RuntimeError as err:
+        parser.error(str(err))
+    return TeleopDriver(source)
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ headless unless --gui. Examples::
 
     python run_cpg.py --gait trot --duration 10 --seed 0 --out results/trot --video
     python run_cpg.py --preset trot --terrain gaps --terrain-option gap_width=0.1
+    python run_cpg.py --preset trot --turn-rate 0.5 --lateral 0.1   # steered through the step directions
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from cpg.gaits import GAIT_NAMES
 from cpg.hopf import MODELS
 from cpg.presets import PRESET_NAMES, get_preset
 from cpg.heading import HeadingCorrection
+from env import a1
 from env.terrain import TERRAIN_NAMES, TerrainConfig
 from utils import plots
 from utils.training import parse_key_values
@@ -60,6 +62,10 @@ def build_parser() -> argparse.ArgumentParser:
                          help="steer back to the start line (closed loop)")
     heading.add_argument("--no-heading-correction", dest="heading", action="store_false",
                          help="run open-loop even if the preset corrects its heading")
+    parser.add_argument("--turn-rate", type=float, default=0.0, metavar="RAD_S",
+                        help="turn while walking at this yaw rate (rad/s, + = left) through the CPG's step directions")
+    parser.add_argument("--lateral", type=float, default=0.0, metavar="M_S",
+                        help="side-step at this speed (m/s, + = left) on top of the gait's forward walk")
     parser.add_argument("--model", choices=MODELS, help="oscillator model (default polar)")
     parser.add_argument("--terrain", choices=TERRAIN_NAMES, default="flat", help="terrain (default flat)")
     parser.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
@@ -67,6 +73,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--gui", action="store_true",
                         help="open the PyBullet window (camera follows the trunk, real time)")
     parser.add_argument("--video", action="store_true", help="record video.mp4 headless")
+    parser.add_argument("--video-size", type=int, nargs=2, default=(1280, 720), metavar=("W", "H"),
+                        help="video frame size in pixels (default 1280 720)")
+    parser.add_argument("--primitive-visuals", action="store_true",
+                        help="draw the robot's collision boxes and cylinders instead of the A1 meshes")
     group = parser.add_argument_group("CPG parameters (override the preset)")
     for flag, name in PARAM_FLAGS.items():
         group.add_argument(f"--{flag.replace('_', '-')}", type=float, dest=flag, help=f"CPGParams.{name}")
@@ -93,10 +103,17 @@ def resolve(args: argparse.Namespace, parser: argparse.ArgumentParser):
         terrain = TerrainConfig(name=args.terrain, **parse_key_values(args.terrain_option, "--terrain-option"))
     except (ValueError, TypeError) as err:
         parser.error(f"invalid terrain: {err}")
-    config = RolloutConfig(
-        duration_s=args.duration, seed=args.seed, cartesian_pd=args.cartesian_pd,
-        heading=HeadingCorrection(enabled=heading), terrain=terrain,
-    )
+    if min(args.video_size) < 16 or max(args.video_size) > 4096:
+        parser.error(f"--video-size must lie in 16 ... 4096 pixels, got {args.video_size}")
+    try:
+        config = RolloutConfig(
+            duration_s=args.duration, seed=args.seed, cartesian_pd=args.cartesian_pd,
+            heading=HeadingCorrection(enabled=heading), terrain=terrain,
+            lateral_m_s=args.lateral, turn_rate_rad_s=args.turn_rate,
+            robot=a1.RobotConfig(visual_meshes=(args.video or args.gui) and not args.primitive_visuals),
+        )
+    except ValueError as err:
+        parser.error(str(err))
     out = args.out if args.out is not None else Path("results") / name
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -117,7 +134,7 @@ def main(argv=None) -> int:
     if args.video:
         from utils.video import FollowCamera
 
-        camera = FollowCamera(out / "video.mp4")
+        camera = FollowCamera(out / "video.mp4", width=args.video_size[0], height=args.video_size[1])
     log = run_cpg_rollout(params, config, gui=args.gui, frame_callback=camera)
     metrics = rollout_metrics(params, config, log)
     metrics["preset"] = name
@@ -151,6 +168,9 @@ def _summary(name: str, m: dict, out: Path) -> str:
         f"yaw drift {m['yaw_drift_rad']:.3f} rad, fell={m['fell']}, duty factors [{duty}] "
         f"(commanded {m['commanded_duty_factor']:.2f}), phase error max {m['phase_error_max_rad']:.2f} rad, "
         f"CoT {m['cost_of_transport']:.2f}, distance {m['distance_m']:.2f} m on {m['terrain']}"
+        + (f"\nsteered: lateral {m['body_lateral_speed_m_s']:.3f} m/s (commanded {m['commanded_lateral_m_s']:.3f}), "
+           f"turn rate {m['turn_rate_rad_s']:.3f} rad/s (commanded {m['commanded_turn_rate_rad_s']:.3f})"
+           if m["commanded_lateral_m_s"] or m["commanded_turn_rate_rad_s"] else "")
         + (f" (reached the finish: {m['reached_finish']})" if m["terrain"] != "flat" else "")
         + f"\nwrote {out}/metrics.json, log.npz, *.png"
         + (", video.mp4" if (out / "video.mp4").exists() else "")

@@ -128,6 +128,23 @@ def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_
     return x, z
 
 
+def foot_xyz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None, z_shift=0.0,
+             direction_rad=0.0):
+    """The foot map with a step direction: x, y and z (m), each shaped like r and θ.
+
+    The stride of :func:`foot_xz` (−d·s·r·cos θ about the stride centre) runs along
+    (cos ψ, sin ψ) in the leg frame, ψ = ``direction_rad`` (scalar or per leg; 0: straight
+    ahead, π: backwards, ±π/2: sideways), so a gait can side-step and turn; the stride centre
+    (x_offset + ``x_shift``, the hip's y) and the height profile are unchanged.
+    """
+    x, z = foot_xz(r, theta, params, step_scale, 0.0, clearance_m, z_shift)
+    stride = x - params.x_offset_m
+    psi = np.asarray(direction_rad, dtype=float)
+    x = params.x_offset_m + np.asarray(x_shift) + stride * np.cos(psi)
+    y = foot_y(params) + stride * np.sin(psi)
+    return x, y, z
+
+
 def foot_y(params: CPGParams) -> np.ndarray:
     """Lateral foot positions (m) in the leg frames, (4,): ±(hip-to-thigh offset + y_offset)."""
     return SIDE_SIGN * (HIP_TO_THIGH_M + params.y_offset_m)

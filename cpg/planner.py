@@ -14,7 +14,8 @@ substep's r, θ to foot positions with :func:`cpg.hopf.foot_targets`:
 - ``step_scale`` per leg multiplies d_step (a hand-tuned gait's ramp and heading
   correction), ``x_shift`` (m) moves the stride centre, ``clearance_m`` sets g_c and
   ``z_shift`` (m) raises the whole foot path per leg (the optional foot-placement,
-  swing-height and foot-height action channels).
+  swing-height and foot-height action channels), ``direction_rad`` turns each leg's stride
+  (the optional steering channel: side steps, turns, walking backwards).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from cpg.gaits import gait_phases
-from cpg.hopf import CPGParams, HopfNetwork, foot_targets, foot_xz, foot_y
+from cpg.hopf import CPGParams, HopfNetwork, foot_targets, foot_xyz, foot_xz, foot_y
 
 
 class CPGPlanner:
@@ -44,9 +45,10 @@ class CPGPlanner:
         self.network.reset(theta=theta, r=None if amplitude is None else np.full(4, float(amplitude)))
 
     def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None,
-             z_shift=0.0) -> tuple[np.ndarray, np.ndarray]:
-        """Foot targets of the next control step in the legs' sagittal planes: x and z (m),
-        (substeps, 4) each (y is :attr:`foot_y`); the network moves on."""
+             z_shift=0.0, direction_rad=None) -> tuple:
+        """Foot targets of the next control step: x and z (m), (substeps, 4) each, in the legs'
+        sagittal planes (y is :attr:`foot_y`), or with ``direction_rad`` (per-leg step
+        direction ψ, :func:`cpg.hopf.foot_xyz`) x, z and y; the network moves on."""
         if self.params.model == "polar":
             r, theta = self.network.advance(self._times, mu, omega)
         else:
@@ -54,7 +56,10 @@ class CPGPlanner:
             for k in range(self.substeps):
                 self.network.step(mu, omega)
                 r[k], theta[k] = self.network.r, self.network.theta
-        return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift)
+        if direction_rad is None:
+            return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift)
+        x, y, z = foot_xyz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift, direction_rad)
+        return x, z, y
 
     @property
     def foot_y(self) -> np.ndarray:

@@ -22,6 +22,8 @@ NUM_LEGS = 4
 NUM_JOINTS = 12
 
 URDF_PATH = Path(__file__).resolve().parent.parent / "a1_description" / "a1.urdf"
+MESH_URDF_PATH = URDF_PATH.with_name("a1_meshes.urdf")
+"""The same robot with Unitree's meshes as visual geometry (``RobotConfig.visual_meshes``)."""
 
 #: +1 for left legs (hip-to-thigh offset along +y), -1 for right legs.
 LEG_SIDE_SIGN = np.array([-1.0, 1.0, -1.0, 1.0])
@@ -151,6 +153,9 @@ class RobotConfig:
     rack_height_m: base height (m) when on the rack.
     torque_limit_nm: motor torque clip (N·m).
     foot_lateral_friction: Coulomb friction coefficient of the foot spheres.
+    visual_meshes: load :data:`MESH_URDF_PATH` (Unitree's A1 meshes from ``pybullet_data``
+        as visual geometry; collision shapes and masses unchanged) instead of the primitive
+        visuals: for the GUI and videos (~80 ms more per world build, so not for training).
     """
 
     time_step_s: float = 0.001
@@ -161,6 +166,7 @@ class RobotConfig:
     foot_lateral_friction: float = 1.0
     joint_gains: JointPDGains = field(default_factory=JointPDGains)
     cartesian_gains: CartesianPDGains = field(default_factory=CartesianPDGains)
+    visual_meshes: bool = False
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.time_step_s) and 0 < self.time_step_s <= 0.01):

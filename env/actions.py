@@ -20,7 +20,9 @@
   g_c mapped onto that range (m), so a policy can lift a foot over a riser;
   ``cpg_foot_z_offset_m`` > 0 adds a per-leg shift a · that (m, + = foot higher, leg
   shorter) of the whole foot path, so a policy can keep the trunk level with its front
-  and hind feet on different steps.
+  and hind feet on different steps; ``cpg_steering`` adds a per-leg step direction
+  ψ = a · ``cpg_steering_max_rad`` (0: straight ahead, ±π: backwards) that turns the stride
+  about the vertical (:func:`cpg.hopf.foot_xyz`), so a gait can side-step, turn and back up.
   ``cpg_action="stride_scale"`` replaces μ and ω by 4 per-leg stride scales s = 1 + a
   ∈ [0, 2] on d_step: the oscillators run the gait's own μ, ω_swing and ω_stance and
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
@@ -87,6 +89,8 @@ class ActionConfig:
         ``foothold_max_shift_m`` (m), on top of the policy's own stride shift; a foot that
         would advance less than ``foothold_min_step_m`` (m) by stopping short goes across
         instead. 0: off.
+    cpg_steering: CPG mode: add the per-leg step-direction channel (module docstring).
+    cpg_steering_max_rad: the step direction at a = ±1 (rad, in (0, π]).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -109,6 +113,8 @@ class ActionConfig:
     foothold_max_shift_m: float = 0.10
     foothold_min_step_m: float = 0.08
     heading_assist_gain_per_rad: float = 0.0
+    cpg_steering: bool = False
+    cpg_steering_max_rad: float = float(np.pi)
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -144,6 +150,8 @@ class ActionConfig:
                              f"got {self.heading_assist_gain_per_rad}")
         if not (np.isfinite(self.foothold_min_step_m) and 0 <= self.foothold_min_step_m <= 0.3):
             raise ValueError(f"foothold_min_step_m must lie in [0, 0.3] m, got {self.foothold_min_step_m}")
+        if not (np.isfinite(self.cpg_steering_max_rad) and 0 < self.cpg_steering_max_rad <= np.pi + 1e-9):
+            raise ValueError(f"cpg_steering_max_rad must lie in (0, pi], got {self.cpg_steering_max_rad}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -155,7 +163,8 @@ class ActionConfig:
         """Names of the CPG action groups of 4 (one per leg), in action order."""
         extra = (("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0)
                  + ("clearance",) * (self.cpg_clearance_range_m is not None)
-                 + ("foot_z_offset",) * (self.cpg_foot_z_offset_m > 0))
+                 + ("foot_z_offset",) * (self.cpg_foot_z_offset_m > 0)
+                 + ("step_direction",) * bool(self.cpg_steering))
         return (("mu", "omega") if self.cpg_action == "modulate" else ("stride_scale",)) + extra
 
     def action_size(self, mode: "MotorControlMode") -> int:
@@ -223,11 +232,12 @@ class ActionMapper:
         self._x_slice = _group(channels, "foot_x_offset")
         self._clearance_slice = _group(channels, "clearance")
         self._z_slice = _group(channels, "foot_z_offset")
+        self._direction_slice = _group(channels, "step_direction")
         if config.cpg_clearance_range_m is not None:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
-        self._planar = config.cpg.y_offset_m == 0.0
-        self._last_channels = (1.0, 0.0, None)  # stride scale, x shift, ω of the last control step
+        self._planar = config.cpg.y_offset_m == 0.0 and self._direction_slice is None
+        self._last_channels = (1.0, 0.0, None, 0.0)  # stride scale, x shift, ω, ψ of the last control step
 
     @property
     def network(self):
@@ -252,7 +262,8 @@ class ActionMapper:
         if self.planner is not None:
             amplitude = np.sqrt(self.config.mu_range[0]) if self._stride_slice is None else None
             self.planner.reset(rng, self.config.initial_phase_noise_rad, amplitude)
-            self._last_channels = (1.0, 0.0, None if self._stride_slice is not None else np.full(4, self._omega_offset))
+            self._last_channels = (1.0, 0.0, None if self._stride_slice is not None else np.full(4, self._omega_offset),
+                                   0.0)
 
     def start_pose(self) -> tuple[np.ndarray, float] | None:
         """With ``cpg_start_pose`` (CPG mode, after :meth:`reset`): the joint angles (12,) the
@@ -277,8 +288,7 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z = self._cpg_feet(action, extra_x_shift_m, step_factor)
-        y = self.planner.foot_y
+        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor)
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
@@ -295,12 +305,12 @@ class ActionMapper:
         as commanded, without the coupling's pull; a prediction)."""
         net, p = self.planner.network, self.config.cpg
         if action is None:
-            step_scale, x_shift, omega = self._last_channels
+            step_scale, x_shift, omega, direction = self._last_channels
         else:
-            _, omega, step_scale, x_shift, _, _ = self._channels(action)
+            _, omega, step_scale, x_shift, _, _, direction = self._channels(action)
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        x_td = p.d_step_m * np.asarray(step_scale) * net.r + p.x_offset_m + np.asarray(x_shift)
+        x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)
         else:
@@ -310,18 +320,22 @@ class ActionMapper:
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
         return x_td, t_td
 
-    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None) -> tuple[np.ndarray, np.ndarray]:
-        mu, omega, step_scale, x_shift, clearance, z_shift = self._channels(action)
+    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None) -> tuple:
+        """x, z and y (m) of the control step's foot targets in the leg frames."""
+        mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        self._last_channels = (step_scale, x_shift, omega)
-        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
+        self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction)
+        if direction is None:
+            x, z = self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
+            return x, z, self.planner.foot_y
+        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction)
 
     def _channels(self, action: np.ndarray):
-        """μ, ω, stride scale, x shift (m), swing height (m) and foot height shift (m) of a
-        CPG action (None / scalars where a channel is off)."""
+        """μ, ω, stride scale, x shift (m), swing height (m), foot height shift (m) and step
+        direction (rad) of a CPG action (None / scalars where a channel is off)."""
         mu = omega = None
         step_scale = 1.0
         if self._stride_slice is None:
@@ -333,4 +347,6 @@ class ActionMapper:
         clearance = None if self._clearance_slice is None else (
             self._clearance_offset + action[self._clearance_slice] * self._clearance_gain)
         z_shift = 0.0 if self._z_slice is None else action[self._z_slice] * self.config.cpg_foot_z_offset_m
-        return mu, omega, step_scale, x_shift, clearance, z_shift
+        direction = None if self._direction_slice is None else (
+            action[self._direction_slice] * self.config.cpg_steering_max_rad)
+        return mu, omega, step_scale, x_shift, clearance, z_shift, direction

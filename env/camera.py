@@ -10,12 +10,22 @@ import pybullet as pb
 CAMERA_YAW_DEG = 30.0
 CAMERA_PITCH_DEG = -20.0
 CAMERA_TARGET_HEIGHT_M = 0.2
+"""Where the camera looks (m) above the ground under a robot standing at its nominal height."""
+NOMINAL_TRUNK_HEIGHT_M = 0.28
+
+
+def camera_target(target) -> list[float]:
+    """The point the camera looks at for a trunk at ``target``: its x and y, and a height that
+    follows the trunk up stairs and ramps (CAMERA_TARGET_HEIGHT_M on flat ground)."""
+    z = max(float(target[2]) - NOMINAL_TRUNK_HEIGHT_M, 0.0) + CAMERA_TARGET_HEIGHT_M if len(target) > 2 else \
+        CAMERA_TARGET_HEIGHT_M
+    return [float(target[0]), float(target[1]), z]
 
 
 def capture_frame(client: int, target, width: int, height: int, distance_m: float = 1.0) -> np.ndarray:
     """An RGB frame (height, width, 3) looking at ``target`` (m) from behind and to the side."""
     view = pb.computeViewMatrixFromYawPitchRoll(
-        cameraTargetPosition=[float(target[0]), float(target[1]), CAMERA_TARGET_HEIGHT_M],
+        cameraTargetPosition=camera_target(target),
         distance=distance_m, yaw=CAMERA_YAW_DEG, pitch=CAMERA_PITCH_DEG, roll=0.0, upAxisIndex=2,
         physicsClientId=client,
     )
@@ -47,7 +57,7 @@ class LiveView:
             return
         self._last_update = sim_time_s
         pb.resetDebugVisualizerCamera(self.distance_m, CAMERA_YAW_DEG, CAMERA_PITCH_DEG,
-                                      [float(target[0]), float(target[1]), CAMERA_TARGET_HEIGHT_M],
+                                      camera_target(target),
                                       physicsClientId=self.client)
         now = self._clock()
         if self._wall_start is None or sim_time_s < self._sim_start:

@@ -130,7 +130,8 @@ class ObservationLayout:
 def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_limit_m_s: float | None = None
                  ) -> ObservationLayout:
     """The layout for an observation config, an action size, the CPG mode's bounds (a
-    :class:`CPGBounds`, None outside CPG mode) and, for the velocity task, the command limit."""
+    :class:`CPGBounds`, None outside CPG mode) and, for the velocity task, the command limit
+    (a number: the forward-speed command; 3 bounds: the planar command vx, vy, ω_z)."""
     lower, upper = a1.limits_for_all_joints()
     groups = [
         ObservationGroup("joint_position", lower - 0.2, upper + 0.2, 0.01),
@@ -149,7 +150,8 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
             _group("cpg_dtheta", 4, cpg.dtheta_max),
         ]
     if command_limit_m_s is not None:
-        groups.append(_group("command", 1, command_limit_m_s))
+        bounds = np.atleast_1d(np.asarray(command_limit_m_s, dtype=float))
+        groups.append(_group("command", bounds.size, bounds))
     if config.preset == "heightmap":
         groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
     if config.foot_edges:

@@ -175,7 +175,9 @@ class QuadrupedGymEnv(gym.Env):
             randomization = RandomizationConfig(enabled=randomization)
         elif isinstance(randomization, dict):
             randomization = RandomizationConfig(**{"enabled": True, **randomization})
-        robot = a1.RobotConfig(time_step_s=time_step, **(robot_options or {}))
+        # A window or rendered frames show Unitree's meshes (visual only) unless told otherwise.
+        robot = a1.RobotConfig(time_step_s=time_step,
+                               **{"visual_meshes": render_mode is not None, **(robot_options or {})})
         self.config = EnvConfig(
             motor_control_mode=MotorControlMode.parse(motor_control_mode),
             task=_with_options(TaskConfig, task, task_options, "task"),
@@ -198,8 +200,10 @@ class QuadrupedGymEnv(gym.Env):
         self._mapper = ActionMapper(cfg.motor_control_mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
         self._task = Task(cfg.task)
         self._use_command = cfg.task.name == "velocity"
+        self._planar = cfg.task.planar
+        command_bounds = cfg.task.planar_limits() if self._planar else cfg.task.command_limit_m_s
         self._layout = build_layout(cfg.observation, self._mapper.size, self._cpg_bounds(),
-                                    cfg.task.command_limit_m_s if self._use_command else None)
+                                    command_bounds if self._use_command else None)
         self.observation_space = gym.spaces.Box(self._layout.low.astype(np.float32),
                                                 self._layout.high.astype(np.float32), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(self._mapper.size,), dtype=np.float32)
@@ -207,7 +211,8 @@ class QuadrupedGymEnv(gym.Env):
         self._layout_seed = 0
         self._payload = None
         self._motor_strength = 1.0
-        self._command = cfg.task.command_range()[0]
+        self._command = cfg.task.planar_ranges()[:, 0] if self._planar else cfg.task.command_range()[0]
+        self._next_resample_s = np.inf
         self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._needs_foot_edges = "foot_edge" in self._task.weights
         self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
@@ -260,8 +265,13 @@ class QuadrupedGymEnv(gym.Env):
             q, lowering = pose
             start = np.array([0.0, 0.0, self.config.robot.start_height_m - lowering])
             self.robot.reset(joint_position=q + noise, base_position=start)
-        lo, hi = self.config.task.command_range()
-        self._command = float(rng.uniform(lo, hi)) if hi > lo else lo
+        task = self.config.task
+        if self._planar:
+            self._command = task.sample_planar(rng)
+            self._next_resample_s = task.command_resample_s or np.inf
+        else:
+            lo, hi = task.command_range()
+            self._command = float(rng.uniform(lo, hi)) if hi > lo else lo
         if options and "command" in options:
             self.set_command(options["command"])
         self._previous_action = np.zeros(self._mapper.size)
@@ -283,13 +293,31 @@ class QuadrupedGymEnv(gym.Env):
             raise ValueError(f"set_terrain needs a TerrainConfig, got {terrain!r}")
         self.config = dataclasses.replace(self.config, terrain=terrain)
 
-    def set_command(self, speed_m_s: float) -> None:
-        """Set the commanded forward speed (m/s) of the velocity task for this episode."""
-        speed = float(speed_m_s)
-        limit = self.config.task.command_limit_m_s
-        if not (np.isfinite(speed) and abs(speed) <= limit):
-            raise ValueError(f"command must be finite and within ±{limit} m/s (task command_limit_m_s), got {speed_m_s}")
-        self._command = speed
+    def set_command(self, command) -> None:
+        """Set the velocity task's command from now on: a forward speed (m/s), or with a planar
+        command (``TaskConfig.planar``) also (vx m/s, vy m/s, ω_z rad/s); a number there means
+        (number, 0, 0). Held until the next reset (or ``command_resample_s``)."""
+        values = np.atleast_1d(np.asarray(command, dtype=float))
+        task = self.config.task
+        if values.shape not in ((1,), (3,)):
+            raise ValueError(f"a command is a forward speed or (vx, vy, yaw_rate), got {command!r}")
+        if values.size == 3 and not self._planar:
+            raise ValueError("this env tracks a forward speed only (its task sets no command_vx_m_s / command_vy_m_s "
+                             f"/ command_yaw_rad_s); got the planar command {command!r}")
+        limits = task.planar_limits() if self._planar else np.array([task.command_limit_m_s])
+        if not (np.all(np.isfinite(values)) and np.all(np.abs(values) <= limits[:values.size])):
+            raise ValueError(f"command must be finite and within ±{limits[:values.size].tolist()} (task "
+                             f"command_limit_m_s / command_yaw_limit_rad_s), got {command!r}")
+        if self._planar:
+            self._command = np.concatenate([values, np.zeros(3 - values.size)])
+        else:
+            self._command = float(values[0])
+
+    @property
+    def command(self):
+        """The episode's command as drawn or set (before the start ramp): a forward speed (m/s)
+        or the planar (vx, vy, ω_z)."""
+        return self._command.copy() if self._planar else self._command
 
     def _rebuild_world(self, instance: TerrainInstance) -> None:
         """A fresh simulation with the robot and the new terrain.
@@ -389,7 +417,8 @@ class QuadrupedGymEnv(gym.Env):
             previous_action=self._previous_action,
             foot_contact=state.foot_contact,
             foot_velocity_xy=self._foot_velocity_xy() if self._needs_foot_velocity else np.zeros((4, 2)),
-            command_m_s=self._command_now(),
+            command_m_s=float(self._command_now()[0]) if self._planar else self._command_now(),
+            command=self._command_now() if self._planar else None,
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
@@ -397,6 +426,7 @@ class QuadrupedGymEnv(gym.Env):
             terrain_pitch_rad=self._level_pitch(state),
         ))
         self._previous_action = action
+        self._resample_if_due()
         obs = self._observation()
         info = self._step_info(outcome, energy)
         if push is not None:
@@ -432,14 +462,28 @@ class QuadrupedGymEnv(gym.Env):
             "base_position": state.base_position.copy(),
             "base_velocity": state.base_linear_velocity.copy(),
             "distance": float(state.base_position[0] - self._start_x),
-            "command": self._command,
+            "command": self._command_info(),
             "energy_j": energy,
             "foot_contact": state.foot_contact.copy(),
         }
 
-    def _command_now(self) -> float:
-        """The commanded speed (m/s) at this step: the episode's command, after the optional ramp."""
-        return self.config.task.command_at(self._command, self._steps * self.config.control_dt)
+    def _command_now(self):
+        """The command at this step: the episode's command after the optional start ramp (a
+        forward speed in m/s, or the planar (vx, vy, ω_z))."""
+        t = self._steps * self.config.control_dt
+        if self._planar:
+            return self.config.task.planar_at(self._command, t)
+        return self.config.task.command_at(self._command, t)
+
+    def _command_info(self):
+        return self._command.tolist() if self._planar else self._command
+
+    def _resample_if_due(self) -> None:
+        """Planar command with ``command_resample_s``: a new command when its time has come."""
+        if self._steps * self.config.control_dt + 1e-9 < self._next_resample_s:
+            return
+        self._next_resample_s += self.config.task.command_resample_s
+        self._command = self.config.task.sample_planar(self.np_random)
 
     def _terrain_height(self, position: np.ndarray) -> float:
         if self.config.terrain.name == "flat":
@@ -544,7 +588,7 @@ class QuadrupedGymEnv(gym.Env):
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance
-        return {"terrain": dataclasses.asdict(inst), "finish_x": inst.finish_x, "command": self._command}
+        return {"terrain": dataclasses.asdict(inst), "finish_x": inst.finish_x, "command": self._command_info()}
 
     # ------------------------------------------------------------------ render
     def render(self):

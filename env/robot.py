@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from pathlib import Path
+
 import numpy as np
 import pybullet as pb
 
@@ -52,17 +54,41 @@ class RobotState:
     non_foot_contact: bool = False
 
 
+def _mesh_urdf(path: Path) -> Path:
+    """The mesh URDF with its ``a1/meshes/`` file names pointing into this ``pybullet_data``
+    (PyBullet looks for meshes only beside the URDF), written once to a temporary folder."""
+    import hashlib
+    import tempfile
+
+    import pybullet_data
+
+    meshes = Path(pybullet_data.getDataPath()) / "a1" / "meshes"
+    if not (meshes / "trunk.obj").is_file():
+        raise FileNotFoundError(f"the A1 meshes are not in this pybullet_data ({meshes}); "
+                                "use the primitive visuals (robot_options visual_meshes: false)")
+    text = path.read_text().replace('filename="a1/meshes/', f'filename="{meshes.as_posix()}/')
+    out = Path(tempfile.gettempdir()) / f"quadruped_cpg_rl_a1_{hashlib.sha1(text.encode()).hexdigest()[:12]}.urdf"
+    if not out.is_file():
+        partial = out.with_suffix(f".{__import__('os').getpid()}.part")
+        partial.write_text(text)
+        partial.replace(out)
+    return out
+
+
 class Quadruped:
     """The A1 in one PyBullet client (``client_id`` from ``pybullet.connect``)."""
 
     def __init__(self, client_id: int, config: a1.RobotConfig | None = None):
         self.config = config or a1.RobotConfig()
         self.client_id = client_id
-        if not a1.URDF_PATH.is_file():
-            raise FileNotFoundError(f"A1 model not found at {a1.URDF_PATH}")
+        path = a1.MESH_URDF_PATH if self.config.visual_meshes else a1.URDF_PATH
+        if not path.is_file():
+            raise FileNotFoundError(f"A1 model not found at {path}")
+        if self.config.visual_meshes:
+            path = _mesh_urdf(path)
         start = self._start_position()
         self.uid = pb.loadURDF(
-            str(a1.URDF_PATH),
+            str(path),
             start,
             useFixedBase=self.config.on_rack,
             flags=pb.URDF_USE_INERTIA_FROM_FILE,

@@ -8,7 +8,10 @@ what counts as success.
 
 - ``forward``: the course's forward locomotion: forward progress minus energy.
 - ``velocity``: track a commanded forward speed, seed note 001:
-  exp(−‖v − v_cmd‖²/σ) + alive − energy − torque − action-rate − orientation − height − foot slip.
+  exp(−‖v − v_cmd‖²/σ) + alive − energy − torque − action-rate − orientation − height − foot slip;
+  or, with any of ``command_vx_m_s`` / ``command_vy_m_s`` / ``command_yaw_rad_s`` set, a planar
+  command (vx, vy, ω_z) in legged_gym's form: exp(−‖v_xy − c_xy‖²/σ) + ½·exp(−(ω_z − c_ω)²/σ_ω)
+  + the same penalties (but the yaw-rate one).
 - ``traverse``: progress along the terrain course; a bonus and the end of the episode on
   reaching the finish.
 
@@ -45,6 +48,8 @@ class StepInfo:
     foot_velocity_xy: np.ndarray
     command_m_s: float
     terrain_height_m: float
+    command: np.ndarray | None = None
+    """The planar command (vx m/s, vy m/s, ω_z rad/s) in effect; None: (command_m_s, 0, 0)."""
     trunk_contact: bool = False
     foot_edge_distance_m: np.ndarray | None = None
     """Per foot, its distance along x (m) to the nearest edge of the course
@@ -87,6 +92,25 @@ def reward_velocity_tracking(s: StepInfo, c: TaskConfig) -> float:
     ``tracking_sigma_m2_s2``)."""
     err = (s.base_velocity_body[0] - s.command_m_s) ** 2 + s.base_velocity_body[1] ** 2
     return float(np.exp(-err / c.tracking_sigma_m2_s2))
+
+
+def _planar_command(s: StepInfo) -> np.ndarray:
+    return np.array([s.command_m_s, 0.0, 0.0]) if s.command is None else np.asarray(s.command, dtype=float)
+
+
+def reward_lin_vel_tracking(s: StepInfo, c: TaskConfig) -> float:
+    """exp(−‖v_xy − c_xy‖²/σ) on the body-frame planar velocity against the planar command
+    (σ = ``tracking_sigma_m2_s2``; legged_gym's ``tracking_lin_vel``)."""
+    cmd = _planar_command(s)
+    err = (s.base_velocity_body[0] - cmd[0]) ** 2 + (s.base_velocity_body[1] - cmd[1]) ** 2
+    return float(np.exp(-err / c.tracking_sigma_m2_s2))
+
+
+def reward_yaw_tracking(s: StepInfo, c: TaskConfig) -> float:
+    """exp(−(ω_z − c_ω)²/σ_ω) on the body-frame yaw rate (σ_ω = ``tracking_yaw_sigma_rad2_s2``;
+    legged_gym's ``tracking_ang_vel``)."""
+    err = s.base_angular_velocity_body[2] - _planar_command(s)[2]
+    return float(np.exp(-err * err / c.tracking_yaw_sigma_rad2_s2))
 
 
 def reward_alive(s: StepInfo, c: TaskConfig) -> float:
@@ -153,6 +177,8 @@ REWARD_TERMS = {
     "progress_tracking": reward_progress_tracking,
     "overspeed": penalty_overspeed,
     "velocity_tracking": reward_velocity_tracking,
+    "lin_vel_tracking": reward_lin_vel_tracking,
+    "yaw_tracking": reward_yaw_tracking,
     "alive": reward_alive,
     "energy": penalty_energy,
     "torque": penalty_torque,
@@ -174,7 +200,14 @@ DEFAULT_WEIGHTS = {
     },
     "traverse": {"forward_progress": 1.0, "alive": 0.05, "energy": 0.004, "orientation": 0.5, "yaw_rate": 0.05,
                  "lateral_velocity": 0.5},
+    "velocity_planar": {
+        "lin_vel_tracking": 1.0, "yaw_tracking": 0.5, "alive": 0.1, "energy": 0.002, "torque": 1e-5,
+        "action_rate": 0.01, "orientation": 0.5, "height": 2.0, "foot_slip": 0.02,
+    },
 }
+"""Default weights per task; ``velocity_planar``: the velocity task with a planar command."""
+
+PLANAR_FIELDS = ("command_vx_m_s", "command_vy_m_s", "command_yaw_rad_s")
 
 
 @dataclass(frozen=True)
@@ -205,6 +238,16 @@ class TaskConfig:
     progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
     progress_target_m_s: the forward speed (m/s) the ``progress_tracking`` term peaks at.
     edge_margin_m: the ``foot_edge`` term counts feet in contact this close (m, along x) to an edge.
+    command_vx_m_s / command_vy_m_s / command_yaw_rad_s: velocity task: a planar command
+        (forward m/s, sideways m/s + = left, yaw rate rad/s + = left), each a number or a
+        (low, high) range sampled per episode; setting any of them turns the planar command
+        on (the unset ones are 0), the observation carries all three and ``command_m_s`` is
+        unused. None (default): the forward-speed command of ``command_m_s``.
+    zero_command_share: planar command: the share of samples that command standing still.
+    command_resample_s: planar command: draw a new command every this many seconds within
+        an episode (None: one per episode).
+    tracking_yaw_sigma_rad2_s2: kernel width σ_ω of the ``yaw_tracking`` term (rad²/s²).
+    command_yaw_limit_rad_s: the largest |ω_z| command (rad/s); its observation bound.
     """
 
     name: str = "forward"
@@ -224,10 +267,18 @@ class TaskConfig:
     progress_target_m_s: float = 0.8
     edge_margin_m: float = 0.04
     extra_weights: dict = field(default_factory=dict)
+    command_vx_m_s: float | tuple[float, float] | None = None
+    command_vy_m_s: float | tuple[float, float] | None = None
+    command_yaw_rad_s: float | tuple[float, float] | None = None
+    zero_command_share: float = 0.0
+    command_resample_s: float | None = None
+    tracking_yaw_sigma_rad2_s2: float = 0.25
+    command_yaw_limit_rad_s: float = 3.0
 
     def __post_init__(self) -> None:
         if self.name not in TASK_NAMES:
             raise ValueError(f"unknown task {self.name!r}; known tasks: {', '.join(TASK_NAMES)}")
+        self._check_planar()
         unknown = set(self.resolved_weights()) - set(REWARD_TERMS)
         if unknown:
             raise ValueError(f"unknown reward terms {sorted(unknown)}; known: {', '.join(REWARD_TERMS)}")
@@ -259,8 +310,67 @@ class TaskConfig:
             raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
                              f"{self.finish_margin_m}, {self.progress_clip_m_s}")
 
+    @property
+    def planar(self) -> bool:
+        """True when the velocity task tracks a planar command (vx, vy, ω_z)."""
+        return any(getattr(self, name) is not None for name in PLANAR_FIELDS)
+
+    def planar_ranges(self) -> np.ndarray:
+        """(3, 2): low and high of vx (m/s), vy (m/s) and ω_z (rad/s); an unset axis is (0, 0)."""
+        rows = []
+        for name in PLANAR_FIELDS:
+            value = getattr(self, name)
+            if value is None:
+                value = 0.0
+            rows.append((float(value[0]), float(value[1])) if isinstance(value, (tuple, list)) else
+                        (float(value), float(value)))
+        return np.array(rows)
+
+    def planar_limits(self) -> np.ndarray:
+        """The observation bounds (3,) of the planar command."""
+        return np.array([self.command_limit_m_s, self.command_limit_m_s, self.command_yaw_limit_rad_s])
+
+    def sample_planar(self, rng: np.random.Generator) -> np.ndarray:
+        """One planar command: zero with probability ``zero_command_share``, else uniform per axis."""
+        if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
+            return np.zeros(3)
+        ranges = self.planar_ranges()
+        return rng.uniform(ranges[:, 0], ranges[:, 1])
+
+    def _check_planar(self) -> None:
+        if not self.planar:
+            return
+        if self.name != "velocity":
+            raise ValueError(f"the planar command ({', '.join(PLANAR_FIELDS)}) needs the velocity task, "
+                             f"not {self.name!r}")
+        for name in PLANAR_FIELDS:
+            value = getattr(self, name)
+            if isinstance(value, (tuple, list)) and len(value) != 2:
+                raise ValueError(f"{name} must be a number or (low, high), got {value}")
+        ranges = self.planar_ranges()
+        limits = self.planar_limits()
+        if not (np.all(np.isfinite(ranges)) and np.all(ranges[:, 0] <= ranges[:, 1])
+                and np.all(np.abs(ranges).max(axis=1) <= limits) and self.command_yaw_limit_rad_s > 0):
+            raise ValueError(f"{', '.join(PLANAR_FIELDS)} must be numbers or (low, high) ranges within "
+                             f"±command_limit_m_s and ±command_yaw_limit_rad_s, got {ranges.tolist()}")
+        if not (np.isfinite(self.zero_command_share) and 0 <= self.zero_command_share <= 1):
+            raise ValueError(f"zero_command_share must lie in [0, 1], got {self.zero_command_share}")
+        if self.command_resample_s is not None and not (np.isfinite(self.command_resample_s)
+                                                         and self.command_resample_s > 0):
+            raise ValueError(f"command_resample_s must be positive (or None), got {self.command_resample_s}")
+        if not (np.isfinite(self.tracking_yaw_sigma_rad2_s2) and self.tracking_yaw_sigma_rad2_s2 > 0):
+            raise ValueError(f"tracking_yaw_sigma_rad2_s2 must be positive, got {self.tracking_yaw_sigma_rad2_s2}")
+
+    def planar_at(self, command: np.ndarray, t_s: float) -> np.ndarray:
+        """The planar command in effect t_s seconds after it was drawn: the forward part
+        ramps as :meth:`command_at`; sideways and yaw apply at once."""
+        out = np.array(command, dtype=float)
+        out[0] = self.command_at(float(out[0]), t_s)
+        return out
+
     def resolved_weights(self) -> dict:
-        weights = dict(DEFAULT_WEIGHTS[self.name] if self.weights is None else self.weights)
+        default = DEFAULT_WEIGHTS["velocity_planar" if self.planar else self.name]
+        weights = dict(default if self.weights is None else self.weights)
         weights.update(self.extra_weights)
         return weights
 

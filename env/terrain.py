@@ -362,7 +362,9 @@ def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generat
     for k, (name, x0, x1) in enumerate(spans):
         if k and x0 - spans[k - 1][2] > 1e-6:
             builder.box(spans[k - 1][2], x0, 0.0)  # the flat join
+        builder.kind = name
         _SECTIONS[name](builder, instance, x0, rng)
+        builder.kind = "flat"
     end = spans[-1][2]
     builder.box(end, end + instance.finish_length_m + RUN_OUT_M, 0.0)
     return built
@@ -375,6 +377,8 @@ class _Builder:
         self.client = client
         self.instance = instance
         self.built = built
+        self.kind = "flat"  # the section being built: its boxes' colour
+        self._count = 0
         floor = self.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, -PIT_DEPTH_M,
                          width=instance.course_width_m + 4)
         built.ground_id = floor
@@ -385,7 +389,7 @@ class _Builder:
         bottom = -PIT_DEPTH_M - 0.1 if bottom_z is None else bottom_z
         half = [(x1 - x0) / 2, width / 2, (top_z - bottom) / 2]
         shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=_colour(len(self.built.body_ids)),
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=self.colour(),
                                       physicsClientId=self.client)
         centre = [(x0 + x1) / 2, y_center, (top_z + bottom) / 2]
         orn = pb.getQuaternionFromEuler([0.0, pitch_rad, 0.0])
@@ -393,15 +397,33 @@ class _Builder:
         self.register(body)
         return body
 
+    def colour(self) -> list[float]:
+        """The next box's colour: its section's hue, consecutive boxes alternately lighter and
+        darker, so every gap rim, step nosing and ramp edge shows in the window and in videos."""
+        self._count += 1
+        return section_colour(self.kind, self._count)
+
     def register(self, body: int) -> None:
         pb.changeDynamics(body, -1, lateralFriction=self.instance.friction, physicsClientId=self.client)
         pb.setCollisionFilterGroupMask(body, -1, TERRAIN_COLLISION_GROUP, -1, physicsClientId=self.client)
         self.built.body_ids.append(body)
 
 
-def _colour(i: int) -> list[float]:
-    shade = 0.55 + 0.15 * (i % 2)
-    return [shade, shade, shade + 0.05, 1.0]
+SECTION_COLOURS = {
+    "flat": (0.62, 0.62, 0.66),
+    "gaps": (0.35, 0.55, 0.85),
+    "stairs": (0.90, 0.60, 0.25),
+    "slopes": (0.45, 0.75, 0.40),
+    "random": (0.70, 0.45, 0.70),
+}
+"""RGB of each section kind's boxes (flat: the start, the joins, the finish, flat ground)."""
+
+
+def section_colour(kind: str, i: int) -> list[float]:
+    """RGBA of the ``i``-th box of a section of ``kind``: its hue, alternately ±12 % bright."""
+    base = np.array(SECTION_COLOURS.get(kind, SECTION_COLOURS["flat"]))
+    scale = 1.12 if i % 2 else 0.88
+    return [*np.clip(base * scale, 0.0, 1.0).tolist(), 1.0]
 
 
 def _gaps(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
@@ -439,7 +461,7 @@ def _slopes(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator)
         centre = np.array([cx, cz]) - normal * thickness / 2
         half = [length / 2, t.course_width_m / 2, thickness / 2]
         shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=b.client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.6, 0.6, 0.5, 1], physicsClientId=b.client)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=b.colour(), physicsClientId=b.client)
         orn = pb.getQuaternionFromEuler([0.0, -direction * angle, 0.0])
         body = pb.createMultiBody(0, shape, visual, [centre[0], 0.0, centre[1]], orn, physicsClientId=b.client)
         b.register(body)

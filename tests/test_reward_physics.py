@@ -59,8 +59,11 @@ def _feet_in_contact(env) -> np.ndarray:
     return np.array([foot in links for foot in env.robot.foot_ids])
 
 
-def _reference_terms(env, c, before: dict, action, previous_action, command: float, boxes) -> dict:
-    """Each reward term from PyBullet's state after the step and ``before`` (the state before it)."""
+def _reference_terms(env, c, before: dict, action, previous_action, command, boxes) -> dict:
+    """Each reward term from PyBullet's state after the step and ``before`` (the state before it);
+    ``command`` a forward speed or the planar (vx, vy, ω_z)."""
+    planar = np.array([command, 0.0, 0.0]) if np.ndim(command) == 0 else np.asarray(command, dtype=float)
+    command = float(planar[0])
     uid, cid = env.robot.uid, env.client_id
     pos, rot, lin, ang, orn = _base_frame(uid, cid)
     roll, pitch, yaw = pb.getEulerFromQuaternion(orn)
@@ -80,6 +83,9 @@ def _reference_terms(env, c, before: dict, action, previous_action, command: flo
         "progress_tracking": np.exp(-(speed - c.progress_target_m_s) ** 2 / c.tracking_sigma_m2_s2),
         "overspeed": -max(speed - c.progress_clip_m_s, 0.0) ** 2,
         "velocity_tracking": np.exp(-((v_body[0] - command) ** 2 + v_body[1] ** 2) / c.tracking_sigma_m2_s2),
+        "lin_vel_tracking": np.exp(-((v_body[0] - planar[0]) ** 2 + (v_body[1] - planar[1]) ** 2)
+                                   / c.tracking_sigma_m2_s2),
+        "yaw_tracking": np.exp(-(w_body[2] - planar[2]) ** 2 / c.tracking_yaw_sigma_rad2_s2),
         "alive": 1.0,
         "energy": -before.get("energy", np.nan),
         "torque": -before.get("torque_sq", np.nan),
@@ -159,7 +165,7 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
         _, _, terminated, _, info = e.step(action)
         ref = _reference_terms(e, c, before, action, previous, 0.0, boxes)
         for name, value in info["reward_terms"].items():
-            if name in ("energy", "torque", "velocity_tracking"):
+            if name in ("energy", "torque", "velocity_tracking", "lin_vel_tracking", "yaw_tracking"):
                 continue
             # The CPG env's observation reads link states with forward kinematics after the step,
             # which refreshes PyBullet's cached link velocities: foot slip agrees to 1 %, not 1e-6.
@@ -177,4 +183,37 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
     assert _base_frame(uid, cid)[0][0] - start_x > 1.0
     assert max(heights) >= 0.06 - 1e-6, "the trunk never came over a step"
     assert edge_hits > 0, "no foot ever stood near an edge: the foot_edge term was not exercised"
+    e.close()
+
+
+def test_planar_command_tracking_terms_match_pybullet():
+    """The planar command (vx, vy, ω_z) with the CPG's step directions turning the trot: both
+    tracking terms from PyBullet's base velocity in the body frame, against the command in
+    effect (the forward part ramping up over the first second, a new command at 1.5 s)."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        action_options={"cpg": {"coupling_strength": 4.0}, "cpg_steering": True},
+                        task_options={"command_vx_m_s": [0.4, 0.8], "command_vy_m_s": [-0.3, 0.3],
+                                      "command_yaw_rad_s": [-0.8, 0.8], "command_ramp_s": 1.0,
+                                      "command_resample_s": 1.5, "weights": {"lin_vel_tracking": 1.0,
+                                                                             "yaw_tracking": 1.0}})
+    e.reset(seed=3)
+    uid, cid = e.robot.uid, e.client_id
+    c = e.config.task
+    dt = e.config.control_dt
+    turn = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.05, 0.05, -0.05, -0.05])  # a left turn
+    yaw_terms, commands = [], []
+    for k in range(250):
+        command = c.planar_at(e.command, (k + 1) * dt)  # the reward reads the command after the step's clock tick
+        _, _, terminated, _, info = e.step(turn)
+        _, rot, lin, ang, _ = _base_frame(uid, cid)
+        v, w = rot.T @ lin, rot.T @ ang
+        lin_ref = np.exp(-((v[0] - command[0]) ** 2 + (v[1] - command[1]) ** 2) / c.tracking_sigma_m2_s2)
+        yaw_ref = np.exp(-(w[2] - command[2]) ** 2 / c.tracking_yaw_sigma_rad2_s2)
+        assert info["reward_terms"]["lin_vel_tracking"] == pytest.approx(lin_ref, rel=1e-6), f"step {k}"
+        assert info["reward_terms"]["yaw_tracking"] == pytest.approx(yaw_ref, rel=1e-6), f"step {k}"
+        yaw_terms.append(yaw_ref)
+        commands.append(tuple(np.round(e.command, 9)))
+        assert not terminated
+    assert len(set(commands)) == 2, "the command was not redrawn at command_resample_s"
+    assert np.ptp(yaw_terms) > 0.1, "the yaw term never moved: the test did not exercise it"
     e.close()

@@ -401,30 +401,64 @@ def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
     assert seen and all(c == (1.0, 1.0) for c in seen)
 
 
-def test_widen_first_layers_zero_columns_for_appended_inputs_only():
-    import gymnasium as gym
+def _layout(groups, channels, bounds=None):
+    from utils.warm_start import SpaceLayout
+
+    n = sum(size for _, size in groups)
+    high = np.ones(n) if bounds is None else np.asarray(bounds, dtype=float)
+    return SpaceLayout(tuple(groups), -high, high, tuple(channels), 4 * len(channels))
+
+
+def test_entry_maps_follow_groups_and_cpg_channels():
+    """A forward-speed policy (μ, ω) grows into a planar-command one with a step direction:
+    previous_action gains the new channel's 4 entries, the command keeps its forward entry."""
+    from utils.warm_start import WarmStartError, entry_maps
+
+    src = _layout([("joint", 2), ("previous_action", 8), ("command", 1)], ("mu", "omega"))
+    dst = _layout([("joint", 2), ("previous_action", 12), ("command", 3), ("heightmap", 2)],
+                  ("mu", "omega", "step_direction"))
+    maps = entry_maps(src, dst)
+    np.testing.assert_array_equal(maps.obs, [0, 1, *range(2, 10), -1, -1, -1, -1, 10, -1, -1, -1, -1])
+    np.testing.assert_array_equal(maps.act, [*range(8), -1, -1, -1, -1])
+    assert maps.added_inputs == 8 and maps.added_actions == 4 and not maps.identity
+    assert entry_maps(src, src).identity
+    # A channel in the middle (foot_x_offset before foot_z_offset) maps by name, not by position.
+    a = _layout([("previous_action", 12)], ("mu", "omega", "foot_z_offset"))
+    b = _layout([("previous_action", 16)], ("mu", "omega", "foot_x_offset", "foot_z_offset"))
+    np.testing.assert_array_equal(entry_maps(a, b).act, [*range(8), -1, -1, -1, -1, 8, 9, 10, 11])
+    with pytest.raises(WarmStartError, match="observations lack the source's groups"):
+        entry_maps(src, _layout([("joint", 2), ("previous_action", 8)], ("mu", "omega")))
+    with pytest.raises(WarmStartError, match="drops the source's action channels"):
+        entry_maps(b, a)
+    with pytest.raises(WarmStartError, match="other bounds"):
+        entry_maps(src, _layout(src.groups, src.channels, bounds=[1, 1, *[1] * 8, 2]))
+    with pytest.raises(WarmStartError, match="entries in the source"):
+        entry_maps(src, _layout([("joint", 3), ("previous_action", 8), ("command", 1)], ("mu", "omega")))
+
+
+def test_remap_state_copies_carried_entries_and_zeroes_new_ones():
     import torch
 
-    from utils.warm_start import WarmStartError, appended_inputs, widen_first_layers
+    from utils.warm_start import EntryMaps, WarmStartError, remap_state
 
-    old = gym.spaces.Box(-np.ones(3, np.float32), np.ones(3, np.float32))
-    new = gym.spaces.Box(np.r_[-np.ones(3), 0.0, 0.0].astype(np.float32), np.r_[np.ones(3), 1.0, 1.0].astype(np.float32))
-    assert appended_inputs(old, new) == 2 and appended_inputs(old, old) == 0
-    with pytest.raises(WarmStartError, match="leading"):
-        appended_inputs(old, gym.spaces.Box(-2 * np.ones(5, np.float32), 2 * np.ones(5, np.float32)))
-    with pytest.raises(WarmStartError, match="cannot grow"):
-        appended_inputs(new, old)
-    # A PPO first layer (obs → 4) and a SAC critic first layer (obs + 2 actions → 4).
-    src = {"pi.0.weight": torch.arange(12.0).reshape(4, 3), "q.0.weight": torch.arange(20.0).reshape(4, 5),
-           "pi.0.bias": torch.ones(4)}
-    dst = {"pi.0.weight": torch.full((4, 5), 7.0), "q.0.weight": torch.full((4, 7), 7.0), "pi.0.bias": torch.zeros(4)}
-    out = widen_first_layers(src, dst, 3, 5)
-    assert torch.equal(out["pi.0.weight"][:, :3], src["pi.0.weight"]) and not out["pi.0.weight"][:, 3:].any()
-    assert torch.equal(out["q.0.weight"][:, :3], src["q.0.weight"][:, :3])
-    assert torch.equal(out["q.0.weight"][:, 5:], src["q.0.weight"][:, 3:]) and not out["q.0.weight"][:, 3:5].any()
-    assert torch.equal(out["pi.0.bias"], src["pi.0.bias"])
+    # 3 source inputs, 2 source actions; the target adds input 1' (between) and one action.
+    maps = EntryMaps(obs=np.array([0, -1, 1, 2]), act=np.array([0, 1, -1]), n_source_obs=3, n_source_act=2)
+    src = {"pi.0.weight": torch.arange(12.0).reshape(4, 3), "action_net.weight": torch.arange(8.0).reshape(2, 4),
+           "action_net.bias": torch.tensor([1.0, 2.0]), "log_std": torch.tensor([-1.0, -2.0]),
+           "q.0.weight": torch.arange(20.0).reshape(4, 5), "hidden.weight": torch.ones(4, 4)}
+    dst = {"pi.0.weight": torch.full((4, 4), 7.0), "action_net.weight": torch.full((3, 4), 7.0),
+           "action_net.bias": torch.full((3,), 0.5), "log_std": torch.full((3,), -0.3),
+           "q.0.weight": torch.full((4, 7), 7.0), "hidden.weight": torch.zeros(4, 4)}
+    out = remap_state(src, dst, maps)
+    w = out["pi.0.weight"]
+    assert torch.equal(w[:, [0, 2, 3]], src["pi.0.weight"]) and not w[:, 1].any()
+    assert torch.equal(out["action_net.weight"][:2], src["action_net.weight"]) and not out["action_net.weight"][2].any()
+    assert out["action_net.bias"].tolist() == [1.0, 2.0, 0.5] and np.allclose(out["log_std"].tolist(), [-1.0, -2.0, -0.3])
+    q = out["q.0.weight"]  # SAC critic: observation then action columns
+    assert torch.equal(q[:, [0, 2, 3, 4, 5]], src["q.0.weight"]) and not q[:, [1, 6]].any()
+    assert torch.equal(out["hidden.weight"], src["hidden.weight"])
     with pytest.raises(WarmStartError, match="does not fit"):
-        widen_first_layers({"w": torch.zeros(4, 3)}, {"w": torch.zeros(5, 5)}, 3, 5)
+        remap_state({"w": torch.zeros(4, 5)}, {"w": torch.zeros(4, 9)}, maps)
 
 
 @pytest.mark.slow
@@ -436,7 +470,7 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     from utils.training import make_env_fn
-    from utils.warm_start import load_statistics
+    from utils.warm_start import load_statistics, warm_start_maps
 
     source, tuned = tmp_path / "source", tmp_path / "tuned"
     cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
@@ -451,7 +485,7 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     second = run("run_sb3.py", "--config", edged, "--init-from", source, "--timesteps", 128, "--out", tuned,
                  "--hp", "learning_rate=0.0", "--no-progress")
     assert second.returncode == 0, second.stderr
-    assert "8 observation entries appended" in second.stdout
+    assert "8 observation entries and 0 actions are new" in second.stdout
     a = PPO.load(source / "model.zip", device="cpu")
     b = PPO.load(tuned / "model.zip", device="cpu")
     n = a.observation_space.shape[0]
@@ -466,8 +500,9 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     np.testing.assert_allclose(a.predict(obs[:, :n], deterministic=True)[0], b.predict(obs, deterministic=True)[0],
                                atol=1e-6)
     venv = DummyVecEnv([make_env_fn(yaml.safe_load((tuned / "config.yaml").read_text()), 0, 0, None)])
-    stats, added = load_statistics(source / "vecnormalize.pkl", venv, 0.99)
-    assert added == 8
+    maps = warm_start_maps(source, yaml.safe_load((tuned / "config.yaml").read_text()))
+    stats = load_statistics(source / "vecnormalize.pkl", venv, 0.99, maps)
+    assert maps.added_inputs == 8
     np.testing.assert_allclose(stats.obs_rms.mean[n:], 0.5)  # foot_edges lie in [0, 1 m]
     np.testing.assert_allclose(stats.obs_rms.var[n:], 0.25 ** 2)
     venv.close()

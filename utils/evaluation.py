@@ -93,8 +93,12 @@ class LoadedPolicy:
 
 
 def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None,
-                      settle_s: float = 1.0, camera=None, gui: bool = False) -> tuple[list[dict], dict]:
-    """Seeded episodes (every seed at every command) in ``config``'s env; the rows and the first episode's log."""
+                      settle_s: float = 1.0, camera=None, gui: bool = False, schedule=None,
+                      step_callback=None) -> tuple[list[dict], dict]:
+    """Seeded episodes (every seed at every command) in ``config``'s env; the rows and the first
+    episode's log. A command is a forward speed or, for a planar-command policy, (vx, vy, ω_z);
+    ``schedule`` (:class:`utils.rollouts.CommandSchedule`) drives every episode instead;
+    ``step_callback`` goes to :func:`utils.rollouts.policy_episode` (teleop)."""
     from cpg.gaits import gait_phases
     from utils.gait_analysis import locomotion_metrics
     from utils.rollouts import policy_episode
@@ -106,7 +110,8 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
         rows, first = [], None
         jobs = [(command, seed) for command in (commands or [None]) for seed in seeds]
         for k, (command, seed) in enumerate(jobs):
-            log = policy_episode(env, policy.act, seed, command, camera if k == 0 else None)
+            log = policy_episode(env, policy.act, seed, command, camera if k == 0 else None, settle_s=settle_s,
+                                 schedule=schedule, step_callback=step_callback)
             metrics = locomotion_metrics(log, dt, settle_s=settle_s, table_phases=gait_phases("trot"))
             metrics["distance_after_settle_m"] = metrics.pop("distance_m")
             # The largest torque the controller sent (the last physics substep of each control step).
@@ -115,7 +120,7 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
                 "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
                 "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
                 "command": log["command"], "distance_m": log["distance_m"], "terrain_instance": log["terrain"],
-                "randomization": log["randomization"], "pushes": log["pushes"], **metrics,
+                "randomization": log["randomization"], "pushes": log["pushes"], **metrics, **planar_errors(log),
             })
             first = first or log
     finally:
@@ -126,7 +131,8 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
 def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> list[dict]:
     """Seeded episodes without the gait log (checkpoint selection): success, fall, return,
     distance, length, command and tracking error (``|settled speed − command|``, NaN without a
-    velocity command) per seed, in ``config``'s env with exact resets."""
+    velocity command; a planar command: :func:`planar_score` of its per-axis errors) per seed, in
+    ``config``'s env with exact resets."""
     from utils.rollouts import policy_episode
 
     env = make_env_fn(config, 0, seeds[0], None)()
@@ -135,16 +141,59 @@ def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> li
         rows = []
         for seed in seeds:
             log = policy_episode(env, policy.act, seed, record=False)
+            planar = planar_errors(log)
+            tracking = planar_score(planar["planar_error"]) if planar else abs(log["settled_speed_m_s"] - log["command"])
             rows.append({"seed": seed, "success": log["is_success"], "fell": log["fell"], "return": float(log["return"]),
                          "distance_m": log["distance_m"], "length": int(log["length"]), "command": log["command"],
-                         "tracking_error_m_s": abs(log["settled_speed_m_s"] - log["command"])})
+                         "tracking_error_m_s": tracking, **planar})
     finally:
         env.close()
     return rows
 
 
+def planar_errors(log: dict) -> dict:
+    """A planar-command episode's settled velocity and its per-axis error |v − c| (vx m/s, vy
+    m/s, ω_z rad/s); {} for other episodes."""
+    if "settled_velocity" not in log:
+        return {}
+    velocity = [float(v) for v in log["settled_velocity"]]
+    if "segments" in log:  # a scripted drive: the error is the segments' mean, each against its own command
+        errors = np.array([seg["error"] for seg in log["segments"]], dtype=float)
+        error = np.nanmean(errors, axis=0).tolist() if np.any(np.isfinite(errors)) else [float("nan")] * 3
+        return {"settled_velocity": velocity, "planar_error": error, "segments": log["segments"]}
+    return {"settled_velocity": velocity, "planar_error": [abs(v - c) for v, c in zip(velocity, log["command"])]}
+
+
+YAW_ERROR_WEIGHT_M_PER_RAD = 0.75
+"""How a yaw-rate error counts against a velocity error in one planar tracking score: the ratio of
+the tracking bands 0.15 m/s and 0.2 rad/s."""
+
+
+def planar_score(error) -> float:
+    """One planar tracking error (m/s) for checkpoint selection: the largest of |e_vx|, |e_vy| and
+    ``YAW_ERROR_WEIGHT_M_PER_RAD`` · |e_ω|."""
+    return float(max(error[0], error[1], YAW_ERROR_WEIGHT_M_PER_RAD * error[2]))
+
+
+PLANAR_AXES = ("vx_m_s", "vy_m_s", "yaw_rate_rad_s")
+
+
+def planar_summary(episodes: list[dict]) -> dict:
+    """Per axis, the mean and max settled error of planar-command episodes (NaN episodes, which
+    ended before the settle, count as failures through ``falls``)."""
+    errors = np.array([e["planar_error"] for e in episodes], dtype=float)
+    out = {}
+    for k, axis in enumerate(PLANAR_AXES):
+        col = errors[:, k][np.isfinite(errors[:, k])]
+        out[f"tracking_error_mean_{axis}"] = float(col.mean()) if col.size else float("nan")
+        out[f"tracking_error_max_{axis}"] = float(col.max()) if col.size else float("nan")
+    return out
+
+
 def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, deterministic: bool) -> dict:
     """The ``eval.json`` summary of evaluation rows."""
+    if episodes and "planar_error" in episodes[0]:
+        return _summarise_planar(episodes, config, run, model_path, deterministic)
     def mean(key):
         values = np.array([e[key] for e in episodes], dtype=float)
         return float(np.nanmean(values)) if np.any(np.isfinite(values)) else float("nan")
@@ -184,6 +233,18 @@ def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, d
     if np.all(np.isfinite(commands)):
         summary["tracking_error_mean_m_s"] = float(np.mean(np.abs(speeds - commands)))
         summary["tracking_error_max_m_s"] = float(np.max(np.abs(speeds - commands)))
+    return summary
+
+
+def _summarise_planar(episodes: list[dict], config: dict, run: Path, model_path: Path, deterministic: bool) -> dict:
+    """:func:`summarise` for planar commands: the command per episode as (vx, vy, ω_z) and the
+    per-axis tracking errors in place of the forward-speed ones."""
+    forward = [{**{k: v for k, v in e.items() if k != "planar_error"}, "command": float("nan")} for e in episodes]
+    summary = summarise(forward, config, run, model_path, deterministic)
+    commands = [e["command"] for e in episodes]
+    summary["command"] = commands[0] if all(c == commands[0] for c in commands) else commands
+    summary["per_episode"] = episodes
+    summary.update(planar_summary(episodes))
     return summary
 
 

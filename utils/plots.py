@@ -110,6 +110,27 @@ def base_velocity(t, velocity, path, command: float | None = None) -> Path:
     return _save(fig, path)
 
 
+def planar_path(base_position, path, title: str = "trunk path", reference=None) -> Path:
+    """The trunk's path seen from above (x, y in m, equal axes), start and end marked; an
+    optional ``reference`` (N, 2) path drawn dashed (e.g. the schedule's ideal figure eight)."""
+    fig = Figure(figsize=(6, 6))
+    ax = fig.add_subplot(1, 1, 1)
+    p = np.asarray(base_position)
+    if reference is not None:
+        r = np.asarray(reference)
+        ax.plot(r[:, 0], r[:, 1], "k--", lw=1, label="commanded (integrated)")
+    ax.plot(p[:, 0], p[:, 1], lw=2, label="trunk")
+    ax.plot(p[0, 0], p[0, 1], "go", label="start")
+    ax.plot(p[-1, 0], p[-1, 1], "rs", label="end")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best")
+    ax.set_title(title)
+    return _save(fig, path)
+
+
 def training_curves(steps, returns, lengths, path, window: int = 20) -> Path:
     """Episode return and length against env steps (moving average over ``window`` episodes)."""
     fig = Figure(figsize=(10, 6))

@@ -43,6 +43,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from utils.selection import SelectionConfig, replayable_copy, select_checkpoint
@@ -260,14 +261,6 @@ def config_hash(config: dict) -> str:
     return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
 
-def _spaces(config: dict) -> tuple:
-    e = make_env_fn(config, 0, 0, None)()
-    try:
-        return e.observation_space, e.action_space
-    finally:
-        e.close()
-
-
 @dataclass
 class Plan:
     """A recipe resolved for one run: the stages to train, their configs, where each starts."""
@@ -376,15 +369,19 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
 
 
 def _check_spaces(p: Plan) -> None:
-    from utils.warm_start import WarmStartError, appended_inputs
+    from utils.warm_start import SpaceLayout, WarmStartError, entry_maps
 
     cache: dict[str, tuple] = {}
 
-    def spaces_of(config):
+    def layout_of(config):
         key = config_hash(config)
         if key not in cache:
-            cache[key] = _spaces(config)
+            cache[key] = SpaceLayout.of_config(config)
         return cache[key]
+
+    def spaces_of(config):
+        layout = layout_of(config)
+        return np.zeros(len(layout.low)), np.zeros(layout.action_size)
 
     for k in range(p.first, len(p.recipe.stages)):
         stage, start = p.recipe.stages[k], p.starts[k]
@@ -401,13 +398,11 @@ def _check_spaces(p: Plan) -> None:
             (src_obs, src_act), (obs, act) = spaces_of(source), spaces_of(p.configs[k])
         except (ValueError, TypeError) as err:
             raise RecipeError(f"stage {stage.name!r}: invalid env settings: {err}") from None
-        if src_act.shape != act.shape:
-            raise RecipeError(f"stage {stage.name!r}: actions {act.shape} do not match its start {label}'s "
-                              f"{src_act.shape}")
         try:
-            added = appended_inputs(src_obs, obs)
+            added = not entry_maps(layout_of(source), layout_of(p.configs[k])).identity
         except WarmStartError as err:
-            raise RecipeError(f"stage {stage.name!r}: observations do not match its start {label}: {err}") from None
+            raise RecipeError(f"stage {stage.name!r}: its spaces do not grow from its start {label}'s: "
+                              f"{err}") from None
         if added and stage.resume:
             raise RecipeError(f"stage {stage.name!r} resumes {label}, whose observations {src_obs.shape} differ "
                               f"from {obs.shape}")

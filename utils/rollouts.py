@@ -17,7 +17,8 @@ import pybullet as pb
 
 from cpg.gaits import gait_phases
 from cpg.heading import HeadingCorrection
-from cpg.hopf import CPGParams
+from cpg.hopf import CPGParams, foot_y
+from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1, kinematics
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.terrain import TerrainConfig
@@ -44,6 +45,11 @@ class RolloutConfig:
         the heading correction steer back.
     simulator: ``pybullet`` (the default) or ``mujoco`` (:mod:`env.mujoco_env`, flat ground,
         the optional extra).
+    lateral_m_s / turn_rate_rad_s: steer the gait (:mod:`cpg.steering`): the trunk moves
+        sideways at this speed (m/s, + = left) and turns at this rate (rad/s, + = left) on
+        top of walking ahead at the gait's nominal speed, through the CPG's step-direction
+        channel; the heading correction (if on) then holds the yaw on turn_rate · t instead
+        of steering back to the start line. Both 0 (default): the sagittal gait.
     """
 
     duration_s: float = 10.0
@@ -60,8 +66,18 @@ class RolloutConfig:
     action_latency_steps: int = 0
     initial_yaw_rad: float = 0.0
     simulator: str = "pybullet"
+    lateral_m_s: float = 0.0
+    turn_rate_rad_s: float = 0.0
+
+    @property
+    def steered(self) -> bool:
+        return self.lateral_m_s != 0.0 or self.turn_rate_rad_s != 0.0
 
     def __post_init__(self) -> None:
+        if not (np.isfinite(self.lateral_m_s) and abs(self.lateral_m_s) <= 1.0
+                and np.isfinite(self.turn_rate_rad_s) and abs(self.turn_rate_rad_s) <= 3.0):
+            raise ValueError(f"lateral_m_s must lie within +-1 m/s and turn_rate_rad_s within +-3 rad/s, got "
+                             f"{self.lateral_m_s}, {self.turn_rate_rad_s}")
         if self.simulator not in SIMULATORS:
             raise ValueError(f"unknown simulator {self.simulator!r}; known: {', '.join(SIMULATORS)}")
         if not (np.isfinite(self.initial_yaw_rad) and abs(self.initial_yaw_rad) <= np.pi):
@@ -105,7 +121,7 @@ def cpg_gait_env(params: CPGParams, config: RolloutConfig, gui: bool = False) ->
         motor_control_mode="CPG", task=config.task, terrain=dataclasses.replace(config.terrain, friction=friction),
         render_mode="human" if gui else None, time_step=config.robot.time_step_s, action_repeat=1,
         action_options={"cpg": params, "cpg_action": "stride_scale", "initial_phase_noise_rad": config.phase_noise_rad,
-                        "cpg_cartesian_pd": config.cartesian_pd},
+                        "cpg_cartesian_pd": config.cartesian_pd, "cpg_steering": config.steered},
         robot_options=robot, initial_joint_noise_rad=0.0, randomization=config.randomization,
         action_latency_steps=config.action_latency_steps,
     )
@@ -132,13 +148,19 @@ def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> di
                         base_orientation=np.array(pb.getQuaternionFromEuler([0.0, 0.0, config.initial_yaw_rad])))
         env.sync_state()
     state = env.state
-    yaw = state.base_rpy[2]
+    yaw = yaw0 = state.base_rpy[2]
     log = {key: [] for key in LOG_KEYS}
     fell_at, info = None, {"reached_finish": False, "distance": 0.0}
+    direction, stride = _steering(env, config)
     for i in range(int(round(config.duration_s / dt))):
         ramp = min(1.0, (i * dt) / config.ramp_s) if config.ramp_s > 0 else 1.0
-        scale = ramp * config.heading.step_scale(state.base_position[1], yaw)
-        _, _, terminated, _, info = env.step(np.clip(scale - 1.0, -1.0, 1.0))
+        if config.steered:
+            heading = config.heading.step_scale(0.0, yaw - yaw0 - config.turn_rate_rad_s * i * dt)
+        else:
+            heading = config.heading.step_scale(state.base_position[1], yaw)
+        scale = np.clip(ramp * heading * stride - 1.0, -1.0, 1.0)
+        action = scale if direction is None else np.concatenate([scale, direction])
+        _, _, terminated, _, info = env.step(action)
         state = env.state
         yaw = yaw + float(np.angle(np.exp(1j * (state.base_rpy[2] - yaw))))
         _append(log, (i + 1) * dt, env)
@@ -155,6 +177,18 @@ def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> di
     out["reached_finish"] = np.bool_(info["reached_finish"])
     out["distance_m"] = np.float64(info["distance"])
     return out
+
+
+def _steering(env: QuadrupedGymEnv, config: RolloutConfig) -> tuple[np.ndarray | None, np.ndarray]:
+    """The steering channel's actions (4,) and the stride scales (4,) of a steered gait
+    (:func:`cpg.steering.leg_strides` at the gait's nominal speed), or (None, ones)."""
+    if not config.steered:
+        return None, np.ones(4)
+    params = env.config.action.cpg
+    nominal = nominal_speed_m_s(params)
+    centres = a1.HIP_OFFSETS_M[:, :2] + np.column_stack([np.full(4, params.x_offset_m), foot_y(params)])
+    psi, stride = leg_strides(nominal, config.lateral_m_s, config.turn_rate_rad_s, nominal, centres)
+    return psi / env.config.action.cpg_steering_max_rad, stride
 
 
 def _append(log: dict, t: float, env: QuadrupedGymEnv) -> None:
@@ -201,6 +235,9 @@ def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_
         commanded_frequency_hz=params.frequency_hz,
         commanded=asdict(params),
         heading_correction=config.heading.enabled,
+        commanded_lateral_m_s=config.lateral_m_s,
+        commanded_turn_rate_rad_s=config.turn_rate_rad_s,
+        **body_velocity_means(log, settle_s),
         cartesian_pd=config.cartesian_pd,
         seed=config.seed,
         ground_friction=float(log["friction"]),
@@ -215,13 +252,32 @@ def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_
     return metrics
 
 
+def body_velocity_means(log: dict, settle_s: float = 1.0) -> dict:
+    """Mean trunk velocity in the heading frame after ``settle_s`` (s): forward and lateral
+    speed (m/s; + = left) from the world velocity turned by each sample's yaw, and the yaw
+    rate (rad/s; + = left) from the unwrapped yaw's change over that time."""
+    t = np.asarray(log["t"])
+    keep = t >= settle_s
+    if keep.sum() < 2:
+        return {"body_forward_speed_m_s": float("nan"), "body_lateral_speed_m_s": float("nan"),
+                "turn_rate_rad_s": float("nan")}
+    quat = np.asarray(log["base_orientation"])[keep]
+    yaw = np.unwrap(np.arctan2(2 * (quat[:, 3] * quat[:, 2] + quat[:, 0] * quat[:, 1]),
+                               1 - 2 * (quat[:, 1] ** 2 + quat[:, 2] ** 2)))
+    v = np.asarray(log["base_velocity"])[keep]
+    c, si = np.cos(yaw), np.sin(yaw)
+    return {"body_forward_speed_m_s": float(np.mean(c * v[:, 0] + si * v[:, 1])),
+            "body_lateral_speed_m_s": float(np.mean(-si * v[:, 0] + c * v[:, 1])),
+            "turn_rate_rad_s": float((yaw[-1] - yaw[0]) / (t[keep][-1] - t[keep][0]))}
+
+
 POLICY_LOG_KEYS = ("t", "base_position", "base_orientation", "base_velocity", "joint_position", "joint_velocity",
                    "joint_torque", "foot_contact", "foot_position", "foot_position_world", "link_com_position",
                    "energy_j")
 
 
-def policy_episode(env, act, seed: int | None, command: float | None = None, frame_callback=None,
-                   record: bool = True, settle_s: float = 1.0) -> dict:
+def policy_episode(env, act, seed: int | None, command=None, frame_callback=None,
+                   record: bool = True, settle_s: float = 1.0, schedule=None, step_callback=None) -> dict:
     """One episode of ``act(observation) -> action`` in ``env`` (a time-limited QuadrupedGymEnv).
 
     The one policy rollout of the project (``load_sb3.py``, the periodic evaluation of
@@ -233,16 +289,39 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
     ``settle_s``, as :func:`utils.gait_analysis.locomotion_metrics` measures it; NaN for an
     episode that ends sooner), the episode's ``terrain`` instance, the ``randomization`` drawn
     at its reset and its ``pushes`` (time s, Δv_x, Δv_y m/s).
+
+    With a planar command (``TaskConfig.planar``) ``command`` is (vx, vy, ω_z) and the result
+    adds ``settled_velocity`` (the mean body-frame vx, vy and yaw rate after ``settle_s``) and,
+    for a ``schedule`` (:class:`CommandSchedule`: the command changes at given times),
+    ``segments``: per segment its command and the mean velocities after its first
+    ``settle_s``. ``step_callback(env, t)``, called before every step, may change the
+    command (teleop).
     """
     base = env.unwrapped
-    obs, reset_info = env.reset(seed=seed, options=None if command is None else {"command": command})
+    planar = base.config.task.planar
+    if schedule is not None and not planar:
+        raise ValueError("a command schedule needs a planar-command policy (task command_vx_m_s / _vy_ / _yaw_)")
+    first = schedule.command_at(0.0) if schedule is not None else command
+    obs, reset_info = env.reset(seed=seed, options=None if first is None else {"command": first})
     log = {k: [] for k in POLICY_LOG_KEYS} if record else None
     total, steps, info, pushes = 0.0, 0, {}, []
     dt = base.config.control_dt
     settle_steps = int(round(settle_s / dt)) + 1
     settled_x = None
+    body = []
     while True:
+        t = steps * dt
+        if schedule is not None:
+            wanted = schedule.command_at(t)
+            if not np.array_equal(wanted, base.command):
+                base.set_command(wanted)
+        if step_callback is not None:
+            step_callback(env, t)
         obs, reward, terminated, truncated, info = env.step(act(obs))
+        if planar:
+            s = base.state
+            body.append([s.base_linear_velocity_body[0], s.base_linear_velocity_body[1],
+                         s.base_angular_velocity_body[2]])
         total += reward
         steps += 1
         if steps == settle_steps:
@@ -261,13 +340,94 @@ def policy_episode(env, act, seed: int | None, command: float | None = None, fra
     out.update({"return": total, "length": steps, "fell": bool(info.get("fell", False)),
                 "is_success": bool(info.get("is_success", False)),
                 "reached_finish": bool(info.get("reached_finish", False)),
-                "command": float(info.get("command", np.nan)) if base.config.task.name == "velocity" else float("nan"),
+                "command": _episode_command(base, info),
                 "distance_m": float(info.get("distance", 0.0)),
                 "settled_speed_m_s": float("nan") if settled_x is None or steps == settle_steps else
                 (float(base.state.base_position[0]) - settled_x) / ((steps - settle_steps) * dt),
                 "terrain": reset_info["terrain"], "dt": dt, "randomization": base.applied_randomization,
                 "pushes": pushes})
+    if planar:
+        out.update(_planar_tracking(np.array(body), settle_steps - 1, schedule, dt))
     return out
+
+
+def _episode_command(base, info: dict):
+    """The episode's command: a forward speed (m/s), the planar (vx, vy, ω_z) as a list, or NaN."""
+    if base.config.task.name != "velocity":
+        return float("nan")
+    command = info.get("command", np.nan)
+    return [float(c) for c in command] if base.config.task.planar else float(command)
+
+
+def _planar_tracking(body: np.ndarray, settle: int, schedule, dt: float) -> dict:
+    """Mean body-frame (vx, vy, ω_z) after ``settle`` steps, over the episode and per schedule segment."""
+    nan3 = [float("nan")] * 3
+    out = {"settled_velocity": body[settle:].mean(axis=0).tolist() if len(body) > settle + 1 else nan3}
+    if schedule is None:
+        return out
+    segments = []
+    for k, (start, stop, command) in enumerate(schedule.segments()):
+        lo, hi = int(round(start / dt)) + settle, min(int(round(stop / dt)), len(body))
+        mean = body[lo:hi].mean(axis=0).tolist() if hi - lo >= 2 else nan3
+        segments.append({"segment": k, "t_start_s": start, "t_stop_s": stop, "command": list(map(float, command)),
+                         "velocity": mean, "error": [abs(m - c) for m, c in zip(mean, command)],
+                         "steps_measured": max(hi - lo, 0)})
+    out["segments"] = segments
+    return out
+
+
+@dataclass(frozen=True)
+class CommandSchedule:
+    """A scripted drive: rows ``t vx vy wz`` (s, m/s, m/s, rad/s), each command held from its
+    time until the next row's; the last one until ``end_s``."""
+
+    times_s: tuple[float, ...]
+    commands: tuple[tuple[float, float, float], ...]
+    end_s: float
+
+    def __post_init__(self) -> None:
+        t = np.asarray(self.times_s, dtype=float)
+        if len(t) == 0 or len(t) != len(self.commands):
+            raise ValueError("a command schedule needs at least one row of t vx vy wz")
+        if t[0] != 0.0 or np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
+            raise ValueError(f"schedule times must start at 0 and increase, got {t.tolist()}")
+        c = np.asarray(self.commands, dtype=float)
+        if c.shape != (len(t), 3) or not np.all(np.isfinite(c)):
+            raise ValueError("every schedule row needs four finite numbers: t vx vy wz")
+        if not (np.isfinite(self.end_s) and self.end_s > t[-1]):
+            raise ValueError(f"the schedule must end after its last row ({t[-1]} s), got {self.end_s}")
+
+    @classmethod
+    def from_text(cls, text: str, end_s: float | None = None, name: str = "schedule") -> "CommandSchedule":
+        """Rows ``t vx vy wz`` separated by spaces or commas; ``#`` starts a comment. Without
+        ``end_s`` the last command is held as long as the gap before it (or 5 s)."""
+        rows = []
+        for number, line in enumerate(text.splitlines(), 1):
+            line = line.split("#", 1)[0].replace(",", " ").strip()
+            if not line:
+                continue
+            try:
+                values = [float(v) for v in line.split()]
+            except ValueError:
+                raise ValueError(f"{name} line {number}: not numbers: {line!r}") from None
+            if len(values) != 4:
+                raise ValueError(f"{name} line {number}: expected 4 numbers (t vx vy wz), got {len(values)}")
+            rows.append(values)
+        if not rows:
+            raise ValueError(f"{name}: no rows (t vx vy wz)")
+        times = tuple(r[0] for r in rows)
+        if end_s is None:
+            end_s = times[-1] + (times[-1] - times[-2] if len(times) > 1 else 5.0)
+        return cls(times, tuple(tuple(r[1:]) for r in rows), float(end_s))
+
+    def command_at(self, t_s: float) -> np.ndarray:
+        k = int(np.searchsorted(np.asarray(self.times_s), t_s + 1e-9, side="right")) - 1
+        return np.array(self.commands[max(k, 0)], dtype=float)
+
+    def segments(self):
+        """(start s, stop s, command) per row."""
+        stops = list(self.times_s[1:]) + [self.end_s]
+        return [(float(a), float(b), c) for a, b, c in zip(self.times_s, stops, self.commands)]
 
 
 def _append_policy(log: dict, t: float, s, info: dict) -> None:

@@ -17,7 +17,7 @@ from pathlib import Path
 import yaml
 
 from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
-from utils.warm_start import load_statistics, load_weights, reset_log_std
+from utils.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
 
 
 class SpaceMismatch(ValueError):
@@ -102,16 +102,18 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             refuse(f"{model_path} does not match its config's spaces")
     else:
         init = t.get("init_from")
-        added = 0
+        maps = None
         if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
             try:
-                venv, added = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv,
-                                              config["hyperparams"].get("gamma", 0.99))
+                maps = warm_start_maps(Path(init["run"]), config)
+                venv = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv,
+                                       config["hyperparams"].get("gamma", 0.99), maps)
             except (AssertionError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its statistics do not match this config: {err}")
             venv.training = True
-            if added:
-                print(f"--init-from {init['run']}: {added} observation entries appended, their weights start at 0")
+            if not maps.identity:
+                print(f"--init-from {init['run']}: {maps.added_inputs} observation entries and {maps.added_actions} "
+                      "actions are new, their weights start at 0")
         else:
             venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
                                 clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
@@ -121,7 +123,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                          tensorboard_log=str(run / "tb"), **hp)
         if init:
             try:
-                load_weights(model, Path(init["run"]) / "model.zip", algo_cls, t.get("device", "cpu"), added)
+                load_weights(model, Path(init["run"]) / "model.zip", algo_cls, t.get("device", "cpu"), maps)
             except (RuntimeError, ValueError) as err:
                 refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
             if "log_std_init" in init:

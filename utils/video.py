@@ -12,7 +12,9 @@ from env.camera import capture_frame
 class FollowCamera:
     """Collects frames every 1/fps s of simulated time and writes them as an MP4."""
 
-    def __init__(self, path, fps: int = 30, width: int = 480, height: int = 320, distance_m: float = 1.0):
+    def __init__(self, path, fps: int = 30, width: int = 1280, height: int = 720, distance_m: float = 1.0):
+        if not (16 <= int(width) <= 4096 and 16 <= int(height) <= 4096):
+            raise ValueError(f"video size must lie in 16 ... 4096 pixels, got {width} x {height}")
         self.path = Path(path)
         self.fps = fps
         self.width, self.height = width, height

@@ -1,17 +1,22 @@
 """Starting a run from another run's weights and statistics (``run_sb3.py --init-from``).
 
-The source's spaces must match this config's, or this config's observation must be the
-source's with groups appended at its end (the same leading layout and bounds, e.g. the
-``foot_edges`` group added to a heightmap policy). Then the inputs that are new start with
-zero weights in every first layer, so the new run's policy acts exactly as the source's
-until training finds a use for them, and their normalisation starts from their bounds
-(mean at the centre, standard deviation a quarter of the width) while the source's
-running statistics keep everything else.
+The source's spaces must match this config's, or grow into them group by group: this
+config's observation may add groups (e.g. ``foot_edges``), widen the command (a forward
+speed → the planar (vx, vy, ω_z): the forward entry carries over) and its actions may add
+CPG channels (e.g. the step direction), which also widens the ``previous_action`` group.
+Every source entry must still be there with the same bounds. The new inputs start with
+zero weights in every first layer and the new actions with zero weights in every output
+layer (their mean at 0, the channel's neutral value; PPO's noise on them at this config's
+``log_std_init``), so the new run's policy acts exactly as the source's until training finds
+a use for them; the new inputs' normalisation starts from their bounds (mean at the
+centre, standard deviation a quarter of the width) while the source's running statistics
+keep everything else.
 """
 
 from __future__ import annotations
 
 import pickle
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -21,10 +26,169 @@ class WarmStartError(ValueError):
     """A source run whose spaces neither match this config's nor extend into them."""
 
 
+@dataclass(frozen=True)
+class SpaceLayout:
+    """What an env's spaces are made of: observation groups (name, size), their bounds, and
+    the action's CPG channel names (4 entries each; empty outside CPG mode)."""
+
+    groups: tuple[tuple[str, int], ...]
+    low: np.ndarray
+    high: np.ndarray
+    channels: tuple[str, ...]
+    action_size: int
+
+    @classmethod
+    def of_env(cls, env) -> "SpaceLayout":
+        base = env.unwrapped
+        layout = base._layout
+        channels = base.config.action.cpg_channels() if base.config.motor_control_mode.value == "CPG" else ()
+        return cls(tuple((g.name, g.size) for g in layout.groups), layout.low.copy(), layout.high.copy(),
+                   tuple(channels), int(env.action_space.shape[0]))
+
+    @classmethod
+    def of_config(cls, config: dict) -> "SpaceLayout":
+        from utils.training import make_env_fn
+
+        env = make_env_fn(config, 0, 0, None)()
+        try:
+            return cls.of_env(env)
+        finally:
+            env.close()
+
+
+@dataclass(frozen=True)
+class EntryMaps:
+    """For each target observation entry and action, the source's index (−1: new)."""
+
+    obs: np.ndarray
+    act: np.ndarray
+    n_source_obs: int
+    n_source_act: int
+
+    @property
+    def identity(self) -> bool:
+        return (len(self.obs) == self.n_source_obs and len(self.act) == self.n_source_act
+                and np.array_equal(self.obs, np.arange(self.n_source_obs))
+                and np.array_equal(self.act, np.arange(self.n_source_act)))
+
+    @property
+    def added_inputs(self) -> int:
+        return int(np.count_nonzero(self.obs < 0))
+
+    @property
+    def added_actions(self) -> int:
+        return int(np.count_nonzero(self.act < 0))
+
+
+def action_map(source: SpaceLayout, target: SpaceLayout) -> np.ndarray:
+    """Per target action, its source action (−1: a new CPG channel)."""
+    if not source.channels or not target.channels:
+        if source.action_size != target.action_size or bool(source.channels) != bool(target.channels):
+            raise WarmStartError(f"actions ({source.action_size},) cannot grow into ({target.action_size},)")
+        return np.arange(target.action_size)
+    missing = [c for c in source.channels if c not in target.channels]
+    if missing:
+        raise WarmStartError(f"this config drops the source's action channels {missing}")
+    out = []
+    for name in target.channels:
+        k = source.channels.index(name) if name in source.channels else -1
+        out.extend(range(4 * k, 4 * k + 4) if k >= 0 else [-1] * 4)
+    return np.array(out)
+
+
+def entry_maps(source: SpaceLayout, target: SpaceLayout) -> EntryMaps:
+    """How the target's observation and action entries come from the source's; WarmStartError
+    when the target drops a source group or channel or changes a carried entry's bounds."""
+    act = action_map(source, target)
+    src_start, start = {}, 0
+    for name, size in source.groups:
+        src_start[name] = (start, size)
+        start += size
+    target_names = {name for name, _ in target.groups}
+    dropped = [name for name, _ in source.groups if name not in target_names]
+    if dropped:
+        raise WarmStartError(f"this config's observations lack the source's groups {dropped}")
+    obs = []
+    for name, size in target.groups:
+        first, src_size = src_start.get(name, (0, 0))
+        if name not in src_start:
+            obs.extend([-1] * size)
+        elif name == "previous_action":
+            obs.extend(np.where(act >= 0, first + act, -1).tolist())
+        elif size == src_size or (name == "command" and size > src_size):
+            carried = min(size, src_size)
+            obs.extend(list(range(first, first + carried)) + [-1] * (size - carried))
+        else:
+            raise WarmStartError(f"observation group {name!r} has {src_size} entries in the source and {size} here")
+    obs = np.array(obs)
+    kept = obs >= 0
+    if not (np.allclose(source.low[obs[kept]], target.low[kept]) and np.allclose(source.high[obs[kept]],
+                                                                                 target.high[kept])):
+        raise WarmStartError("observations carried over from the source have other bounds here")
+    return EntryMaps(obs, act, len(source.low), source.action_size)
+
+
+def _axis_map(src: int, dst: int, maps: EntryMaps) -> np.ndarray | None:
+    """The index map of one tensor axis of ``src`` → ``dst`` entries, or None: unchanged."""
+    n_obs, n_act = maps.n_source_obs, maps.n_source_act
+    candidates = []
+    if src == n_obs and dst == len(maps.obs):
+        candidates.append(maps.obs)
+    if src == n_act and dst == len(maps.act):
+        candidates.append(maps.act)
+    if src == n_obs + n_act and dst == len(maps.obs) + len(maps.act):
+        candidates.append(np.concatenate([maps.obs, np.where(maps.act >= 0, maps.act + n_obs, -1)]))
+    if not candidates:
+        if src != dst:
+            raise WarmStartError(f"an axis of {src} entries does not fit {dst}")
+        return None
+    if len(candidates) > 1 and not all(np.array_equal(candidates[0], c) for c in candidates[1:]):
+        raise WarmStartError(f"an axis of {src} entries is ambiguous (observations and actions alike)")
+    return None if src == dst and np.array_equal(candidates[0], np.arange(src)) else candidates[0]
+
+
+def remap_state(source_state: dict, target_state: dict, maps: EntryMaps) -> dict:
+    """The target's state dict holding the source's tensors, entry by entry through ``maps``:
+    carried entries copied; in 2-D tensors new inputs (columns) and new actions (rows) zero;
+    new entries of 1-D tensors (biases, PPO's log_std) keep the target's fresh values."""
+    import torch
+
+    if source_state.keys() != target_state.keys():
+        raise WarmStartError(f"the networks differ: {sorted(set(source_state) ^ set(target_state))}")
+    out = {}
+    for key, src in source_state.items():
+        dst = target_state[key]
+        if src.dim() != dst.dim() or src.dim() > 2:
+            if src.shape != dst.shape:
+                raise WarmStartError(f"{key}: {tuple(src.shape)} does not fit {tuple(dst.shape)}")
+            out[key] = src.clone()
+            continue
+        try:
+            axes = [_axis_map(s, d, maps) for s, d in zip(src.shape, dst.shape)]
+        except WarmStartError as err:
+            raise WarmStartError(f"{key}: {tuple(src.shape)} does not fit {tuple(dst.shape)}: {err}") from None
+        if all(a is None for a in axes):
+            out[key] = src.clone()
+            continue
+        full = [np.arange(n) if a is None else a for a, n in zip(axes, dst.shape)]
+        new = dst.clone()
+        if src.dim() == 2:
+            rows, cols = full
+            new[rows < 0, :] = 0.0
+            new[:, cols < 0] = 0.0
+            r_keep, c_keep = np.nonzero(rows >= 0)[0], np.nonzero(cols >= 0)[0]
+            new[np.ix_(r_keep, c_keep)] = src[np.ix_(rows[r_keep], cols[c_keep])]
+        else:
+            keep = np.nonzero(full[0] >= 0)[0]
+            new[keep] = src[full[0][keep]]
+        out[key] = new.to(dst.dtype)
+    return out
+
+
 def appended_inputs(source_space, target_space) -> int:
     """How many observation entries ``target_space`` appends to ``source_space`` (0: the same
-    size, as SB3 itself checks); WarmStartError unless the target is the source followed by
-    new entries with the source's bounds."""
+    size); WarmStartError unless the target is the source followed by new entries with the
+    source's bounds (the check for spaces whose group layout is unknown)."""
     n_old, n_new = source_space.shape[0], target_space.shape[0]
     if n_new < n_old or len(source_space.shape) != 1 or len(target_space.shape) != 1:
         raise WarmStartError(f"observations {source_space.shape} cannot grow into {target_space.shape}")
@@ -38,34 +202,22 @@ def appended_inputs(source_space, target_space) -> int:
     return n_new - n_old
 
 
-def widen_first_layers(source_state: dict, target_state: dict, n_old: int, n_new: int) -> dict:
-    """The target's state dict holding the source's tensors; a tensor whose input width grew by
-    ``n_new − n_old`` (a first layer reading the observation, in SAC's critic followed by the
-    action) gets zero columns for the new observation entries. WarmStartError on any other
-    difference."""
-    import torch
+def warm_start_maps(source_run: Path, config: dict) -> EntryMaps:
+    """The entry maps from the run folder ``source_run`` (its ``config.yaml``) to ``config``."""
+    from utils.training import load_yaml
 
-    if source_state.keys() != target_state.keys():
-        raise WarmStartError(f"the networks differ: {sorted(set(source_state) ^ set(target_state))}")
-    grown = n_new - n_old
-    out = {}
-    for key, src in source_state.items():
-        dst = target_state[key]
-        if src.shape == dst.shape:
-            out[key] = src.clone()
-        elif src.dim() == 2 and dst.dim() == 2 and src.shape[0] == dst.shape[0] and dst.shape[1] - src.shape[1] == grown:
-            wide = torch.zeros_like(dst)
-            wide[:, :n_old] = src[:, :n_old]
-            wide[:, n_new:] = src[:, n_old:]
-            out[key] = wide
-        else:
-            raise WarmStartError(f"{key}: {tuple(src.shape)} does not fit {tuple(dst.shape)}")
-    return out
+    path = Path(source_run) / "config.yaml"
+    try:
+        source_config = load_yaml(path)
+        source = SpaceLayout.of_config(source_config)
+    except (OSError, ValueError, TypeError, KeyError) as err:
+        raise WarmStartError(f"cannot build the env of {path}: {type(err).__name__}: {err}") from None
+    return entry_maps(source, SpaceLayout.of_config(config))
 
 
-def load_statistics(path: Path, venv, gamma: float):
-    """``venv`` wrapped in the source's VecNormalize statistics, extended to appended entries.
-    Returns (the VecNormalize, number of appended entries)."""
+def load_statistics(path: Path, venv, gamma: float, maps: EntryMaps | None = None):
+    """``venv`` wrapped in the source's VecNormalize statistics, carried over entry by entry
+    (``maps``; None: the same spaces). Returns the VecNormalize."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     try:
@@ -75,35 +227,40 @@ def load_statistics(path: Path, venv, gamma: float):
         raise WarmStartError(f"cannot read {path}: {type(err).__name__}: {err}") from None
     if not isinstance(saved, VecNormalize):
         raise WarmStartError(f"{path} holds a {type(saved).__name__}, not VecNormalize statistics")
-    added = appended_inputs(saved.observation_space, venv.observation_space)
-    if added == 0:
+    n_old = saved.observation_space.shape[0]
+    if maps is None or maps.identity:
+        if n_old != venv.observation_space.shape[0]:
+            raise WarmStartError(f"{path}: observations ({n_old},) do not match ({venv.observation_space.shape[0]},)")
         saved.set_venv(venv)
-        return saved, 0
+        return saved
+    if n_old != maps.n_source_obs:
+        raise WarmStartError(f"{path}: observations ({n_old},) are not the source config's ({maps.n_source_obs},)")
     out = VecNormalize(venv, norm_obs=saved.norm_obs, norm_reward=saved.norm_reward, clip_obs=saved.clip_obs,
                        clip_reward=saved.clip_reward, gamma=gamma, epsilon=saved.epsilon)
-    n_old = saved.observation_space.shape[0]
-    low, high = venv.observation_space.low[n_old:], venv.observation_space.high[n_old:]
-    out.obs_rms.mean = np.concatenate([saved.obs_rms.mean, (low + high) / 2.0])
-    out.obs_rms.var = np.concatenate([saved.obs_rms.var, ((high - low) / 4.0) ** 2])
+    low, high = venv.observation_space.low, venv.observation_space.high
+    keep = maps.obs >= 0
+    mean, var = (low + high) / 2.0, ((high - low) / 4.0) ** 2
+    mean[keep] = saved.obs_rms.mean[maps.obs[keep]]
+    var[keep] = saved.obs_rms.var[maps.obs[keep]]
+    out.obs_rms.mean, out.obs_rms.var = mean.astype(np.float64), var.astype(np.float64)
     out.obs_rms.count = saved.obs_rms.count
     out.ret_rms = saved.ret_rms
-    return out, added
+    return out
 
 
-def load_weights(model, path: Path, algo_cls, device: str, added: int) -> None:
-    """The source model's weights into ``model`` (its optimiser starts afresh when inputs were added)."""
-    if added == 0:
+def load_weights(model, path: Path, algo_cls, device: str, maps: EntryMaps | None = None) -> None:
+    """The source model's weights into ``model`` (its optimiser starts afresh when spaces grew)."""
+    if maps is None or maps.identity:
         model.set_parameters(str(path), exact_match=True, device=device)
         return
     try:
         source = algo_cls.load(str(path), device=device)
     except Exception as err:
         raise WarmStartError(f"cannot load {path}: {type(err).__name__}: {err}") from None
-    if source.action_space.shape != model.action_space.shape:
-        raise WarmStartError(f"actions {source.action_space.shape} differ from {model.action_space.shape}")
-    n_old = source.observation_space.shape[0]
-    n_new = model.observation_space.shape[0]
-    model.policy.load_state_dict(widen_first_layers(source.policy.state_dict(), model.policy.state_dict(), n_old, n_new))
+    if source.observation_space.shape[0] != maps.n_source_obs or source.action_space.shape[0] != maps.n_source_act:
+        raise WarmStartError(f"{path}: spaces {source.observation_space.shape}, {source.action_space.shape} are not "
+                             f"the source config's ({maps.n_source_obs},), ({maps.n_source_act},)")
+    model.policy.load_state_dict(remap_state(source.policy.state_dict(), model.policy.state_dict(), maps))
 
 
 def reset_log_std(model, log_std: float) -> None:

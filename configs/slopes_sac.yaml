@@ -1,0 +1,10 @@
+# SAC on ramps up and down (issue 27's terrain result): configs/slopes.yaml's env, task, heightmap
+# and ramp-angle curriculum with configs/sac.yaml's learner (4 envs, UTD 0.25, [256, 256]).
+extends: slopes.yaml
+algo: sac
+training:
+  timesteps: 2000000
+  n_envs: 4
+  checkpoint_freq: 100000
+  eval_freq: 100000
+  eval_episodes: 8

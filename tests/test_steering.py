@@ -1,0 +1,382 @@
+"""Steering (issue: omnidirectional commands): the CPG's step direction, the steered hand-tuned
+gaits, the planar velocity command of the velocity task, teleop and scripted drives.
+
+Pure maths is checked against closed forms; the gaits and the channel by what the simulated
+robot does (PyBullet's base pose and velocity)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from cpg.hopf import CPGParams, foot_xyz, foot_xz, foot_y
+from cpg.presets import get_preset
+from cpg.steering import leg_strides, nominal_speed_m_s
+from env import a1
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import TaskConfig
+from utils.rollouts import CommandSchedule, RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.teleop import KEY_TRIGGERED, KeyboardTeleop, TeleopDriver, stick_command
+
+
+# ----------------------------------------------------------------- pure maths
+def test_foot_xyz_turns_the_stride_about_the_vertical():
+    p = CPGParams(gait="trot", d_step_m=0.06, x_offset_m=0.02)
+    r = np.full(4, 1.3)
+    theta = np.array([0.3, 2.0, 3.5, 5.0])
+    x0, z0 = foot_xz(r, theta, p, 1.0, 0.01)
+    x, y, z = foot_xyz(r, theta, p, 1.0, 0.01, direction_rad=0.0)
+    np.testing.assert_allclose(x, x0)
+    np.testing.assert_allclose(y, foot_y(p))
+    np.testing.assert_allclose(z, z0)
+    stride = x0 - 0.02 - 0.01
+    x, y, z = foot_xyz(r, theta, p, 1.0, 0.01, direction_rad=np.pi / 2)
+    np.testing.assert_allclose(x, 0.03, atol=1e-12)           # the stride centre stays
+    np.testing.assert_allclose(y - foot_y(p), stride, atol=1e-12)  # the stride runs sideways
+    x, y, _ = foot_xyz(r, theta, p, 1.0, 0.01, direction_rad=np.pi)
+    np.testing.assert_allclose(x - 0.03, -stride, atol=1e-12)  # backwards
+    psi = np.array([0.0, 0.5, -1.0, 2.5])
+    x, y, _ = foot_xyz(r, theta, p, 1.0, 0.0, direction_rad=psi)
+    np.testing.assert_allclose(np.hypot(x - 0.02, y - foot_y(p)), np.abs(x0 - 0.03), atol=1e-12)  # length kept
+
+
+def test_leg_strides_follow_the_trunk_velocity_above_each_foot():
+    feet = a1.HIP_OFFSETS_M[:, :2]
+    psi, s = leg_strides(0.5, 0.0, 0.0, 0.5, feet)
+    np.testing.assert_allclose(psi, 0.0)
+    np.testing.assert_allclose(s, 1.0)
+    psi, s = leg_strides(0.0, 0.25, 0.0, 0.5, feet)
+    np.testing.assert_allclose(psi, np.pi / 2)
+    np.testing.assert_allclose(s, 0.5)
+    psi, s = leg_strides(0.0, 0.0, 1.0, 0.5, feet)  # turning on the spot: strides tangent to the circle
+    direction = np.column_stack([np.cos(psi), np.sin(psi)])
+    np.testing.assert_allclose(np.sum(direction * feet, axis=1), 0.0, atol=1e-12)
+    np.testing.assert_allclose(s, np.linalg.norm(feet, axis=1) / 0.5)
+    assert feet[0, 0] * direction[0, 1] - feet[0, 1] * direction[0, 0] > 0  # counter-clockwise: a left turn
+    _, s = leg_strides(3.0, 0.0, 0.0, 0.5, feet, max_scale=2.0)
+    np.testing.assert_allclose(s, 2.0)
+    with pytest.raises(ValueError, match="nominal_m_s"):
+        leg_strides(0.5, 0, 0, 0.0, feet)
+    with pytest.raises(ValueError, match="finite"):
+        leg_strides(np.nan, 0, 0, 0.5, feet)
+    p = get_preset("trot").params
+    assert nominal_speed_m_s(p) == pytest.approx(2 * p.d_step_m * np.sqrt(p.mu) * p.omega_stance_rad_s / np.pi)
+
+
+# ------------------------------------------------------------ steered gaits
+def _steered(turn=0.0, lateral=0.0, heading=None, seed=0, duration=4.0):
+    preset = get_preset("trot")
+    from cpg.heading import HeadingCorrection
+
+    config = RolloutConfig(duration_s=duration, seed=seed, turn_rate_rad_s=turn, lateral_m_s=lateral,
+                           heading=HeadingCorrection(enabled=preset.heading_correction if heading is None else heading))
+    log = run_cpg_rollout(preset.params, config)
+    return rollout_metrics(preset.params, config, log)
+
+
+@pytest.mark.parametrize("turn", [0.6, -0.6])
+def test_hand_tuned_trot_turns_at_the_commanded_rate(turn):
+    """Closed loop (the trot's heading correction holding yaw on turn · t): within 15 %, no fall."""
+    m = _steered(turn=turn)
+    assert not m["fell"]
+    assert m["turn_rate_rad_s"] == pytest.approx(turn, rel=0.15)
+
+
+def test_open_loop_steering_turns_the_right_way_and_straight_does_not():
+    left, straight = _steered(turn=0.6, heading=False), _steered(heading=False)
+    assert not left["fell"] and not straight["fell"]
+    assert left["turn_rate_rad_s"] > 0.2 and abs(straight["turn_rate_rad_s"]) < 0.1
+
+
+@pytest.mark.parametrize("lateral", [0.15, -0.15])
+def test_hand_tuned_trot_side_steps(lateral):
+    m = _steered(lateral=lateral)
+    assert not m["fell"]
+    assert np.sign(m["body_lateral_speed_m_s"]) == np.sign(lateral)
+    assert abs(m["body_lateral_speed_m_s"]) == pytest.approx(0.15, rel=0.4)
+    assert abs(m["turn_rate_rad_s"]) < 0.1
+
+
+def test_rollout_config_refuses_impossible_steering():
+    with pytest.raises(ValueError, match="turn_rate_rad_s"):
+        RolloutConfig(turn_rate_rad_s=5.0)
+    with pytest.raises(ValueError, match="lateral_m_s"):
+        RolloutConfig(lateral_m_s=np.nan)
+
+
+# --------------------------------------------------------- the env channel
+def _trot_env(task="forward", task_options=None, seed=0):
+    """The hand-tuned trot in the env's CPG mode (stride scales) with the step-direction channel."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task=task, task_options=task_options,
+                        action_options={"cpg": get_preset("trot").params, "cpg_action": "stride_scale",
+                                        "cpg_steering": True})
+    e.reset(seed=seed)
+    return e
+
+
+@pytest.mark.parametrize("a", [0.5, -0.5])
+def test_step_direction_channel_walks_the_trot_sideways_in_pybullet(a):
+    """Every leg's step direction at ±π/2 (a = ±0.5, half strides): the trunk moves to that side
+    more than along its length; straight (a = 0) it walks forwards; the foot targets leave the
+    hips' sagittal planes."""
+    moved = {}
+    for psi in (a, 0.0):
+        e = _trot_env()
+        assert e.action_space.shape == (8,)
+        start = e.state.base_position.copy()
+        spread = []
+        for _ in range(300):
+            _, _, terminated, _, _ = e.step(np.r_[np.full(4, -0.5), np.full(4, psi)])
+            assert not terminated
+            spread.append(np.ptp(e.targets.feet[:, :, 1], axis=0).max())
+        moved[psi] = e.state.base_position - start
+        assert (max(spread) > 0.005) == (psi != 0.0)
+        e.close()
+    side = moved[a]
+    assert np.sign(side[1]) == np.sign(a) and abs(side[1]) > 0.3 and abs(side[1]) > abs(side[0])
+    assert moved[0.0][0] > 0.2 and abs(moved[0.0][1]) < 0.1
+
+
+def test_action_config_refuses_a_bad_steering_range():
+    from env.actions import ActionConfig
+
+    with pytest.raises(ValueError, match="cpg_steering_max_rad"):
+        ActionConfig(cpg_steering=True, cpg_steering_max_rad=4.0)
+    assert ActionConfig(cpg_steering=True).cpg_channels() == ("mu", "omega", "step_direction")
+
+
+# ---------------------------------------------------------- planar command
+PLANAR = {"command_vx_m_s": [-0.5, 1.5], "command_vy_m_s": [-0.5, 0.5], "command_yaw_rad_s": [-1.0, 1.0]}
+
+
+def test_task_config_planar_command_validation_and_sampling():
+    c = TaskConfig(name="velocity", **PLANAR)
+    assert c.planar and not TaskConfig(name="velocity").planar
+    assert "lin_vel_tracking" in c.resolved_weights() and "velocity_tracking" not in c.resolved_weights()
+    rng = np.random.default_rng(0)
+    draws = np.array([c.sample_planar(rng) for _ in range(500)])
+    assert np.all(draws.min(axis=0) >= [-0.5, -0.5, -1.0]) and np.all(draws.max(axis=0) <= [1.5, 0.5, 1.0])
+    assert np.all(np.ptp(draws, axis=0) > [1.5, 0.8, 1.6])
+    zero = TaskConfig(name="velocity", zero_command_share=0.3, **PLANAR)
+    draws = np.array([zero.sample_planar(rng) for _ in range(1000)])
+    share = np.mean(np.all(draws == 0, axis=1))
+    assert 0.25 < share < 0.35
+    only_yaw = TaskConfig(name="velocity", command_yaw_rad_s=0.5)
+    np.testing.assert_array_equal(only_yaw.sample_planar(rng), [0.0, 0.0, 0.5])
+    ramp = TaskConfig(name="velocity", command_ramp_s=1.0, command_ramp_start_m_s=0.5, **PLANAR)
+    np.testing.assert_allclose(ramp.planar_at(np.array([1.5, 0.3, -0.4]), 0.5), [1.0, 0.3, -0.4])
+    for bad, match in [({"name": "traverse", "command_vx_m_s": 1.0}, "needs the velocity task"),
+                       ({"name": "velocity", "command_vy_m_s": [0.5, -0.5]}, "ranges"),
+                       ({"name": "velocity", "command_yaw_rad_s": 9.0}, "ranges"),
+                       ({"name": "velocity", "command_vx_m_s": 1.0, "zero_command_share": 1.5}, "zero_command_share"),
+                       ({"name": "velocity", "command_vx_m_s": 1.0, "command_resample_s": 0.0}, "command_resample_s"),
+                       ({"name": "velocity", "command_vx_m_s": [1.0, 2.0, 3.0]}, "number or")]:
+        with pytest.raises(ValueError, match=match):
+            TaskConfig(**bad)
+
+
+def test_env_observes_the_planar_command_and_redraws_it_on_time():
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        task_options={**PLANAR, "command_resample_s": 0.5},
+                        action_options={"cpg": {"coupling_strength": 4.0}, "cpg_steering": True})
+    obs, info = e.reset(seed=5)
+    sl = e._layout.slices["command"]
+    assert sl.stop - sl.start == 3
+    np.testing.assert_allclose(e.raw_observation[sl], info["command"])
+    first = list(info["command"])
+    seen = []
+    for k in range(60):
+        _, _, _, _, info = e.step(np.zeros(12))
+        seen.append(info["command"])
+        np.testing.assert_allclose(e.raw_observation[sl], e.config.task.planar_at(e.command, (k + 1) * 0.01))
+    assert seen[48] == first and seen[49] != first  # redrawn after the step that reaches 0.5 s
+    assert seen[98 - 50] == seen[48]
+    e.set_command([0.3, -0.2, 0.4])
+    np.testing.assert_allclose(e.command, [0.3, -0.2, 0.4])
+    e.set_command(0.7)
+    np.testing.assert_allclose(e.command, [0.7, 0.0, 0.0])
+    with pytest.raises(ValueError, match="within"):
+        e.set_command([0.0, 0.0, 9.0])
+    with pytest.raises(ValueError, match="forward speed or"):
+        e.set_command([1.0, 2.0])
+    obs, info = e.reset(seed=6, options={"command": [1.0, 0.0, -0.5]})
+    assert info["command"] == [1.0, 0.0, -0.5]
+    e.close()
+    plain = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity")
+    plain.reset(seed=0)
+    assert plain._layout.slices["command"].stop - plain._layout.slices["command"].start == 1
+    with pytest.raises(ValueError, match="forward speed only"):
+        plain.set_command([1.0, 0.0, 0.2])
+    plain.close()
+
+
+# ----------------------------------------------------------------- teleop
+def _press(*keys):
+    return {k: KEY_TRIGGERED for k in keys}
+
+
+def test_keyboard_teleop_maps_keys_to_commands_within_the_ranges():
+    ranges = np.array([[-0.5, 1.5], [-0.5, 0.5], [-1.0, 1.0]])
+    t = KeyboardTeleop(ranges)
+    np.testing.assert_allclose(t.update(_press(pb.B3G_UP_ARROW)), [0.1, 0.0, 0.0])
+    np.testing.assert_allclose(t.update(_press(ord("w"))), [0.2, 0.0, 0.0])
+    np.testing.assert_allclose(t.update(_press(ord("a"), ord("q"))), [0.2, 0.1, 0.2])
+    np.testing.assert_allclose(t.update(_press(pb.B3G_RIGHT_ARROW)), [0.2, 0.0, 0.2])
+    np.testing.assert_allclose(t.update(_press(ord("e"))), [0.2, 0.0, 0.0])
+    np.testing.assert_allclose(t.update({ord("w"): pb.KEY_IS_DOWN}), [0.2, 0.0, 0.0])  # held, not a new press
+    for _ in range(10):
+        t.update(_press(ord("d")))
+    np.testing.assert_allclose(t.command, [0.2, -0.5, 0.0])  # clipped at the range
+    for _ in range(20):
+        t.update(_press(pb.B3G_DOWN_ARROW))
+    np.testing.assert_allclose(t.command[0], -0.5)
+    np.testing.assert_allclose(t.update(_press(ord(" "))), [0.0, 0.0, 0.0])
+    np.testing.assert_allclose(stick_command([1.0, -1.0, 0.05], ranges), [1.5, -0.5, 0.0])
+    np.testing.assert_allclose(stick_command([-0.5, 0.5, -1.0], ranges), [-0.25, 0.25, -1.0])
+
+
+def test_teleop_driver_sets_the_env_command_from_scripted_keys():
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", task_options=PLANAR,
+                        action_options={"cpg": {"coupling_strength": 4.0}, "cpg_steering": True})
+    e.reset(seed=0)
+
+    class Scripted:
+        """Key presses at given poll numbers, through the real keyboard mapping."""
+
+        def __init__(self):
+            self.keys = KeyboardTeleop(e.config.task.planar_ranges())
+            self.polls = 0
+            self.script = {2: (ord("w"),), 4: (ord("a"), ord("q"))}
+
+        def poll(self, client):
+            self.polls += 1
+            return self.keys.update(_press(*self.script.get(self.polls, ())))
+
+    driver = TeleopDriver(Scripted(), poll_s=0.05)
+    for k in range(30):
+        driver(e, k * 0.01)
+        e.step(np.zeros(12))
+    np.testing.assert_allclose(e.command, [0.1, 0.1, 0.2])
+    assert [c for _, c in driver.changes] == [[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.1, 0.1, 0.2]]
+    e.close()
+
+
+# --------------------------------------------------------------- schedules
+def test_command_schedule_parses_rows_and_refuses_bad_files():
+    s = CommandSchedule.from_text("# t vx vy wz\n0 1.0 0 0\n2, 0.5, 0, 0.8\n\n5 0 0.3 0  # side\n")
+    assert s.times_s == (0.0, 2.0, 5.0) and s.end_s == 8.0
+    np.testing.assert_allclose(s.command_at(1.99), [1.0, 0.0, 0.0])
+    np.testing.assert_allclose(s.command_at(2.0), [0.5, 0.0, 0.8])
+    np.testing.assert_allclose(s.command_at(7.5), [0.0, 0.3, 0.0])
+    assert [seg[:2] for seg in s.segments()] == [(0.0, 2.0), (2.0, 5.0), (5.0, 8.0)]
+    for text, match in [("", "no rows"), ("0 1 0\n", "expected 4"), ("1 1 0 0\n", "start at 0"),
+                        ("0 1 0 0\n0 1 0 0\n", "increase"), ("0 a 0 0\n", "not numbers"), ("0 nan 0 0\n", "finite")]:
+        with pytest.raises(ValueError, match=match):
+            CommandSchedule.from_text(text)
+
+
+def test_policy_episode_reports_per_segment_errors_against_pybullet():
+    """A scripted drive with the steered hand-tuned trot as the 'policy': each segment's mean
+    velocity is PyBullet's body-frame base velocity averaged over the segment after its settle."""
+    import gymnasium as gym
+
+    from utils.rollouts import policy_episode
+
+    e = _trot_env(task="velocity", task_options=PLANAR)
+    env = gym.wrappers.TimeLimit(e, max_episode_steps=300)
+    schedule = CommandSchedule.from_text("0 0.3 0 0\n1.5 0.3 0 0.6\n", end_s=3.0)
+    params = get_preset("trot").params
+    centres = a1.HIP_OFFSETS_M[:, :2] + np.column_stack([np.full(4, params.x_offset_m), foot_y(params)])
+    samples = []
+
+    def act(obs):
+        samples.append((e.state.base_linear_velocity_body[0], e.state.base_angular_velocity_body[2]))
+        nominal = nominal_speed_m_s(params)
+        psi, scale = leg_strides(nominal, 0.0, e.command[2], nominal, centres)
+        return np.r_[np.clip(scale - 1.0, -1, 1), psi / np.pi]
+
+    out = policy_episode(env, act, seed=1, schedule=schedule, settle_s=0.5, record=False)
+    assert [seg["command"] for seg in out["segments"]] == [[0.3, 0.0, 0.0], [0.3, 0.0, 0.6]]
+    first, second = out["segments"]
+    assert first["steps_measured"] == 100 and second["steps_measured"] == 100
+    # The velocity after step k is what act() sees before step k + 1.
+    v = np.array(samples[1:] + [(e.state.base_linear_velocity_body[0], e.state.base_angular_velocity_body[2])])
+    np.testing.assert_allclose(first["velocity"][0], v[50:150, 0].mean(), rtol=1e-9)
+    np.testing.assert_allclose(second["velocity"][2], v[200:300, 1].mean(), rtol=1e-9)
+    np.testing.assert_allclose(second["error"][2], abs(second["velocity"][2] - 0.6), rtol=1e-9)
+    assert second["velocity"][2] > 0.3 and abs(first["velocity"][2]) < 0.15  # the turn segment turned left
+    env.close()
+
+
+@pytest.mark.slow
+def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_replay(tmp_path):
+    """A forward-speed CPG policy starts a planar-command run with the step-direction channel:
+    the carried actions are the source's, the new ones 0 (learning rate 0); the new run replays
+    from a command schedule (per-segment errors in eval.json, the path plot) and from 3-D
+    commands; bad requests exit 2 with a clear message."""
+    import json
+    import subprocess
+    import sys
+
+    import yaml
+    from stable_baselines3 import PPO
+
+    from utils.warm_start import warm_start_maps
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+    def run(*args):
+        return subprocess.run([sys.executable, *map(str, args)], cwd=root, capture_output=True, text=True, timeout=300)
+
+    base = {"env": {"max_episode_steps": 60},
+            "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
+            "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 2, "policy_kwargs": {"net_arch": [32, 32]}}}
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(yaml.safe_dump(base))
+    omni = tmp_path / "omni.yaml"
+    base["env"].update(task_options={"command_vx_m_s": [-0.5, 1.5], "command_vy_m_s": [-0.5, 0.5],
+                                     "command_yaw_rad_s": [-1.0, 1.0]},
+                       action_options={"cpg_steering": True})
+    omni.write_text(yaml.safe_dump(base))
+    source, tuned = tmp_path / "source", tmp_path / "tuned"
+    first = run("run_sb3.py", "--config", plain, "--timesteps", 128, "--out", source, "--no-progress")
+    assert first.returncode == 0, first.stderr
+    second = run("run_sb3.py", "--config", omni, "--init-from", source, "--timesteps", 128, "--out", tuned,
+                 "--hp", "learning_rate=0.0", "--no-progress")
+    assert second.returncode == 0, second.stderr
+    assert "6 observation entries and 4 actions are new" in second.stdout
+    a, b = PPO.load(source / "model.zip", device="cpu"), PPO.load(tuned / "model.zip", device="cpu")
+    maps = warm_start_maps(source, yaml.safe_load((tuned / "config.yaml").read_text()))
+    obs = np.random.default_rng(0).uniform(-1, 1, (6, b.observation_space.shape[0])).astype(np.float32)
+    kept = maps.obs >= 0
+    source_obs = np.empty((6, a.observation_space.shape[0]), np.float32)
+    source_obs[:, maps.obs[kept]] = obs[:, kept]
+    pa, pb_ = a.predict(source_obs, deterministic=True)[0], b.predict(obs, deterministic=True)[0]
+    np.testing.assert_allclose(pb_[:, :8], pa, atol=1e-6)
+    np.testing.assert_allclose(pb_[:, 8:], 0.0, atol=1e-7)
+
+    schedule = tmp_path / "drive.txt"
+    schedule.write_text("0 0.8 0 0\n1.5 0.5 0.0 0.5\n")
+    replay = run("load_sb3.py", tuned, "--command-schedule", schedule, "--episodes", 1, "--out", tmp_path / "ev",
+                 "--settle", 0.5)
+    assert replay.returncode == 0, replay.stderr
+    ev = json.loads((tmp_path / "ev" / "eval.json").read_text())
+    segments = ev["schedule"]["segments"]
+    assert [s["command"] for s in segments] == [[0.8, 0.0, 0.0], [0.5, 0.0, 0.5]]
+    assert ev["episode_length_mean"] == 300  # the schedule sets the episode's length (3 s)
+    assert all(len(s["error_mean"]) == 3 and np.all(np.isfinite(s["error_mean"])) for s in segments)
+    assert (tmp_path / "ev" / "path.png").stat().st_size > 10_000
+    three = run("load_sb3.py", tuned, "--command", "1.0,0.2,-0.3", "0.5", "--episodes", 1, "--out", tmp_path / "e3")
+    assert three.returncode == 0, three.stderr
+    ev = json.loads((tmp_path / "e3" / "eval.json").read_text())
+    assert set(ev["per_command"]) == {"1,0.2,-0.3", "0.5,0,0"}
+    assert [e["command"] for e in ev["per_episode"]] == [[1.0, 0.2, -0.3], [0.5, 0.0, 0.0]]
+    for e in ev["per_episode"]:
+        np.testing.assert_allclose(e["planar_error"], np.abs(np.subtract(e["settled_velocity"], e["command"])))
+    for args, message in [((source, "--command", "1,0,0.2"), "forward speed only"),
+                          ((tuned, "--teleop"), "--teleop needs --gui"),
+                          ((source, "--command-schedule", schedule), "needs a planar-command policy"),
+                          ((tuned, "--command", "1,2"), "one finite number or three")]:
+        bad = run("load_sb3.py", *args, "--episodes", 1, "--out", tmp_path / "bad")
+        assert bad.returncode == 2 and message in bad.stderr, bad.stderr
