@@ -52,6 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --teleop: drive with a gamepad's sticks instead (needs pygame, the teleop extra)")
     p.add_argument("--video-size", type=int, nargs=2, default=(1280, 720), metavar=("W", "H"),
                    help="video frame size in pixels (default 1280 720)")
+    p.add_argument("--snapshot", type=float, metavar="S",
+                   help="write snapshot.png: one frame (--video-size) of the first episode at S seconds")
     p.add_argument("--primitive-visuals", action="store_true",
                    help="draw the robot's collision boxes and cylinders instead of the A1 meshes")
     p.add_argument("--stochastic", action="store_true", help="sample actions instead of the mean")
@@ -129,7 +131,9 @@ def resolve(args, parser):
         except (ValueError, TypeError) as err:
             parser.error(f"invalid --randomization: {err}")
         config["env"]["randomization"] = {k: v for k, v in dataclasses.asdict(fixed).items() if k != "enabled"}
-    if (args.video or args.gui) and not args.primitive_visuals:  # the meshes are visual only: same physics
+    if args.snapshot is not None and not (np.isfinite(args.snapshot) and args.snapshot >= 0):
+        parser.error(f"--snapshot must be a time >= 0 s, got {args.snapshot}")
+    if (args.video or args.gui or args.snapshot is not None) and not args.primitive_visuals:  # the meshes are visual only: same physics
         config["env"].setdefault("robot_options", {})["visual_meshes"] = True
     try:
         probe = make_env_fn(config, 0, 0, None)()
@@ -162,6 +166,10 @@ def main(argv=None) -> int:
         from utils.video import FollowCamera
 
         camera = FollowCamera(out / "video.mp4", width=args.video_size[0], height=args.video_size[1])
+    if args.snapshot is not None:
+        from utils.video import Both, Snapshot
+
+        camera = Both(camera, Snapshot(out / "snapshot.png", args.snapshot, *args.video_size))
     seeds = [args.seed + k for k in range(args.episodes)]
     driver = _teleop_driver(args, config, parser) if args.teleop else None
     episodes, first = evaluate_episodes(policy, config, seeds, args.command, args.settle, camera, args.gui,
@@ -187,7 +195,12 @@ def main(argv=None) -> int:
     command = first["command"] if not isinstance(first["command"], list) and np.isfinite(first["command"]) else None
     plots.base_velocity(first["t"], first["base_velocity"], out / "base_velocity.png", command=command)
     if planar:
-        plots.planar_path(first["base_position"], out / "path.png",
+        reference = None
+        if args.schedule is not None:
+            quat = first["base_orientation"][0]
+            yaw = float(np.arctan2(2 * (quat[3] * quat[2] + quat[0] * quat[1]), 1 - 2 * (quat[1] ** 2 + quat[2] ** 2)))
+            reference = args.schedule.path(first["dt"], (*first["base_position"][0][:2], yaw))
+        plots.planar_path(first["base_position"], out / "path.png", reference=reference,
                           title=f"{run.name}: trunk path" + (f" ({args.command_schedule.name})" if args.schedule else ""))
     plots.foot_trajectories(first, out / "foot_trajectories.png")
     plots.footfall(first["foot_contact"], dt, out / "footfall.png", start_s=min(args.settle, first["t"][-1] / 2),

@@ -51,8 +51,10 @@ def _row(simulator: str, label, metrics: list[dict], falls: int, slips: list[flo
             "foot_slip_m_s": float(np.nanmean(slips))}
 
 
-def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out: Path):
-    """Rows and first-episode logs of a run folder's ONNX export in both simulators."""
+def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out: Path,
+                duration_s: float | None = None):
+    """Rows and first-episode logs of a run folder's ONNX export in both simulators (episodes of
+    ``duration_s``, default the policy's own time limit)."""
     import gymnasium as gym
     import onnxruntime as ort
 
@@ -76,7 +78,9 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     kwargs["randomization"] = False
     rows, firsts = [], {}
     for simulator in SIMULATORS:
-        env = gym.wrappers.TimeLimit(env_class(simulator)(**kwargs), config["env"]["max_episode_steps"])
+        steps = config["env"]["max_episode_steps"] if duration_s is None else int(round(
+            duration_s / (kwargs.get("time_step", 0.001) * kwargs.get("action_repeat", 10))))
+        env = gym.wrappers.TimeLimit(env_class(simulator)(**kwargs), steps)
         try:
             for command in commands:
                 metrics, slips, falls = [], [], 0
@@ -172,13 +176,14 @@ def main(argv=None) -> int:
     parser.add_argument("--preset", nargs="+", help="hand-tuned presets instead of a policy (e.g. trot trot-fast)")
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5], help="m/s (policies)")
     parser.add_argument("--episodes", type=int, default=10, help="per command or preset and simulator")
-    parser.add_argument("--duration", type=float, default=10.0, help="preset rollout length (s)")
+    parser.add_argument("--duration", type=float, default=None,
+                        help="rollout length (s; presets default 10, policies their own time limit)")
     parser.add_argument("--seed", type=int, default=7000)
     parser.add_argument("--out", type=Path, default=Path("results/sim2sim"))
     args = parser.parse_args(argv)
     if (args.run_dir is None) == (args.preset is None):
         parser.error("give a run folder or --preset NAMES (not both)")
-    if args.episodes < 1 or not args.duration > 0:
+    if args.episodes < 1 or not (args.duration is None or args.duration > 0):
         parser.error("--episodes must be at least 1 and --duration positive")
     try:
         import mujoco  # noqa: F401
@@ -197,10 +202,10 @@ def main(argv=None) -> int:
 
     try:
         if args.run_dir is not None:
-            rows, firsts = policy_rows(args.run_dir, args.commands, args.episodes, args.seed, args.out)
+            rows, firsts = policy_rows(args.run_dir, args.commands, args.episodes, args.seed, args.out, args.duration)
             case = min(args.commands, key=lambda c: abs(c - 1.0))
         else:
-            rows, firsts = preset_rows(args.preset, args.episodes, args.duration, args.seed)
+            rows, firsts = preset_rows(args.preset, args.episodes, args.duration or 10.0, args.seed)
             case = args.preset[0]
     except (RunFolderError, ValueError) as err:
         parser.error(str(err))

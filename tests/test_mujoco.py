@@ -7,8 +7,6 @@ installs it with the dev extra).
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -143,12 +141,15 @@ def test_back_end_refuses_what_it_cannot_simulate():
 @pytest.mark.slow
 def test_sim2sim_benchmark_writes_its_table_and_plot(tmp_path):
     pytest.importorskip("onnxruntime", reason='the deploy extra is not installed: pip install -e ".[deploy]"')
-    for args, out in (([str(ROOT / "models" / "flat"), "--episodes", "1", "--commands", "1.0"], tmp_path / "policy"),
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("sim2sim", ROOT / "benchmarks" / "sim2sim.py")
+    sim2sim = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(sim2sim)
+    for args, out in (([str(ROOT / "models" / "flat"), "--episodes", "1", "--commands", "1.0", "--duration", "3"],
+                       tmp_path / "policy"),
                       (["--preset", "trot", "--episodes", "1", "--duration", "2"], tmp_path / "preset")):
-        proc = subprocess.run([sys.executable, "benchmarks/sim2sim.py", *args, "--out", str(out)], cwd=ROOT,
-                              capture_output=True, text=True, timeout=600, env={**__import__("os").environ,
-                                                                                 "MPLBACKEND": "Agg"})
-        assert proc.returncode == 0, proc.stderr[-2000:]
+        assert sim2sim.main([*args, "--out", str(out)]) == 0
         table = json.loads((out / "sim2sim.json").read_text())
         assert {r["simulator"] for r in table["rows"]} == {"pybullet", "mujoco"}
         assert len(table["comparison"]) == 1 and (out / "overlay.png").stat().st_size > 10_000

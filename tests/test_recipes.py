@@ -112,10 +112,18 @@ def test_prefix_recipes_are_the_first_stages_of_the_ones_after_them():
 
 
 @pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "recipes").glob("*.yaml")))
-def test_every_recipe_dry_runs(name):
-    result = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--dry-run")
+def test_every_recipe_plans_with_its_spaces_checked(name, tmp_path):
+    """What ``--dry-run`` does, in this process (a subprocess per recipe cost 15 s of imports):
+    every stage's config resolves and its spaces fit its start's."""
+    plan = recipes.plan(recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml"), tmp_path / name)
+    text = plan.describe()
+    assert "final:" in text and all(stage.name in text for stage in plan.recipe.stages)
+
+
+def test_recipe_dry_run_from_the_command_line():
+    result = run("run_sb3.py", "--recipe", "recipes/terrain.yaml", "--dry-run")
     assert result.returncode == 0, result.stderr
-    assert "final:" in result.stdout
+    assert "final:" in result.stdout and "distill" in result.stdout
 
 
 def _recipe(tmp_path, stages, **top):
@@ -140,10 +148,15 @@ def _tiny_stage(**kw):
     ([_tiny_stage(), _tiny_stage(name="a")], [], "unique"),
     ([_tiny_stage(resume=True)], [], "start: previous"),
 ])
-def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message):
-    result = run("run_sb3.py", "--recipe", _recipe(tmp_path, stages), "--out", tmp_path / "out", *extra)
-    assert result.returncode == 2, result.stdout + result.stderr
-    assert message in result.stderr
+def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, capsys):
+    """run_sb3.py's own main, in this process (the exit code and message are argparse's)."""
+    import run_sb3
+
+    with pytest.raises(SystemExit) as exit_info:
+        run_sb3.main(["--recipe", str(_recipe(tmp_path, stages)), "--out", str(tmp_path / "out"), *extra])
+    err = capsys.readouterr().err
+    assert exit_info.value.code == 2, err
+    assert message in err
     assert not (tmp_path / "out").exists()
 
 
@@ -173,17 +186,23 @@ def _replays(folder: Path, tmp_path: Path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["flat", "slopes", "gaps", "terrain", "flat_sac"])
-def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
-    """flat runs flat_nominal's stages first and gaps runs stairs' (checked by the prefix test)."""
+@pytest.mark.parametrize("name, from_stage", [("flat", None), ("slopes", None), ("gaps", "gaps_stairs"),
+                                              ("terrain", "distill"), ("flat_sac", None), ("omni", None)])
+def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name, from_stage):
+    """flat runs flat_nominal's stages first (checked by the prefix test); gaps starts at its own
+    stages from models/stairs (stairs' eight stages are the same code paths as flat's), terrain at
+    the distillation from the shipped slopes teacher; omni grows models/flat_nominal's spaces."""
     out = tmp_path / name
+    extra = ["--from-stage", from_stage] if from_stage else []
     result = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
-                 "--no-progress", timeout=1200)
+                 "--no-progress", *extra, timeout=1200)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     lineage = json.loads((out / "lineage.json").read_text())
     recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
-    assert list(lineage["stages"]) == [s.name for s in recipe.stages]
-    for stage in recipe.stages:
+    names = [s.name for s in recipe.stages]
+    ran = recipe.stages[names.index(from_stage) if from_stage else 0:]
+    assert [n for n in lineage["stages"] if lineage["stages"][n]["status"] == "done"] == [s.name for s in ran]
+    for stage in ran:
         record = lineage["stages"][stage.name]
         # wall minutes are rounded to 0.01: a stage of a hundred steps may take "0.0"
         assert record["status"] == "done" and record["steps"] > 0 and record["wall_minutes"] >= 0
@@ -195,8 +214,8 @@ def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name):
     assert load_yaml(out / "final" / "config.yaml")["env"] == load_yaml(out / f"{len(recipe.stages):02d}-"
                                                                           f"{recipe.stages[-1].name}" / "config.yaml")["env"]
     again = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
-                "--no-progress")
-    assert again.returncode == 0 and again.stdout.count("done earlier") == len(recipe.stages)
+                "--no-progress", *extra)
+    assert again.returncode == 0 and again.stdout.count("done earlier") == len(ran)
 
 
 @pytest.mark.slow

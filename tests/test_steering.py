@@ -236,6 +236,16 @@ def test_keyboard_teleop_maps_keys_to_commands_within_the_ranges():
     np.testing.assert_allclose(stick_command([-0.5, 0.5, -1.0], ranges), [-0.25, 0.25, -1.0])
 
 
+def test_gamepad_without_pygame_is_a_clear_error(monkeypatch):
+    import sys
+
+    from utils.teleop import GamepadTeleop
+
+    monkeypatch.setitem(sys.modules, "pygame", None)  # as if the teleop extra were not installed
+    with pytest.raises(RuntimeError, match="needs pygame"):
+        GamepadTeleop(np.zeros((3, 2)))
+
+
 def test_teleop_driver_sets_the_env_command_from_scripted_keys():
     e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", task_options=PLANAR,
                         action_options={"cpg": {"coupling_strength": 4.0}, "cpg_steering": True})
@@ -270,6 +280,11 @@ def test_command_schedule_parses_rows_and_refuses_bad_files():
     np.testing.assert_allclose(s.command_at(2.0), [0.5, 0.0, 0.8])
     np.testing.assert_allclose(s.command_at(7.5), [0.0, 0.3, 0.0])
     assert [seg[:2] for seg in s.segments()] == [(0.0, 2.0), (2.0, 5.0), (5.0, 8.0)]
+    straight = CommandSchedule.from_text("0 0.5 0.1 0\n", end_s=2.0).path(0.01)
+    np.testing.assert_allclose(straight[-1], [1.0, 0.2], atol=1e-9)
+    circle = CommandSchedule.from_text(f"0 0.6 0 0.6\n", end_s=2 * np.pi / 0.6).path(0.001)
+    np.testing.assert_allclose(circle[-1], [0.0, 0.0], atol=5e-3)  # one full turn closes the loop
+    assert circle[:, 1].max() == pytest.approx(2.0, abs=5e-3)  # radius v / w = 1 m, to the left
     for text, match in [("", "no rows"), ("0 1 0\n", "expected 4"), ("1 1 0 0\n", "start at 0"),
                         ("0 1 0 0\n0 1 0 0\n", "increase"), ("0 a 0 0\n", "not numbers"), ("0 nan 0 0\n", "finite")]:
         with pytest.raises(ValueError, match=match):

@@ -424,6 +424,19 @@ class CommandSchedule:
         k = int(np.searchsorted(np.asarray(self.times_s), t_s + 1e-9, side="right")) - 1
         return np.array(self.commands[max(k, 0)], dtype=float)
 
+    def path(self, dt_s: float = 0.01, start_xy_yaw=(0.0, 0.0, 0.0)) -> np.ndarray:
+        """(N, 2) world x, y (m) of a trunk that tracks the schedule exactly from ``start_xy_yaw``:
+        the commanded body velocity turned by the integrated yaw (the figure a drive should draw)."""
+        x, y, yaw = (float(v) for v in start_xy_yaw)
+        points = [(x, y)]
+        for k in range(int(round(self.end_s / dt_s))):
+            vx, vy, wz = self.command_at(k * dt_s)
+            c, s = np.cos(yaw), np.sin(yaw)
+            x, y = x + (c * vx - s * vy) * dt_s, y + (s * vx + c * vy) * dt_s
+            yaw += wz * dt_s
+            points.append((x, y))
+        return np.array(points)
+
     def segments(self):
         """(start s, stop s, command) per row."""
         stops = list(self.times_s[1:]) + [self.end_s]
