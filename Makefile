@@ -4,7 +4,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install run test benchmark sim2sim clean
+.PHONY: install run test benchmark sim2sim frames clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -27,6 +27,17 @@ benchmark: $(STAMP)
 sim2sim: $(STAMP)
 	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py models/flat --episodes 10 --commands 0.5 1.0 1.5 --out results/sim2sim
 	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py --preset trot trot-fast --episodes 5 --duration 10 --out results/sim2sim_cpg
+
+# One 960 x 540 frame of each shipped policy on its own course (the README's pictures).
+FRAMES := flat:6000:3 flat_sac:6000:3 slopes:50001:5 stairs:50001:4 gaps:50001:4.5 terrain:50003:9 omni:7000:4
+frames: $(STAMP)
+	mkdir -p docs/frames
+	for spec in $(FRAMES); do \
+	  name=$${spec%%:*}; rest=$${spec#*:}; seed=$${rest%%:*}; at=$${rest#*:}; \
+	  test -d models/$$name || continue; \
+	  MPLBACKEND=Agg $(PY) load_sb3.py models/$$name --episodes 1 --seed $$seed --snapshot $$at \
+	    --video-size 960 540 --out results/frames/$$name && cp results/frames/$$name/snapshot.png docs/frames/$$name.png; \
+	done
 
 clean:
 	rm -rf $(VENV) results

@@ -132,7 +132,7 @@ def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path):
 
     sweep = [sys.executable, "benchmarks/terrain_sweep.py", "--terrain", "gaps", "--parameter", "gap_width",
              "--values", "0.0", "0.3", "--episodes", "2", "--policy", "models/flat", "--preset", "trot-fast",
-             "--out", str(tmp_path)]
+             "--workers", "1", "--out", str(tmp_path)]
     proc = subprocess.run(sweep, cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
     rows = list(csv.DictReader((tmp_path / "sweep.csv").open()))
@@ -152,7 +152,7 @@ def test_robustness_benchmark_rows_for_a_policy_and_a_preset(tmp_path):
     import csv
 
     cmd = [sys.executable, "benchmarks/robustness.py", "--factors", "payload_kg", "--commands", "1.0", "--episodes",
-           "1", "--out", str(tmp_path)]
+           "1", "--workers", "1", "--out", str(tmp_path)]  # one process: pytest's own workers use the cores
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr
     rows = list(csv.DictReader((tmp_path / "robustness.csv").open()))

@@ -38,10 +38,11 @@ def stats_count(run_dir: Path) -> float:
 
 def test_run_cpg_video_has_one_frame_per_30th_of_a_second(tmp_path):
     """``make run``'s command at 2 s: video.mp4 with 30 frames per simulated second (61 frames,
-    t = 0 ... 2 s), 480 x 320."""
+    t = 0 ... 2 s), at the --video-size asked for (the default is 1280 x 720)."""
     import imageio.v2 as imageio
 
-    run(ROOT / "run_cpg.py", "--gait", "trot", "--duration", 2, "--seed", 0, "--out", tmp_path / "trot", "--video")
+    run(ROOT / "run_cpg.py", "--gait", "trot", "--duration", 2, "--seed", 0, "--out", tmp_path / "trot", "--video",
+        "--video-size", 480, 320)
     video = tmp_path / "trot" / "video.mp4"
     assert frames(video) == 61
     first = imageio.get_reader(video).get_data(0)
@@ -75,7 +76,8 @@ def test_subproc_training_resumes_and_replays_best_latest_and_video(tmp_path):
     run(ROOT / "run_sb3.py", "--config", cfg, "--init-from", first, "--timesteps", 128, "--out", tuned, "--no-progress")
     assert stats_count(tuned) >= stats_count(first) + 128, "--init-from did not start from the source's statistics"
 
-    run(ROOT / "load_sb3.py", "--latest", "--episodes", 1, "--seed", 4, "--video", cwd=tmp_path)
+    run(ROOT / "load_sb3.py", "--latest", "--episodes", 1, "--seed", 4, "--video", "--video-size", 320, 240,
+        cwd=tmp_path)
     latest = json.loads((tuned / "eval" / "eval.json").read_text())
     assert Path(latest["run"]).name == "tuned" and latest["episodes"] == 1
     steps = latest["per_episode"][0]["length"]

@@ -325,7 +325,7 @@ def test_policy_episode_reports_per_segment_errors_against_pybullet():
 
 
 @pytest.mark.slow
-def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_replay(tmp_path):
+def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_replay(tmp_path, capsys):
     """A forward-speed CPG policy starts a planar-command run with the step-direction channel:
     the carried actions are the source's, the new ones 0 (learning rate 0); the new run replays
     from a command schedule (per-segment errors in eval.json, the path plot) and from 3-D
@@ -373,17 +373,18 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
 
     schedule = tmp_path / "drive.txt"
     schedule.write_text("0 0.8 0 0\n1.5 0.5 0.0 0.5\n")
-    replay = run("load_sb3.py", tuned, "--command-schedule", schedule, "--episodes", 1, "--out", tmp_path / "ev",
-                 "--settle", 0.5)
-    assert replay.returncode == 0, replay.stderr
+    import load_sb3
+
+    assert load_sb3.main([str(tuned), "--command-schedule", str(schedule), "--episodes", "1", "--out",
+                          str(tmp_path / "ev"), "--settle", "0.5"]) == 0
     ev = json.loads((tmp_path / "ev" / "eval.json").read_text())
     segments = ev["schedule"]["segments"]
     assert [s["command"] for s in segments] == [[0.8, 0.0, 0.0], [0.5, 0.0, 0.5]]
     assert ev["episode_length_mean"] == 300  # the schedule sets the episode's length (3 s)
     assert all(len(s["error_mean"]) == 3 and np.all(np.isfinite(s["error_mean"])) for s in segments)
     assert (tmp_path / "ev" / "path.png").stat().st_size > 10_000
-    three = run("load_sb3.py", tuned, "--command", "1.0,0.2,-0.3", "0.5", "--episodes", 1, "--out", tmp_path / "e3")
-    assert three.returncode == 0, three.stderr
+    assert load_sb3.main([str(tuned), "--command", "1.0,0.2,-0.3", "0.5", "--episodes", "1", "--out",
+                          str(tmp_path / "e3")]) == 0
     ev = json.loads((tmp_path / "e3" / "eval.json").read_text())
     assert set(ev["per_command"]) == {"1,0.2,-0.3", "0.5,0,0"}
     assert [e["command"] for e in ev["per_episode"]] == [[1.0, 0.2, -0.3], [0.5, 0.0, 0.0]]
@@ -393,5 +394,6 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
                           ((tuned, "--teleop"), "--teleop needs --gui"),
                           ((source, "--command-schedule", schedule), "needs a planar-command policy"),
                           ((tuned, "--command", "1,2"), "one finite number or three")]:
-        bad = run("load_sb3.py", *args, "--episodes", 1, "--out", tmp_path / "bad")
-        assert bad.returncode == 2 and message in bad.stderr, bad.stderr
+        with pytest.raises(SystemExit) as bad:
+            load_sb3.main([*map(str, args), "--episodes", "1", "--out", str(tmp_path / "bad")])
+        assert bad.value.code == 2 and message in capsys.readouterr().err
