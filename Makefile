@@ -19,7 +19,7 @@ run: $(STAMP)
 	MPLBACKEND=Agg $(PY) run_cpg.py --gait trot --duration 10 --seed 0 --out results/trot --video
 
 test: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest -n 2
+	MPLBACKEND=Agg $(PY) -m pytest -n 2 --durations=25
 
 benchmark: $(STAMP)
 	MPLBACKEND=Agg $(PY) benchmarks/gait_table.py --out results/gait_table

@@ -397,3 +397,15 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
         with pytest.raises(SystemExit) as bad:
             load_sb3.main([*map(str, args), "--episodes", "1", "--out", str(tmp_path / "bad")])
         assert bad.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_negative_planar_commands_parse_as_values():
+    import load_sb3
+
+    args = load_sb3.build_parser().parse_args(["models/flat", "--command", "-0.4,0,0.5", "1.0", "-0.5", "--episodes",
+                                               "2"])
+    assert [load_sb3.parse_command(c, planar=True) for c in args.command] == [[-0.4, 0.0, 0.5], [1.0, 0.0, 0.0],
+                                                                              [-0.5, 0.0, 0.0]]
+    assert args.episodes == 2
+    with pytest.raises(ValueError, match="forward speed only"):
+        load_sb3.parse_command("-0.4,0,0.5", planar=False)
