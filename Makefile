@@ -29,7 +29,7 @@ sim2sim: $(STAMP)
 	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py --preset trot trot-fast --episodes 5 --duration 10 --out results/sim2sim_cpg
 
 # One 960 x 540 frame of each shipped policy on its own course (the README's pictures).
-FRAMES := flat:6000:3 flat_sac:6000:3 slopes:50001:5 stairs:50001:4 gaps:50001:4.5 terrain:50003:9 omni:7000:4
+FRAMES := flat:6000:3 flat_sac:6000:3 slopes:50001:2.5 stairs:50001:4 gaps:50001:3 terrain:50003:9 omni:7000:4
 frames: $(STAMP)
 	mkdir -p docs/frames
 	for spec in $(FRAMES); do \

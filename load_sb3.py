@@ -220,6 +220,9 @@ def main(argv=None) -> int:
                    title="policy footfall diagram (black: stance)")
     if camera is not None:
         camera.save()
+    if args.snapshot is not None and not (out / "snapshot.png").is_file():
+        print(f"no snapshot.png: the first episode ended at {first['t'][-1]:.2f} s, before --snapshot "
+              f"{args.snapshot:g} s", file=sys.stderr)
     command_text = f" (schedule {args.command_schedule})" if args.schedule is not None else "" if summary["command"] is None else (
         f" (command {summary['command']})" if isinstance(summary["command"], float) or
         (planar and not isinstance(summary["command"][0], list)) else " (several commands)")
