@@ -308,6 +308,7 @@ class ActionMapper:
             step_scale, x_shift, omega, direction = self._last_channels
         else:
             _, omega, step_scale, x_shift, _, _, direction = self._channels(action)
+            direction = 0.0 if direction is None else direction
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)

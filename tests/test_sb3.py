@@ -1,5 +1,6 @@
 """Training and replay end to end: run_sb3.py / load_sb3.py smoke tests, resume, signals, bad input."""
 
+import copy
 import json
 import signal
 import subprocess
@@ -469,23 +470,16 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv
 
+    from conftest import warm_started_pair
     from utils.training import make_env_fn
     from utils.warm_start import load_statistics, warm_start_maps
 
-    source, tuned = tmp_path / "source", tmp_path / "tuned"
     cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
     cfg["env"].update(terrain="gaps", observation="heightmap", observation_options={"grid_x_m": [0.0, 0.3], "grid_y_m": [0.0]})
-    plain = tmp_path / "plain.yaml"
-    plain.write_text(yaml.safe_dump(cfg))
-    cfg["env"]["observation_options"]["foot_edges"] = True
-    edged = tmp_path / "edged.yaml"
-    edged.write_text(yaml.safe_dump(cfg))
-    first = run("run_sb3.py", "--config", plain, "--timesteps", 128, "--out", source, "--no-progress")
-    assert first.returncode == 0, first.stderr
-    second = run("run_sb3.py", "--config", edged, "--init-from", source, "--timesteps", 128, "--out", tuned,
-                 "--hp", "learning_rate=0.0", "--no-progress")
-    assert second.returncode == 0, second.stderr
-    assert "8 observation entries and 0 actions are new" in second.stdout
+    edged = copy.deepcopy(cfg)
+    edged["env"]["observation_options"]["foot_edges"] = True
+    source, tuned, stdout = warm_started_pair(tmp_path, cfg, edged)
+    assert "8 observation entries and 0 actions are new" in stdout
     a = PPO.load(source / "model.zip", device="cpu")
     b = PPO.load(tuned / "model.zip", device="cpu")
     n = a.observation_space.shape[0]

@@ -331,36 +331,22 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
     from a command schedule (per-segment errors in eval.json, the path plot) and from 3-D
     commands; bad requests exit 2 with a clear message."""
     import json
-    import subprocess
-    import sys
 
     import yaml
+    from conftest import warm_started_pair
     from stable_baselines3 import PPO
 
     from utils.warm_start import warm_start_maps
 
-    root = __import__("pathlib").Path(__file__).resolve().parents[1]
-
-    def run(*args):
-        return subprocess.run([sys.executable, *map(str, args)], cwd=root, capture_output=True, text=True, timeout=300)
-
     base = {"env": {"max_episode_steps": 60},
             "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
             "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 2, "policy_kwargs": {"net_arch": [32, 32]}}}
-    plain = tmp_path / "plain.yaml"
-    plain.write_text(yaml.safe_dump(base))
-    omni = tmp_path / "omni.yaml"
-    base["env"].update(task_options={"command_vx_m_s": [-0.5, 1.5], "command_vy_m_s": [-0.5, 0.5],
-                                     "command_yaw_rad_s": [-1.0, 1.0]},
-                       action_options={"cpg_steering": True})
-    omni.write_text(yaml.safe_dump(base))
-    source, tuned = tmp_path / "source", tmp_path / "tuned"
-    first = run("run_sb3.py", "--config", plain, "--timesteps", 128, "--out", source, "--no-progress")
-    assert first.returncode == 0, first.stderr
-    second = run("run_sb3.py", "--config", omni, "--init-from", source, "--timesteps", 128, "--out", tuned,
-                 "--hp", "learning_rate=0.0", "--no-progress")
-    assert second.returncode == 0, second.stderr
-    assert "6 observation entries and 4 actions are new" in second.stdout
+    omni = {**base, "env": {**base["env"], "task_options": {"command_vx_m_s": [-0.5, 1.5],
+                                                              "command_vy_m_s": [-0.5, 0.5],
+                                                              "command_yaw_rad_s": [-1.0, 1.0]},
+                            "action_options": {"cpg_steering": True}}}
+    source, tuned, stdout = warm_started_pair(tmp_path, base, omni)
+    assert "6 observation entries and 4 actions are new" in stdout
     a, b = PPO.load(source / "model.zip", device="cpu"), PPO.load(tuned / "model.zip", device="cpu")
     maps = warm_start_maps(source, yaml.safe_load((tuned / "config.yaml").read_text()))
     obs = np.random.default_rng(0).uniform(-1, 1, (6, b.observation_space.shape[0])).astype(np.float32)
