@@ -23,7 +23,9 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import RandomizationConfig
+from env.tasks import PLANAR_FIELDS
 from utils.evaluation import LoadedPolicy, evaluate_episodes, jsonable, replay_config, summarise
+from utils.gait_analysis import yaw_from_quaternion
 from utils.rollouts import CommandSchedule
 from utils.training import RunFolderError, check_run_folder, latest_run, make_env_fn, parse_key_values
 
@@ -210,8 +212,7 @@ def main(argv=None) -> int:
     if planar:
         reference = None
         if args.schedule is not None:
-            quat = first["base_orientation"][0]
-            yaw = float(np.arctan2(2 * (quat[3] * quat[2] + quat[0] * quat[1]), 1 - 2 * (quat[1] ** 2 + quat[2] ** 2)))
+            yaw = float(yaw_from_quaternion(first["base_orientation"][:1])[0])
             reference = args.schedule.path(first["dt"], (*first["base_position"][0][:2], yaw))
         plots.planar_path(first["base_position"], out / "path.png", reference=reference,
                           title=f"{run.name}: trunk path" + (f" ({args.command_schedule.name})" if args.schedule else ""))
@@ -246,8 +247,7 @@ def main(argv=None) -> int:
 
 def _planar(config: dict) -> bool:
     options = config["env"].get("task_options") or {}
-    return config["env"].get("task") == "velocity" and any(
-        options.get(name) is not None for name in ("command_vx_m_s", "command_vy_m_s", "command_yaw_rad_s"))
+    return config["env"].get("task") == "velocity" and any(options.get(name) is not None for name in PLANAR_FIELDS)
 
 
 def parse_command(text: str, planar: bool):

@@ -403,6 +403,7 @@ class QuadrupedGymEnv(gym.Env):
         previous = self._state
         self._state = state = self.robot.read_state()
         self._steps += 1
+        command = self._command_now()
         outcome = self._task.step(StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
@@ -417,8 +418,8 @@ class QuadrupedGymEnv(gym.Env):
             previous_action=self._previous_action,
             foot_contact=state.foot_contact,
             foot_velocity_xy=self._foot_velocity_xy() if self._needs_foot_velocity else np.zeros((4, 2)),
-            command_m_s=float(self._command_now()[0]) if self._planar else self._command_now(),
-            command=self._command_now() if self._planar else None,
+            command_m_s=float(command[0]) if self._planar else command,
+            command=command if self._planar else None,
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,

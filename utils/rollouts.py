@@ -22,7 +22,7 @@ from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1, kinematics
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.terrain import TerrainConfig
-from utils.gait_analysis import locomotion_metrics
+from utils.gait_analysis import locomotion_metrics, yaw_from_quaternion
 
 
 @dataclass(frozen=True)
@@ -261,9 +261,7 @@ def body_velocity_means(log: dict, settle_s: float = 1.0) -> dict:
     if keep.sum() < 2:
         return {"body_forward_speed_m_s": float("nan"), "body_lateral_speed_m_s": float("nan"),
                 "turn_rate_rad_s": float("nan")}
-    quat = np.asarray(log["base_orientation"])[keep]
-    yaw = np.unwrap(np.arctan2(2 * (quat[:, 3] * quat[:, 2] + quat[:, 0] * quat[:, 1]),
-                               1 - 2 * (quat[:, 1] ** 2 + quat[:, 2] ** 2)))
+    yaw = yaw_from_quaternion(np.asarray(log["base_orientation"])[keep])
     v = np.asarray(log["base_velocity"])[keep]
     c, si = np.cos(yaw), np.sin(yaw)
     return {"body_forward_speed_m_s": float(np.mean(c * v[:, 0] + si * v[:, 1])),
