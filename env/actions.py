@@ -22,7 +22,10 @@
   shorter) of the whole foot path, so a policy can keep the trunk level with its front
   and hind feet on different steps; ``cpg_steering`` adds a per-leg step direction
   ψ = a · ``cpg_steering_max_rad`` (0: straight ahead, ±π: backwards) that turns the stride
-  about the vertical (:func:`cpg.hopf.foot_xyz`), so a gait can side-step, turn and back up.
+  about the vertical (:func:`cpg.hopf.foot_xyz`), so a gait can side-step, turn and back up;
+  ``cpg_steering_prior`` makes those actions residuals on the directions a planar velocity
+  command asks for (:func:`cpg.steering.leg_strides`), whose per-leg stride ratios also scale
+  the strides, so a policy steers from its first step and learns corrections.
   ``cpg_action="stride_scale"`` replaces μ and ω by 4 per-leg stride scales s = 1 + a
   ∈ [0, 2] on d_step: the oscillators run the gait's own μ, ω_swing and ω_stance and
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
@@ -39,8 +42,9 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from cpg.hopf import CPGParams
+from cpg.hopf import CPGParams, foot_y
 from cpg.planner import CPGPlanner
+from cpg.steering import leg_strides
 from env import a1, kinematics
 
 
@@ -90,7 +94,14 @@ class ActionConfig:
         would advance less than ``foothold_min_step_m`` (m) by stopping short goes across
         instead. 0: off.
     cpg_steering: CPG mode: add the per-leg step-direction channel (module docstring).
-    cpg_steering_max_rad: the step direction at a = ±1 (rad, in (0, π]).
+    cpg_steering_max_rad: the step direction at a = ±1 (rad, in (0, π]); with the prior, the
+        largest correction on top of it.
+    cpg_steering_prior: CPG mode with ``cpg_steering`` and a planar velocity command: the env
+        maps the command in effect (vx, vy, ω) through :func:`cpg.steering.leg_strides` to each
+        leg's step direction ψ_c and stride ratio ‖v_i‖ / mean ‖v_j‖ (1 for every leg walking
+        straight or sideways, longer outside a turn); the leg steps along ψ_c + a · max and its
+        stride is scaled by that ratio. The policy still sets the gait's amplitude and
+        frequency, so the command's speed stays its job. Off: ψ = a · max.
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -115,6 +126,7 @@ class ActionConfig:
     heading_assist_gain_per_rad: float = 0.0
     cpg_steering: bool = False
     cpg_steering_max_rad: float = float(np.pi)
+    cpg_steering_prior: bool = False
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -152,6 +164,8 @@ class ActionConfig:
             raise ValueError(f"foothold_min_step_m must lie in [0, 0.3] m, got {self.foothold_min_step_m}")
         if not (np.isfinite(self.cpg_steering_max_rad) and 0 < self.cpg_steering_max_rad <= np.pi + 1e-9):
             raise ValueError(f"cpg_steering_max_rad must lie in (0, pi], got {self.cpg_steering_max_rad}")
+        if self.cpg_steering_prior and not self.cpg_steering:
+            raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -175,6 +189,12 @@ ACTION_SIZES = {MotorControlMode.PD: 12, MotorControlMode.CARTESIAN_PD: 12, Moto
 
 NOMINAL_FEET_M = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), kinematics.LEGS)
 _LOWER, _UPPER = a1.limits_for_all_joints()
+
+
+def stride_centres_m(params: CPGParams) -> np.ndarray:
+    """The CPG feet's stride centres (4, 2) in the trunk frame (m): hip offset plus the
+    gait's x offset and lateral foot position."""
+    return a1.HIP_OFFSETS_M[:, :2] + np.column_stack([np.full(4, params.x_offset_m), foot_y(params)])
 
 
 def _group(channels: tuple[str, ...], name: str) -> slice | None:
@@ -237,6 +257,7 @@ class ActionMapper:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
         self._planar = config.cpg.y_offset_m == 0.0 and self._direction_slice is None
+        self._stride_centres = stride_centres_m(config.cpg)
         self._last_channels = (1.0, 0.0, None, 0.0)  # stride scale, x shift, ω, ψ of the last control step
 
     @property
@@ -276,11 +297,22 @@ class ActionMapper:
         lowering = float(feet_base[:, 2].min() - NOMINAL_FEET_M[:, 2].min())
         return q, lowering
 
+    def command_steering(self, command) -> tuple[np.ndarray, np.ndarray]:
+        """The steering prior of a planar command (vx m/s, vy m/s, ω rad/s): per leg (4,),
+        the step direction ψ_c (rad) and the stride ratio ‖v_i‖ / mean ‖v_j‖ (all 1 for a
+        command of zero)."""
+        vx, vy, wz = (float(v) for v in command)
+        psi, scale = leg_strides(vx, vy, wz, 1.0, self._stride_centres, max_scale=np.inf)
+        mean = float(scale.mean())
+        return psi, (scale / mean if mean > 1e-9 else np.ones(4))
+
     def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
-                step_factor: np.ndarray | None = None) -> Targets:
+                step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
-        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation)
-        and multiplies the stride scales by ``step_factor`` (4,) (heading assist)."""
+        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation),
+        multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
+        prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
+        (the steering prior's ψ_c)."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
             return Targets([q.tolist()] * self.substeps)
@@ -288,7 +320,7 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor)
+        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad)
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
@@ -297,8 +329,8 @@ class ActionMapper:
             q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
         return Targets(q.reshape(self.substeps, 12).tolist(), cartesian_pd=self.config.cpg_cartesian_pd, xz=(x, z), y=y)
 
-    def touchdowns(self, action: np.ndarray | None = None,
-                   step_factor: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def touchdowns(self, action: np.ndarray | None = None, step_factor: np.ndarray | None = None,
+                   direction_offset_rad: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """CPG mode: per leg, the foot's x (m, leg frame) at its next touchdown (θ = π) and the
         time (s) until then, from the network's state and the last control step's channels,
         or those of ``action`` with its stride scales times ``step_factor`` (the frequencies
@@ -309,6 +341,8 @@ class ActionMapper:
         else:
             _, omega, step_scale, x_shift, _, _, direction = self._channels(action)
             direction = 0.0 if direction is None else direction
+            if direction_offset_rad is not None:
+                direction = direction + np.asarray(direction_offset_rad)
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
@@ -321,9 +355,11 @@ class ActionMapper:
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
         return x_td, t_td
 
-    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None) -> tuple:
+    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None) -> tuple:
         """x, z and y (m) of the control step's foot targets in the leg frames."""
         mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action)
+        if direction_offset_rad is not None:
+            direction = (0.0 if direction is None else direction) + np.asarray(direction_offset_rad)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
         if step_factor is not None:

@@ -54,6 +54,8 @@ class ObservationConfig:
     landing_edges: append those distances for the feet's predicted next touchdown points (CPG mode).
     edge_range_m: those distances are clipped to [0, this] (m; also the value with no edge).
     linear_velocity_limit_m_s / angular_velocity_limit_rad_s: bounds of the base velocities.
+    heading_free: ``base_rpy`` reports a yaw of 0: a policy steered by a yaw-rate command has
+        no use for the heading it happens to face, which also wraps at ±π as it turns.
     """
 
     preset: str = "default"
@@ -66,6 +68,7 @@ class ObservationConfig:
     foot_edges: bool = False
     landing_edges: bool = False
     edge_range_m: float = 1.0
+    heading_free: bool = False
 
     def __post_init__(self) -> None:
         if self.preset not in OBSERVATION_PRESETS:

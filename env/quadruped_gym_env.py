@@ -228,6 +228,11 @@ class QuadrupedGymEnv(gym.Env):
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
             self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
+        self._rpy_mask = np.array([1.0, 1.0, 0.0]) if cfg.observation.heading_free else None
+        self._steering_prior = cfg.action.cpg_steering_prior
+        if self._steering_prior and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
+            raise ValueError("the steering prior (cpg_steering_prior) needs motor_control_mode CPG and a planar "
+                             "velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
         self._heading = None
         if cfg.action.heading_assist_gain_per_rad > 0:
             if cfg.motor_control_mode is not MotorControlMode.CPG:
@@ -397,7 +402,12 @@ class QuadrupedGymEnv(gym.Env):
         applied = self._delayed(action)
         steer = None if self._heading is None else self._heading.step_scale(self._state.base_position[1],
                                                                             self._state.base_rpy[2])
-        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied, steer), steer)
+        psi_c = None
+        if self._steering_prior:
+            psi_c, ratio = self._mapper.command_steering(self._command_now())
+            steer = ratio if steer is None else steer * ratio
+        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied, steer, psi_c), steer,
+                                                       psi_c)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state
@@ -519,26 +529,28 @@ class QuadrupedGymEnv(gym.Env):
             self._feet_step = self._steps
         return self._feet_now
 
-    def predicted_touchdown_x(self, action: np.ndarray | None = None,
-                              step_factor: np.ndarray | None = None) -> np.ndarray:
+    def predicted_touchdown_x(self, action: np.ndarray | None = None, step_factor: np.ndarray | None = None,
+                              direction_offset_rad: np.ndarray | None = None) -> np.ndarray:
         """CPG mode: world x (m) where each foot is predicted to touch down next (see
         :mod:`env.observations`, ``landing_edges``): hip x + forward speed · time to touchdown
         + the foot's x at touchdown in its leg frame, along the trunk's heading; with the last
-        control step's channels, or ``action``'s (with the heading assist's ``step_factor``,
-        without foothold adaptation)."""
+        control step's channels, or ``action``'s (with the heading assist's ``step_factor`` and the
+        steering prior's ``direction_offset_rad``, without foothold adaptation)."""
         s = self._state
-        x_leg, t_td = self._mapper.touchdowns(action, step_factor)
+        x_leg, t_td = self._mapper.touchdowns(action, step_factor, direction_offset_rad)
         yaw = s.base_rpy[2]
         c, si = np.cos(yaw), np.sin(yaw)
         hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
         return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
 
-    def _foothold_shift(self, action: np.ndarray, step_factor: np.ndarray | None) -> np.ndarray | None:
-        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action`` (and the
-        heading assist's ``step_factor``), or None when off."""
+    def _foothold_shift(self, action: np.ndarray, step_factor: np.ndarray | None,
+                        direction_offset_rad: np.ndarray | None = None) -> np.ndarray | None:
+        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action`` (with the
+        heading assist's and steering prior's ``step_factor`` and the prior's directions), or None when off."""
         if self._footholds is None:
             return None
-        world = self._footholds.update(self._mapper.network.theta, self.predicted_touchdown_x(action, step_factor),
+        predicted = self.predicted_touchdown_x(action, step_factor, direction_offset_rad)
+        world = self._footholds.update(self._mapper.network.theta, predicted,
                                        self._keep_out, self._feet_world()[:, 0])
         return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
@@ -551,7 +563,8 @@ class QuadrupedGymEnv(gym.Env):
     def _observation(self) -> np.ndarray:
         s = self._state
         values = {
-            "joint_position": s.joint_position, "joint_velocity": s.joint_velocity, "base_rpy": s.base_rpy,
+            "joint_position": s.joint_position, "joint_velocity": s.joint_velocity,
+            "base_rpy": (s.base_rpy * self._rpy_mask) if self._rpy_mask is not None else s.base_rpy,
             "base_linear_velocity": s.base_linear_velocity_body, "base_angular_velocity": s.base_angular_velocity_body,
             "foot_contact": s.foot_contact, "previous_action": self._previous_action,
         }
