@@ -146,6 +146,82 @@ def test_action_config_refuses_a_bad_steering_range():
     assert ActionConfig(cpg_steering=True).cpg_channels() == ("mu", "omega", "step_direction")
 
 
+def _prior_env(command, seed=0):
+    """The hand-tuned trot (stride scales) steered by the planar command through the steering
+    prior, its step-direction corrections at 0, the yaw hidden from the observation."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        task_options={"command_vx_m_s": 0.5, "command_vy_m_s": 0.0, "command_yaw_rad_s": 0.0},
+                        observation_options={"heading_free": True},
+                        action_options={"cpg": get_preset("trot").params, "cpg_action": "stride_scale",
+                                        "cpg_steering": True, "cpg_steering_prior": True,
+                                        "cpg_steering_max_rad": 0.5})
+    e.reset(seed=seed)
+    e.set_command(command)
+    return e
+
+
+def test_command_steering_directions_and_stride_ratios():
+    """The prior of a command: straight ahead ψ = 0, sideways ψ = ±π/2, backwards π, all with
+    ratio 1; turning in place every stride runs perpendicular to its foot's radius; turning
+    while walking the outer (right, for a left turn) strides are the longer ones, mean 1."""
+    from env.actions import ActionConfig, ActionMapper, MotorControlMode, stride_centres_m
+
+    mapper = ActionMapper(MotorControlMode.CPG, ActionConfig(cpg_steering=True, cpg_steering_prior=True), 10, 0.001)
+    for command, psi in [((1.0, 0, 0), 0.0), ((0, 0.4, 0), np.pi / 2), ((0, -0.4, 0), -np.pi / 2),
+                         ((-0.5, 0, 0), np.pi)]:
+        directions, ratio = mapper.command_steering(command)
+        np.testing.assert_allclose(np.cos(directions - psi), 1.0, atol=1e-12)
+        np.testing.assert_allclose(ratio, 1.0)
+    centres = stride_centres_m(mapper.config.cpg)
+    directions, ratio = mapper.command_steering((0, 0, 0.8))
+    along = np.column_stack([np.cos(directions), np.sin(directions)])
+    np.testing.assert_allclose(np.sum(along * centres, axis=1), 0.0, atol=1e-12)
+    assert np.all(centres[:, 0] * along[:, 1] - centres[:, 1] * along[:, 0] > 0)  # counter-clockwise: a left turn
+    np.testing.assert_allclose(ratio, np.hypot(*centres.T) / np.hypot(*centres.T).mean())
+    _, ratio = mapper.command_steering((0.8, 0, 0.6))
+    right = a1.LEG_SIDE_SIGN < 0
+    assert np.all(ratio[right] > 1.0) and np.all(ratio[~right] < 1.0) and np.isclose(ratio.mean(), 1.0)
+    np.testing.assert_allclose(mapper.command_steering((0, 0, 0))[1], 1.0)
+
+
+@pytest.mark.parametrize("command, axis, sign", [((0.0, 0.3, 0.0), "vy", 1), ((0.0, -0.3, 0.0), "vy", -1),
+                                                 ((0.0, 0.0, 0.8), "yaw", 1), ((0.0, 0.0, -0.8), "yaw", -1)])
+def test_steering_prior_walks_the_trot_where_the_command_points_in_pybullet(command, axis, sign):
+    """With the prior and zero corrections, the trot side-steps (body frame) or turns the
+    commanded way in PyBullet (1.5 s: untrained, side-stepping also yaws and rolls it, which is
+    what the policy learns to correct); the observation's yaw stays 0 while the trunk's turns,
+    roll and pitch pass through."""
+    e = _prior_env(command)
+    sl = e.observation_layout["base_rpy"]
+    start = e.state.base_position.copy()
+    yaws, body = [], []
+    for _ in range(150):
+        obs, _, terminated, _, _ = e.step(np.zeros(8))
+        assert not terminated
+        yaws.append(e.state.base_rpy[2])
+        body.append(e.state.base_linear_velocity_body[:2])
+        np.testing.assert_allclose(obs[sl], [*e.state.base_rpy[:2], 0.0], atol=1e-5)
+    vx, vy = np.mean(body[50:], axis=0)
+    turned = np.unwrap(yaws)[-1] - yaws[0]
+    moved = e.state.base_position - start
+    e.close()
+    assert abs(turned) > 0.2  # the yaw the observation hides is not 0
+    if axis == "vy":
+        assert sign * vy > 0.2 and abs(vy) > 2 * abs(vx)
+    else:
+        assert sign * turned > 1.0 and np.hypot(*moved[:2]) < 0.3
+
+
+def test_steering_prior_needs_the_channel_and_a_planar_command():
+    from env.actions import ActionConfig
+
+    with pytest.raises(ValueError, match="needs cpg_steering"):
+        ActionConfig(cpg_steering_prior=True)
+    with pytest.raises(ValueError, match="planar velocity command"):
+        QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        action_options={"cpg_steering": True, "cpg_steering_prior": True})
+
+
 # ---------------------------------------------------------- planar command
 PLANAR = {"command_vx_m_s": [-0.5, 1.5], "command_vy_m_s": [-0.5, 0.5], "command_yaw_rad_s": [-1.0, 1.0]}
 
