@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing as mp
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +19,7 @@ import numpy as np
 from cpg.presets import PRESET_NAMES, get_preset
 from cpg.heading import HeadingCorrection
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.workers import worker_map
 
 
 def evaluate(job):
@@ -73,13 +73,15 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--presets", nargs="+", default=list(PRESET_NAMES), choices=PRESET_NAMES)
     parser.add_argument("--open-loop", action="store_true", help="disable the heading correction everywhere")
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--workers", type=int, default=2, help="processes (1: this one)")
     parser.add_argument("--out", type=Path, default=Path("results/gait_table"))
     args = parser.parse_args()
     jobs = [(name, seed, args.duration, False if args.open_loop else None)
             for name in args.presets for seed in range(args.seeds)]
-    with mp.Pool(args.workers) as pool:
-        results = pool.map(evaluate, jobs)
+    if args.workers < 1:
+        parser.error("--workers must be positive")
+    with worker_map(args.workers) as map_jobs:
+        results = map_jobs(evaluate, jobs)
     rows = [summarise(name, [m for n, _, m in results if n == name]) for name in args.presets]
     table = markdown(rows)
     print(table)

@@ -5,7 +5,7 @@
 
 For each factor a row per value, everything else nominal (``RandomizationConfig.nominal``:
 the terrain's friction, no payload, motor strength 1, no pushes, no latency), on flat
-ground, 10 s episodes from the env's standard start states on evaluation seeds from
+ground, 10 s episodes (``--duration``) from the env's standard start states on evaluation seeds from
 ``--seed``. Trained policies run at every ``--commands`` speed through ``load_sb3.py``'s
 evaluation code; hand-tuned presets through ``run_cpg.py``'s CPG path (their own speed;
 latency counted in their 1 ms steps). Writes ``robustness.csv`` (``policy, factor, value,
@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import multiprocessing as mp
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +28,7 @@ from env.quadruped_gym_env import RandomizationConfig
 from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils.training import RunFolderError, check_run_folders
+from utils.workers import worker_map
 
 #: factor -> (the RandomizationConfig field or "latency_ms", its values)
 FACTORS = {
@@ -58,16 +58,19 @@ def _randomization(fixed: dict) -> dict:
     return {k: v for k, v in vars(r).items() if k != "enabled"}
 
 
-def policy_rows(run: str, factors, commands, seeds) -> list[dict]:
+def policy_rows(run: str, factors, commands, seeds, values=None, duration_s: float = 10.0) -> list[dict]:
+    """A row per factor value and command for a trained policy (``values``: a factor's values
+    instead of :data:`FACTORS`' own)."""
     policy = LoadedPolicy(Path(run))
     rows = []
     for factor in factors:
-        for value in FACTORS[factor][1]:
+        for value in values or FACTORS[factor][1]:
             fixed, latency_ms = env_settings(factor, value)
             config = replay_config(policy.config)
             config["env"]["randomization"] = _randomization(fixed)
             dt_ms = 1000 * config["env"].get("time_step", 0.001) * config["env"].get("action_repeat", 10)
             config["env"]["action_latency_steps"] = int(round(latency_ms / dt_ms))
+            config["env"]["max_episode_steps"] = int(round(1000 * duration_s / dt_ms))
             for command in commands:
                 episodes, _ = evaluate_episodes(policy, config, seeds, [command])
                 rows.append(_row(run, factor, value, command, [(e["fell"], e["forward_speed_m_s"]) for e in episodes]))
@@ -75,20 +78,22 @@ def policy_rows(run: str, factors, commands, seeds) -> list[dict]:
 
 
 def _preset_episode(job):
-    name, factor, value, seed = job
+    name, factor, value, seed, duration_s = job
     preset = get_preset(name)
     fixed, latency_ms = env_settings(factor, value)
-    config = RolloutConfig(duration_s=10.0, seed=seed, heading=HeadingCorrection(enabled=preset.heading_correction),
+    config = RolloutConfig(duration_s=duration_s, seed=seed, heading=HeadingCorrection(enabled=preset.heading_correction),
                            randomization=_randomization(fixed), action_latency_steps=int(round(latency_ms)))
     m = rollout_metrics(preset.params, config, run_cpg_rollout(preset.params, config))
     return m["fell"], m["forward_speed_m_s"]
 
 
-def preset_rows(name: str, factors, seeds, pool) -> list[dict]:
+def preset_rows(name: str, factors, seeds, map_jobs, values=None, duration_s: float = 10.0) -> list[dict]:
+    """A row per factor value for a hand-tuned preset, its episodes run through ``map_jobs``
+    (:func:`utils.workers.worker_map`)."""
     rows = []
     for factor in factors:
-        for value in FACTORS[factor][1]:
-            outcomes = pool.map(_preset_episode, [(name, factor, value, seed) for seed in seeds])
+        for value in values or FACTORS[factor][1]:
+            outcomes = list(map_jobs(_preset_episode, [(name, factor, value, seed, duration_s) for seed in seeds]))
             rows.append(_row(f"preset:{name}", factor, value, float("nan"), outcomes))
     return rows
 
@@ -119,7 +124,7 @@ def plot(rows: list[dict], path: Path, factors) -> None:
         ax.set_ylim(-0.03, 1.03)
         ax.grid(alpha=0.3)
         if k == 0:
-            ax.set_ylabel("survival (no fall in 10 s)")
+            ax.set_ylabel("survival (no fall)")
             ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -133,11 +138,20 @@ def main(argv=None) -> int:
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5])
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=60_000)
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--values", type=float, nargs="+", default=None,
+                        help="the one factor's values (default: the benchmark's own)")
+    parser.add_argument("--duration", type=float, default=10.0, help="episode length (s)")
+    parser.add_argument("--workers", type=int, default=2, help="processes for the presets' episodes (1: this one)")
     parser.add_argument("--out", type=Path, default=Path("results/robustness"))
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error("--episodes must be positive")
+    if args.values is not None and len(args.factors) != 1:
+        parser.error("--values sets one factor's values: give exactly one --factors")
+    if not (np.isfinite(args.duration) and args.duration >= 1.5):
+        parser.error(f"--duration must be at least 1.5 s (the speed is measured after a 1 s settle), got {args.duration}")
+    if args.workers < 1:
+        parser.error("--workers must be positive")
     try:
         check_run_folders(args.policy)
     except RunFolderError as err:
@@ -146,11 +160,11 @@ def main(argv=None) -> int:
     seeds = list(range(args.seed, args.seed + args.episodes))
     rows = []
     for run in args.policy:
-        rows += policy_rows(run, args.factors, args.commands, seeds)
+        rows += policy_rows(run, args.factors, args.commands, seeds, args.values, args.duration)
     if args.preset:
-        with mp.Pool(args.workers) as pool:
+        with worker_map(args.workers) as map_jobs:
             for name in args.preset:
-                rows += preset_rows(name, args.factors, seeds, pool)
+                rows += preset_rows(name, args.factors, seeds, map_jobs, args.values, args.duration)
     with open(args.out / "robustness.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
         writer.writeheader()

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import multiprocessing as mp
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +32,7 @@ from utils import plots
 from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils.training import RunFolderError, check_run_folders, parse_key_values
+from utils.workers import worker_map
 
 COLUMNS = ("policy", "terrain", "parameter", "value", "episodes", "successes", "falls", "success_rate",
            "distance_mean_m", "speed_mean_m_s")
@@ -69,12 +69,12 @@ def _preset_episode(job):
     return m["reached_finish"], m["fell"], m["distance_m"], m["forward_speed_m_s"]
 
 
-def preset_rows(name: str, terrain: str, parameter: str, values, options: dict, seeds, pool,
+def preset_rows(name: str, terrain: str, parameter: str, values, options: dict, seeds, map_jobs,
                 duration: float = 10.0) -> list[dict]:
     rows = []
     for value in values:
         jobs = [(name, terrain, sweep_options(options, parameter, value), seed, duration) for seed in seeds]
-        rows.append(_row(f"preset:{name}", terrain, parameter, value, pool.map(_preset_episode, jobs)))
+        rows.append(_row(f"preset:{name}", terrain, parameter, value, map_jobs(_preset_episode, jobs)))
     return rows
 
 
@@ -111,11 +111,13 @@ def main(argv=None) -> int:
     parser.add_argument("--episode-seconds", type=float, default=None,
                         help="time limit per episode (default: each policy's own; presets 10 s); a mixed course "
                              "needs longer, e.g. 23")
-    parser.add_argument("--workers", type=int, default=2, help="processes for the preset rollouts")
+    parser.add_argument("--workers", type=int, default=2, help="processes for the preset rollouts (1: this one)")
     parser.add_argument("--out", type=Path, default=None, help="default results/terrain_sweep/<terrain>")
     args = parser.parse_args(argv)
     if len(args.values) < 2 or args.episodes < 1 or not (args.policy or args.preset):
         parser.error("need at least 2 --values, --episodes >= 1 and a --policy or --preset")
+    if args.workers < 1:
+        parser.error("--workers must be positive")
     try:
         options = parse_key_values(args.terrain_option, "--terrain-option")
         for value in args.values:
@@ -138,9 +140,9 @@ def main(argv=None) -> int:
     except RunFolderError as err:
         parser.error(str(err))
     if args.preset:
-        with mp.Pool(args.workers) as pool:
+        with worker_map(args.workers) as map_jobs:
             for name in args.preset:
-                rows += preset_rows(name, args.terrain, args.parameter, args.values, options, seeds, pool,
+                rows += preset_rows(name, args.terrain, args.parameter, args.values, options, seeds, map_jobs,
                                     args.episode_seconds or 10.0)
     with open(out / "sweep.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)

@@ -19,7 +19,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import multiprocessing as mp
 import sys
 from pathlib import Path
 
@@ -27,6 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from utils.selection import wilson_interval  # noqa: E402
 from utils.training import RunFolderError, check_run_folders  # noqa: E402
+from utils.workers import worker_map  # noqa: E402
 
 MIXED = {"sections": ["gaps", "stairs", "slopes"], "section_order": "random", "num_gaps": 4, "gap_width": 0.2,
          "gap_spacing": 0.6, "num_stairs": 4, "stair_height": 0.1, "stair_depth": 0.3, "ramp_length_m": 2.0,
@@ -85,8 +85,8 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))))
             for run in args.policy for course in args.courses]
-    with mp.get_context("spawn").Pool(args.workers) as pool:
-        rows = pool.map(course_row, jobs, chunksize=1)
+    with worker_map(args.workers, "spawn") as map_jobs:
+        rows = map_jobs(course_row, jobs)
     with open(args.out / "targets.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         writer.writeheader()

@@ -1,5 +1,7 @@
-"""Shared fixtures: a headless PyBullet world per test; a tiny warm-started pair of runs."""
+"""Shared fixtures: a headless PyBullet world per test; a script's ``main`` run in-process; a
+tiny warm-started pair of runs."""
 
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -27,20 +29,77 @@ def empty_world():
     pb.disconnect(client)
 
 
+def run_main(script, *args, cwd=None) -> subprocess.CompletedProcess:
+    """``python SCRIPT ARGS`` (from ``cwd``, default the project root) in this process: the
+    script's ``main`` with its exit code and what it printed, as ``subprocess.run`` reports them
+    (a subprocess costs seconds of imports). ``--workers`` must be 1 (see :func:`run_script`)."""
+    import contextlib
+    import io
+    import os
+
+    root = Path(__file__).resolve().parents[1]
+    args = [str(a) for a in args]
+    if "--workers" in args:
+        assert args[args.index("--workers") + 1] == "1", "in-process scripts run with --workers 1"
+    if "/" in str(script):
+        spec = importlib.util.spec_from_file_location(Path(script).stem, root / script)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    else:
+        module = importlib.import_module(Path(script).stem)
+    out, err = io.StringIO(), io.StringIO()
+    here = os.getcwd()
+    os.chdir(cwd or root)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                code = module.main(args) or 0
+            except SystemExit as exit_:
+                code = exit_.code if isinstance(exit_.code, int) else (0 if exit_.code is None else 1)
+                if not isinstance(exit_.code, (int, type(None))):
+                    print(exit_.code, file=sys.stderr)
+    finally:
+        os.chdir(here)
+    return subprocess.CompletedProcess([script, *args], code, out.getvalue(), err.getvalue())
+
+
+@pytest.fixture
+def run_script(capsys, monkeypatch):
+    """Run a script's ``main`` in this process as ``python SCRIPT ARGS`` from the project root
+    would (the same argv and working directory; a subprocess costs seconds of imports each) and
+    return what it printed; a refusal raises ``SystemExit``. Scripts loaded from their path
+    cannot hand functions to worker processes, so ``--workers`` must be 1."""
+    root = Path(__file__).resolve().parents[1]
+    monkeypatch.chdir(root)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+
+    def call(script, *args):
+        args = [str(a) for a in args]
+        if "--workers" in args:
+            assert args[args.index("--workers") + 1] == "1", "in-process scripts run with --workers 1"
+        spec = importlib.util.spec_from_file_location(Path(script).stem, root / script)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        monkeypatch.setattr(sys, "argv", [script, *args])
+        capsys.readouterr()
+        assert module.main() in (None, 0)
+        return capsys.readouterr().out
+
+    return call
+
+
 def warm_started_pair(tmp_path: Path, source_config: dict, target_config: dict) -> tuple[Path, Path, str]:
     """Train ``source_config`` for 128 steps, then ``--init-from`` it with ``target_config`` at
     learning rate 0 (so the second run's weights are what the warm start made of the first's).
     Returns the two run folders and the second run's stdout."""
-    root = Path(__file__).resolve().parents[1]
     folders = []
     stdout = ""
     for name, config in (("source", source_config), ("tuned", target_config)):
         path = tmp_path / f"{name}.yaml"
         path.write_text(yaml.safe_dump(config))
         extra = ["--init-from", str(folders[0]), "--hp", "learning_rate=0.0"] if folders else []
-        proc = subprocess.run([sys.executable, "run_sb3.py", "--config", str(path), "--timesteps", "128", "--out",
-                               str(tmp_path / name), "--no-progress", *extra], cwd=root, capture_output=True,
-                              text=True, timeout=300)
+        proc = run_main("run_sb3.py", "--config", path, "--timesteps", 128, "--out", tmp_path / name, "--no-progress",
+                        *extra)
         assert proc.returncode == 0, proc.stderr
         folders.append(tmp_path / name)
         stdout = proc.stdout

@@ -6,10 +6,7 @@ point is that the commands the docs show still run after a change.
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -19,36 +16,8 @@ ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-WORKER_POOLS = {"gait_table", "robustness", "terrain_sweep", "terrain_targets"}
-
-
-@pytest.fixture
-def run(capsys, monkeypatch):
-    """Run a benchmark script's ``main`` in this process (as ``python SCRIPT ARGS`` from the
-    project root would: the same argv and working directory; a subprocess each cost seconds of
-    imports) and return what it printed."""
-    monkeypatch.chdir(ROOT)
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-
-    def call(script, *args):
-        if Path(script).stem in WORKER_POOLS:  # their workers unpickle functions by module name
-            proc = subprocess.run([sys.executable, script, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
-                                  timeout=600)
-            assert proc.returncode == 0, proc.stderr[-3000:]
-            return proc.stdout
-        spec = importlib.util.spec_from_file_location(Path(script).stem, ROOT / script)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        monkeypatch.setattr(sys, "argv", [script, *map(str, args)])
-        capsys.readouterr()
-        assert module.main() in (None, 0)
-        return capsys.readouterr().out
-
-    return call
-
-
-def test_gait_table(tmp_path, run):
-    out = run("benchmarks/gait_table.py", "--seeds", 1, "--duration", 1.5, "--presets", "trot", "pace",
+def test_gait_table(tmp_path, run_script):
+    out = run_script("benchmarks/gait_table.py", "--seeds", 1, "--duration", 1.5, "--presets", "trot", "pace",
               "--workers", 1, "--out", tmp_path)
     rows = json.loads((tmp_path / "rows.json").read_text())
     assert [r["preset"] for r in rows] == ["trot", "pace"]
@@ -56,41 +25,41 @@ def test_gait_table(tmp_path, run):
     assert "| trot |" in table and "| pace |" in table and "| trot |" in out
 
 
-def test_robot_core(run):
-    out = run("benchmarks/robot_core.py")
+def test_robot_core(run_script):
+    out = run_script("benchmarks/robot_core.py")
     for line in ("FK vs PyBullet", "Jacobian vs pybullet.calculateJacobian", "IK round trip", "standing 5 s, joint PD",
                  "standing 5 s, Cartesian PD", "RMS error"):
         assert line in out
 
 
-def test_env_throughput(run):
-    out = run("benchmarks/env_throughput.py", "--steps", 60, "--rounds", 1, "--reset-every", 30)
+def test_env_throughput(run_script):
+    out = run_script("benchmarks/env_throughput.py", "--steps", 60, "--rounds", 1, "--reset-every", 30)
     lines = [l.split() for l in out.splitlines() if l.split() and l.split()[0] in ("PD", "CPG", "CARTESIAN_PD")]
     assert [l[0] for l in lines] == ["PD", "CPG", "CARTESIAN_PD"]
     assert all(float(l[1]) > 0 and float(l[3]) > 0 for l in lines)
 
 
-def test_soak(run):
-    out = run("benchmarks/soak.py", "--steps", 600, "--episode-steps", 50)
+def test_soak(run_script):
+    out = run_script("benchmarks/soak.py", "--steps", 600, "--episode-steps", 50)
     assert "resets" in out and "RSS" in out
 
 
-def test_cpg_constant_baseline(tmp_path, run):
-    out = run("benchmarks/cpg_constant_baseline.py", "--seeds", 1, "--duration", 0.3, "--commands", 0.5,
+def test_cpg_constant_baseline(tmp_path, run_script):
+    out = run_script("benchmarks/cpg_constant_baseline.py", "--seeds", 1, "--duration", 0.3, "--commands", 0.5,
               "--out", tmp_path / "baseline.json")
     summary = json.loads((tmp_path / "baseline.json").read_text())
     assert len(summary["grid"]) == 45 and "constant actions never fell" in out
 
 
-def test_training_cost_ppo_and_sac(tmp_path, run):
+def test_training_cost_ppo_and_sac(tmp_path, run_script):
     short = tmp_path / "short.yaml"
     short.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100}, "hyperparams": {"n_steps": 128}}))
-    run("benchmarks/training_cost.py", "--modes", "CPG", "--budget", 1024, "--eval-every", 512, "--eval-episodes", 1,
+    run_script("benchmarks/training_cost.py", "--modes", "CPG", "--budget", 1024, "--eval-every", 512, "--eval-episodes", 1,
         "--n-envs", 2, "--config", short, "--out", tmp_path)
     cfg = tmp_path / "sac.yaml"
     cfg.write_text(yaml.safe_dump({"algo": "sac", "hyperparams": {"learning_starts": 100, "buffer_size": 2000},
                                    "env": {"max_episode_steps": 100}}))
-    run("benchmarks/training_cost.py", "--algo", "sac", "--config", cfg, "--modes", "CPG", "--budget", 400,
+    run_script("benchmarks/training_cost.py", "--algo", "sac", "--config", cfg, "--modes", "CPG", "--budget", 400,
         "--eval-every", 200, "--eval-episodes", 1, "--label", "sac", "--out", tmp_path)
     ppo, sac = json.loads((tmp_path / "CPG.json").read_text()), json.loads((tmp_path / "CPG-sac.json").read_text())
     assert ppo["algo"] == "ppo" and sac["algo"] == "sac"
@@ -99,8 +68,8 @@ def test_training_cost_ppo_and_sac(tmp_path, run):
     assert (tmp_path / "learning_curves.png").stat().st_size > 1000
 
 
-def test_offpolicy_throughput(tmp_path, run):
-    out = run("benchmarks/offpolicy_throughput.py", "--steps", 40, "--learning-starts", 100, "--only",
+def test_offpolicy_throughput(tmp_path, run_script):
+    out = run_script("benchmarks/offpolicy_throughput.py", "--steps", 40, "--learning-starts", 100, "--only",
               "sac-4env-utd0.25", "tqc-4env-utd0.25", "--out", tmp_path)
     rows = json.loads((tmp_path / "offpolicy_throughput.json").read_text())
     assert [r["variant"] for r in rows] == ["sac-4env-utd0.25", "tqc-4env-utd0.25"]

@@ -139,11 +139,8 @@ def test_curriculum_yaml_round_trip(tmp_path):
 
 @pytest.mark.slow
 def test_training_with_a_curriculum_logs_and_resumes_levels(tmp_path):
-    import subprocess
-    import sys
-    from pathlib import Path
+    from conftest import run_main
 
-    root = Path(__file__).resolve().parent.parent
     cfg = {"env": {"motor_control_mode": "CPG", "task": "traverse", "terrain": "gaps", "max_episode_steps": 40},
            "curriculum": {"parameter": "gap_width", "low": 0.05, "high": 0.30, "num_levels": 6},
            "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
@@ -152,8 +149,7 @@ def test_training_with_a_curriculum_logs_and_resumes_levels(tmp_path):
     out = tmp_path / "run"
 
     def train(*args):
-        proc = subprocess.run([sys.executable, "run_sb3.py", *map(str, args), "--no-progress"], cwd=root,
-                              capture_output=True, text=True, timeout=300)
+        proc = run_main("run_sb3.py", *args, "--no-progress")
         assert proc.returncode == 0, proc.stderr
 
     train("--config", tmp_path / "c.yaml", "--timesteps", 256, "--out", out, "--seed", 2)

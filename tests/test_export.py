@@ -20,7 +20,7 @@ onnxruntime = pytest.importorskip("onnxruntime", reason='the deploy extra is not
 def test_export_matches_sb3_on_recorded_observations(tmp_path, name):
     """onnxruntime's actions equal SB3's predict(deterministic=True) on 300 observations the
     policy met in its replay env (3 s of walking; ``export_policy.py --check N`` takes more), to
-    1e-5; TorchScript gives the same; policy.json's groups tile the observation and its channels
+    1e-5, and ``LoadedPolicy.act`` equals it exactly; TorchScript gives the same; policy.json's groups tile the observation and its channels
     the action. models/flat_sac covers SAC's tanh squashing and bounds."""
     import torch
 
@@ -32,6 +32,11 @@ def test_export_matches_sb3_on_recorded_observations(tmp_path, name):
     observations = export_policy.recorded_observations(policy, 300, seed=77)
     assert observations.shape[0] == 300 and np.isfinite(observations).all()
     assert export_policy.parity(policy, tmp_path / "policy.onnx", observations) <= 1e-5
+    # LoadedPolicy.act's direct forward pass (every replay and evaluation) is SB3's predict to the bit.
+    for obs in observations[::10]:
+        predicted = policy.model.predict(policy.vecnorm.normalize_obs(obs[None, :])[0], deterministic=True)[0]
+        acted = policy.act(obs)
+        assert acted.dtype == predicted.dtype and np.array_equal(acted, predicted)
     scripted = torch.jit.load(str(tmp_path / "policy.pt"))
     session = onnxruntime.InferenceSession(str(tmp_path / "policy.onnx"), providers=["CPUExecutionProvider"])
     with torch.no_grad():

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from conftest import run_main
 from utils import recipes
 from utils.training import load_config, load_yaml, resolve_config_file
 
@@ -20,9 +21,9 @@ SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "
 ADDED_SINCE = {"training.eval_env": {}, "training.eval_metric": "return"}
 
 
-def run(script: str, *args, timeout=900):
-    return subprocess.run([sys.executable, script, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
-                          timeout=timeout)
+def run(script: str, *args):
+    """``python SCRIPT ARGS`` from the project root, in this process (:func:`conftest.run_main`)."""
+    return run_main(script, *args)
 
 
 def flat(d: dict, prefix: str = "") -> dict:
@@ -180,7 +181,8 @@ def test_from_stage_starts_from_the_shipped_model_of_the_stage_before():
 
 
 def _replays(folder: Path, tmp_path: Path):
-    replay = run("load_sb3.py", folder, "--episodes", 1, "--out", tmp_path / "replay")
+    """The folder replays (one 3 s episode: the replay path, not the policy, is under test)."""
+    replay = run("load_sb3.py", folder, "--episodes", 1, "--episode-seconds", 3, "--out", tmp_path / "replay")
     assert replay.returncode == 0, replay.stderr
     return json.loads((tmp_path / "replay" / "eval.json").read_text())
 
@@ -195,7 +197,7 @@ def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name, from
     out = tmp_path / name
     extra = ["--from-stage", from_stage] if from_stage else []
     result = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
-                 "--no-progress", *extra, timeout=1200)
+                 "--no-progress", *extra)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     lineage = json.loads((out / "lineage.json").read_text())
     recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
@@ -239,7 +241,7 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
     proc.wait()
     assert not (out / "02-b" / "model.zip").exists(), "the stage finished before it was killed"
     killed_at = max(int(p.stem.split("_")[2]) for p in folder.glob("model_vecnormalize_*_steps.pkl"))
-    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    result = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")  # the same command, in-process
     assert result.returncode == 0, result.stderr[-3000:]
     assert "stage a: done earlier" in result.stdout
     lineage = json.loads((out / "lineage.json").read_text())
@@ -292,6 +294,17 @@ def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_fo
     with pytest.raises(Exception, match="init_from"):
         select_checkpoint(out, SelectionConfig(seed=900, episodes=1, include_start=True), tmp_path / "b4",
                           log=lambda *_: None)
+
+
+def test_tracking_rank_puts_a_candidate_that_never_tracked_last():
+    """A candidate whose every episode fell within the settle has no tracking error: it ranks
+    below every candidate that tracked, at the same success rate, instead of stopping the recipe."""
+    from utils.selection import rank_key
+
+    rows = [{"steps": 100, "success_rate": 0.0, "tracking_error_mean_m_s": None},
+            {"steps": 50, "success_rate": 0.0, "tracking_error_mean_m_s": 0.9},
+            {"steps": 10, "success_rate": 0.5, "tracking_error_mean_m_s": 2.0}]
+    assert [r["steps"] for r in sorted(rows, key=lambda r: rank_key(r, "tracking"))] == [100, 50, 10]
 
 
 def test_wilson_interval_brackets_the_rate():
@@ -350,12 +363,12 @@ stages:
     assert refused.returncode == 2 and "distill teacher slopes" in refused.stderr   # mu/omega actions: 8, not 16
 
 
-def test_terrain_targets_refuses_a_missing_policy_and_runs_a_small_table(tmp_path):
-    refused = run("benchmarks/terrain_targets.py", "--policy", "models/nosuch")
-    assert refused.returncode == 2 and "does not exist" in refused.stderr
-    result = run("benchmarks/terrain_targets.py", "--policy", "models/stairs", "--courses", "stairs_10cm", "flat",
-                 "--episodes", 1, "--flat-episodes", 1, "--workers", 1, "--out", tmp_path)
-    assert result.returncode == 0, result.stderr
+def test_terrain_targets_refuses_a_missing_policy_and_runs_a_small_table(tmp_path, run_script, capsys):
+    with pytest.raises(SystemExit) as refused:
+        run_script("benchmarks/terrain_targets.py", "--policy", "models/nosuch")
+    assert refused.value.code == 2 and "does not exist" in capsys.readouterr().err
+    run_script("benchmarks/terrain_targets.py", "--policy", "models/stairs", "--courses", "stairs_10cm", "flat",
+               "--episodes", 1, "--flat-episodes", 1, "--workers", 1, "--out", tmp_path)
     rows = json.loads((tmp_path / "targets.json").read_text())["rows"]
     assert [(r["course"], r["episodes"]) for r in rows] == [("stairs_10cm", 1), ("flat", 1)]
     assert all(0 <= r["ci95_low"] <= r["success_rate"] <= r["ci95_high"] <= 1 for r in rows)

@@ -97,7 +97,9 @@ def test_heading_correction_steers_back():
     ],
 )
 def test_bad_input_exits_2_before_simulating(args, message):
-    proc = subprocess.run([sys.executable, "run_cpg.py", *args], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    from conftest import run_main
+
+    proc = run_main("run_cpg.py", *args)
     assert proc.returncode == 2
     assert message in proc.stderr
 
@@ -127,14 +129,13 @@ def test_bad_terrain_option_exits_2():
 
 
 @pytest.mark.slow
-def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path):
+def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path, run_script):
     import csv
 
-    sweep = [sys.executable, "benchmarks/terrain_sweep.py", "--terrain", "gaps", "--parameter", "gap_width",
-             "--values", "0.0", "0.3", "--episodes", "2", "--policy", "models/flat", "--preset", "trot-fast",
-             "--workers", "1", "--out", str(tmp_path)]
-    proc = subprocess.run(sweep, cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stderr
+    out = run_script("benchmarks/terrain_sweep.py", "--terrain", "gaps", "--parameter", "gap_width", "--values", 0.0,
+                     0.3, "--episodes", 1, "--terrain-option", "num_gaps=2", "--episode-seconds", 6, "--policy",
+                     "models/flat", "--preset", "trot-fast", "--workers", 1,
+                     "--out", tmp_path)
     rows = list(csv.DictReader((tmp_path / "sweep.csv").open()))
     assert list(rows[0]) == ["policy", "terrain", "parameter", "value", "episodes", "successes", "falls",
                              "success_rate", "distance_mean_m", "speed_mean_m_s"]
@@ -144,25 +145,25 @@ def test_terrain_sweep_writes_the_table_for_policies_and_presets(tmp_path):
     assert float(by[("models/flat", 0.3)]["success_rate"]) == 0.0
     assert float(by[("preset:trot-fast", 0.3)]["success_rate"]) == 0.0
     assert (tmp_path / "success.png").stat().st_size > 10_000
-    assert "| models/flat | 0 |" in proc.stdout
+    assert "| models/flat | 0 |" in out
 
 
 @pytest.mark.slow
-def test_robustness_benchmark_rows_for_a_policy_and_a_preset(tmp_path):
+def test_robustness_benchmark_rows_for_a_policy_and_a_preset(tmp_path, run_script):
     import csv
 
-    cmd = [sys.executable, "benchmarks/robustness.py", "--factors", "payload_kg", "--commands", "1.0", "--episodes",
-           "1", "--workers", "1", "--out", str(tmp_path)]  # one process: pytest's own workers use the cores
-    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr
+    run_script("benchmarks/robustness.py", "--factors", "payload_kg", "--values", 0, 9, "--commands", 1.0,
+               "--episodes", 1, "--duration", 4, "--workers", 1, "--out", tmp_path)
     rows = list(csv.DictReader((tmp_path / "robustness.csv").open()))
     assert {r["policy"] for r in rows} == {"models/flat", "preset:trot"}
-    assert len(rows) == 2 * 5 and (tmp_path / "robustness.png").stat().st_size > 10_000
+    assert len(rows) == 2 * 2 and (tmp_path / "robustness.png").stat().st_size > 10_000
     nominal = [r for r in rows if float(r["value"]) == 0.0]
     assert all(int(r["falls"]) == 0 for r in nominal)
     # A heavier payload slows the hand-tuned trot down (the physics, not a table).
     trot = {float(r["value"]): float(r["speed_mean_m_s"]) for r in rows if r["policy"] == "preset:trot"}
-    assert trot[6.0] < trot[0.0]
+    assert trot[9.0] < trot[0.0]
+    with pytest.raises(SystemExit):
+        run_script("benchmarks/robustness.py", "--factors", "payload_kg", "friction", "--values", 0, 9)
 
 
 def _gait_table_speeds() -> dict:

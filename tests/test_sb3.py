@@ -29,9 +29,11 @@ def tiny_config(tmp_path: Path, algo: str) -> Path:
     return path
 
 
-def run(script: str, *args, timeout=300):
-    return subprocess.run([sys.executable, script, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
-                          timeout=timeout)
+def run(script: str, *args):
+    """``python SCRIPT ARGS`` from the project root, in this process (:func:`conftest.run_main`)."""
+    from conftest import run_main
+
+    return run_main(script, *args)
 
 
 @pytest.mark.slow

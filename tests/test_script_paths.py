@@ -5,10 +5,10 @@ over a field other than ``gap_width``."""
 
 from __future__ import annotations
 
+import importlib
 import json
+import os
 import pickle
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,11 +18,15 @@ ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-def run(*args, cwd=ROOT, timeout=600):
-    proc = subprocess.run([sys.executable, *map(str, args)], cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                          env={**__import__("os").environ, "MPLBACKEND": "Agg"})
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return proc.stdout
+def run(script, *args, cwd=ROOT):
+    """``python SCRIPT ARGS`` from ``cwd``, in this process (each subprocess costs seconds of imports)."""
+    module = importlib.import_module(Path(script).stem)
+    here = os.getcwd()
+    os.chdir(cwd)
+    try:
+        assert module.main([str(a) for a in args]) in (None, 0)
+    finally:
+        os.chdir(here)
 
 
 def frames(path: Path) -> int:

@@ -1,13 +1,19 @@
 """The shipped policies replay: flat-ground tracking, the robust policy under load, slopes, stairs, gaps."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+import load_sb3
+
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def _replay(tmp_path, name, *args) -> dict:
+    """``python load_sb3.py models/<name> ARGS --out tmp_path``, in this process; its eval.json."""
+    assert load_sb3.main([str(ROOT / "models" / name), *map(str, args), "--out", str(tmp_path)]) == 0
+    return json.loads((tmp_path / "eval.json").read_text())
 
 
 @pytest.mark.parametrize("name", ["flat", "flat_nominal", "flat_sac", "slopes", "stairs", "gaps", "terrain"])
@@ -43,13 +49,7 @@ def test_configs_that_start_from_models_stairs_match_its_spaces(config):
 def test_shipped_policy_tracks_the_command(tmp_path, name):
     """Seeded episodes at three commanded speeds at nominal conditions: no fall, each within ±0.15 m/s."""
     commands = [0.5, 1.25, 2.0]
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", "2", "--seed", "123", "--command",
-         *map(str, commands), "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    summary = json.loads((tmp_path / "eval.json").read_text())
+    summary = _replay(tmp_path, name, "--episodes", 2, "--seed", 123, "--command", *commands)
     assert summary["falls"] == 0
     assert sorted(float(c) for c in summary["per_command"]) == commands
     episodes = summary["per_episode"]
@@ -73,13 +73,7 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
     speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), within
     0.15 m/s at 0.75 and 1.0 m/s (max error 0.042 and 0.053 over 10 seeds there)."""
     commands = [0.75, 1.0, 1.5]
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / "flat_sac"), "--episodes", "2", "--seed", "7000",
-         "--command", *map(str, commands), "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    replay = json.loads((tmp_path / "eval.json").read_text())
+    replay = _replay(tmp_path, "flat_sac", "--episodes", 2, "--seed", 7000, "--command", *commands)
     shipped = json.loads((ROOT / "models" / "flat_sac" / "eval.json").read_text())
     recorded = {(e["seed"], e["command"]): e["forward_speed_m_s"] for e in shipped["per_episode"]}
     assert replay["falls"] == 0
@@ -92,13 +86,7 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
 def _replay_on_terrain(tmp_path, name, *terrain_options):
     """``load_sb3.py models/<name>`` for the replay episodes with these terrain options; its eval.json."""
     options = [arg for option in terrain_options for arg in ("--terrain-option", option)]
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / name), "--episodes", str(REPLAY_EPISODES), "--seed",
-         "321", *options, "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    return json.loads((tmp_path / "eval.json").read_text())
+    return _replay(tmp_path, name, "--episodes", REPLAY_EPISODES, "--seed", 321, *options)
 
 
 @pytest.mark.slow
@@ -150,13 +138,7 @@ def test_shipped_terrain_policy_crosses_an_easy_mixed_course(tmp_path):
 def test_shipped_robust_policy_walks_under_load_and_on_slippery_ground(tmp_path, setting):
     """models/flat (the robust policy) at 1.0 m/s with 6 kg on its trunk, on friction 0.4 or with 85 % motor
     strength (everything else nominal): two seeded 10 s episodes each, no fall, still walking."""
-    result = subprocess.run(
-        [sys.executable, "load_sb3.py", str(ROOT / "models" / "flat"), "--episodes", "2", "--seed", "456",
-         "--command", "1.0", "--randomization", setting, "--out", str(tmp_path)],
-        cwd=ROOT, capture_output=True, text=True, timeout=600,
-    )
-    assert result.returncode == 0, result.stderr
-    summary = json.loads((tmp_path / "eval.json").read_text())
+    summary = _replay(tmp_path, "flat", "--episodes", 2, "--seed", 456, "--command", 1.0, "--randomization", setting)
     assert summary["falls"] == 0
     key, value = setting.split("=")
     drawn_key = {"added_mass_kg_range": "added_mass_kg", "friction_range": "friction",

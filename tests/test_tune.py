@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
+from conftest import run_main
 from utils import tuning
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -19,9 +20,15 @@ TINY = {"env": {"max_episode_steps": 60},
         "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}
 
 
-def run(*args, timeout=600):
-    return subprocess.run([sys.executable, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
-                          timeout=timeout)
+def run(script, *args):
+    """``python SCRIPT ARGS`` from the project root, in this process (:func:`conftest.run_main`)."""
+    return run_main(script, *args)
+
+
+def zoo(module, *args):
+    """``python -m MODULE ARGS``: rl-baselines3-zoo's own entry points, in a process of their own."""
+    return subprocess.run([sys.executable, "-m", module, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
+                          timeout=600)
 
 
 def test_space_parsing_and_parameter_paths(tmp_path):
@@ -113,7 +120,7 @@ def test_a_dead_workers_trial_is_retried_and_continues_from_its_checkpoint(tmp_p
 def test_rl_zoo3_trains_and_replays_the_env_from_the_shipped_hyperparameter_file(tmp_path):
     """The other route: rl-baselines3-zoo with configs/zoo_ppo_cpg_flat.yml (sizes cut down here)."""
     logs = tmp_path / "logs"
-    train = run("-m", "rl_zoo3.train", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-conf",
+    train = zoo("rl_zoo3.train", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-conf",
                 ROOT / "configs" / "zoo_ppo_cpg_flat.yml", "-n", 256, "--log-folder", logs, "--seed", 0,
                 "--eval-freq", -1, "--vec-env", "dummy", "-params", "n_envs:2", "n_steps:64", "batch_size:64",
                 "n_epochs:1")
@@ -121,7 +128,7 @@ def test_rl_zoo3_trains_and_replays_the_env_from_the_shipped_hyperparameter_file
     model = logs / "ppo" / "QuadrupedA1-v0_1" / "QuadrupedA1-v0.zip"
     assert model.is_file()
     assert "motor_control_mode: CPG" in (logs / "ppo" / "QuadrupedA1-v0_1" / "QuadrupedA1-v0" / "config.yml").read_text()
-    enjoy = run("-m", "rl_zoo3.enjoy", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-f", logs,
+    enjoy = zoo("rl_zoo3.enjoy", "--algo", "ppo", "--env", "QuadrupedA1-v0", "--gym-packages", "env", "-f", logs,
                 "-n", 50, "--no-render")
     assert enjoy.returncode == 0, enjoy.stderr[-2000:]
     assert "Loading running average" in enjoy.stdout

@@ -79,6 +79,14 @@ class LoadedPolicy:
             raise RunFolderError(f"cannot load {self.stats_path}: {type(err).__name__}: {err}") from None
         self.vecnorm.training = False
         self.vecnorm.norm_reward = False
+        self._mean, self._squashed = None, False
+        if deterministic:
+            from utils.export import _actor
+
+            try:
+                self._mean, self._squashed = _actor(self.model)
+            except ValueError:  # e.g. state-dependent exploration: SB3's predict handles it
+                pass
 
     def check_spaces(self, env) -> None:
         """RunFolderError unless the model fits the env's observation and action spaces."""
@@ -89,7 +97,20 @@ class LoadedPolicy:
                 f"{m.action_space.shape}, the env gives {env.observation_space.shape} / {env.action_space.shape}")
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        return self.model.predict(self.vecnorm.normalize_obs(obs[None, :])[0], deterministic=self.deterministic)[0]
+        """The action for one raw observation: ``model.predict`` on the normalised observation;
+        deterministic actions skip SB3's per-call checks and distribution (the same float32
+        network, the same numbers to the bit, faster on a single observation)."""
+        normalised = self.vecnorm.normalize_obs(obs[None, :])
+        if self._mean is None:
+            return self.model.predict(normalised[0], deterministic=self.deterministic)[0]
+        import torch
+
+        with torch.no_grad():
+            action = self._mean(torch.as_tensor(normalised, dtype=torch.float32)).numpy()[0]
+        space = self.model.action_space
+        if self._squashed:
+            return space.low + 0.5 * (action + 1.0) * (space.high - space.low)
+        return np.clip(action, space.low, space.high)
 
 
 def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None,

@@ -102,8 +102,10 @@ def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> di
         out["tracking_error_mean_m_s"] = sum(errors) / len(errors)
         out["tracking_error_max_m_s"] = max(errors)
     elif selection.metric == "tracking":
-        raise ValueError("selection metric tracking needs a velocity command (task velocity) and episodes longer "
-                         "than the 1 s settle")
+        if config["env"].get("task") != "velocity":
+            raise ValueError("selection metric tracking needs a velocity command (task velocity)")
+        # Every episode fell within the 1 s settle: nothing tracked, the worst score there is.
+        out["tracking_error_mean_m_s"] = out["tracking_error_max_m_s"] = None
     return out
 
 
@@ -112,7 +114,8 @@ def rank_key(row: dict, metric: str) -> tuple:
     if metric == "success":
         return row["success_rate"], row["return_mean"], row["steps"]
     if metric == "tracking":
-        return row["success_rate"], -row["tracking_error_mean_m_s"], row["steps"]
+        error = row["tracking_error_mean_m_s"]
+        return row["success_rate"], -math.inf if error is None else -error, row["steps"]
     return row["return_mean"], row["steps"]
 
 
@@ -156,9 +159,10 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
             cache_path.write_text(json.dumps(cache, indent=2))
         row = {"steps": steps, **scored[steps]}
         rows.append(row)
+        error = row.get("tracking_error_mean_m_s")
         log(f"  {run.name} @ {steps:>9} steps: {row['successes']}/{row['episodes']} successes, "
             f"return {row['return_mean']:.1f}, falls {row['falls']}" +
-            (f", tracking error {row['tracking_error_mean_m_s']:.3f} m/s" if "tracking_error_mean_m_s" in row else ""))
+            (f", tracking error {error:.3f} m/s" if error is not None else ""))
     best = max(rows, key=lambda r: rank_key(r, selection.metric))
     dest = Path(dest) if dest is not None else run / "selected"
     if selection.include_start and best["steps"] == 0:
