@@ -21,7 +21,7 @@ replay:
   env:
     task_options: {command_resample_s: null}   # one command an episode, as the tracking table measures
 training:
-  timesteps: 1500000
+  timesteps: 2000000
   checkpoint_freq: 250000
   eval_freq: 100000
   eval_episodes: 8
