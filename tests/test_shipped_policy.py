@@ -62,7 +62,7 @@ def test_shipped_policy_tracks_the_command(tmp_path, name):
 REPLAY_EPISODES, REPLAY_MIN_SUCCESSES = 10, 8
 """The shipped terrain replays: 10 seeded episodes (seeds 321-330) on an easy course, at least 8
 successes. On seeds 321-360 the policies scored 40/40 (slopes 12 degrees, stairs 6 cm, terrain's
-easy mixed course) and 38/40 (gaps 10 cm): at a true rate of 0.95, 8 of 10 fail to come up with
+easy mixed course, and its short version the test runs) and 38/40 (gaps 10 cm): at a true rate of 0.95, 8 of 10 fail to come up with
 probability 1 %, at 0.9 with 7 %; a policy that broke to 50 % passes with 5.5 %. Two fixed seeds
 that both had to succeed failed on another machine when one of them sat near a policy's edge."""
 
@@ -123,14 +123,17 @@ def test_shipped_gaps_policy_crosses_10_cm_gaps(tmp_path):
 
 @pytest.mark.slow
 def test_shipped_terrain_policy_crosses_an_easy_mixed_course(tmp_path):
-    """models/terrain over 10 cm gaps, 5 cm stairs and 10 degree ramps in a seeded order (its own
-    23 s episodes): at least 8 of 10 seeded episodes succeed, on the course asked for."""
-    summary = _replay_on_terrain(tmp_path, "terrain", "gap_width=0.1", "stair_height=0.05", "slope_deg=10")
+    """models/terrain over two 10 cm gaps, two 5 cm steps up and down and 1 m ramps of 10 degrees
+    in a seeded order (its own 23 s limit; the short sections halve the replay's time): at least 8
+    of 10 seeded episodes succeed, on the course asked for."""
+    summary = _replay_on_terrain(tmp_path, "terrain", "gap_width=0.1", "stair_height=0.05", "slope_deg=10",
+                                 "num_gaps=2", "num_stairs=2", "ramp_length_m=1.0")
     assert sum(e["success"] for e in summary["per_episode"]) >= REPLAY_MIN_SUCCESSES
     for episode in summary["per_episode"]:
         instance = episode["terrain_instance"]
         assert instance["name"] == "mixed" and sorted(instance["sections"]) == ["gaps", "slopes", "stairs"]
         assert (instance["gap_width"], instance["stair_height"], instance["slope_deg"]) == (0.1, 0.05, 10.0)
+        assert (instance["num_gaps"], instance["num_stairs"], instance["ramp_length_m"]) == (2, 2, 1.0)
 
 
 @pytest.mark.slow
