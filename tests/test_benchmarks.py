@@ -51,6 +51,7 @@ def test_cpg_constant_baseline(tmp_path, run_script):
     assert len(summary["grid"]) == 45 and "constant actions never fell" in out
 
 
+@pytest.mark.filterwarnings("ignore:You have specified a mini-batch size:UserWarning")  # a 1,024-step budget
 def test_training_cost_ppo_and_sac(tmp_path, run_script):
     short = tmp_path / "short.yaml"
     short.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100}, "hyperparams": {"n_steps": 128}}))

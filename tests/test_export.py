@@ -17,6 +17,7 @@ onnxruntime = pytest.importorskip("onnxruntime", reason='the deploy extra is not
 
 
 @pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.filterwarnings("ignore:`torch.jit.load` is deprecated:DeprecationWarning")  # policy.pt is TorchScript
 def test_export_matches_sb3_on_recorded_observations(tmp_path, name):
     """onnxruntime's actions equal SB3's predict(deterministic=True) on 300 observations the
     policy met in its replay env (3 s of walking; ``export_policy.py --check N`` takes more), to
