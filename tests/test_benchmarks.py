@@ -25,6 +25,11 @@ def test_gait_table(tmp_path, run_script):
     assert "| trot |" in table and "| pace |" in table and "| trot |" in out
 
 
+def test_policy_inference(run_script):
+    out = run_script("benchmarks/policy_inference.py", "--runs", "models/flat", "--observations", 20, "--rounds", 1)
+    assert "| models/flat |" in out and "| yes |" in out
+
+
 def test_robot_core(run_script):
     out = run_script("benchmarks/robot_core.py")
     for line in ("FK vs PyBullet", "Jacobian vs pybullet.calculateJacobian", "IK round trip", "standing 5 s, joint PD",

@@ -99,7 +99,7 @@ class LoadedPolicy:
     def act(self, obs: np.ndarray) -> np.ndarray:
         """The action for one raw observation: ``model.predict`` on the normalised observation;
         deterministic actions skip SB3's per-call checks and distribution (the same float32
-        network, the same numbers to the bit, faster on a single observation)."""
+        network, the same numbers to the bit; ``benchmarks/policy_inference.py`` measures the gain)."""
         normalised = self.vecnorm.normalize_obs(obs[None, :])
         if self._mean is None:
             return self.model.predict(normalised[0], deterministic=self.deterministic)[0]
