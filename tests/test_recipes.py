@@ -224,11 +224,11 @@ def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name, from
 def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_path):
     stages = [_tiny_stage(steps=1024, overrides={"env": {"max_episode_steps": 100}, "training": {"n_envs": 2}},
                           hp={"n_steps": 128, "batch_size": 128, "n_epochs": 1}),
-              _tiny_stage(name="b", steps=6144, start="previous",
+              _tiny_stage(name="b", steps=4096, start="previous",
                           overrides={"env": {"max_episode_steps": 100},
                                      "training": {"n_envs": 2, "checkpoint_freq": 1024, "eval_freq": 100000}},
                           hp={"n_steps": 128, "batch_size": 128, "n_epochs": 1},
-                          select={"seed": 7, "episodes": 1, "from_steps": 4000})]
+                          select={"seed": 7, "episodes": 1, "from_steps": 3000})]
     recipe = _recipe(tmp_path, stages)
     out = tmp_path / "out"
     command = [sys.executable, "run_sb3.py", "--recipe", str(recipe), "--out", str(out), "--no-progress"]
@@ -248,10 +248,10 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
     starts = lineage["stages"]["b"]["starts"]
     assert [s["status"] for s in starts] == ["killed", "finished"]
     assert starts[1]["kind"].startswith("resumed from checkpoint") and starts[1]["at_stage_steps"] >= killed_at
-    assert starts[1]["remaining"] == 6144 - starts[1]["at_stage_steps"]
+    assert starts[1]["remaining"] == 4096 - starts[1]["at_stage_steps"]
     log = yaml.safe_load((out / "02-b" / "training_log.yaml").read_text())
-    assert log[-1]["total_steps"] >= 6144 and len(log) == 1   # one logged start: the killed one never saved
-    assert lineage["stages"]["b"]["selection"]["chosen_steps"] >= 4000
+    assert log[-1]["total_steps"] >= 4096 and len(log) == 1   # one logged start: the killed one never saved
+    assert lineage["stages"]["b"]["selection"]["chosen_steps"] >= 3000
     # The resumed start's config.yaml still says where the stage began.
     assert load_yaml(out / "02-b" / "config.yaml")["training"]["init_from"]["run"] == str(out / "01-a")
     _replays(out / "final", tmp_path)
