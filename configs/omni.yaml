@@ -21,7 +21,7 @@ replay:
   env:
     task_options: {command_resample_s: null}   # one command an episode, as the tracking table measures
 training:
-  timesteps: 2000000
+  timesteps: 3000000
   checkpoint_freq: 250000
   eval_freq: 100000
   eval_episodes: 8

@@ -8,8 +8,8 @@ stages:
   - name: omni
     config: configs/omni.yaml
     seed: 22
-    steps: 2000000
+    steps: 3000000
     start: models/flat_nominal
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 100000}}   # the critic fits the new rewards first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 1250000, include_start: false}
+    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 2000000, include_start: false}
