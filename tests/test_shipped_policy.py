@@ -16,7 +16,8 @@ def _replay(tmp_path, name, *args) -> dict:
     return json.loads((tmp_path / "eval.json").read_text())
 
 
-@pytest.mark.parametrize("name", ["flat", "flat_nominal", "flat_sac", "slopes", "stairs", "gaps", "terrain"])
+@pytest.mark.parametrize("name", ["flat", "flat_nominal", "flat_sac", "slopes", "slopes_sac", "stairs", "gaps",
+                                  "terrain"])
 def test_shipped_run_folder_is_complete_and_small(name):
     folder = ROOT / "models" / name
     for file in ("model.zip", "vecnormalize.pkl", "config.yaml", "eval.json", "training_log.yaml"):
@@ -81,6 +82,19 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
         assert episode["forward_speed_m_s"] == pytest.approx(recorded[(episode["seed"], episode["command"])], abs=0.01)
         if episode["command"] <= 1.0:
             assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
+
+
+@pytest.mark.slow
+def test_shipped_sac_slopes_policy_replays_its_eval(tmp_path):
+    """models/slopes_sac, the first two seeds of its held-out evaluation on 20 degree ramps: the
+    outcome and the speed eval.json recorded for each (replay needs only the folder)."""
+    replay = _replay(tmp_path, "slopes_sac", "--episodes", 2, "--seed", 50020)
+    shipped = json.loads((ROOT / "models" / "slopes_sac" / "eval.json").read_text())
+    recorded = {e["seed"]: e for e in shipped["per_episode"]}
+    for episode in replay["per_episode"]:
+        assert episode["terrain_instance"]["slope_deg"] == 20.0
+        assert episode["success"] == recorded[episode["seed"]]["success"]
+        assert episode["forward_speed_m_s"] == pytest.approx(recorded[episode["seed"]]["forward_speed_m_s"], abs=0.01)
 
 
 def _replay_on_terrain(tmp_path, name, *terrain_options):

@@ -15,6 +15,7 @@ env:
       yaw_rate: 0.05
       lateral_velocity: 0.5
       heading: 1.0
+      overspeed: 2.0
     progress_clip_m_s: 1.2
   action_options:
     cpg:
@@ -57,7 +58,7 @@ replay:
     terrain_options:
       slope_deg: 20.0
 training:
-  timesteps: 1900000
+  timesteps: 1485384
   n_envs: 4
   vec: dummy
   torch_threads: 1
