@@ -339,10 +339,8 @@ class ActionMapper:
         if action is None:
             step_scale, x_shift, omega, direction = self._last_channels
         else:
-            _, omega, step_scale, x_shift, _, _, direction = self._channels(action)
+            _, omega, step_scale, x_shift, _, _, direction = self._channels(action, direction_offset_rad)
             direction = 0.0 if direction is None else direction
-            if direction_offset_rad is not None:
-                direction = direction + np.asarray(direction_offset_rad)
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
@@ -357,9 +355,7 @@ class ActionMapper:
 
     def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None) -> tuple:
         """x, z and y (m) of the control step's foot targets in the leg frames."""
-        mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action)
-        if direction_offset_rad is not None:
-            direction = (0.0 if direction is None else direction) + np.asarray(direction_offset_rad)
+        mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action, direction_offset_rad)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
         if step_factor is not None:
@@ -370,9 +366,9 @@ class ActionMapper:
             return x, z, self.planner.foot_y
         return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction)
 
-    def _channels(self, action: np.ndarray):
+    def _channels(self, action: np.ndarray, direction_offset_rad=None):
         """μ, ω, stride scale, x shift (m), swing height (m), foot height shift (m) and step
-        direction (rad) of a CPG action (None / scalars where a channel is off)."""
+        direction (rad, plus ``direction_offset_rad``) of a CPG action (None / scalars where a channel is off)."""
         mu = omega = None
         step_scale = 1.0
         if self._stride_slice is None:
@@ -386,4 +382,6 @@ class ActionMapper:
         z_shift = 0.0 if self._z_slice is None else action[self._z_slice] * self.config.cpg_foot_z_offset_m
         direction = None if self._direction_slice is None else (
             action[self._direction_slice] * self.config.cpg_steering_max_rad)
+        if direction_offset_rad is not None:  # the steering prior's ψ_c
+            direction = (0.0 if direction is None else direction) + np.asarray(direction_offset_rad)
         return mu, omega, step_scale, x_shift, clearance, z_shift, direction

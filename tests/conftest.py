@@ -29,6 +29,23 @@ def empty_world():
     pb.disconnect(client)
 
 
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _script(script, args) -> tuple:
+    """The script's module (a top-level script by name, ``benchmarks/x.py`` from its path) and
+    its arguments as strings; in-process scripts cannot hand functions to worker processes."""
+    args = [str(a) for a in args]
+    if "--workers" in args:
+        assert args[args.index("--workers") + 1] == "1", "in-process scripts run with --workers 1"
+    if "/" not in str(script):
+        return importlib.import_module(Path(script).stem), args
+    spec = importlib.util.spec_from_file_location(Path(script).stem, ROOT / script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module, args
+
+
 def run_main(script, *args, cwd=None) -> subprocess.CompletedProcess:
     """``python SCRIPT ARGS`` (from ``cwd``, default the project root) in this process: the
     script's ``main`` with its exit code and what it printed, as ``subprocess.run`` reports them
@@ -37,19 +54,10 @@ def run_main(script, *args, cwd=None) -> subprocess.CompletedProcess:
     import io
     import os
 
-    root = Path(__file__).resolve().parents[1]
-    args = [str(a) for a in args]
-    if "--workers" in args:
-        assert args[args.index("--workers") + 1] == "1", "in-process scripts run with --workers 1"
-    if "/" in str(script):
-        spec = importlib.util.spec_from_file_location(Path(script).stem, root / script)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    else:
-        module = importlib.import_module(Path(script).stem)
+    module, args = _script(script, args)
     out, err = io.StringIO(), io.StringIO()
     here = os.getcwd()
-    os.chdir(cwd or root)
+    os.chdir(cwd or ROOT)
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             try:
@@ -69,17 +77,11 @@ def run_script(capsys, monkeypatch):
     would (the same argv and working directory; a subprocess costs seconds of imports each) and
     return what it printed; a refusal raises ``SystemExit``. Scripts loaded from their path
     cannot hand functions to worker processes, so ``--workers`` must be 1."""
-    root = Path(__file__).resolve().parents[1]
-    monkeypatch.chdir(root)
+    monkeypatch.chdir(ROOT)
     monkeypatch.setenv("MPLBACKEND", "Agg")
 
     def call(script, *args):
-        args = [str(a) for a in args]
-        if "--workers" in args:
-            assert args[args.index("--workers") + 1] == "1", "in-process scripts run with --workers 1"
-        spec = importlib.util.spec_from_file_location(Path(script).stem, root / script)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
+        module, args = _script(script, args)
         monkeypatch.setattr(sys, "argv", [script, *args])
         capsys.readouterr()
         assert module.main() in (None, 0)

@@ -81,10 +81,10 @@ class LoadedPolicy:
         self.vecnorm.norm_reward = False
         self._mean, self._squashed = None, False
         if deterministic:
-            from utils.export import _actor
+            from utils.export import actor_module
 
             try:
-                self._mean, self._squashed = _actor(self.model)
+                self._mean, self._squashed = actor_module(self.model)
             except ValueError:  # e.g. state-dependent exploration: SB3's predict handles it
                 pass
 
@@ -107,10 +107,9 @@ class LoadedPolicy:
 
         with torch.no_grad():
             action = self._mean(torch.as_tensor(normalised, dtype=torch.float32)).numpy()[0]
-        space = self.model.action_space
         if self._squashed:
-            return space.low + 0.5 * (action + 1.0) * (space.high - space.low)
-        return np.clip(action, space.low, space.high)
+            return self.model.policy.unscale_action(action)
+        return np.clip(action, self.model.action_space.low, self.model.action_space.high)
 
 
 def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None,

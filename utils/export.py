@@ -25,7 +25,7 @@ FORMAT = "quadruped-cpg-rl policy export 1"
 OPSET = 17
 
 
-def _actor(model):
+def actor_module(model):
     """(torch module: normalised observation -> pre-squash action, squashed) of an SB3 model."""
     import torch
 
@@ -69,7 +69,7 @@ def deployed_module(model, vecnorm):
     """The torch module the ONNX graph is traced from (see the module docstring)."""
     import torch
 
-    actor, squashed = _actor(model)
+    actor, squashed = actor_module(model)
     low = torch.as_tensor(model.action_space.low, dtype=torch.float32)
     high = torch.as_tensor(model.action_space.high, dtype=torch.float32)
     rms = vecnorm.obs_rms

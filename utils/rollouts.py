@@ -17,9 +17,10 @@ import pybullet as pb
 
 from cpg.gaits import gait_phases
 from cpg.heading import HeadingCorrection
-from cpg.hopf import CPGParams, foot_y
+from cpg.hopf import CPGParams
 from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1, kinematics
+from env.actions import stride_centres_m
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.terrain import TerrainConfig
 from utils.gait_analysis import locomotion_metrics, yaw_from_quaternion
@@ -186,8 +187,7 @@ def _steering(env: QuadrupedGymEnv, config: RolloutConfig) -> tuple[np.ndarray |
         return None, np.ones(4)
     params = env.config.action.cpg
     nominal = nominal_speed_m_s(params)
-    centres = a1.HIP_OFFSETS_M[:, :2] + np.column_stack([np.full(4, params.x_offset_m), foot_y(params)])
-    psi, stride = leg_strides(nominal, config.lateral_m_s, config.turn_rate_rad_s, nominal, centres)
+    psi, stride = leg_strides(nominal, config.lateral_m_s, config.turn_rate_rad_s, nominal, stride_centres_m(params))
     return psi / env.config.action.cpg_steering_max_rad, stride
 
 
