@@ -102,6 +102,12 @@ class ActionConfig:
         straight or sideways, longer outside a turn); the leg steps along ψ_c + a · max and its
         stride is scaled by that ratio. The policy still sets the gait's amplitude and
         frequency, so the command's speed stays its job. Off: ψ = a · max.
+    cpg_duty_factor: ``modulate`` only: the share D of each cycle a leg spends in stance. The
+        action's ω is then the cycle rate 2π / T, split as the Hopf CPG's two speeds
+        ω_stance = ω / (2D) and ω_swing = ω / (2(1 − D)) by the leg's current phase, so the period
+        is unchanged and the feet stay down longer (a trot at D ≈ 0.7 side-steps and walks
+        backwards where one at 0.5 rolls over, docs/steering.md). None: ω drives swing and stance
+        alike (CPG-RL; the same as 0.5).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -127,6 +133,7 @@ class ActionConfig:
     cpg_steering: bool = False
     cpg_steering_max_rad: float = float(np.pi)
     cpg_steering_prior: bool = False
+    cpg_duty_factor: float | None = None
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -164,6 +171,11 @@ class ActionConfig:
             raise ValueError(f"foothold_min_step_m must lie in [0, 0.3] m, got {self.foothold_min_step_m}")
         if not (np.isfinite(self.cpg_steering_max_rad) and 0 < self.cpg_steering_max_rad <= np.pi + 1e-9):
             raise ValueError(f"cpg_steering_max_rad must lie in (0, pi], got {self.cpg_steering_max_rad}")
+        if self.cpg_duty_factor is not None:
+            if self.cpg_action != "modulate":
+                raise ValueError("cpg_duty_factor splits the modulate action's omega: it needs cpg_action: modulate")
+            if not (np.isfinite(self.cpg_duty_factor) and 0.2 <= self.cpg_duty_factor <= 0.8):
+                raise ValueError(f"cpg_duty_factor must lie in [0.2, 0.8], got {self.cpg_duty_factor}")
         if self.cpg_steering_prior and not self.cpg_steering:
             raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
         if self.cpg_clearance_range_m is not None:
@@ -347,7 +359,7 @@ class ActionMapper:
         if omega is None:
             w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)
         else:
-            w_swing = w_stance = np.maximum(np.asarray(omega), 1e-3)
+            w_swing, w_stance = self._swing_stance(np.maximum(np.asarray(omega), 1e-3))
         theta = np.mod(net.theta, 2 * np.pi)
         in_swing = theta < np.pi
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
@@ -361,10 +373,20 @@ class ActionMapper:
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction)
+        if omega is not None and self.config.cpg_duty_factor is not None:
+            w_swing, w_stance = self._swing_stance(omega)
+            omega = np.where(np.sin(self.planner.network.theta) > 0, w_swing, w_stance)
         if direction is None:
             x, z = self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
             return x, z, self.planner.foot_y
         return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction)
+
+    def _swing_stance(self, omega) -> tuple:
+        """Swing and stance phase speeds (rad/s) for the cycle rate ``omega`` (``cpg_duty_factor``)."""
+        duty = self.config.cpg_duty_factor
+        if duty is None:
+            return omega, omega
+        return omega / (2.0 * (1.0 - duty)), omega / (2.0 * duty)
 
     def _channels(self, action: np.ndarray, direction_offset_rad=None):
         """μ, ω, stride scale, x shift (m), swing height (m), foot height shift (m) and step

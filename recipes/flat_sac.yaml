@@ -6,7 +6,7 @@ stages:
   - name: flat_sac
     config: configs/flat_sac.yaml
     seed: 11
-    steps: 500000
+    steps: 1000000
     start: scratch
     select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 300000}
     note: >-
