@@ -1,6 +1,8 @@
 # models/omni: planar velocity commands (vx, vy, yaw rate) through the CPG's step directions,
 # fine-tuned from models/flat_nominal: its forward-speed tracking carries over, the steering prior
 # (configs/omni.yaml) turns the strides the way the command asks and the policy learns the rest.
+# The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
+# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on.
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -8,8 +10,19 @@ stages:
   - name: omni
     config: configs/omni.yaml
     seed: 22
-    steps: 3000000
+    steps: 2000000
     start: models/flat_nominal
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 100000}}   # the critic fits the new rewards first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 2000000, include_start: false}
+    shipped: wip/omni              # its 2,003,560-step model, so --from-stage omni_wide can start
+    note: >-
+      planned at 1.5 M steps, raised to 2 M after its first start; 2,003,560 steps in 101.6 min in two
+      starts (299 and 343 env steps/s beside another job)
+  - name: omni_wide
+    config: configs/omni_wide.yaml
+    seed: 23
+    steps: 1750000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
+    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}

@@ -255,6 +255,15 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
     # The resumed start's config.yaml still says where the stage began.
     assert load_yaml(out / "02-b" / "config.yaml")["training"]["init_from"]["run"] == str(out / "01-a")
     _replays(out / "final", tmp_path)
+    # Raising a finished stage's steps: the same command trains it on from its model and selects again.
+    stages[1]["steps"] = 5120
+    write(recipe, {"name": "r", "stages": stages})
+    raised = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")
+    assert raised.returncode == 0, raised.stderr[-3000:]
+    assert "stage a: done earlier" in raised.stdout and "stage b: its steps were raised to 5,120" in raised.stdout
+    record = json.loads((out / "lineage.json").read_text())["stages"]["b"]
+    assert record["starts"][-1]["kind"].startswith("resumed from model.zip at 4,096") and record["status"] == "done"
+    assert record["steps"] >= 5120 and max(s["steps"] for s in record["selection"]["scores"]) >= 5120
 
 
 @pytest.mark.slow

@@ -4,7 +4,8 @@ A recipe (``recipes/<name>.yaml``) is a list of stages; ``python run_sb3.py --re
 --out DIR`` trains each stage in its own run folder ``DIR/<NN>-<stage>/`` and copies the last
 stage's output to ``DIR/final/``. The same command continues an interrupted recipe:
 finished stages are skipped, the running one resumes from its newest checkpoint (or from
-the model a Ctrl-C saved), a selection resumes with the candidates it has not scored.
+the model a Ctrl-C saved), a selection resumes with the candidates it has not scored; a
+finished training stage whose ``steps`` were raised since trains on to them and is selected again.
 ``DIR/lineage.json`` records per stage the resolved config and its hash, the git commit,
 where it started, its steps, wall time and steps/s per start, and the selection scores.
 
@@ -472,7 +473,11 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
         record = lineage.stage(stage.name)
         start = p.starts[k]
         source = previous_output if start == "previous" else (None if start == "scratch" else _path(start))
-        if record["status"] == "done" and record.get("output") and Path(record["output"]).is_dir():
+        raised = (stage.distill is None and record["status"] == "done"
+                  and _trained(folder) - int(record.get("base_steps", 0)) < int(config["training"]["timesteps"]))
+        if raised:
+            log(f"stage {stage.name}: its steps were raised to {int(config['training']['timesteps']):,}; continuing it")
+        if record["status"] == "done" and not raised and record.get("output") and Path(record["output"]).is_dir():
             log(f"stage {stage.name}: done earlier ({record['output']})")
             previous_output = Path(record["output"])
             continue
