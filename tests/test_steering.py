@@ -471,3 +471,103 @@ def test_negative_planar_commands_parse_as_values():
     assert args.episodes == 2
     with pytest.raises(ValueError, match="forward speed only"):
         load_sb3.parse_command("-0.4,0,0.5", planar=False)
+
+
+# ------------------------------------------------------------- duty factor
+def _phases(config, action, steps):
+    """The oscillators' phases (steps, 4) after each control step of a constant action."""
+    from env.actions import ActionMapper, MotorControlMode
+
+    mapper = ActionMapper(MotorControlMode.CPG, config, 10, 0.001)
+    mapper.reset(None)
+    out = []
+    for _ in range(steps):
+        mapper.targets(mapper.validate(action))
+        out.append(mapper.network.theta)
+    return mapper, np.array(out)
+
+
+@pytest.mark.parametrize("duty", [None, 0.6, 0.7])
+def test_duty_factor_splits_the_cycle_and_keeps_the_commanded_period(duty):
+    """The modulate action's ω at 2 Hz: every leg spends the duty factor of its time in stance
+    (sin θ < 0; half with None) to within the 10 ms the env holds each speed (2 % of a cycle),
+    and completes 2 cycles a second either way."""
+    from env.actions import ActionConfig
+
+    config = ActionConfig(cpg={"coupling_strength": 0.0}, cpg_duty_factor=duty)
+    omega = 2 * np.pi * 2.0
+    lo, hi = config.omega_range_rad_s
+    action = np.r_[np.zeros(4), np.full(4, (omega - 0.5 * (lo + hi)) / (0.5 * (hi - lo)))]
+    _, theta = _phases(config, action, 2000)   # 20 s at 10 ms: 40 cycles
+    stance = np.mean(np.sin(theta) < 0, axis=0)
+    np.testing.assert_allclose(stance, 0.5 if duty is None else duty, atol=0.02)
+    cycles = np.unwrap(theta, axis=0)
+    np.testing.assert_allclose((cycles[-1] - cycles[0]) / (2 * np.pi) / (1999 * 0.01), 2.0, rtol=0.01)
+
+
+def test_duty_factor_touchdown_prediction_matches_the_oscillators():
+    """``touchdowns`` (foothold adaptation's clock) predicts when each leg next reaches θ = π
+    with the split speeds: within a control step of when the network gets there."""
+    from env.actions import ActionConfig
+
+    config = ActionConfig(cpg={"coupling_strength": 0.0}, cpg_duty_factor=0.7)
+    action = np.r_[np.zeros(4), np.full(4, -0.5)]           # ω = 3π rad/s: 1.5 Hz
+    mapper, _ = _phases(config, action, 37)
+    _, t_pred = mapper.touchdowns()
+    _, theta = _phases(config, action, 37 + 120)
+    # steps after the 37th until each leg's phase passes π (swing → stance)
+    crossed = (np.sin(theta[37:-1]) > 0) & (np.sin(theta[38:]) <= 0)
+    first = np.argmax(crossed, axis=0) + 1
+    np.testing.assert_allclose(t_pred, first * 0.01, atol=0.011)
+
+
+def test_duty_factor_needs_the_modulate_action_and_a_sensible_share():
+    from env.actions import ActionConfig
+
+    with pytest.raises(ValueError, match="needs cpg_action: modulate"):
+        ActionConfig(cpg_action="stride_scale", cpg_duty_factor=0.7)
+    for bad in (0.1, 0.95, float("nan")):
+        with pytest.raises(ValueError, match="cpg_duty_factor must lie in"):
+            ActionConfig(cpg_duty_factor=bad)
+
+
+@pytest.mark.slow
+def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_rolls_over():
+    """configs/omni_wide.yaml's gait (feet 6 cm out, duty 0.7) under the steering prior, six
+    constant actions (μ 1, 1.5, 2 × 2, 3 Hz, no step-direction correction) per command,
+    backwards and either side, 4 s each in PyBullet: most walk, and every one that stands moves
+    the commanded way (body frame); configs/omni.yaml's gait (feet under the hips, even split)
+    rolls over on most of the same actions (what stopped the first omni stage, docs/steering.md;
+    measured 15 and 5 of 18)."""
+    from pathlib import Path
+
+    from utils.training import env_kwargs, load_config
+
+    root = Path(__file__).resolve().parent.parent
+    commands = [(-0.4, 0.0, 0.0), (0.0, 0.4, 0.0), (0.0, -0.4, 0.0)]
+    stood = {}
+    for name in ("omni", "omni_wide"):
+        kwargs = env_kwargs(load_config(root / "configs" / f"{name}.yaml"))
+        kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
+        e = QuadrupedGymEnv(**kwargs)
+        stood[name] = 0
+        for command in commands:
+            for mu in (1.0, 1.5, 2.0):
+                for hz in (2.0, 3.0):
+                    action = np.r_[np.full(4, (mu - 2.5) / 1.5), np.full(4, hz / 3.0 - 1.0), np.zeros(4)]
+                    e.reset(seed=1, options={"command": command})
+                    velocity, fell = [], False
+                    for k in range(400):
+                        _, _, fell, _, _ = e.step(action)
+                        if fell:
+                            break
+                        if k >= 100:
+                            velocity.append(e.state.base_linear_velocity_body[:2])
+                    if fell:
+                        continue
+                    stood[name] += 1
+                    vx, vy = np.mean(velocity, axis=0)
+                    if name == "omni_wide":
+                        assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
+        e.close()
+    assert stood["omni_wide"] >= 12 and stood["omni"] <= 8, stood
