@@ -42,12 +42,3 @@ stages:
     note: >-
       planned at 2,000,000 steps and stopped with Ctrl-C after the 1,500,000-step checkpoint (1,507,816
       steps, 86.9 min at 289 env steps/s beside two or three other jobs) to leave time for the selection
-    shipped: wip/terrain_finetune  # its selected output (models/terrain until the target stage), so --from-stage target can start
-  - name: target
-    config: configs/terrain_target.yaml
-    hp: {learning_rate: 1.0e-4}
-    overrides: {training: {checkpoint_freq: 250000}}
-    seed: 95
-    steps: 1500000
-    start: previous
-    select: {seed: 45000, episodes: 80, metric: success, from_steps: 250000, include_start: true}
