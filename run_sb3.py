@@ -106,17 +106,28 @@ def run_recipe(args, parser) -> int:
     print(plan.describe())
     if args.dry_run:
         return 0
+    # Ctrl-C, kill -INT and kill -TERM stop a recipe between trainings too (in a selection or a
+    # distillation): a job started with ``nohup ... &`` inherits an ignored SIGINT, and the
+    # trainer hands back whatever handler it found when a training ends.
+    previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         final = recipes.run(plan, command_line=shlex.join([sys.executable, *sys.argv]), progress=not args.no_progress)
     except KeyboardInterrupt as err:
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # more Ctrl-Cs while it exits: nothing left to stop
         print(f"interrupted: {err or 'the same command continues the recipe'}", file=sys.stderr)
         return 130
     except recipes.RecipeError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
     print(f"recipe {plan.recipe.name} finished: {final} (lineage in {plan.out / 'lineage.json'})")
     return 0
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt(f"recipe stopped by signal {signal.Signals(signum).name}; the same command continues it")
 
 
 def key_values(items: list[str], what: str, parser) -> dict:

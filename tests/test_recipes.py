@@ -381,3 +381,33 @@ def test_terrain_targets_refuses_a_missing_policy_and_runs_a_small_table(tmp_pat
     rows = json.loads((tmp_path / "targets.json").read_text())["rows"]
     assert [(r["course"], r["episodes"]) for r in rows] == [("stairs_10cm", 1), ("flat", 1)]
     assert all(0 <= r["ci95_low"] <= r["success_rate"] <= r["ci95_high"] <= 1 for r in rows)
+
+
+@pytest.mark.slow
+def test_a_recipe_stopped_during_its_selection_says_so_and_the_same_command_finishes_it(tmp_path):
+    """Started as ``nohup ... &`` starts it (SIGINT ignored), a recipe still stops on ``kill -INT``
+    while it scores checkpoints, exits 130, and the same command finishes the selection."""
+    stage = _tiny_stage(steps=1024, overrides={"env": {"max_episode_steps": 100},
+                                               "training": {"n_envs": 2, "checkpoint_freq": 256}},
+                        hp={"n_steps": 128, "batch_size": 128, "n_epochs": 1},
+                        select={"seed": 7, "episodes": 20, "from_steps": 256})
+    recipe = _recipe(tmp_path, [stage])
+    out = tmp_path / "out"
+    command = [sys.executable, "run_sb3.py", "--recipe", str(recipe), "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    deadline = time.time() + 300
+    lineage = out / "lineage.json"
+    while time.time() < deadline and proc.poll() is None:
+        if lineage.is_file() and '"status": "selecting"' in lineage.read_text():
+            break
+        time.sleep(0.2)
+    assert proc.poll() is None, "the recipe ended before its selection could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "interrupted: recipe stopped by signal SIGINT" in stderr
+    assert json.loads(lineage.read_text())["stages"]["a"]["status"] == "selecting"
+    result = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")
+    assert result.returncode == 0, result.stderr[-3000:]
+    record = json.loads(lineage.read_text())["stages"]["a"]
+    assert record["status"] == "done" and len(record["selection"]["scores"]) >= 4
