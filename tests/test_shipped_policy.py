@@ -71,8 +71,8 @@ that both had to succeed failed on another machine when one of them sat near a p
 @pytest.mark.slow
 def test_shipped_sac_policy_replays_its_eval(tmp_path):
     """models/flat_sac, two seeds of its held-out evaluation at 0.75, 1.0 and 1.5 m/s: no fall, the
-    speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), within
-    0.15 m/s at 0.75 and 1.0 m/s (max error 0.042 and 0.053 over 10 seeds there)."""
+    speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), each
+    within 0.15 m/s of its command (max errors 0.029, 0.054 and 0.039 over 10 seeds there)."""
     commands = [0.75, 1.0, 1.5]
     replay = _replay(tmp_path, "flat_sac", "--episodes", 2, "--seed", 7000, "--command", *commands)
     shipped = json.loads((ROOT / "models" / "flat_sac" / "eval.json").read_text())
@@ -80,8 +80,7 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
     assert replay["falls"] == 0
     for episode in replay["per_episode"]:
         assert episode["forward_speed_m_s"] == pytest.approx(recorded[(episode["seed"], episode["command"])], abs=0.01)
-        if episode["command"] <= 1.0:
-            assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
+        assert abs(episode["forward_speed_m_s"] - episode["command"]) <= 0.15
 
 
 @pytest.mark.slow

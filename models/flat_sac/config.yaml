@@ -22,7 +22,7 @@ replay:
     action_options:
       initial_phase_noise_rad: 0.1
 training:
-  timesteps: 600000
+  timesteps: 500000
   n_envs: 4
   vec: dummy
   torch_threads: 1
