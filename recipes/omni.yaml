@@ -21,8 +21,11 @@ stages:
   - name: omni_wide
     config: configs/omni_wide.yaml
     seed: 23
-    steps: 1750000
+    steps: 3000000
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
     select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}
+    note: >-
+      planned at 1.75 M steps and raised to 3 M; stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
+      starts, 390 and 423 env steps/s beside other jobs) and kept in wip/omni_wide, not at its targets
