@@ -113,7 +113,6 @@ def run_recipe(args, parser) -> int:
     try:
         final = recipes.run(plan, command_line=shlex.join([sys.executable, *sys.argv]), progress=not args.no_progress)
     except KeyboardInterrupt as err:
-        signal.signal(signal.SIGINT, signal.SIG_IGN)  # more Ctrl-Cs while it exits: nothing left to stop
         print(f"interrupted: {err or 'the same command continues the recipe'}", file=sys.stderr)
         return 130
     except recipes.RecipeError as err:
