@@ -43,6 +43,9 @@ def main(argv=None) -> int:
     p.add_argument("--from-steps", type=int, default=0, help="only checkpoints at or after this many steps")
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain of the scored episodes over the run's replay settings, repeatable")
+    p.add_argument("--task-option", action="append", default=[], metavar="KEY=VALUE",
+                   help="task settings of the scored episodes over the run's replay settings, e.g. "
+                        "command_m_s=0.5,2.0; repeatable")
     p.add_argument("--out", type=Path, help="folder of the best candidate (default RUN/selected)")
     args = p.parse_args(argv)
     try:
@@ -50,7 +53,8 @@ def main(argv=None) -> int:
         if not (run / "config.yaml").is_file():
             check_run_folder(run)  # names what is missing
         selection = SelectionConfig(args.seeds, args.episodes, args.metric, args.from_steps,
-                                    parse_key_values(args.terrain_option, "--terrain-option"))
+                                    parse_key_values(args.terrain_option, "--terrain-option"),
+                                    task_options=parse_key_values(args.task_option, "--task-option"))
     except (RunFolderError, ValueError) as err:
         p.error(str(err))
     clash = held_out_seeds(run) & set(range(args.seeds, args.seeds + args.episodes))

@@ -21,7 +21,7 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
   training (its optimiser and step count, ``run_sb3.py --resume``) instead of starting a
   new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
 - ``select``: score the stage's checkpoints and continue from the best
-  (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``,
+  (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``, ``task_options``,
   ``from_steps``, ``terrain_options``);
 - ``distill``: instead of PPO, DAgger from teachers into a student that starts from
   ``start`` (:class:`utils.distillation.DistillConfig`; ``steps`` caps the samples; a
@@ -305,7 +305,8 @@ class Plan:
                 lines.append(f"      select by {s.metric} on seeds {s.seed}-{s.seed + s.episodes - 1} "
                              f"({s.episodes} episodes per checkpoint from {s.from_steps:,} steps"
                              + (", and the model it started from)" if s.include_start else ")")
-                             + (f", terrain {s.terrain_options}" if s.terrain_options else ""))
+                             + (f", terrain {s.terrain_options}" if s.terrain_options else "")
+                             + (f", task {s.task_options}" if s.task_options else ""))
             if stage.note:
                 lines.append(f"      note: {stage.note}")
         lines.append(f"  final: {self.out / 'final'}" + (f" (shipped as {self.recipe.shipped})"

@@ -20,7 +20,7 @@ import yaml
 
 from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
-METRICS = ("success", "return", "tracking")
+METRICS = ("success", "return", "tracking", "tracking_max")
 RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml", "distill_log.yaml")
 
 
@@ -31,12 +31,17 @@ class SelectionConfig:
     seed: the first selection seed (episodes use ``seed … seed + episodes − 1``); keep it
         away from the held-out seeds a policy's final figure is measured on.
     episodes: episodes per candidate.
-    metric: ``success`` (success rate, mean return breaking ties), ``return``, or ``tracking``
-        (velocity task: success rate, then the lower mean tracking error after the 1 s settle).
+    metric: ``success`` (success rate, mean return breaking ties), ``return``, ``tracking``
+        (velocity task: success rate, then the lower mean tracking error after the 1 s settle)
+        or ``tracking_max`` (success rate, then the lower worst-episode tracking error, then the
+        lower mean: for a target that every episode must meet, e.g. "within 0.15 m/s").
     from_steps: only checkpoints at or after this many steps of the run are candidates
         (the final model always is); a resumed stage counts from the start of the run it
         continues.
     terrain_options: terrain settings of the scored episodes over the run's replay settings.
+    task_options: task settings of the scored episodes over the run's replay settings, e.g.
+        ``{command_m_s: [0.5, 2.0]}`` to score on the commands a target names rather than the
+        wider training range.
     include_start: the model the run started from (``--init-from``) is a candidate too, at 0
         steps, so a fine-tuning that made its start worse keeps the start.
     """
@@ -47,6 +52,7 @@ class SelectionConfig:
     from_steps: int = 0
     terrain_options: dict = field(default_factory=dict)
     include_start: bool = False
+    task_options: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.metric not in METRICS:
@@ -57,10 +63,12 @@ class SelectionConfig:
             raise ValueError(f"selection from_steps must be >= 0, got {self.from_steps}")
         if not isinstance(self.terrain_options, dict):
             raise ValueError(f"selection terrain_options must be a mapping, got {self.terrain_options!r}")
+        if not isinstance(self.task_options, dict):
+            raise ValueError(f"selection task_options must be a mapping, got {self.task_options!r}")
 
     @classmethod
     def from_dict(cls, section: dict) -> "SelectionConfig":
-        known = {"seed", "episodes", "metric", "from_steps", "terrain_options", "include_start"}
+        known = {"seed", "episodes", "metric", "from_steps", "terrain_options", "include_start", "task_options"}
         unknown = set(section) - known
         if unknown:
             raise ValueError(f"unknown selection keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
@@ -71,7 +79,16 @@ class SelectionConfig:
     def scaled(self, factor: float) -> "SelectionConfig":
         """The same selection with ``episodes`` scaled (at least one) and ``from_steps`` scaled."""
         return SelectionConfig(self.seed, max(1, round(self.episodes * factor)), self.metric,
-                               int(self.from_steps * factor), dict(self.terrain_options), self.include_start)
+                               int(self.from_steps * factor), dict(self.terrain_options), self.include_start,
+                               dict(self.task_options))
+
+    def cache_key(self) -> str:
+        """What a score depends on (seeds, episodes, metric, terrain and task settings), not which
+        candidates are scored; without task settings the key is the one older caches used."""
+        fields = {k: v for k, v in asdict(self).items() if k not in ("from_steps", "include_start")}
+        if not fields["task_options"]:
+            del fields["task_options"]
+        return json.dumps(fields, sort_keys=True)
 
 
 def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
@@ -92,6 +109,8 @@ def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> di
 
     policy = LoadedPolicy(run, files=(model, stats))
     config = replay_config(policy.config, None, dict(selection.terrain_options))
+    if selection.task_options:
+        config["env"]["task_options"] = {**config["env"].get("task_options", {}), **selection.task_options}
     seeds = [selection.seed + k for k in range(int(selection.episodes))]
     rows = episode_outcomes(policy, config, seeds)
     successes = sum(r["success"] for r in rows)
@@ -101,7 +120,7 @@ def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> di
     if errors:
         out["tracking_error_mean_m_s"] = sum(errors) / len(errors)
         out["tracking_error_max_m_s"] = max(errors)
-    elif selection.metric == "tracking":
+    elif selection.metric in ("tracking", "tracking_max"):
         if config["env"].get("task") != "velocity":
             raise ValueError("selection metric tracking needs a velocity command (task velocity)")
         # Every episode fell within the 1 s settle: nothing tracked, the worst score there is.
@@ -116,6 +135,10 @@ def rank_key(row: dict, metric: str) -> tuple:
     if metric == "tracking":
         error = row["tracking_error_mean_m_s"]
         return row["success_rate"], -math.inf if error is None else -error, row["steps"]
+    if metric == "tracking_max":
+        worst, error = row["tracking_error_max_m_s"], row["tracking_error_mean_m_s"]
+        return (row["success_rate"], -math.inf if worst is None else -worst,
+                -math.inf if error is None else -error, row["steps"])
     return row["return_mean"], row["steps"]
 
 
@@ -137,9 +160,7 @@ def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None =
         check_run_folder(run)  # names what is missing (a folder that does not exist, or no config)
     cache_path = run / "selection.json"
     cache = json.loads(cache_path.read_text()) if cache_path.is_file() else {}
-    # Scores depend on the seeds, episodes, metric and terrain, not on which candidates are scored.
-    key = json.dumps({k: v for k, v in asdict(selection).items() if k not in ("from_steps", "include_start")},
-                     sort_keys=True)
+    key = selection.cache_key()
     scored = {int(k): v for k, v in cache.get(key, {}).items()}
     rows = []
     pool = candidates(run, int(selection.from_steps))
