@@ -411,3 +411,25 @@ def test_a_recipe_stopped_during_its_selection_says_so_and_the_same_command_fini
     assert result.returncode == 0, result.stderr[-3000:]
     record = json.loads(lineage.read_text())["stages"]["a"]
     assert record["status"] == "done" and len(record["selection"]["scores"]) >= 4
+
+
+def test_distill_teacher_lag_keeps_a_section_s_teacher_until_the_hind_feet_are_past_it():
+    """On a mixed course the teacher hands over as the trunk leaves a section (lag 0), or once the
+    point teacher_lag_m behind the trunk has left it; joins belong to the section ahead."""
+    import numpy as np
+
+    from env.terrain import TerrainConfig
+    from utils.distillation import DistillConfig
+
+    inst = TerrainConfig(name="mixed", sections=("gaps", "stairs"), section_order="fixed", gap_width=0.2,
+                         num_gaps=2, join_length_m=1.0).sample(np.random.default_rng(0))
+    (_, g0, g1), (_, s0, _) = inst.section_spans()
+    teachers = {"gaps": "models/gaps", "stairs": "models/stairs"}
+    now = DistillConfig(teachers=teachers, courses=[{}])
+    lagged = DistillConfig(teachers=teachers, courses=[{}], teacher_lag_m=0.3)
+    assert now.teacher_at(inst, g1 - 0.01) == "gaps" and now.teacher_at(inst, g1 + 0.01) == "stairs"
+    assert lagged.teacher_at(inst, g1 + 0.29) == "gaps" and lagged.teacher_at(inst, g1 + 0.31) == "stairs"
+    assert lagged.teacher_at(inst, s0 - 0.5) == "stairs" and lagged.teacher_at(inst, g0 - 0.2) == "gaps"
+    for bad in (-0.1, 1.5, float("nan")):
+        with pytest.raises(ValueError, match="teacher_lag_m"):
+            DistillConfig(teachers=teachers, courses=[{}], teacher_lag_m=bad)

@@ -6,7 +6,9 @@ set, regress the student's action mean on all of it, repeat. The first ``teacher
 rounds are driven by the teachers, the rest by the student, so the data covers the states
 the student itself reaches. Here the teacher of a state is the one for the terrain section
 under the trunk (:meth:`env.terrain.TerrainInstance.section_at`: the section the robot is on,
-or the next one ahead on the start platform and the joins); ``default`` labels any other.
+or the next one ahead on the start platform and the joins), or with ``teacher_lag_m`` the one
+under the point that far behind the trunk, so a section keeps its teacher until the hind feet
+have left it; ``default`` labels any other.
 
 The student is a PPO model (its value network kept as it was for a later fine-tuning); its
 observation statistics are updated with every state collected, as VecNormalize would.
@@ -46,6 +48,10 @@ class DistillConfig:
     episodes_per_course: episodes per course and round.
     epochs, batch_size, learning_rate: the regression after each round (Adam, MSE on the
         action mean over the whole data set so far).
+    teacher_lag_m: the teacher is the one of the section at the trunk's x minus this (m). 0
+        (default): the section under the trunk, whose teacher hands over as the trunk leaves it,
+        while the hind feet (≈ 0.2 m behind the trunk origin on the A1) still have its last gap
+        or step to cross; 0.3 hands over once they are past it.
     """
 
     teachers: dict
@@ -56,6 +62,7 @@ class DistillConfig:
     epochs: int = 8
     batch_size: int = 256
     learning_rate: float = 1e-3
+    teacher_lag_m: float = 0.0
 
     def __post_init__(self) -> None:
         if not isinstance(self.teachers, dict) or not self.teachers:
@@ -72,11 +79,13 @@ class DistillConfig:
             raise ValueError("distill episodes_per_course, epochs and batch_size must be at least 1")
         if not float(self.learning_rate) > 0:
             raise ValueError(f"distill learning_rate must be positive, got {self.learning_rate}")
+        if not (np.isfinite(float(self.teacher_lag_m)) and 0 <= float(self.teacher_lag_m) <= 1.0):
+            raise ValueError(f"distill teacher_lag_m must lie in [0, 1] m, got {self.teacher_lag_m}")
 
     @classmethod
     def from_dict(cls, section: dict) -> "DistillConfig":
         known = {"teachers", "courses", "rounds", "teacher_rounds", "episodes_per_course", "epochs", "batch_size",
-                 "learning_rate"}
+                 "learning_rate", "teacher_lag_m"}
         unknown = set(section) - known
         if unknown:
             raise ValueError(f"unknown distill keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
@@ -89,7 +98,11 @@ class DistillConfig:
         rounds = max(2, round(self.rounds * factor))
         return DistillConfig(self.teachers, self.courses, rounds, min(max(1, self.teacher_rounds), rounds - 1),
                              max(1, round(self.episodes_per_course * factor)), max(1, round(self.epochs * factor)),
-                             self.batch_size, self.learning_rate)
+                             self.batch_size, self.learning_rate, self.teacher_lag_m)
+
+    def teacher_at(self, instance, trunk_x: float) -> str:
+        """The teacher of a state whose trunk origin is at ``trunk_x`` on ``instance``."""
+        return self.teacher_for(instance.section_at(float(trunk_x) - float(self.teacher_lag_m)))
 
     def teacher_for(self, section: str | None) -> str:
         key = section if section in self.teachers else "default"
@@ -206,7 +219,7 @@ def _episode(env, d, policies, model, vecnorm, by_teacher, low, high, seed):
     observations, labels = [], []
     info = {}
     while True:
-        teacher = policies[d.teacher_for(instance.section_at(float(base.state.base_position[0])))]
+        teacher = policies[d.teacher_at(instance, base.state.base_position[0])]
         label = np.clip(teacher.act(obs), low, high)
         observations.append(obs.copy())
         labels.append(label)
