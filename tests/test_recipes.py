@@ -316,6 +316,43 @@ def test_tracking_rank_puts_a_candidate_that_never_tracked_last():
     assert [r["steps"] for r in sorted(rows, key=lambda r: rank_key(r, "tracking"))] == [100, 50, 10]
 
 
+def test_tracking_max_ranks_by_the_worst_episode_then_the_mean():
+    from utils.selection import rank_key
+
+    rows = [{"steps": 1, "success_rate": 1.0, "tracking_error_mean_m_s": 0.03, "tracking_error_max_m_s": 0.21},
+            {"steps": 2, "success_rate": 1.0, "tracking_error_mean_m_s": 0.06, "tracking_error_max_m_s": 0.12},
+            {"steps": 3, "success_rate": 1.0, "tracking_error_mean_m_s": 0.05, "tracking_error_max_m_s": 0.12},
+            {"steps": 4, "success_rate": 0.9, "tracking_error_mean_m_s": 0.01, "tracking_error_max_m_s": 0.02}]
+    assert max(rows, key=lambda r: rank_key(r, "tracking"))["steps"] == 1
+    assert [r["steps"] for r in sorted(rows, key=lambda r: rank_key(r, "tracking_max"))] == [4, 1, 2, 3]
+
+
+def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_keys(monkeypatch):
+    """Scoring with task_options runs the episodes on those task settings over the replay ones;
+    without them the cache key is the one written before the field existed."""
+    import utils.evaluation as evaluation
+    from utils.selection import SelectionConfig, score
+
+    seen = {}
+
+    def fake_outcomes(policy, config, seeds):
+        seen["task"], seen["seeds"] = config["env"]["task_options"], list(seeds)
+        return [{"success": True, "return": 1.0, "fell": False, "tracking_error_m_s": 0.1 * k} for k in (1, 2)]
+
+    monkeypatch.setattr(evaluation, "episode_outcomes", fake_outcomes)
+    run = ROOT / "models" / "flat_sac"
+    selection = SelectionConfig(seed=6000, episodes=2, metric="tracking_max", task_options={"command_m_s": [0.5, 2.0]})
+    out = score(run, run / "model.zip", run / "vecnormalize.pkl", selection)
+    assert seen["task"]["command_m_s"] == [0.5, 2.0] and seen["task"]["command_ramp_s"] == 1.0
+    assert seen["seeds"] == [6000, 6001]
+    assert out["tracking_error_max_m_s"] == pytest.approx(0.2) and out["tracking_error_mean_m_s"] == pytest.approx(0.15)
+    old = json.dumps({"episodes": 80, "metric": "tracking", "seed": 6000, "terrain_options": {}}, sort_keys=True)
+    assert SelectionConfig(seed=6000, metric="tracking").cache_key() == old
+    assert "task_options" in selection.cache_key()
+    with pytest.raises(ValueError, match="task_options"):
+        SelectionConfig(seed=1, task_options=[1])
+
+
 def test_wilson_interval_brackets_the_rate():
     from utils.selection import wilson_interval
 

@@ -297,7 +297,8 @@ class Plan:
                 lines.append(f"      teachers: {', '.join(f'{a}={b}' for a, b in d.teachers.items())}; {d.rounds} "
                              f"rounds ({d.teacher_rounds} driven by the teachers), {d.episodes_per_course} episodes "
                              f"on each of {len(d.courses)} courses, {d.epochs} epochs; at most "
-                             f"{c['training']['timesteps']:,} samples")
+                             f"{c['training']['timesteps']:,} samples"
+                             + (f"; teacher lag {d.teacher_lag_m} m" if d.teacher_lag_m else ""))
             if stage.reset_log_std:
                 lines.append(f"      reset_log_std to {c['hyperparams']['policy_kwargs']['log_std_init']}")
             if stage.select:
