@@ -59,6 +59,8 @@ class StepInfo:
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
     level on the ground under it, from the terrain's mean slope along the heading."""
+    fell: bool = False
+    """This step ended in a fall (:meth:`Task.fallen`); set by the task before the reward."""
 
 
 def reward_forward_progress(s: StepInfo, c: TaskConfig) -> float:
@@ -171,6 +173,12 @@ def penalty_foot_edge(s: StepInfo, c: TaskConfig) -> float:
     return -float(np.count_nonzero(s.foot_contact & (s.foot_edge_distance_m < c.edge_margin_m)))
 
 
+def penalty_termination(s: StepInfo, c: TaskConfig) -> float:
+    """−1 on the step that ends in a fall, 0 otherwise (legged_gym's ``termination``): with
+    γ = 0.99 at 100 Hz a fall otherwise costs only the ~1 s of reward the discount still sees."""
+    return -1.0 if s.fell else 0.0
+
+
 REWARD_TERMS = {
     "forward_progress": reward_forward_progress,
     "progress_clipped": reward_progress_clipped,
@@ -190,6 +198,7 @@ REWARD_TERMS = {
     "height": penalty_height,
     "foot_slip": penalty_foot_slip,
     "foot_edge": penalty_foot_edge,
+    "termination": penalty_termination,
 }
 
 DEFAULT_WEIGHTS = {
@@ -437,8 +446,9 @@ class Task:
         )
 
     def step(self, s: StepInfo) -> StepOutcome:
-        reward, terms = compute_reward(self.weights, s, self.config)
         fell = self.fallen(s)
+        s.fell = fell
+        reward, terms = compute_reward(self.weights, s, self.config)
         self._fell = self._fell or fell
         reached = self._finish_x is not None and not fell and s.base_position[0] >= self._finish_x
         first_arrival = reached and not self._reached

@@ -97,7 +97,16 @@ def _reference_terms(env, c, before: dict, action, previous_action, command, box
         "height": -(pos[2] - _height_under(boxes, pos[0], pos[1]) - c.base_height_target_m) ** 2,
         "foot_slip": -np.sum(np.linalg.norm(foot_v, axis=1) * contact),
         "foot_edge": -float(np.count_nonzero(contact & near_edge)),
+        "termination": -1.0 if _fallen(env, c, pos, roll, pitch, boxes) else 0.0,
     }
+
+
+def _fallen(env, c, pos, roll, pitch, boxes) -> bool:
+    """The fall test from PyBullet's state (level ground under the trunk, no foot-depth test):
+    trunk too low above the boxes, tilted beyond the limit, or the trunk touching anything."""
+    trunk_contact = any(p[3] == -1 for p in pb.getContactPoints(bodyA=env.robot.uid, physicsClientId=env.client_id))
+    return bool(pos[2] - _height_under(boxes, pos[0], pos[1]) < c.fall_height_m or abs(roll) > c.fall_tilt_rad
+                or abs(pitch) > c.fall_tilt_rad or trunk_contact)
 
 
 def _pd_energy_and_torque(env, q, qd) -> tuple[float, float]:
@@ -130,7 +139,7 @@ def test_joint_pd_episode_terms_match_pybullet():
         ref = _reference_terms(e, c, before, action, previous, 0.8, boxes)
         for name, value in info["reward_terms"].items():
             assert value == pytest.approx(ref[name], rel=1e-6, abs=1e-9), f"{name} at step {k}"
-            checked[name] += abs(ref[name]) > 1e-9 or name in ("foot_edge", "overspeed")
+            checked[name] += abs(ref[name]) > 1e-9 or name in ("foot_edge", "overspeed", "termination")
         assert reward == pytest.approx(sum(info["reward_terms"].values()), rel=1e-9, abs=1e-9)
         previous = action
         if terminated:
@@ -216,4 +225,24 @@ def test_planar_command_tracking_terms_match_pybullet():
         assert not terminated
     assert len(set(commands)) == 2, "the command was not redrawn at command_resample_s"
     assert np.ptp(yaw_terms) > 0.1, "the yaw term never moved: the test did not exercise it"
+    e.close()
+
+
+def test_termination_term_charges_the_step_that_falls_as_pybullet_shows_it():
+    """PD mode with the legs folded: every step before the fall has termination 0, the step that
+    ends the episode −1 (reward alive − weight), and PyBullet's own state agrees at each step."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", task="velocity",
+                        task_options={"command_m_s": 0.5, "weights": {"alive": 1.0, "termination": 5.0}})
+    e.reset(seed=1)
+    c, boxes = e.config.task, _terrain_boxes(e)
+    for k in range(300):
+        _, reward, terminated, truncated, info = e.step(np.tile([0.0, 1.0, 1.0], 4))
+        pos, _, _, _, orn = _base_frame(e.robot.uid, e.client_id)
+        roll, pitch, _ = pb.getEulerFromQuaternion(orn)
+        assert info["reward_terms"]["termination"] == (-1.0 if _fallen(e, c, pos, roll, pitch, boxes) else 0.0)
+        if terminated:
+            break
+        assert reward == pytest.approx(1.0)
+    assert terminated and not truncated and k < 299
+    assert reward == pytest.approx(1.0 - 5.0) and info["reward_terms"]["termination"] == -1.0
     e.close()
