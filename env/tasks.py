@@ -253,6 +253,10 @@ class TaskConfig:
         on (the unset ones are 0), the observation carries all three and ``command_m_s`` is
         unused. None (default): the forward-speed command of ``command_m_s``.
     zero_command_share: planar command: the share of samples that command standing still.
+    single_axis_share: planar command: the share of samples (of those not standing still) that
+        command one axis alone, drawn uniformly among the axes with a range, the others 0: walking
+        straight back, side-stepping and turning on the spot are corners of the command box that
+        independent uniform draws almost never reach (under 1 % of draws near each).
     command_resample_s: planar command: draw a new command every this many seconds within
         an episode (None: one per episode).
     tracking_yaw_sigma_rad2_s2: kernel width σ_ω of the ``yaw_tracking`` term (rad²/s²).
@@ -280,6 +284,7 @@ class TaskConfig:
     command_vy_m_s: float | tuple[float, float] | None = None
     command_yaw_rad_s: float | tuple[float, float] | None = None
     zero_command_share: float = 0.0
+    single_axis_share: float = 0.0
     command_resample_s: float | None = None
     tracking_yaw_sigma_rad2_s2: float = 0.25
     command_yaw_limit_rad_s: float = 3.0
@@ -340,11 +345,18 @@ class TaskConfig:
         return np.array([self.command_limit_m_s, self.command_limit_m_s, self.command_yaw_limit_rad_s])
 
     def sample_planar(self, rng: np.random.Generator) -> np.ndarray:
-        """One planar command: zero with probability ``zero_command_share``, else uniform per axis."""
+        """One planar command: zero with probability ``zero_command_share``, one axis alone with
+        probability ``single_axis_share`` of the rest, else uniform per axis."""
         if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
             return np.zeros(3)
         ranges = self.planar_ranges()
-        return rng.uniform(ranges[:, 0], ranges[:, 1])
+        command = rng.uniform(ranges[:, 0], ranges[:, 1])
+        if self.single_axis_share > 0 and rng.uniform() < self.single_axis_share:
+            axes = np.flatnonzero(ranges[:, 1] > ranges[:, 0])
+            if axes.size:
+                keep = rng.choice(axes)
+                command = np.where(np.arange(3) == keep, command, 0.0)
+        return command
 
     def _check_planar(self) -> None:
         if not self.planar:
@@ -364,6 +376,8 @@ class TaskConfig:
                              f"±command_limit_m_s and ±command_yaw_limit_rad_s, got {ranges.tolist()}")
         if not (np.isfinite(self.zero_command_share) and 0 <= self.zero_command_share <= 1):
             raise ValueError(f"zero_command_share must lie in [0, 1], got {self.zero_command_share}")
+        if not (np.isfinite(self.single_axis_share) and 0 <= self.single_axis_share <= 1):
+            raise ValueError(f"single_axis_share must lie in [0, 1], got {self.single_axis_share}")
         if self.command_resample_s is not None and not (np.isfinite(self.command_resample_s)
                                                          and self.command_resample_s > 0):
             raise ValueError(f"command_resample_s must be positive (or None), got {self.command_resample_s}")

@@ -238,6 +238,16 @@ def test_task_config_planar_command_validation_and_sampling():
     draws = np.array([zero.sample_planar(rng) for _ in range(1000)])
     share = np.mean(np.all(draws == 0, axis=1))
     assert 0.25 < share < 0.35
+    single = TaskConfig(name="velocity", zero_command_share=0.1, single_axis_share=0.5, **PLANAR)
+    draws = np.array([single.sample_planar(rng) for _ in range(3000)])
+    alone = np.count_nonzero(draws, axis=1) == 1
+    assert 0.40 < np.mean(alone) < 0.50 and 0.07 < np.mean(np.all(draws == 0, axis=1)) < 0.13
+    for axis in range(3):   # each axis alone about equally often, over its whole range
+        mine = draws[alone & (draws[:, axis] != 0), axis]
+        assert 0.12 < len(mine) / len(draws) < 0.18 and np.ptp(mine) > 0.8 * np.ptp(single.planar_ranges()[axis])
+    np.testing.assert_array_equal(TaskConfig(name="velocity", **PLANAR).sample_planar(np.random.default_rng(3)),
+                                  TaskConfig(name="velocity", single_axis_share=0.0, **PLANAR).sample_planar(
+                                      np.random.default_rng(3)))
     only_yaw = TaskConfig(name="velocity", command_yaw_rad_s=0.5)
     np.testing.assert_array_equal(only_yaw.sample_planar(rng), [0.0, 0.0, 0.5])
     ramp = TaskConfig(name="velocity", command_ramp_s=1.0, command_ramp_start_m_s=0.5, **PLANAR)
@@ -246,6 +256,7 @@ def test_task_config_planar_command_validation_and_sampling():
                        ({"name": "velocity", "command_vy_m_s": [0.5, -0.5]}, "ranges"),
                        ({"name": "velocity", "command_yaw_rad_s": 9.0}, "ranges"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "zero_command_share": 1.5}, "zero_command_share"),
+                       ({"name": "velocity", "command_vx_m_s": 1.0, "single_axis_share": -0.1}, "single_axis_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "command_resample_s": 0.0}, "command_resample_s"),
                        ({"name": "velocity", "command_vx_m_s": [1.0, 2.0, 3.0]}, "number or")]:
         with pytest.raises(ValueError, match=match):
