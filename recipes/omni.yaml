@@ -37,4 +37,5 @@ stages:
     steps: 2000000
     start: previous
     hp: {learning_rate: 2.0e-4}
+    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the fall penalty first
     select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 500000, include_start: false}
