@@ -13,12 +13,3 @@ stages:
       first planned at 600,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (77.3 min at
       108 env steps/s beside two or three other jobs); then raised to 1,000,000 and continued by the same
       command from that model (86.1 min at 97 env steps/s beside two other trainings)
-  - name: polish
-    config: configs/flat_sac.yaml
-    seed: 12
-    steps: 300000
-    start: previous                # the 600 k checkpoint the first stage's selection chose
-    hp: {learning_rate: 1.0e-4}    # a third of the first stage's: smaller swings between checkpoints
-    overrides: {training: {checkpoint_freq: 25000}}
-    select: {seed: 6000, episodes: 80, metric: tracking_max, from_steps: 25000, include_start: true,
-             task_options: {command_m_s: [0.5, 2.0]}}   # the target's commands; every episode must be within 0.15 m/s
