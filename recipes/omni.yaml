@@ -2,8 +2,7 @@
 # fine-tuned from models/flat_nominal: its forward-speed tracking carries over, the steering prior
 # (configs/omni.yaml) turns the strides the way the command asks and the policy learns the rest.
 # The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
-# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on;
-# the third draws 40 % of its commands on one axis alone (configs/omni_axes.yaml).
+# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on.
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -27,15 +26,6 @@ stages:
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
     select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}
-    shipped: wip/omni_wide         # its 2,877,760-step model, so --from-stage omni_axes can start
     note: >-
       planned at 1.75 M steps and raised to 3 M; stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
       starts, 390 and 423 env steps/s beside other jobs) and kept in wip/omni_wide, not at its targets
-  - name: omni_axes
-    config: configs/omni_axes.yaml
-    seed: 24
-    steps: 2000000
-    start: previous
-    hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the fall penalty first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 500000, include_start: false}
