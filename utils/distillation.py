@@ -24,7 +24,7 @@ from __future__ import annotations
 import pickle
 import shutil
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -96,9 +96,9 @@ class DistillConfig:
         if factor >= 1:
             return self
         rounds = max(2, round(self.rounds * factor))
-        return DistillConfig(self.teachers, self.courses, rounds, min(max(1, self.teacher_rounds), rounds - 1),
-                             max(1, round(self.episodes_per_course * factor)), max(1, round(self.epochs * factor)),
-                             self.batch_size, self.learning_rate, self.teacher_lag_m)
+        return replace(self, rounds=rounds, teacher_rounds=min(max(1, self.teacher_rounds), rounds - 1),
+                       episodes_per_course=max(1, round(self.episodes_per_course * factor)),
+                       epochs=max(1, round(self.epochs * factor)))
 
     def teacher_at(self, instance, trunk_x: float) -> str:
         """The teacher of a state whose trunk origin is at ``trunk_x`` on ``instance``."""

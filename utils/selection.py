@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import math
 import shutil
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import yaml
@@ -78,9 +78,7 @@ class SelectionConfig:
 
     def scaled(self, factor: float) -> "SelectionConfig":
         """The same selection with ``episodes`` scaled (at least one) and ``from_steps`` scaled."""
-        return SelectionConfig(self.seed, max(1, round(self.episodes * factor)), self.metric,
-                               int(self.from_steps * factor), dict(self.terrain_options), self.include_start,
-                               dict(self.task_options))
+        return replace(self, episodes=max(1, round(self.episodes * factor)), from_steps=int(self.from_steps * factor))
 
     def cache_key(self) -> str:
         """What a score depends on (seeds, episodes, metric, terrain and task settings), not which
