@@ -404,6 +404,43 @@ def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
     assert seen and all(c == (1.0, 1.0) for c in seen)
 
 
+def test_a_signal_stops_training_at_the_next_step_and_never_inside_a_callback(tmp_path):
+    """SIGINT sent from inside a callback (where a checkpoint or best-model write would be) does not
+    cut that callback short: the handler only asks to stop, training ends at the next env step
+    with status interrupted, and the saved model and statistics replay."""
+    import os
+
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from utils.trainer import train
+    from utils.training import deep_merge, default_config
+
+    class SignalMidCallback(BaseCallback):
+        def __init__(self, evaluation):
+            super().__init__()
+            self.finished_after_signal = False
+            self.steps_after = 0
+
+        def _on_step(self) -> bool:
+            if self.n_calls == 40:
+                os.kill(os.getpid(), signal.SIGINT)
+                self.finished_after_signal = True   # the rest of a save would run here
+            elif self.n_calls > 40:
+                self.steps_after += 1
+            return True
+
+    made = []
+    config = deep_merge(default_config("ppo"), yaml.safe_load(tiny_config(tmp_path, "ppo").read_text()))
+    config["training"].update(timesteps=100_000, seed=0)
+    result = train(config, tmp_path / "run", resuming=False, progress=False,
+                   extra_callbacks=[lambda evaluation: made.append(SignalMidCallback(evaluation)) or made[-1]])
+    assert made[0].finished_after_signal and made[0].steps_after <= 1
+    assert result.status == "interrupted" and result.steps < 200
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    replay = run("load_sb3.py", tmp_path / "run", "--episodes", 1)
+    assert replay.returncode == 0, replay.stderr
+
+
 def _layout(groups, channels, bounds=None):
     from utils.warm_start import SpaceLayout
 

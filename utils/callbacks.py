@@ -197,6 +197,18 @@ def save_model_and_statistics(model, model_path: Path, stats_path: Path) -> None
     os.replace(tmp, model_path)
 
 
+class StopOnRequest(BaseCallback):
+    """Ends ``learn()`` at the next env step once ``requested`` is set. The trainer's SIGINT and
+    SIGTERM handlers only set it, so a Ctrl-C never lands inside a checkpoint's or best model's
+    file write (an exception raised there left torch's zip writer half-closed and the run
+    without a model)."""
+
+    requested = False
+
+    def _on_step(self) -> bool:
+        return not self.requested
+
+
 class AtomicCheckpoint(BaseCallback):
     """Every ``every_calls`` training steps: ``checkpoints/model_<steps>_steps.zip`` and
     ``model_vecnormalize_<steps>_steps.pkl``, written atomically (SB3's file names)."""

@@ -24,10 +24,6 @@ class SpaceMismatch(ValueError):
     """A saved model whose spaces do not match its config's env."""
 
 
-class _Stop(Exception):
-    """Raised by the signal handler to stop training cleanly."""
-
-
 @dataclass
 class TrainingResult:
     status: str
@@ -54,6 +50,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         CurriculumLog,
         PeriodicEvaluation,
         ProgressBar,
+        StopOnRequest,
         load_levels,
         save_model_and_statistics,
     )
@@ -152,8 +149,11 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     if progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))
 
+    stop = StopOnRequest()
+    callbacks.insert(0, stop)
+
     def on_signal(signum, frame):
-        raise _Stop()
+        stop.requested = True
 
     # Both installed explicitly: a job started in the background (``nohup ... &``) inherits
     # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
@@ -166,9 +166,11 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         try:
             model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
                         reset_num_timesteps=not resuming, tb_log_name="run")
-            if model.num_timesteps < target:
+            if stop.requested:
+                status = "interrupted"
+            elif model.num_timesteps < target:
                 status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
-        except (KeyboardInterrupt, _Stop):
+        except KeyboardInterrupt:
             status = "interrupted"
         finally:
             # A second Ctrl-C (or kill) while the model, statistics and log are written must
