@@ -400,7 +400,7 @@ stages:
 
     d = DistillConfig(teachers={"gaps": "models/gaps", "stairs": "models/stairs"}, courses=[{}])
     assert d.teacher_for("gaps") == "gaps" and d.teacher_for("stairs") == "stairs"
-    with pytest.raises(ValueError, match="no distill teacher for slopes"):
+    with pytest.raises(ValueError, match="no teacher for slopes"):
         d.teacher_for("slopes")
     bad = write(tmp_path / "bad.yaml", {"name": "b", "stages": [{
         "name": "s", "config": "configs/terrain_mixed.yaml", "seed": 0, "steps": 10, "start": "models/stairs",

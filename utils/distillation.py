@@ -102,16 +102,26 @@ class DistillConfig:
 
     def teacher_at(self, instance, trunk_x: float) -> str:
         """The teacher of a state whose trunk origin is at ``trunk_x`` on ``instance``."""
-        return self.teacher_for(instance.section_at(float(trunk_x) - float(self.teacher_lag_m)))
+        return teacher_key(self.teachers, instance, trunk_x, self.teacher_lag_m)
 
     def teacher_for(self, section: str | None) -> str:
-        key = section if section in self.teachers else "default"
-        if key not in self.teachers:
-            raise ValueError(f"no distill teacher for {section or 'flat'} sections and no default teacher")
-        return key
+        return _key_for(self.teachers, section)
 
     def course_configs(self, config: dict) -> list[dict]:
         return [deep_merge(config, {"env": course}) for course in self.courses]
+
+
+def teacher_key(teachers: dict, instance, trunk_x: float, lag_m: float = 0.0) -> str:
+    """The key in ``teachers`` of the one for a state whose trunk origin is at ``trunk_x`` on the
+    terrain ``instance``: the section at ``trunk_x - lag_m``'s terrain, else ``default``."""
+    return _key_for(teachers, instance.section_at(float(trunk_x) - float(lag_m)))
+
+
+def _key_for(teachers: dict, section: str | None) -> str:
+    key = section if section in teachers else "default"
+    if key not in teachers:
+        raise ValueError(f"no teacher for {section or 'flat'} sections and no default teacher")
+    return key
 
 
 def teacher_runs(d: DistillConfig, root: Path) -> dict:

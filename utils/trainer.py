@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
+from utils.training import ROOT, algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
 from utils.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
 
 
@@ -76,6 +76,30 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     eval_config = deep_merge(config, {"env": t.get("eval_env") or {}})
     eval_env = make_env_fn(eval_config, 0, seed + 10_000, None)()
     algo_cls = algorithm_class(config["algo"])
+    kickstart = None
+    if t.get("kickstart"):  # PPO anchored to teachers (utils/kickstart.py), checked before anything trains
+        from utils.kickstart import KickstartConfig, KickstartPPO, TeacherLabels
+        from utils.training import RunFolderError
+
+        try:
+            kickstart = KickstartConfig.from_dict(t["kickstart"])
+        except (TypeError, ValueError) as err:
+            venv.close()
+            eval_env.close()
+            raise ValueError(f"training.kickstart: {err}") from None
+        if config["algo"] != "ppo" or vec_cls is not DummyVecEnv:
+            venv.close()
+            eval_env.close()
+            raise ValueError(f"training.kickstart is for PPO with vec: dummy, not {config['algo']} with "
+                             f"vec: {t.get('vec', 'dummy')}")
+        algo_cls = KickstartPPO
+        teacher_labels = TeacherLabels(kickstart, ROOT)
+        try:
+            teacher_labels.load_teachers(eval_env)
+        except RunFolderError as err:
+            venv.close()
+            eval_env.close()
+            raise RunFolderError(f"training.kickstart: {err}") from None
     norm = config.get("normalize", {})
     checkpoint_steps = None
 
@@ -145,6 +169,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         if config["algo"] != "ppo":
             refuse(f"training.critic_warmup_steps is for PPO, not {config['algo']}")
         callbacks.append(CriticWarmup(warmup))
+    if kickstart is not None:
+        callbacks.append(teacher_labels)
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))

@@ -1,0 +1,271 @@
+"""Kickstarting: PPO with an auxiliary loss that pulls the actor towards teachers' actions.
+
+Schmitt et al., "Kickstarting Deep Reinforcement Learning" (2018): a student trained by RL on
+its own rollouts, with an extra term in its loss that matches the teachers' actions on the
+states it visits, weighted by a coefficient that decays so the student can end up better than
+its teachers. Here the teachers are run folders with the student's action space (as for
+:mod:`utils.distillation`), the teacher of a state is the one for the terrain section under
+the trunk (``teacher_lag_m`` behind it, as in DAgger), and the term is the squared distance
+between the actor's action mean and the teacher's clipped deterministic action in units of the
+policy's own standard deviation, sum_i (mu_i - a_i)^2 / (2 sigma_i^2) with sigma held fixed:
+the part of the negative log-likelihood of the teacher's action (kickstarting's cross-entropy)
+that moves the mean, and the KL divergence between two Gaussians of that width, so a weight of 1
+puts it on the scale of PPO's own policy-gradient term and the anchor does not shrink the
+exploration noise. A
+fine-tuning of a distilled student keeps what the distillation taught while PPO improves it:
+unanchored, PPO fine-tunings of the student here drifted 10-20 points down the success rate in
+a million steps (``docs/history.md``).
+
+``training.kickstart`` in a config switches it on (PPO with ``vec: dummy`` only: the labels
+need the envs' terrain and trunk position)::
+
+    kickstart:
+      teachers: {gaps: models/gaps, stairs: models/stairs, slopes: wip/slopes_teacher}
+      weight: 1.0          # coefficient of the anchor term at the start of the run
+      decay_steps: 1000000 # env steps over which it falls linearly to 0 (0: constant)
+      teacher_lag_m: 0.3
+
+:class:`TeacherLabels` labels every state as it is collected and writes the label into the
+rollout buffer beside the observation; :class:`KickstartPPO` is SB3's PPO update with the
+anchor term added to each minibatch's loss. A saved model is a plain PPO zip.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+import torch as th
+from stable_baselines3 import PPO
+from stable_baselines3.common.buffers import RolloutBuffer
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.utils import explained_variance
+
+from utils.distillation import TEACHER_KEYS, teacher_key
+
+
+@dataclass(frozen=True)
+class KickstartConfig:
+    """The ``training.kickstart`` section.
+
+    teachers: section terrain (``gaps``, ``stairs``, ``slopes``, ``random``, ``flat``) or
+        ``default`` -> run folder of the teacher whose actions anchor the actor there.
+    weight: coefficient of the anchor term (the mean-only Gaussian KL to the teacher's action,
+        see the module docstring) at the run's start; 1 is PPO's own scale.
+    decay_steps: env steps of this run over which the coefficient falls linearly to 0; 0
+        keeps it constant.
+    teacher_lag_m: the teacher is the one of the section at the trunk's x minus this (m).
+    """
+
+    teachers: dict
+    weight: float = 1.0
+    decay_steps: int = 0
+    teacher_lag_m: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.teachers, dict) or not self.teachers:
+            raise ValueError("kickstart teachers must map section terrains to run folders")
+        unknown = set(self.teachers) - set(TEACHER_KEYS)
+        if unknown:
+            raise ValueError(f"unknown kickstart teacher keys {sorted(unknown)}; known: {', '.join(TEACHER_KEYS)}")
+        if not (np.isfinite(float(self.weight)) and float(self.weight) >= 0):
+            raise ValueError(f"kickstart weight must be a finite number >= 0, got {self.weight}")
+        if int(self.decay_steps) < 0:
+            raise ValueError(f"kickstart decay_steps must be >= 0, got {self.decay_steps}")
+        if not (np.isfinite(float(self.teacher_lag_m)) and 0 <= float(self.teacher_lag_m) <= 1.0):
+            raise ValueError(f"kickstart teacher_lag_m must lie in [0, 1] m, got {self.teacher_lag_m}")
+
+    @classmethod
+    def from_dict(cls, section: dict) -> "KickstartConfig":
+        if not isinstance(section, dict):
+            raise ValueError("training.kickstart must be a mapping")
+        known = {"teachers", "weight", "decay_steps", "teacher_lag_m"}
+        unknown = set(section) - known
+        if unknown:
+            raise ValueError(f"unknown kickstart keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
+        return cls(**section)
+
+    def weight_at(self, steps_into_run: int) -> float:
+        """The anchor coefficient ``steps_into_run`` env steps after the run's first step."""
+        if int(self.decay_steps) == 0:
+            return float(self.weight)
+        return float(self.weight) * max(0.0, 1.0 - steps_into_run / int(self.decay_steps))
+
+
+class LabelledSamples(NamedTuple):
+    observations: th.Tensor
+    actions: th.Tensor
+    old_values: th.Tensor
+    old_log_prob: th.Tensor
+    advantages: th.Tensor
+    returns: th.Tensor
+    labels: th.Tensor
+
+
+class LabelledRolloutBuffer(RolloutBuffer):
+    """A rollout buffer with a teacher action beside every observation (``labels``)."""
+
+    def reset(self) -> None:
+        self.labels = np.zeros((self.buffer_size, self.n_envs, int(np.prod(self.action_space.shape))),
+                               dtype=np.float32)
+        super().reset()
+
+    def get(self, batch_size=None):
+        if not self.generator_ready:
+            self.labels = self.swap_and_flatten(self.labels)
+        yield from super().get(batch_size)
+
+    def _get_samples(self, batch_inds, env=None) -> LabelledSamples:
+        return LabelledSamples(*super()._get_samples(batch_inds, env), self.to_torch(self.labels[batch_inds]))
+
+
+class KickstartPPO(PPO):
+    """PPO whose loss adds ``anchor_weight`` x the anchor term (module docstring) on every minibatch.
+
+    ``anchor_weight`` is set before each update (by :class:`TeacherLabels`); with 0 the update
+    is PPO's own. Saved as a plain PPO model.
+    """
+
+    anchor_weight: float = 0.0
+
+    def _setup_model(self) -> None:
+        self.rollout_buffer_class = LabelledRolloutBuffer
+        super()._setup_model()
+
+    def _excluded_save_params(self) -> list[str]:
+        return [*super()._excluded_save_params(), "rollout_buffer_class", "anchor_weight"]
+
+    def anchor_loss(self, obs: th.Tensor, labels: th.Tensor) -> th.Tensor:
+        """Batch mean of sum_i (mu_i - label_i)^2 / (2 sigma_i^2), sigma detached."""
+        normal = self.policy.get_distribution(obs).distribution
+        return (((normal.mean - labels) / normal.stddev.detach()) ** 2).sum(dim=-1).mean() / 2
+
+    def train(self) -> None:
+        """SB3's PPO update (clipped surrogate, value loss, entropy bonus, KL early stop) plus the anchor."""
+        import torch.nn.functional as F
+
+        self.policy.set_training_mode(True)
+        self._update_learning_rate(self.policy.optimizer)
+        clip_range = self.clip_range(self._current_progress_remaining)
+        clip_range_vf = None if self.clip_range_vf is None else self.clip_range_vf(self._current_progress_remaining)
+        weight = float(self.anchor_weight)
+        logs = {"entropy_loss": [], "policy_gradient_loss": [], "value_loss": [], "clip_fraction": [],
+                "anchor_loss": []}
+        approx_kl_divs = []
+        loss = th.zeros(())
+        for _ in range(self.n_epochs):
+            approx_kl_divs = []
+            stop = False
+            for batch in self.rollout_buffer.get(self.batch_size):
+                values, log_prob, entropy = self.policy.evaluate_actions(batch.observations, batch.actions)
+                values = values.flatten()
+                advantages = batch.advantages
+                if self.normalize_advantage and len(advantages) > 1:
+                    advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
+                ratio = th.exp(log_prob - batch.old_log_prob)
+                policy_loss = -th.min(advantages * ratio,
+                                      advantages * th.clamp(ratio, 1 - clip_range, 1 + clip_range)).mean()
+                values_pred = values if clip_range_vf is None else \
+                    batch.old_values + th.clamp(values - batch.old_values, -clip_range_vf, clip_range_vf)
+                value_loss = F.mse_loss(batch.returns, values_pred)
+                entropy_loss = th.mean(log_prob) if entropy is None else -th.mean(entropy)
+                anchor_loss = self.anchor_loss(batch.observations, batch.labels)
+                loss = policy_loss + self.ent_coef * entropy_loss + self.vf_coef * value_loss + weight * anchor_loss
+                for key, value in (("policy_gradient_loss", policy_loss), ("value_loss", value_loss),
+                                   ("entropy_loss", entropy_loss), ("anchor_loss", anchor_loss)):
+                    logs[key].append(value.item())
+                logs["clip_fraction"].append(th.mean((th.abs(ratio - 1) > clip_range).float()).item())
+                with th.no_grad():
+                    log_ratio = log_prob - batch.old_log_prob
+                    approx_kl = th.mean((th.exp(log_ratio) - 1) - log_ratio).item()
+                approx_kl_divs.append(approx_kl)
+                if self.target_kl is not None and approx_kl > 1.5 * self.target_kl:
+                    stop = True
+                    break
+                self.policy.optimizer.zero_grad()
+                loss.backward()
+                th.nn.utils.clip_grad_norm_(self.policy.parameters(), self.max_grad_norm)
+                self.policy.optimizer.step()
+            self._n_updates += 1
+            if stop:
+                break
+        for key, values in logs.items():
+            self.logger.record(f"train/{key}", float(np.mean(values)) if values else float("nan"))
+        self.logger.record("train/anchor_weight", weight)
+        self.logger.record("train/approx_kl", float(np.mean(approx_kl_divs)) if approx_kl_divs else float("nan"))
+        self.logger.record("train/loss", loss.item())
+        self.logger.record("train/explained_variance",
+                           explained_variance(self.rollout_buffer.values.flatten(), self.rollout_buffer.returns.flatten()))
+        if hasattr(self.policy, "log_std"):
+            self.logger.record("train/std", th.exp(self.policy.log_std).mean().item())
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        self.logger.record("train/clip_range", clip_range)
+
+
+class TeacherLabels(BaseCallback):
+    """Label each collected state with its teacher's action and set the anchor coefficient.
+
+    On every env step the label of the state just acted on goes into the rollout buffer at the
+    row the step is about to be stored in, and the envs' new states (reset ones included: the
+    vectorised env has already reset them) are labelled for the next step. Teachers see their
+    own observation statistics (:class:`utils.evaluation.LoadedPolicy`).
+    """
+
+    def __init__(self, config: KickstartConfig, root: Path = Path(".")):
+        super().__init__()
+        self.config = config
+        self.root = Path(root)
+        self.current = None
+        self.policies = None
+        self.start_steps = 0
+        self.teacher_counts = {}
+
+    def load_teachers(self, env) -> None:
+        """Load every teacher and check it acts on ``env``'s spaces (RunFolderError naming it)."""
+        from utils.evaluation import LoadedPolicy
+        from utils.training import RunFolderError, check_run_folder
+
+        self.policies = {}
+        for key, run in self.config.teachers.items():
+            path = Path(run) if Path(run).is_absolute() else self.root / run
+            try:
+                self.policies[key] = LoadedPolicy(check_run_folder(path))
+                self.policies[key].check_spaces(env)
+            except RunFolderError as err:
+                raise RunFolderError(f"kickstart teacher {key}: {err}") from None
+
+    def _on_training_start(self) -> None:
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+        if not isinstance(self.model, KickstartPPO):
+            raise ValueError("training.kickstart needs the KickstartPPO learner (algo: ppo)")
+        venv = self.training_env
+        if not isinstance(venv, VecNormalize) or not isinstance(venv.venv, DummyVecEnv):
+            raise ValueError("training.kickstart needs normalised envs in one process (training.vec: dummy)")
+        self.vecnorm, self.envs = venv, [e.unwrapped for e in venv.venv.envs]
+        if self.policies is None:
+            self.load_teachers(venv.venv.envs[0])
+        space = venv.action_space
+        self.low, self.high = space.low, space.high
+        self.start_steps = self.model.num_timesteps
+        self.current = self._label(venv.get_original_obs())
+
+    def _label(self, raw_obs: np.ndarray) -> np.ndarray:
+        labels = np.empty((len(self.envs), *self.low.shape), dtype=np.float32)
+        for i, env in enumerate(self.envs):
+            key = teacher_key(self.config.teachers, env.terrain.instance, env.state.base_position[0],
+                              self.config.teacher_lag_m)
+            self.teacher_counts[key] = self.teacher_counts.get(key, 0) + 1
+            labels[i] = np.clip(self.policies[key].act(raw_obs[i]), self.low, self.high)
+        return labels
+
+    def _on_rollout_start(self) -> None:
+        self.model.anchor_weight = self.config.weight_at(self.model.num_timesteps - self.start_steps)
+
+    def _on_step(self) -> bool:
+        buffer = self.model.rollout_buffer
+        buffer.labels[buffer.pos] = self.current
+        self.current = self._label(self.vecnorm.get_original_obs())
+        return True
