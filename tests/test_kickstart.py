@@ -142,3 +142,27 @@ def test_the_trainer_refuses_what_kickstarting_cannot_do(tmp_path, change, match
     with pytest.raises((ValueError, RunFolderError), match=match):
         train(deep_merge(_train_config(), change), tmp_path / "run", resuming=False, progress=False)
     assert not (tmp_path / "run" / "model.zip").exists(), "a refused run must not leave a model behind"
+
+
+def test_the_anchor_term_is_the_mean_only_gaussian_kl_and_leaves_the_noise_alone():
+    """anchor_loss = mean over states of KL(N(label, sigma) || N(mu, sigma)), computed by torch's
+    own KL; its gradient reaches the action mean's weights and not log_std."""
+    import torch
+    from torch.distributions import Normal, kl_divergence
+
+    config = deep_merge(load_yaml(FLAT / "config.yaml"), {"env": {"max_episode_steps": 50}})
+    model = _model(config)
+    with torch.no_grad():
+        model.policy.log_std.copy_(torch.linspace(-2.0, 0.5, model.policy.log_std.numel()))
+    obs = torch.as_tensor(np.random.default_rng(0).normal(size=(64, *model.observation_space.shape)),
+                          dtype=torch.float32)
+    labels = torch.as_tensor(np.random.default_rng(1).uniform(-1, 1, size=(64, *model.action_space.shape)),
+                             dtype=torch.float32)
+    loss = model.anchor_loss(obs, labels)
+    normal = model.policy.get_distribution(obs).distribution
+    expected = kl_divergence(Normal(labels, normal.stddev), normal).sum(dim=-1).mean()
+    assert float(loss) == pytest.approx(float(expected), rel=1e-5)
+    model.policy.zero_grad()
+    loss.backward()
+    assert model.policy.log_std.grad is None or float(model.policy.log_std.grad.abs().sum()) == 0.0
+    assert float(model.policy.action_net.weight.grad.abs().sum()) > 0
