@@ -129,19 +129,19 @@ def foot_xz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_
 
 
 def foot_xyz(r, theta, params: CPGParams, step_scale=1.0, x_shift=0.0, clearance_m=None, z_shift=0.0,
-             direction_rad=0.0):
+             direction_rad=0.0, y_shift=0.0):
     """The foot map with a step direction: x, y and z (m), each shaped like r and θ.
 
     The stride of :func:`foot_xz` (−d·s·r·cos θ about the stride centre) runs along
     (cos ψ, sin ψ) in the leg frame, ψ = ``direction_rad`` (scalar or per leg; 0: straight
     ahead, π: backwards, ±π/2: sideways), so a gait can side-step and turn; the stride centre
-    (x_offset + ``x_shift``, the hip's y) and the height profile are unchanged.
+    (x_offset + ``x_shift``, the hip's y + ``y_shift``) and the height profile are unchanged.
     """
     x, z = foot_xz(r, theta, params, step_scale, 0.0, clearance_m, z_shift)
     stride = x - params.x_offset_m
     psi = np.asarray(direction_rad, dtype=float)
     x = params.x_offset_m + np.asarray(x_shift) + stride * np.cos(psi)
-    y = foot_y(params) + stride * np.sin(psi)
+    y = foot_y(params) + np.asarray(y_shift) + stride * np.sin(psi)
     return x, y, z
 
 

@@ -45,10 +45,11 @@ class CPGPlanner:
         self.network.reset(theta=theta, r=None if amplitude is None else np.full(4, float(amplitude)))
 
     def plan(self, mu=None, omega=None, step_scale=1.0, x_shift=0.0, clearance_m=None,
-             z_shift=0.0, direction_rad=None) -> tuple:
+             z_shift=0.0, direction_rad=None, y_shift=0.0) -> tuple:
         """Foot targets of the next control step: x and z (m), (substeps, 4) each, in the legs'
         sagittal planes (y is :attr:`foot_y`), or with ``direction_rad`` (per-leg step
-        direction ψ, :func:`cpg.hopf.foot_xyz`) x, z and y; the network moves on."""
+        direction ψ, :func:`cpg.hopf.foot_xyz`, whose stride centre ``y_shift`` moves sideways)
+        x, z and y; the network moves on."""
         if self.params.model == "polar":
             r, theta = self.network.advance(self._times, mu, omega)
         else:
@@ -58,7 +59,7 @@ class CPGPlanner:
                 r[k], theta[k] = self.network.r, self.network.theta
         if direction_rad is None:
             return foot_xz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift)
-        x, y, z = foot_xyz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift, direction_rad)
+        x, y, z = foot_xyz(r, theta, self.params, step_scale, x_shift, clearance_m, z_shift, direction_rad, y_shift)
         return x, z, y
 
     @property

@@ -7,6 +7,12 @@ v_i = (vx − ω·y_i, vy + ω·x_i); the leg's stride must run along v_i, so it
 ψ_i = atan2(v_i,y, v_i,x) (:func:`cpg.hopf.foot_xyz`) and its length is the straight
 stride's times ‖v_i‖ / v_nominal, where v_nominal is the speed the gait walks straight
 ahead at a stride scale of 1.
+
+:func:`placement_feedback` closes the loop on the velocity the trunk really has: Raibert's
+foot placement (Raibert, *Legged Robots That Balance*, 1986; the footstep heuristic of the MIT
+Cheetah controllers), a foot put down ahead of its hip in the direction the trunk moves too
+fast brakes it there, so each leg's stride centre moves by k·(v_i − v_i,c), the error of the
+point above the foot, clipped.
 """
 
 from __future__ import annotations
@@ -39,3 +45,19 @@ def leg_strides(vx_m_s: float, vy_m_s: float, yaw_rate_rad_s: float, nominal_m_s
     speed = np.hypot(u_x, u_y)
     psi = np.where(speed > 1e-9, np.arctan2(u_y, u_x), 0.0)
     return psi, np.clip(speed / nominal_m_s, 0.0, max_scale)
+
+
+def placement_feedback(velocity_xy_m_s, yaw_rate_rad_s: float, command, feet_xy_m: np.ndarray, gain_s: float,
+                       max_shift_m: float) -> np.ndarray:
+    """Per leg (4, 2), the stride-centre shift (m, trunk frame) gain · (v_i − v_i,c), each
+    component clipped to ±``max_shift_m``: v_i = (vx − ω·y_i, vy + ω·x_i) is the velocity of
+    the trunk point above foot i (at ``feet_xy_m`` (4, 2)) measured, v_i,c the same for the
+    command (vx, vy, ω)."""
+    v = np.asarray(velocity_xy_m_s, dtype=float).reshape(2)
+    c = np.asarray(command, dtype=float).reshape(3)
+    if not (np.all(np.isfinite(v)) and np.isfinite(yaw_rate_rad_s) and np.all(np.isfinite(c))):
+        raise ValueError(f"velocity and command must be finite, got {v}, {yaw_rate_rad_s}, {c}")
+    feet = np.asarray(feet_xy_m, dtype=float).reshape(4, 2)
+    dw = float(yaw_rate_rad_s) - c[2]
+    error = np.column_stack([(v[0] - c[0]) - dw * feet[:, 1], (v[1] - c[1]) + dw * feet[:, 0]])
+    return np.clip(float(gain_s) * error, -float(max_shift_m), float(max_shift_m))

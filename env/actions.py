@@ -44,7 +44,7 @@ import numpy as np
 
 from cpg.hopf import CPGParams, foot_y
 from cpg.planner import CPGPlanner
-from cpg.steering import leg_strides
+from cpg.steering import leg_strides, placement_feedback
 from env import a1, kinematics
 
 
@@ -108,6 +108,15 @@ class ActionConfig:
         is unchanged and the feet stay down longer (a trot at D ≈ 0.7 side-steps and walks
         backwards where one at 0.5 rolls over, docs/steering.md). None: ω drives swing and stance
         alike (CPG-RL; the same as 0.5).
+    cpg_velocity_feedback_s: CPG mode with ``cpg_steering`` and a planar velocity command, > 0
+        turns on Raibert's foot placement (:func:`cpg.steering.placement_feedback`): every
+        control step each leg's stride centre moves by this gain (s) times the error of the
+        measured trunk velocity at that leg against the command's, so a trunk drifting or
+        turning faster than commanded puts its feet down on that side and is braked, one too
+        slow is pushed. With constant actions and the steering prior, 0.1 makes the wide trot
+        stand in 63 of 63 side-step, back-up and turn-on-the-spot cells where 0 stands in 41
+        (docs/steering.md). 0: off.
+    cpg_velocity_feedback_max_m: the largest shift of that feedback per axis (m).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -134,6 +143,8 @@ class ActionConfig:
     cpg_steering_max_rad: float = float(np.pi)
     cpg_steering_prior: bool = False
     cpg_duty_factor: float | None = None
+    cpg_velocity_feedback_s: float = 0.0
+    cpg_velocity_feedback_max_m: float = 0.08
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -176,6 +187,12 @@ class ActionConfig:
                 raise ValueError("cpg_duty_factor splits the modulate action's omega: it needs cpg_action: modulate")
             if not (np.isfinite(self.cpg_duty_factor) and 0.2 <= self.cpg_duty_factor <= 0.8):
                 raise ValueError(f"cpg_duty_factor must lie in [0.2, 0.8], got {self.cpg_duty_factor}")
+        if not (np.isfinite(self.cpg_velocity_feedback_s) and 0 <= self.cpg_velocity_feedback_s <= 0.5):
+            raise ValueError(f"cpg_velocity_feedback_s must lie in [0, 0.5] s (0: off), got {self.cpg_velocity_feedback_s}")
+        if not (np.isfinite(self.cpg_velocity_feedback_max_m) and 0 < self.cpg_velocity_feedback_max_m <= 0.2):
+            raise ValueError(f"cpg_velocity_feedback_max_m must lie in (0, 0.2] m, got {self.cpg_velocity_feedback_max_m}")
+        if self.cpg_velocity_feedback_s > 0 and not self.cpg_steering:
+            raise ValueError("cpg_velocity_feedback_s moves the feet sideways too: it needs cpg_steering: true")
         if self.cpg_steering_prior and not self.cpg_steering:
             raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
         if self.cpg_clearance_range_m is not None:
@@ -318,10 +335,19 @@ class ActionMapper:
         mean = float(scale.mean())
         return psi, (scale / mean if mean > 1e-9 else np.ones(4))
 
+    def placement_shift(self, velocity_xy_m_s, yaw_rate_rad_s: float, command) -> np.ndarray:
+        """``cpg_velocity_feedback_s``'s stride-centre shifts (4, 2) (m) for the measured trunk
+        velocity (body frame) and yaw rate against the planar command (vx, vy, ω)."""
+        return placement_feedback(velocity_xy_m_s, yaw_rate_rad_s, command, self._stride_centres,
+                                  self.config.cpg_velocity_feedback_s, self.config.cpg_velocity_feedback_max_m)
+
     def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
-                step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None) -> Targets:
+                step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None,
+                extra_y_shift_m: np.ndarray | None = None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
-        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation),
+        ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation,
+        foot-placement feedback) and ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
+        needs the step-direction channel),
         multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
         prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
         (the steering prior's ψ_c)."""
@@ -332,7 +358,7 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad)
+        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad, extra_y_shift_m)
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
@@ -365,7 +391,8 @@ class ActionMapper:
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
         return x_td, t_td
 
-    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None) -> tuple:
+    def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None,
+                  extra_y_shift_m=None) -> tuple:
         """x, z and y (m) of the control step's foot targets in the leg frames."""
         mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action, direction_offset_rad)
         if extra_x_shift_m is not None:
@@ -377,9 +404,12 @@ class ActionMapper:
             w_swing, w_stance = self._swing_stance(omega)
             omega = np.where(np.sin(self.planner.network.theta) > 0, w_swing, w_stance)
         if direction is None:
+            if extra_y_shift_m is not None:
+                raise ValueError("a sideways stride-centre shift needs the step-direction channel (cpg_steering)")
             x, z = self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift)
             return x, z, self.planner.foot_y
-        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction)
+        return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction,
+                                 0.0 if extra_y_shift_m is None else extra_y_shift_m)
 
     def _swing_stance(self, omega) -> tuple:
         """Swing and stance phase speeds (rad/s) for the cycle rate ``omega`` (``cpg_duty_factor``)."""

@@ -233,6 +233,10 @@ class QuadrupedGymEnv(gym.Env):
         if self._steering_prior and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
             raise ValueError("the steering prior (cpg_steering_prior) needs motor_control_mode CPG and a planar "
                              "velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
+        self._placement_feedback = cfg.action.cpg_velocity_feedback_s > 0
+        if self._placement_feedback and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
+            raise ValueError("foot-placement feedback (cpg_velocity_feedback_s > 0) needs motor_control_mode CPG and a "
+                             "planar velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
         self._heading = None
         if cfg.action.heading_assist_gain_per_rad > 0:
             if cfg.motor_control_mode is not MotorControlMode.CPG:
@@ -406,8 +410,13 @@ class QuadrupedGymEnv(gym.Env):
         if self._steering_prior:
             psi_c, ratio = self._mapper.command_steering(self._command_now())
             steer = ratio if steer is None else steer * ratio
-        self._targets = targets = self._mapper.targets(applied, self._foothold_shift(applied, steer, psi_c), steer,
-                                                       psi_c)
+        x_shift, y_shift = self._foothold_shift(applied, steer, psi_c), None
+        if self._placement_feedback:
+            feedback = self._mapper.placement_shift(self._state.base_linear_velocity_body[:2],
+                                                    self._state.base_angular_velocity_body[2], self._command_now())
+            x_shift = feedback[:, 0] if x_shift is None else x_shift + feedback[:, 0]
+            y_shift = feedback[:, 1]
+        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state

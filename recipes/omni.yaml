@@ -2,7 +2,9 @@
 # fine-tuned from models/flat_nominal: its forward-speed tracking carries over, the steering prior
 # (configs/omni.yaml) turns the strides the way the command asks and the policy learns the rest.
 # The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
-# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on.
+# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on;
+# the third adds Raibert's foot placement to the gait (configs/omni_feedback.yaml), which makes
+# side-steps and turns on the spot stand with constant actions.
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -21,11 +23,19 @@ stages:
   - name: omni_wide
     config: configs/omni_wide.yaml
     seed: 23
-    steps: 3000000
+    steps: 2877760
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}
+    shipped: wip/omni_wide         # its 2,877,760-step model, so --from-stage omni_feedback can start
     note: >-
-      planned at 1.75 M steps and raised to 3 M; stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
-      starts, 390 and 423 env steps/s beside other jobs) and kept in wip/omni_wide, not at its targets
+      planned at 1.75 M steps, raised to 3 M and stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
+      starts, 390 and 423 env steps/s beside other jobs); not at its targets (13 of 24 held-out falls)
+  - name: omni_feedback
+    config: configs/omni_feedback.yaml
+    seed: 25
+    steps: 2500000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the feedback gait first
+    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}
