@@ -582,3 +582,124 @@ def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_r
                         assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
         e.close()
     assert stood["omni_wide"] >= 12 and stood["omni"] <= 8, stood
+
+
+# ------------------------------------------------- foot-placement feedback
+def test_placement_feedback_moves_each_stride_centre_by_the_velocity_error_above_it():
+    """Zero error, no shift; a trunk too fast to the left puts every foot further left by
+    gain x error; a trunk turning faster than commanded shifts each foot along the tangent of
+    its radius (front feet left, hind feet right, for a left turn); clipped; NaN refused."""
+    from cpg.steering import placement_feedback
+    from env.actions import stride_centres_m
+
+    centres = stride_centres_m(CPGParams())
+    np.testing.assert_allclose(placement_feedback((0.3, 0.2), 0.5, (0.3, 0.2, 0.5), centres, 0.1, 0.08), 0.0)
+    shift = placement_feedback((0.0, 0.4), 0.0, (0.0, 0.1, 0.0), centres, 0.1, 0.08)
+    np.testing.assert_allclose(shift, np.tile([0.0, 0.03], (4, 1)), atol=1e-12)
+    shift = placement_feedback((0.0, 0.0), 0.6, (0.0, 0.0, 0.0), centres, 0.1, 0.08)
+    np.testing.assert_allclose(np.sum(shift * centres, axis=1), 0.0, atol=1e-12)
+    np.testing.assert_allclose(np.hypot(*shift.T), 0.06 * np.hypot(*centres.T))
+    front = centres[:, 0] > 0
+    assert np.all(shift[front, 1] > 0) and np.all(shift[~front, 1] < 0)
+    np.testing.assert_allclose(placement_feedback((3.0, -3.0), 0.0, (0.0, 0.0, 0.0), centres, 0.1, 0.08),
+                               np.tile([0.08, -0.08], (4, 1)))
+    with pytest.raises(ValueError, match="finite"):
+        placement_feedback((np.nan, 0.0), 0.0, (0.0, 0.0, 0.0), centres, 0.1, 0.08)
+
+
+def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
+    """configs/omni_feedback.yaml's env, turning so the heading moves: at every step the foot
+    targets differ from the same step without feedback by gain x (v - command) computed here
+    from PyBullet's base velocity, rotated into the trunk frame, at the trunk point above each
+    foot (clipped to 8 cm)."""
+    import copy
+    from pathlib import Path
+
+    from env.actions import stride_centres_m
+    from utils.training import env_kwargs, load_config
+
+    kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / "omni_feedback.yaml"))
+    kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None, command_ramp_s=0.0)
+    e = QuadrupedGymEnv(**kwargs)
+    command = (0.3, 0.2, 0.8)
+    e.reset(seed=3, options={"command": command})
+    uid, cid = e.robot.uid, e._client
+    centres = stride_centres_m(e._mapper.config.cpg)
+    action = np.r_[np.full(4, -0.5), np.full(4, -0.2), np.zeros(4)]
+    largest = 0.0
+    for k in range(80):
+        v_world, w_world = (np.array(v) for v in pb.getBaseVelocity(uid, physicsClientId=cid))
+        rot = np.array(pb.getMatrixFromQuaternion(pb.getBasePositionAndOrientation(uid, physicsClientId=cid)[1],
+                                                  physicsClientId=cid)).reshape(3, 3)
+        v_body, w_body = rot.T @ v_world, rot.T @ w_world
+        dw = w_body[2] - command[2]
+        error = np.column_stack([v_body[0] - command[0] - dw * centres[:, 1], v_body[1] - command[1] + dw * centres[:, 0]])
+        expected = np.clip(0.1 * error, -0.08, 0.08)
+        reference = copy.deepcopy(e._mapper)
+        psi, ratio = reference.command_steering(e._command_now())
+        without = reference.targets(action, None, ratio, psi)
+        e.step(action)
+        got = e._targets
+        np.testing.assert_allclose(got.feet[..., 0] - without.feet[..., 0], np.broadcast_to(expected[:, 0], (10, 4)),
+                                   atol=1e-9)
+        np.testing.assert_allclose(got.feet[..., 1] - without.feet[..., 1], np.broadcast_to(expected[:, 1], (10, 4)),
+                                   atol=1e-9)
+        largest = max(largest, float(np.abs(expected).max()))
+    heading = e.state.base_rpy[2]
+    e.close()
+    assert largest > 0.02 and abs(heading) > 0.3, (largest, heading)
+
+
+def test_feedback_makes_side_steps_and_turns_on_the_spot_stand_where_the_wide_trot_rolls_over():
+    """The constant-action probe of docs/steering.md in PyBullet, one seed: 6 actions (μ 1,
+    1.5, 2 x 2, 3 Hz, no corrections) per command, side-stepping at ±0.5 m/s and turning on
+    the spot at ±1 rad/s, 4 s each. With the feedback (configs/omni_feedback.yaml) all 24
+    stand and each moves the commanded way; configs/omni_wide.yaml's gait without it rolls
+    over in some (measured 24 and 19)."""
+    from pathlib import Path
+
+    from utils.training import env_kwargs, load_config
+
+    root = Path(__file__).resolve().parent.parent
+    stood = {}
+    for name in ("omni_wide", "omni_feedback"):
+        kwargs = env_kwargs(load_config(root / "configs" / f"{name}.yaml"))
+        kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
+        e = QuadrupedGymEnv(**kwargs)
+        stood[name] = 0
+        for command in [(0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]:
+            for mu in (1.0, 1.5, 2.0):
+                for hz in (2.0, 3.0):
+                    action = np.r_[np.full(4, (mu - 2.5) / 1.5), np.full(4, hz / 3.0 - 1.0), np.zeros(4)]
+                    e.reset(seed=1, options={"command": command})
+                    moved, fell = [], False
+                    for k in range(400):
+                        _, _, fell, _, _ = e.step(action)
+                        if fell:
+                            break
+                        if k >= 100:
+                            moved.append([*e.state.base_linear_velocity_body[:2], e.state.base_angular_velocity_body[2]])
+                    if fell:
+                        continue
+                    stood[name] += 1
+                    _, vy, wz = np.mean(moved, axis=0)
+                    if name == "omni_feedback":
+                        assert (vy * np.sign(command[1]) > 0.1) if command[1] else (wz * np.sign(command[2]) > 0.3), \
+                            (command, mu, hz, vy, wz)
+        e.close()
+    assert stood["omni_feedback"] == 24 and stood["omni_wide"] <= 21, stood
+
+
+def test_feedback_needs_the_steering_channel_a_planar_command_and_sane_gains():
+    from env.actions import ActionConfig
+
+    with pytest.raises(ValueError, match="needs cpg_steering"):
+        ActionConfig(cpg_velocity_feedback_s=0.1)
+    for bad in (-0.1, 0.6, float("nan")):
+        with pytest.raises(ValueError, match="cpg_velocity_feedback_s must lie"):
+            ActionConfig(cpg_steering=True, cpg_velocity_feedback_s=bad)
+    with pytest.raises(ValueError, match="cpg_velocity_feedback_max_m must lie"):
+        ActionConfig(cpg_steering=True, cpg_velocity_feedback_s=0.1, cpg_velocity_feedback_max_m=0.0)
+    with pytest.raises(ValueError, match="planar velocity command"):
+        QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                        action_options={"cpg_steering": True, "cpg_velocity_feedback_s": 0.1})
