@@ -114,7 +114,7 @@ class ActionConfig:
         measured trunk velocity at that leg against the command's, so a trunk drifting or
         turning faster than commanded puts its feet down on that side and is braked, one too
         slow is pushed. With constant actions and the steering prior, 0.1 makes the wide trot
-        stand in 63 of 63 side-step, back-up and turn-on-the-spot cells where 0 stands in 41
+        stand in 63 of 63 side-step, back-up and turn-on-the-spot cells where 0 stands in 37
         (docs/steering.md). 0: off.
     cpg_velocity_feedback_max_m: the largest shift of that feedback per axis (m).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop

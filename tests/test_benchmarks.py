@@ -56,6 +56,14 @@ def test_cpg_constant_baseline(tmp_path, run_script):
     assert len(summary["grid"]) == 45 and "constant actions never fell" in out
 
 
+def test_steering_probe(tmp_path, run_script):
+    out = run_script("benchmarks/steering_probe.py", "--config", "configs/omni_feedback.yaml", "--seeds", 1,
+                     "--mu", 1.5, "--rate-hz", 2.0, "--duration", 0.3, "--settle", 0.1, "--out", tmp_path)
+    table = json.loads((tmp_path / "probe.json").read_text())["configs/omni_feedback.yaml"]
+    assert set(table) >= {"back", "left", "right", "turn_left", "turn_right"}
+    assert all(row["cells"] == 1 for row in table.values()) and "of 7 cells stood" in out
+
+
 @pytest.mark.filterwarnings("ignore:You have specified a mini-batch size:UserWarning")  # a 1,024-step budget
 def test_training_cost_ppo_and_sac(tmp_path, run_script):
     short = tmp_path / "short.yaml"
