@@ -166,3 +166,25 @@ def test_the_anchor_term_is_the_mean_only_gaussian_kl_and_leaves_the_noise_alone
     loss.backward()
     assert model.policy.log_std.grad is None or float(model.policy.log_std.grad.abs().sum()) == 0.0
     assert float(model.policy.action_net.weight.grad.abs().sum()) > 0
+
+
+def test_the_weight_follows_the_runs_step_count_across_a_resume(tmp_path):
+    """decay_steps counts the run's steps: the second start of a run continues the decay."""
+    from utils.trainer import train
+
+    run = tmp_path / "run"
+    weights = []
+
+    class Weight(BaseCallback):
+        def __init__(self, _evaluation):
+            super().__init__()
+
+        def _on_step(self):
+            return True
+
+        def _on_rollout_end(self):
+            weights.append((self.model.num_timesteps, self.model.anchor_weight))
+
+    train(_train_config(decay_steps=256), run, resuming=False, progress=False, extra_callbacks=(Weight,))
+    train(_train_config(decay_steps=256), run, resuming=True, progress=False, extra_callbacks=(Weight,))
+    assert weights == [(64, 1.0), (128, 0.75)], weights   # set at each rollout's start: 0 and 64 steps

@@ -54,8 +54,8 @@ class KickstartConfig:
         ``default`` -> run folder of the teacher whose actions anchor the actor there.
     weight: coefficient of the anchor term (the mean-only Gaussian KL to the teacher's action,
         see the module docstring) at the run's start; 1 is PPO's own scale.
-    decay_steps: env steps of this run over which the coefficient falls linearly to 0; 0
-        keeps it constant.
+    decay_steps: env steps of the run (its step count, so a resumed run carries on where it
+        stopped) over which the coefficient falls linearly to 0; 0 keeps it constant.
     teacher_lag_m: the teacher is the one of the section at the trunk's x minus this (m).
     """
 
@@ -88,7 +88,7 @@ class KickstartConfig:
         return cls(**section)
 
     def weight_at(self, steps_into_run: int) -> float:
-        """The anchor coefficient ``steps_into_run`` env steps after the run's first step."""
+        """The anchor coefficient after ``steps_into_run`` env steps of the run."""
         if int(self.decay_steps) == 0:
             return float(self.weight)
         return float(self.weight) * max(0.0, 1.0 - steps_into_run / int(self.decay_steps))
@@ -219,7 +219,6 @@ class TeacherLabels(BaseCallback):
         self.root = Path(root)
         self.current = None
         self.policies = None
-        self.start_steps = 0
         self.teacher_counts = {}
 
     def load_teachers(self, env) -> None:
@@ -249,7 +248,6 @@ class TeacherLabels(BaseCallback):
             self.load_teachers(venv.venv.envs[0])
         space = venv.action_space
         self.low, self.high = space.low, space.high
-        self.start_steps = self.model.num_timesteps
         self.current = self._label(venv.get_original_obs())
 
     def _label(self, raw_obs: np.ndarray) -> np.ndarray:
@@ -262,7 +260,7 @@ class TeacherLabels(BaseCallback):
         return labels
 
     def _on_rollout_start(self) -> None:
-        self.model.anchor_weight = self.config.weight_at(self.model.num_timesteps - self.start_steps)
+        self.model.anchor_weight = self.config.weight_at(self.model.num_timesteps)
 
     def _on_step(self) -> bool:
         buffer = self.model.rollout_buffer
