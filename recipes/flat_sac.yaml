@@ -5,11 +5,12 @@ shipped: models/flat_sac
 stages:
   - name: flat_sac
     config: configs/flat_sac.yaml
-    seed: 11
-    steps: 1000000
+    seed: 13
+    steps: 600000
     start: scratch
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 300000}
+    select: {seed: 6000, episodes: 80, metric: tracking_max, from_steps: 300000,
+             task_options: {command_m_s: [0.5, 2.0]}}   # the target's commands, ranked by the worst episode
     note: >-
-      first planned at 600,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (77.3 min at
-      108 env steps/s beside two or three other jobs); then raised to 1,000,000 and continued by the same
-      command from that model (86.1 min at 97 env steps/s beside two other trainings)
+      planned at 1,000,000 steps and stopped with Ctrl-C after the 600,000-step checkpoint (607,524 steps,
+      96.9 min at 105 env steps/s beside one or two other jobs) once the 400-450 k checkpoints were
+      within 0.05 m/s on every selection episode; the selected checkpoint is at 450,000 steps

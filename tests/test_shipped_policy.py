@@ -72,7 +72,7 @@ that both had to succeed failed on another machine when one of them sat near a p
 def test_shipped_sac_policy_replays_its_eval(tmp_path):
     """models/flat_sac, two seeds of its held-out evaluation at 0.75, 1.0 and 1.5 m/s: no fall, the
     speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), each
-    within 0.15 m/s of its command (max errors 0.029, 0.054 and 0.039 over 10 seeds there)."""
+    within 0.15 m/s of its command (max errors 0.048, 0.025 and 0.009 over 10 seeds there)."""
     commands = [0.75, 1.0, 1.5]
     replay = _replay(tmp_path, "flat_sac", "--episodes", 2, "--seed", 7000, "--command", *commands)
     shipped = json.loads((ROOT / "models" / "flat_sac" / "eval.json").read_text())

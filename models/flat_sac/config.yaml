@@ -22,7 +22,7 @@ replay:
     action_options:
       initial_phase_noise_rad: 0.1
 training:
-  timesteps: 500000
+  timesteps: 1000000
   n_envs: 4
   vec: dummy
   torch_threads: 1
@@ -31,7 +31,7 @@ training:
   eval_freq: 25000
   eval_episodes: 4
   eval_metric: return
-  seed: 11
+  seed: 13
 normalize:
   norm_obs: true
   norm_reward: false

@@ -1,12 +1,6 @@
 - start: 0
   status: interrupted
-  steps: 500000
-  total_steps: 500000
-  wall_minutes: 77.27
-  steps_per_s: 107.8
-- start: 1
-  status: finished
-  steps: 500000
-  total_steps: 1000000
-  wall_minutes: 86.11
-  steps_per_s: 96.8
+  steps: 607524
+  total_steps: 607524
+  wall_minutes: 96.87
+  steps_per_s: 104.5
