@@ -89,8 +89,10 @@ def test_documented_command_parses(page, command, monkeypatch):
     if page == HISTORY:
         return
     for key in ("config", "recipe"):
-        if args.get(key) is not None:
-            assert (ROOT / args[key]).is_file(), f"{page}: `{command}` names {args[key]}, which does not exist"
+        values = args.get(key)
+        for value in (values if isinstance(values, list) else [values]):
+            if value is not None:
+                assert (ROOT / value).is_file(), f"{page}: `{command}` names {value}, which does not exist"
     for value in [args.get("run_dir"), args.get("run"), *(args.get("policy") or []), args.get("init_from")]:
         if value is not None and str(value).startswith("models/"):
             assert (ROOT / value).is_dir(), f"{page}: `{command}` names {value}, which does not exist"

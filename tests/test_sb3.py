@@ -432,11 +432,12 @@ def test_a_signal_stops_training_at_the_next_step_and_never_inside_a_callback(tm
     made = []
     config = deep_merge(default_config("ppo"), yaml.safe_load(tiny_config(tmp_path, "ppo").read_text()))
     config["training"].update(timesteps=100_000, seed=0)
+    before = signal.getsignal(signal.SIGINT)   # Python's default, or SIG_IGN under nohup
     result = train(config, tmp_path / "run", resuming=False, progress=False,
                    extra_callbacks=[lambda evaluation: made.append(SignalMidCallback(evaluation)) or made[-1]])
     assert made[0].finished_after_signal and made[0].steps_after <= 1
     assert result.status == "interrupted" and result.steps < 200
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before, "train() must restore the handler it found"
     replay = run("load_sb3.py", tmp_path / "run", "--episodes", 1)
     assert replay.returncode == 0, replay.stderr
 
