@@ -16,7 +16,6 @@ stages:
     start: models/flat_nominal
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 100000}}   # the critic fits the new rewards first
-    shipped: wip/omni              # its 2,003,560-step model, so --from-stage omni_wide can start
     note: >-
       planned at 1.5 M steps, raised to 2 M after its first start; 2,003,560 steps in 101.6 min in two
       starts (299 and 343 env steps/s beside another job)
