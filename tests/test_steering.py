@@ -543,6 +543,35 @@ def test_duty_factor_needs_the_modulate_action_and_a_sensible_share():
 
 
 @pytest.mark.slow
+def _constant_action_walks(config_name: str, commands, seed: int = 1):
+    """Per command and constant action (μ 1, 1.5, 2 x 2, 3 Hz on every leg, no step-direction
+    correction) of ``configs/<config_name>.yaml``'s env, 4 s each in PyBullet: (command, μ, Hz,
+    fell, mean body-frame (vx, vy, ω) after the first second, or None if it fell)."""
+    from pathlib import Path
+
+    from utils.training import env_kwargs, load_config
+
+    kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / f"{config_name}.yaml"))
+    kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
+    e = QuadrupedGymEnv(**kwargs)
+    out = []
+    for command in commands:
+        for mu in (1.0, 1.5, 2.0):
+            for hz in (2.0, 3.0):
+                action = np.r_[np.full(4, (mu - 2.5) / 1.5), np.full(4, hz / 3.0 - 1.0), np.zeros(4)]
+                e.reset(seed=seed, options={"command": command})
+                moved, fell = [], False
+                for k in range(400):
+                    _, _, fell, _, _ = e.step(action)
+                    if fell:
+                        break
+                    if k >= 100:
+                        moved.append([*e.state.base_linear_velocity_body[:2], e.state.base_angular_velocity_body[2]])
+                out.append((command, mu, hz, fell, None if fell else np.mean(moved, axis=0)))
+    e.close()
+    return out
+
+
 def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_rolls_over():
     """configs/omni_wide.yaml's gait (feet 6 cm out, duty 0.7) under the steering prior, six
     constant actions (μ 1, 1.5, 2 × 2, 3 Hz, no step-direction correction) per command,
@@ -550,37 +579,17 @@ def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_r
     the commanded way (body frame); configs/omni.yaml's gait (feet under the hips, even split)
     rolls over on most of the same actions (what stopped the first omni stage, docs/steering.md;
     measured 15 and 5 of 18)."""
-    from pathlib import Path
-
-    from utils.training import env_kwargs, load_config
-
-    root = Path(__file__).resolve().parent.parent
     commands = [(-0.4, 0.0, 0.0), (0.0, 0.4, 0.0), (0.0, -0.4, 0.0)]
     stood = {}
     for name in ("omni", "omni_wide"):
-        kwargs = env_kwargs(load_config(root / "configs" / f"{name}.yaml"))
-        kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
-        e = QuadrupedGymEnv(**kwargs)
         stood[name] = 0
-        for command in commands:
-            for mu in (1.0, 1.5, 2.0):
-                for hz in (2.0, 3.0):
-                    action = np.r_[np.full(4, (mu - 2.5) / 1.5), np.full(4, hz / 3.0 - 1.0), np.zeros(4)]
-                    e.reset(seed=1, options={"command": command})
-                    velocity, fell = [], False
-                    for k in range(400):
-                        _, _, fell, _, _ = e.step(action)
-                        if fell:
-                            break
-                        if k >= 100:
-                            velocity.append(e.state.base_linear_velocity_body[:2])
-                    if fell:
-                        continue
-                    stood[name] += 1
-                    vx, vy = np.mean(velocity, axis=0)
-                    if name == "omni_wide":
-                        assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
-        e.close()
+        for command, mu, hz, fell, moved in _constant_action_walks(name, commands):
+            if fell:
+                continue
+            stood[name] += 1
+            vx, vy, _ = moved
+            if name == "omni_wide":
+                assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
     assert stood["omni_wide"] >= 12 and stood["omni"] <= 8, stood
 
 
@@ -656,37 +665,18 @@ def test_feedback_makes_side_steps_and_turns_on_the_spot_stand_where_the_wide_tr
     the spot at ±1 rad/s, 4 s each. With the feedback (configs/omni_feedback.yaml) all 24
     stand and each moves the commanded way; configs/omni_wide.yaml's gait without it rolls
     over in some (measured 24 and 19)."""
-    from pathlib import Path
-
-    from utils.training import env_kwargs, load_config
-
-    root = Path(__file__).resolve().parent.parent
+    commands = [(0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]
     stood = {}
     for name in ("omni_wide", "omni_feedback"):
-        kwargs = env_kwargs(load_config(root / "configs" / f"{name}.yaml"))
-        kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
-        e = QuadrupedGymEnv(**kwargs)
         stood[name] = 0
-        for command in [(0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]:
-            for mu in (1.0, 1.5, 2.0):
-                for hz in (2.0, 3.0):
-                    action = np.r_[np.full(4, (mu - 2.5) / 1.5), np.full(4, hz / 3.0 - 1.0), np.zeros(4)]
-                    e.reset(seed=1, options={"command": command})
-                    moved, fell = [], False
-                    for k in range(400):
-                        _, _, fell, _, _ = e.step(action)
-                        if fell:
-                            break
-                        if k >= 100:
-                            moved.append([*e.state.base_linear_velocity_body[:2], e.state.base_angular_velocity_body[2]])
-                    if fell:
-                        continue
-                    stood[name] += 1
-                    _, vy, wz = np.mean(moved, axis=0)
-                    if name == "omni_feedback":
-                        assert (vy * np.sign(command[1]) > 0.1) if command[1] else (wz * np.sign(command[2]) > 0.3), \
-                            (command, mu, hz, vy, wz)
-        e.close()
+        for command, mu, hz, fell, moved in _constant_action_walks(name, commands):
+            if fell:
+                continue
+            stood[name] += 1
+            _, vy, wz = moved
+            if name == "omni_feedback":
+                assert (vy * np.sign(command[1]) > 0.1) if command[1] else (wz * np.sign(command[2]) > 0.3), \
+                    (command, mu, hz, vy, wz)
     assert stood["omni_feedback"] == 24 and stood["omni_wide"] <= 21, stood
 
 

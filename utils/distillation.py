@@ -36,6 +36,18 @@ from utils.training import RunFolderError, check_run_folder, deep_merge, make_en
 TEACHER_KEYS = (*SECTION_NAMES, "flat", "default")
 
 
+def check_teachers(teachers, lag_m: float, what: str) -> None:
+    """ValueError unless ``teachers`` maps known section keys to run folders and the hand-over
+    lag lies in [0, 1] m (``what`` names the config section in the message)."""
+    if not isinstance(teachers, dict) or not teachers:
+        raise ValueError(f"{what} teachers must map section terrains to run folders")
+    unknown = set(teachers) - set(TEACHER_KEYS)
+    if unknown:
+        raise ValueError(f"unknown {what} teacher keys {sorted(unknown)}; known: {', '.join(TEACHER_KEYS)}")
+    if not (np.isfinite(float(lag_m)) and 0 <= float(lag_m) <= 1.0):
+        raise ValueError(f"{what} teacher_lag_m must lie in [0, 1] m, got {lag_m}")
+
+
 @dataclass(frozen=True)
 class DistillConfig:
     """The ``distill:`` section of a recipe stage.
@@ -65,11 +77,7 @@ class DistillConfig:
     teacher_lag_m: float = 0.0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.teachers, dict) or not self.teachers:
-            raise ValueError("distill teachers must map section terrains to run folders")
-        unknown = set(self.teachers) - set(TEACHER_KEYS)
-        if unknown:
-            raise ValueError(f"unknown distill teacher keys {sorted(unknown)}; known: {', '.join(TEACHER_KEYS)}")
+        check_teachers(self.teachers, self.teacher_lag_m, "distill")
         if not isinstance(self.courses, list) or not self.courses or not all(isinstance(c, dict) for c in self.courses):
             raise ValueError("distill courses must be a non-empty list of env settings")
         if not (int(self.rounds) >= 1 and 0 <= int(self.teacher_rounds) <= int(self.rounds)):
@@ -79,8 +87,6 @@ class DistillConfig:
             raise ValueError("distill episodes_per_course, epochs and batch_size must be at least 1")
         if not float(self.learning_rate) > 0:
             raise ValueError(f"distill learning_rate must be positive, got {self.learning_rate}")
-        if not (np.isfinite(float(self.teacher_lag_m)) and 0 <= float(self.teacher_lag_m) <= 1.0):
-            raise ValueError(f"distill teacher_lag_m must lie in [0, 1] m, got {self.teacher_lag_m}")
 
     @classmethod
     def from_dict(cls, section: dict) -> "DistillConfig":

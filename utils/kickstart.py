@@ -43,7 +43,7 @@ from stable_baselines3.common.buffers import RolloutBuffer
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.utils import explained_variance
 
-from utils.distillation import TEACHER_KEYS, teacher_key
+from utils.distillation import check_teachers, teacher_key
 
 
 @dataclass(frozen=True)
@@ -65,17 +65,11 @@ class KickstartConfig:
     teacher_lag_m: float = 0.0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.teachers, dict) or not self.teachers:
-            raise ValueError("kickstart teachers must map section terrains to run folders")
-        unknown = set(self.teachers) - set(TEACHER_KEYS)
-        if unknown:
-            raise ValueError(f"unknown kickstart teacher keys {sorted(unknown)}; known: {', '.join(TEACHER_KEYS)}")
+        check_teachers(self.teachers, self.teacher_lag_m, "kickstart")
         if not (np.isfinite(float(self.weight)) and float(self.weight) >= 0):
             raise ValueError(f"kickstart weight must be a finite number >= 0, got {self.weight}")
         if int(self.decay_steps) < 0:
             raise ValueError(f"kickstart decay_steps must be >= 0, got {self.decay_steps}")
-        if not (np.isfinite(float(self.teacher_lag_m)) and 0 <= float(self.teacher_lag_m) <= 1.0):
-            raise ValueError(f"kickstart teacher_lag_m must lie in [0, 1] m, got {self.teacher_lag_m}")
 
     @classmethod
     def from_dict(cls, section: dict) -> "KickstartConfig":
