@@ -102,6 +102,11 @@ class ActionConfig:
         straight or sideways, longer outside a turn); the leg steps along ψ_c + a · max and its
         stride is scaled by that ratio. The policy still sets the gait's amplitude and
         frequency, so the command's speed stays its job. Off: ψ = a · max.
+    cpg_steering_slow_m_s: with the steering prior, > 0 also lets it say how fast below this
+        speed (m/s): the stride ratios become ‖v_i‖ / max(mean ‖v_j‖, this), so a command slower
+        than this at the feet (a turn on the spot at 1 rad/s moves them ~0.25 m/s) shortens every
+        stride in proportion and a command of zero steps in place, while the policy keeps the
+        amplitude and frequency of a gait at about this speed. 0: off (the ratios' mean is 1).
     cpg_duty_factor: ``modulate`` only: the share D of each cycle a leg spends in stance. The
         action's ω is then the cycle rate 2π / T, split as the Hopf CPG's two speeds
         ω_stance = ω / (2D) and ω_swing = ω / (2(1 − D)) by the leg's current phase, so the period
@@ -142,6 +147,7 @@ class ActionConfig:
     cpg_steering: bool = False
     cpg_steering_max_rad: float = float(np.pi)
     cpg_steering_prior: bool = False
+    cpg_steering_slow_m_s: float = 0.0
     cpg_duty_factor: float | None = None
     cpg_velocity_feedback_s: float = 0.0
     cpg_velocity_feedback_max_m: float = 0.08
@@ -193,6 +199,10 @@ class ActionConfig:
             raise ValueError(f"cpg_velocity_feedback_max_m must lie in (0, 0.2] m, got {self.cpg_velocity_feedback_max_m}")
         if self.cpg_velocity_feedback_s > 0 and not self.cpg_steering:
             raise ValueError("cpg_velocity_feedback_s moves the feet sideways too: it needs cpg_steering: true")
+        if not (np.isfinite(self.cpg_steering_slow_m_s) and 0 <= self.cpg_steering_slow_m_s <= 3.0):
+            raise ValueError(f"cpg_steering_slow_m_s must lie in [0, 3] m/s (0: off), got {self.cpg_steering_slow_m_s}")
+        if self.cpg_steering_slow_m_s > 0 and not self.cpg_steering_prior:
+            raise ValueError("cpg_steering_slow_m_s scales the steering prior's strides: it needs cpg_steering_prior: true")
         if self.cpg_steering_prior and not self.cpg_steering:
             raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
         if self.cpg_clearance_range_m is not None:
@@ -329,10 +339,13 @@ class ActionMapper:
     def command_steering(self, command) -> tuple[np.ndarray, np.ndarray]:
         """The steering prior of a planar command (vx m/s, vy m/s, ω rad/s): per leg (4,),
         the step direction ψ_c (rad) and the stride ratio ‖v_i‖ / mean ‖v_j‖ (all 1 for a
-        command of zero)."""
+        command of zero), or with ``cpg_steering_slow_m_s`` = v_s ‖v_i‖ / max(mean ‖v_j‖, v_s)
+        (all 0 for a command of zero)."""
         vx, vy, wz = (float(v) for v in command)
         psi, scale = leg_strides(vx, vy, wz, 1.0, self._stride_centres, max_scale=np.inf)
-        mean = float(scale.mean())
+        mean, slow = float(scale.mean()), self.config.cpg_steering_slow_m_s
+        if slow > 0:
+            return psi, scale / max(mean, slow)
         return psi, (scale / mean if mean > 1e-9 else np.ones(4))
 
     def placement_shift(self, velocity_xy_m_s, yaw_rate_rad_s: float, command) -> np.ndarray:

@@ -4,7 +4,9 @@
 # The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
 # second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on;
 # the third adds Raibert's foot placement to the gait (configs/omni_feedback.yaml), which makes
-# side-steps and turns on the spot stand with constant actions.
+# side-steps and turns on the spot stand with constant actions; the fourth lets the steering prior
+# shorten the strides of slow commands (configs/omni_slow.yaml), so turning on the spot at 1 rad/s
+# is not the gait's 2 rad/s.
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -33,8 +35,20 @@ stages:
   - name: omni_feedback
     config: configs/omni_feedback.yaml
     seed: 25
-    steps: 2500000
+    steps: 1175400
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the feedback gait first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 750000, include_start: false}
+    shipped: wip/omni_feedback     # its 1,175,400-step model, so --from-stage omni_slow can start
+    note: >-
+      planned at 2.5 M steps and stopped with Ctrl-C at 1,175,400 (45.1 min in three starts, 304, 436 and
+      473 env steps/s beside other jobs): 0 falls in 24 diagnostic episodes, but it turned on the spot at
+      ~2 rad/s for commands of 0.5 and 1 alike, which its gait could not do otherwise (the next stage)
+  - name: omni_slow
+    config: configs/omni_slow.yaml
+    seed: 26
+    steps: 2000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the slower strides first
+    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 500000, include_start: false}

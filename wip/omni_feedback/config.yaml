@@ -45,7 +45,7 @@ replay:
     task_options:
       command_resample_s: null
 training:
-  timesteps: 2472592
+  timesteps: 1427192
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -58,7 +58,7 @@ training:
   critic_warmup_steps: 50000
   seed: 25
   init_from:
-    run: /work/train-omni4/wip/omni_wide
+    run: /work/train-omni5/wip/omni_wide
     total_steps: 2877760
 normalize:
   norm_obs: true
