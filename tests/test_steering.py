@@ -542,7 +542,6 @@ def test_duty_factor_needs_the_modulate_action_and_a_sensible_share():
             ActionConfig(cpg_duty_factor=bad)
 
 
-@pytest.mark.slow
 def _constant_action_walks(config_name: str, commands, seed: int = 1):
     """Per command and constant action (μ 1, 1.5, 2 x 2, 3 Hz on every leg, no step-direction
     correction) of ``configs/<config_name>.yaml``'s env, 4 s each in PyBullet: (command, μ, Hz,
@@ -572,6 +571,7 @@ def _constant_action_walks(config_name: str, commands, seed: int = 1):
     return out
 
 
+@pytest.mark.slow
 def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_rolls_over():
     """configs/omni_wide.yaml's gait (feet 6 cm out, duty 0.7) under the steering prior, six
     constant actions (μ 1, 1.5, 2 × 2, 3 Hz, no step-direction correction) per command,
@@ -659,6 +659,7 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
     assert largest > 0.02 and abs(heading) > 0.3, (largest, heading)
 
 
+@pytest.mark.slow
 def test_feedback_makes_side_steps_and_turns_on_the_spot_stand_where_the_wide_trot_rolls_over():
     """The constant-action probe of docs/steering.md in PyBullet, one seed: 6 actions (μ 1,
     1.5, 2 x 2, 3 Hz, no corrections) per command, side-stepping at ±0.5 m/s and turning on
@@ -693,3 +694,64 @@ def test_feedback_needs_the_steering_channel_a_planar_command_and_sane_gains():
     with pytest.raises(ValueError, match="planar velocity command"):
         QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
                         action_options={"cpg_steering": True, "cpg_velocity_feedback_s": 0.1})
+
+
+# ------------------------------------------------- slow commands in the steering prior
+def test_slow_prior_scales_strides_below_its_speed_and_leaves_faster_commands_alone():
+    """With ``cpg_steering_slow_m_s`` = 0.5 the stride ratios are ‖v_i‖ / max(mean ‖v_j‖, 0.5):
+    a 1 m/s walk keeps ratio 1, a 0.25 m/s one takes half strides, a zero command steps in
+    place, a turn on the spot at 1 rad/s takes strides of radius / 0.5; a fast turning walk
+    gets the same ratios as without it; the directions never change."""
+    from env.actions import ActionConfig, ActionMapper, MotorControlMode, stride_centres_m
+
+    def mapper(slow):
+        return ActionMapper(MotorControlMode.CPG, ActionConfig(cpg_steering=True, cpg_steering_prior=True,
+                                                               cpg_steering_slow_m_s=slow), 10, 0.001)
+
+    plain, slow = mapper(0.0), mapper(0.5)
+    radius = np.hypot(*stride_centres_m(slow.config.cpg).T)
+    assert radius.mean() < 0.5
+    for command, expected in [((1.0, 0, 0), np.ones(4)), ((0.25, 0, 0), np.full(4, 0.5)),
+                              ((0, -0.1, 0), np.full(4, 0.2)), ((0, 0, 0), np.zeros(4)), ((0, 0, 1.0), radius / 0.5),
+                              ((0, 0, 0.5), radius / 1.0)]:
+        directions, ratio = slow.command_steering(command)
+        np.testing.assert_allclose(ratio, expected, atol=1e-12, err_msg=str(command))
+        np.testing.assert_allclose(directions, plain.command_steering(command)[0], atol=1e-12)
+    for command in [(0.8, 0, 0.6), (-0.6, 0.3, 0.0)]:
+        np.testing.assert_allclose(slow.command_steering(command)[1], plain.command_steering(command)[1], atol=1e-12)
+
+
+@pytest.mark.slow
+def test_slow_prior_turns_on_the_spot_at_the_commanded_rate_and_steps_in_place_in_pybullet():
+    """Constant actions (μ 1, 1.5, 2 x 2, 3 Hz, no corrections), 4 s each in PyBullet, turning
+    on the spot at 1 and 0.5 rad/s and at a zero command. configs/omni_feedback.yaml's prior
+    turns at the gait's rate whatever the command (measured: the 0.5 rad/s turn 0.92-0.96 of the
+    1 rad/s one) and walks off at 0.23-0.40 m/s at a zero command; configs/omni_slow.yaml's halves
+    the turn rate with the command (0.50-0.52) and steps in place (drift at most 0.14 m/s), every
+    action standing."""
+    commands = [(0.0, 0.0, 1.0), (0.0, 0.0, 0.5), (0.0, 0.0, 0.0)]
+    for name in ("omni_feedback", "omni_slow"):
+        rows = _constant_action_walks(name, commands)
+        by_action = {}
+        for command, mu, hz, fell, moved in rows:
+            if name == "omni_slow":
+                assert not fell, (command, mu, hz)
+            if not fell:
+                by_action.setdefault((mu, hz), {})[command] = moved
+        ratios = [a[(0.0, 0.0, 0.5)][2] / a[(0.0, 0.0, 1.0)][2] for a in by_action.values() if len(a) == 3]
+        drift = [np.hypot(*a[(0.0, 0.0, 0.0)][:2]) for a in by_action.values() if len(a) == 3]
+        assert len(ratios) >= 4, (name, by_action)
+        if name == "omni_slow":
+            assert all(0.3 < r < 0.7 for r in ratios) and max(drift) < 0.2, (ratios, drift)
+        else:
+            assert np.median(ratios) > 0.8 and np.median(drift) > 0.2, (ratios, drift)
+
+
+def test_slow_prior_needs_the_prior_and_a_sane_speed():
+    from env.actions import ActionConfig
+
+    with pytest.raises(ValueError, match="needs cpg_steering_prior"):
+        ActionConfig(cpg_steering=True, cpg_steering_slow_m_s=0.5)
+    for bad in (-0.1, 4.0, float("nan")):
+        with pytest.raises(ValueError, match="cpg_steering_slow_m_s must lie"):
+            ActionConfig(cpg_steering=True, cpg_steering_prior=True, cpg_steering_slow_m_s=bad)
