@@ -16,7 +16,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import re
 import sys
 from pathlib import Path
 
@@ -27,23 +26,12 @@ from env.tasks import PLANAR_FIELDS
 from utils.evaluation import LoadedPolicy, evaluate_episodes, jsonable, replay_config, summarise
 from utils.gait_analysis import yaw_from_quaternion
 from utils.rollouts import CommandSchedule
-from utils.training import RunFolderError, check_run_folder, latest_run, make_env_fn, parse_key_values
-
-
-class _Parser(argparse.ArgumentParser):
-    """argparse, except that a negative planar command (``--command -0.4,0,0.5``) is a value:
-    argparse takes only plain negative numbers for values, anything else starting with ``-``
-    for an option."""
-
-    NEGATIVE_COMMAND = re.compile(r"^-\d*\.?\d+(e-?\d+)?,")
-
-    def parse_known_args(self, args=None, namespace=None):
-        args = sys.argv[1:] if args is None else list(args)
-        return super().parse_known_args([" " + a if self.NEGATIVE_COMMAND.match(a) else a for a in args], namespace)
+from utils.training import (CommandArgumentParser, RunFolderError, check_run_folder, latest_run, make_env_fn,
+                            parse_key_values)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = CommandArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir", nargs="?", type=Path, help="run folder (or --latest)")
     p.add_argument("--latest", action="store_true", help="the newest complete run under runs/")
     p.add_argument("--best", action="store_true", help="replay best/best_model.zip instead of model.zip")

@@ -22,7 +22,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from utils.selection import METRICS, SelectionConfig, select_checkpoint, wilson_interval  # noqa: E402
-from utils.training import RunFolderError, check_run_folder, parse_key_values  # noqa: E402
+from utils.training import CommandArgumentParser, RunFolderError, check_run_folder, parse_key_values  # noqa: E402
 
 
 def held_out_seeds(run: Path) -> set[int]:
@@ -34,8 +34,19 @@ def held_out_seeds(run: Path) -> set[int]:
     return {int(r["seed"]) for r in rows if "seed" in r}
 
 
+def _command(text: str):
+    """``V`` or ``VX,VY,WZ`` as a selection command; ValueError otherwise."""
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise ValueError(f"--command {text!r} is not a number or VX,VY,WZ") from None
+    if len(values) not in (1, 3):
+        raise ValueError(f"--command {text!r}: one number or three (VX,VY,WZ)")
+    return values[0] if len(values) == 1 else values
+
+
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = CommandArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run", type=Path, help="run folder with checkpoints/")
     p.add_argument("--seeds", type=int, required=True, metavar="S", help="first selection seed (S ... S+N-1)")
     p.add_argument("--episodes", type=int, default=80, help="episodes per candidate (default 80)")
@@ -46,6 +57,9 @@ def main(argv=None) -> int:
     p.add_argument("--task-option", action="append", default=[], metavar="KEY=VALUE",
                    help="task settings of the scored episodes over the run's replay settings, e.g. "
                         "command_m_s=0.5,2.0; repeatable")
+    p.add_argument("--command", nargs="+", default=[], metavar="V|VX,VY,WZ",
+                   help="fixed commands to score on (episode k at command k mod N), as a recipe's "
+                        "select: {commands: ...}")
     p.add_argument("--out", type=Path, help="folder of the best candidate (default RUN/selected)")
     args = p.parse_args(argv)
     try:
@@ -54,7 +68,8 @@ def main(argv=None) -> int:
             check_run_folder(run)  # names what is missing
         selection = SelectionConfig(args.seeds, args.episodes, args.metric, args.from_steps,
                                     parse_key_values(args.terrain_option, "--terrain-option"),
-                                    task_options=parse_key_values(args.task_option, "--task-option"))
+                                    task_options=parse_key_values(args.task_option, "--task-option"),
+                                    commands=[_command(c) for c in args.command])
     except (RunFolderError, ValueError) as err:
         p.error(str(err))
     clash = held_out_seeds(run) & set(range(args.seeds, args.seeds + args.episodes))

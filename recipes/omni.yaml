@@ -47,8 +47,19 @@ stages:
   - name: omni_slow
     config: configs/omni_slow.yaml
     seed: 26
-    steps: 2000000
+    steps: 3000000
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the slower strides first
-    select: {seed: 6000, episodes: 80, metric: tracking, from_steps: 500000, include_start: false}
+    # Selected on the corners of the command box, where drawn commands rarely go and where the policy
+    # falls if it falls (side-steps, turns on the spot, back-ups); none of them is a held-out command.
+    select:
+      seed: 6000
+      episodes: 80
+      metric: tracking_max
+      from_steps: 1750000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4]]
+    note: >-
+      planned at 2 M steps (59.0 min, 565 env steps/s beside another job), then raised to 3 M in a second
+      start

@@ -335,7 +335,7 @@ def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_key
 
     seen = {}
 
-    def fake_outcomes(policy, config, seeds):
+    def fake_outcomes(policy, config, seeds, commands=None):
         seen["task"], seen["seeds"] = config["env"]["task_options"], list(seeds)
         return [{"success": True, "return": 1.0, "fell": False, "tracking_error_m_s": 0.1 * k} for k in (1, 2)]
 
@@ -351,6 +351,48 @@ def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_key
     assert "task_options" in selection.cache_key()
     with pytest.raises(ValueError, match="task_options"):
         SelectionConfig(seed=1, task_options=[1])
+
+
+def test_selection_commands_cycle_over_the_episodes_and_join_the_cache_key(monkeypatch):
+    """``commands``: episode k plays seed + k at command k mod N; the key names them only when
+    set (older caches keep theirs); speeds and planar triples parse, anything else is refused
+    before a candidate is scored; a run without a velocity task refuses them."""
+    import utils.evaluation as evaluation
+    from utils.selection import SelectionConfig, score
+
+    seen = {}
+
+    def fake_outcomes(policy, config, seeds, commands=None):
+        seen["seeds"], seen["commands"] = list(seeds), commands
+        return [{"success": True, "return": 1.0, "fell": False, "tracking_error_m_s": 0.1} for _ in seeds]
+
+    monkeypatch.setattr(evaluation, "episode_outcomes", fake_outcomes)
+    run = ROOT / "models" / "flat_sac"
+    selection = SelectionConfig.from_dict({"seed": 6000, "episodes": 3, "metric": "tracking", "commands": [0.5, 1.5]})
+    score(run, run / "model.zip", run / "vecnormalize.pkl", selection)
+    assert seen == {"seeds": [6000, 6001, 6002], "commands": [0.5, 1.5, 0.5]}
+    grid = SelectionConfig(6000, 8, "tracking", commands=[[0, -0.45, 0], [0, 0, 0.9]])
+    assert grid.commands == ((0.0, -0.45, 0.0), (0.0, 0.0, 0.9))
+    assert "commands" not in SelectionConfig(6000, 8, "tracking").cache_key()
+    assert '"commands": [[0.0, -0.45, 0.0], [0.0, 0.0, 0.9]]' in grid.cache_key()
+    for bad in ([[0, 1]], [float("nan")], "fast", [["a", 0, 0]]):
+        with pytest.raises(ValueError, match="selection command"):
+            SelectionConfig(1, commands=bad)
+    terrain = ROOT / "models" / "gaps"
+    with pytest.raises(ValueError, match="velocity-task"):
+        score(terrain, terrain / "model.zip", terrain / "vecnormalize.pkl", SelectionConfig(1, 1, commands=[0.5]))
+
+
+def test_episode_outcomes_play_the_given_commands_in_pybullet():
+    """Two 10 s episodes of models/flat_sac at fixed commands: each row carries its command and
+    the error of the settled speed PyBullet measured against it."""
+    from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
+
+    policy = LoadedPolicy(ROOT / "models" / "flat_sac")
+    rows = episode_outcomes(policy, replay_config(policy.config), [6000, 6001], [0.6, 1.6])
+    assert [r["command"] for r in rows] == [0.6, 1.6]
+    for r in rows:
+        assert not r["fell"] and r["tracking_error_m_s"] < 0.2, r
 
 
 def test_wilson_interval_brackets_the_rate():

@@ -148,19 +148,20 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
     return rows, first
 
 
-def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int]) -> list[dict]:
+def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None) -> list[dict]:
     """Seeded episodes without the gait log (checkpoint selection): success, fall, return,
     distance, length, command and tracking error (``|settled speed − command|``, NaN without a
     velocity command; a planar command: :func:`planar_score` of its per-axis errors) per seed, in
-    ``config``'s env with exact resets."""
+    ``config``'s env with exact resets; ``commands`` (one per seed) fixes each episode's command
+    instead of the env's draw."""
     from utils.rollouts import policy_episode
 
     env = make_env_fn(config, 0, seeds[0], None)()
     try:
         policy.check_spaces(env)
         rows = []
-        for seed in seeds:
-            log = policy_episode(env, policy.act, seed, record=False)
+        for k, seed in enumerate(seeds):
+            log = policy_episode(env, policy.act, seed, None if commands is None else commands[k], record=False)
             planar = planar_errors(log)
             tracking = planar_score(planar["planar_error"]) if planar else abs(log["settled_speed_m_s"] - log["command"])
             rows.append({"seed": seed, "success": log["is_success"], "fell": log["fell"], "return": float(log["return"]),

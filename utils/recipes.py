@@ -22,7 +22,7 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
   new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
 - ``select``: score the stage's checkpoints and continue from the best
   (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``, ``task_options``,
-  ``from_steps``, ``terrain_options``);
+  ``from_steps``, ``terrain_options``, ``commands``);
 - ``distill``: instead of PPO, DAgger from teachers into a student that starts from
   ``start`` (:class:`utils.distillation.DistillConfig`; ``steps`` caps the samples; a
   teacher may be ``stage:<name>``, that stage's output, or its ``shipped`` folder when the
@@ -307,7 +307,8 @@ class Plan:
                              f"({s.episodes} episodes per checkpoint from {s.from_steps:,} steps"
                              + (", and the model it started from)" if s.include_start else ")")
                              + (f", terrain {s.terrain_options}" if s.terrain_options else "")
-                             + (f", task {s.task_options}" if s.task_options else ""))
+                             + (f", task {s.task_options}" if s.task_options else "")
+                             + (f", {len(s.commands)} fixed commands in turn" if s.commands else ""))
             if stage.note:
                 lines.append(f"      note: {stage.note}")
         lines.append(f"  final: {self.out / 'final'}" + (f" (shipped as {self.recipe.shipped})"
@@ -505,6 +506,8 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
                                    "episodes": selection.episodes, "metric": selection.metric,
                                    "terrain_options": selection.terrain_options,
                                    "include_start": selection.include_start,
+                                   **({"commands": [list(c) if isinstance(c, tuple) else c for c in selection.commands]}
+                                      if selection.commands else {}),
                                    "scores": [{k2: r[k2] for k2 in ("steps", "successes", "episodes", "return_mean",
                                                                      "falls")} for r in table["candidates"]],
                                    "chosen_steps": table["chosen_steps"]}

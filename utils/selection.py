@@ -44,6 +44,10 @@ class SelectionConfig:
         wider training range.
     include_start: the model the run started from (``--init-from``) is a candidate too, at 0
         steps, so a fine-tuning that made its start worse keeps the start.
+    commands: velocity task: fixed commands to score on instead of the drawn ones, a forward
+        speed (m/s) or a planar (vx, vy, ω) each; episode k plays seed + k at command
+        k mod len(commands). Corners of a command box (a pure side-step, a turn on the spot)
+        come up in a handful of 80 drawn episodes; a grid of them is scored on every one.
     """
 
     seed: int
@@ -53,6 +57,7 @@ class SelectionConfig:
     terrain_options: dict = field(default_factory=dict)
     include_start: bool = False
     task_options: dict = field(default_factory=dict)
+    commands: tuple = ()
 
     def __post_init__(self) -> None:
         if self.metric not in METRICS:
@@ -65,10 +70,12 @@ class SelectionConfig:
             raise ValueError(f"selection terrain_options must be a mapping, got {self.terrain_options!r}")
         if not isinstance(self.task_options, dict):
             raise ValueError(f"selection task_options must be a mapping, got {self.task_options!r}")
+        object.__setattr__(self, "commands", _commands(self.commands))
 
     @classmethod
     def from_dict(cls, section: dict) -> "SelectionConfig":
-        known = {"seed", "episodes", "metric", "from_steps", "terrain_options", "include_start", "task_options"}
+        known = {"seed", "episodes", "metric", "from_steps", "terrain_options", "include_start", "task_options",
+                 "commands"}
         unknown = set(section) - known
         if unknown:
             raise ValueError(f"unknown selection keys {sorted(unknown)}; known: {', '.join(sorted(known))}")
@@ -84,9 +91,33 @@ class SelectionConfig:
         """What a score depends on (seeds, episodes, metric, terrain and task settings), not which
         candidates are scored; without task settings the key is the one older caches used."""
         fields = {k: v for k, v in asdict(self).items() if k not in ("from_steps", "include_start")}
-        if not fields["task_options"]:
-            del fields["task_options"]
+        for optional in ("task_options", "commands"):
+            if not fields[optional]:
+                del fields[optional]
+        if "commands" in fields:
+            fields["commands"] = [list(c) if isinstance(c, tuple) else c for c in fields["commands"]]
         return json.dumps(fields, sort_keys=True)
+
+
+def _commands(commands) -> tuple:
+    """Selection commands as a tuple of floats or (vx, vy, ω) tuples; ValueError otherwise."""
+    if commands is None:
+        return ()
+    if not isinstance(commands, (list, tuple)):
+        raise ValueError(f"selection commands must be a list of speeds or [vx, vy, wz] triples, got {commands!r}")
+    out = []
+    for command in commands:
+        value = command
+        try:
+            value = float(command) if not isinstance(command, (list, tuple)) else tuple(float(v) for v in command)
+        except (TypeError, ValueError):
+            raise ValueError(f"selection command {command!r} is not a number or a [vx, vy, wz] triple") from None
+        if isinstance(value, tuple) and len(value) != 3:
+            raise ValueError(f"a planar selection command needs 3 numbers (vx, vy, wz), got {command!r}")
+        if not all(math.isfinite(v) for v in (value if isinstance(value, tuple) else (value,))):
+            raise ValueError(f"selection command {command!r} must be finite")
+        out.append(value)
+    return tuple(out)
 
 
 def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
@@ -110,7 +141,10 @@ def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> di
     if selection.task_options:
         config["env"]["task_options"] = {**config["env"].get("task_options", {}), **selection.task_options}
     seeds = [selection.seed + k for k in range(int(selection.episodes))]
-    rows = episode_outcomes(policy, config, seeds)
+    if selection.commands and config["env"].get("task") != "velocity":
+        raise ValueError("selection commands need a velocity-task run")
+    commands = [selection.commands[k % len(selection.commands)] for k in range(len(seeds))] if selection.commands else None
+    rows = episode_outcomes(policy, config, seeds, commands)
     successes = sum(r["success"] for r in rows)
     out = {"successes": int(successes), "episodes": len(rows), "success_rate": successes / len(rows),
            "return_mean": sum(r["return"] for r in rows) / len(rows), "falls": int(sum(r["fell"] for r in rows))}

@@ -12,8 +12,11 @@ A run folder holds everything replay needs::
 
 from __future__ import annotations
 
+import argparse
 import copy
 import json
+import re
+import sys
 from pathlib import Path
 
 import yaml
@@ -127,6 +130,18 @@ def resolve_config_file(path: Path | None, algo: str | None = None) -> dict:
     if algo is not None and data.get("algo", algo) != algo:
         raise ValueError(f"config {path} is for {data['algo']}, not {algo}")
     return plain(deep_merge(default_config(name), {**data, "algo": name}))
+
+
+class CommandArgumentParser(argparse.ArgumentParser):
+    """argparse, except that a negative planar command (``--command -0.4,0,0.5``) is a value:
+    argparse takes only plain negative numbers for values, anything else starting with ``-``
+    for an option."""
+
+    NEGATIVE_COMMAND = re.compile(r"^-\d*\.?\d+(e-?\d+)?,")
+
+    def parse_known_args(self, args=None, namespace=None):
+        args = sys.argv[1:] if args is None else list(args)
+        return super().parse_known_args([" " + a if self.NEGATIVE_COMMAND.match(a) else a for a in args], namespace)
 
 
 def parse_key_values(items: list[str], what: str) -> dict:
