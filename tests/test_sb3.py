@@ -540,3 +540,13 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     np.testing.assert_allclose(stats.obs_rms.mean[n:], 0.5)  # foot_edges lie in [0, 1 m]
     np.testing.assert_allclose(stats.obs_rms.var[n:], 0.25 ** 2)
     venv.close()
+
+
+def test_key_values_read_exponent_numbers_as_numbers():
+    """``--hp learning_rate=2e-4`` is the number 0.0002 (YAML 1.1 alone reads the string "2e-4",
+    which reached SB3 as a learning-rate schedule and failed an assert inside it)."""
+    from utils.training import parse_key_values
+
+    out = parse_key_values(["learning_rate=2e-4", "n=1E3", "gap=0.1,3e-1", "name=e5", "flag=true", "x=1.5"], "--hp")
+    assert out == {"learning_rate": 2e-4, "n": 1000.0, "gap": (0.1, 0.3), "name": "e5", "flag": True, "x": 1.5}
+    assert isinstance(out["learning_rate"], float)

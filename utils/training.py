@@ -144,16 +144,25 @@ class CommandArgumentParser(argparse.ArgumentParser):
         return super().parse_known_args([" " + a if self.NEGATIVE_COMMAND.match(a) else a for a in args], namespace)
 
 
+_EXPONENT_NUMBER = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)[eE][+-]?\d+\s*$")
+
+
+def _value(text: str):
+    """One YAML value, where ``2e-4`` is the number it looks like (YAML 1.1 reads it as a string)."""
+    return float(text) if _EXPONENT_NUMBER.match(text) else yaml.safe_load(text)
+
+
 def parse_key_values(items: list[str], what: str) -> dict:
-    """``KEY=VALUE`` strings to a dict; values are YAML, ``a,b`` becomes the range tuple (a, b)."""
+    """``KEY=VALUE`` strings to a dict; values are YAML (``2e-4`` a number), ``a,b`` becomes the
+    range tuple (a, b)."""
     out = {}
     for item in items:
         if "=" not in item:
             raise ValueError(f"{what} must be KEY=VALUE, got {item!r}")
         key, value = item.split("=", 1)
-        parsed = yaml.safe_load(value)
+        parsed = _value(value)
         if isinstance(parsed, str) and "," in parsed:
-            parsed = [yaml.safe_load(v) for v in parsed.split(",")]
+            parsed = [_value(v) for v in parsed.split(",")]
         out[key.strip()] = tuple(parsed) if isinstance(parsed, list) else parsed
     return out
 
