@@ -161,7 +161,7 @@ def test_the_anchor_term_is_the_mean_only_gaussian_kl_and_leaves_the_noise_alone
     loss = model.anchor_loss(obs, labels)
     normal = model.policy.get_distribution(obs).distribution
     expected = kl_divergence(Normal(labels, normal.stddev), normal).sum(dim=-1).mean()
-    assert float(loss) == pytest.approx(float(expected), rel=1e-5)
+    assert float(loss.detach()) == pytest.approx(float(expected.detach()), rel=1e-5)
     model.policy.zero_grad()
     loss.backward()
     assert model.policy.log_std.grad is None or float(model.policy.log_std.grad.abs().sum()) == 0.0
