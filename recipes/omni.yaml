@@ -28,7 +28,6 @@ stages:
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
-    shipped: wip/omni_wide         # its 2,877,760-step model, so --from-stage omni_feedback can start
     note: >-
       planned at 1.75 M steps, raised to 3 M and stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
       starts, 390 and 423 env steps/s beside other jobs); not at its targets (13 of 24 held-out falls)
@@ -39,7 +38,6 @@ stages:
     start: previous
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the feedback gait first
-    shipped: wip/omni_feedback     # its 1,175,400-step model, so --from-stage omni_slow can start
     note: >-
       planned at 2.5 M steps and stopped with Ctrl-C at 1,175,400 (45.1 min in three starts, 304, 436 and
       473 env steps/s beside other jobs): 0 falls in 24 diagnostic episodes, but it turned on the spot at
@@ -60,6 +58,7 @@ stages:
       from_steps: 1750000
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4]]
+    shipped: wip/omni_slow         # its selected 2,752,944-step checkpoint, so a next stage can start from it
     note: >-
       planned at 2 M steps (2,002,944 in 59.0 min, 565 env steps/s beside another job), then raised to 3 M
       (999,424 more in 35.9 min, 465 steps/s); the selection chose 2,752,944 steps. Not shipped: 6 of 120
