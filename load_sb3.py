@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import RandomizationConfig
-from env.tasks import PLANAR_FIELDS
-from utils.evaluation import LoadedPolicy, evaluate_episodes, jsonable, replay_config, summarise
+from utils.evaluation import (LoadedPolicy, evaluate_episodes, jsonable, parse_command, planar_policy, replay_config,
+                              summarise)
 from utils.gait_analysis import yaw_from_quaternion
 from utils.rollouts import CommandSchedule
 from utils.training import (CommandArgumentParser, RunFolderError, check_run_folder, latest_run, make_env_fn,
@@ -93,7 +93,7 @@ def resolve(args, parser):
         options = parse_key_values(args.terrain_option, "--terrain-option")
     except ValueError as err:
         parser.error(str(err))
-    planar = _planar(policy.config)
+    planar = planar_policy(policy.config)
     if args.command is not None:
         if policy.config["env"].get("task") != "velocity":
             parser.error("--command applies to policies trained on the velocity task")
@@ -163,7 +163,7 @@ def main(argv=None) -> int:
     from utils.training import read_monitor_curves
 
     run = policy.run
-    planar = _planar(policy.config)
+    planar = planar_policy(policy.config)
     camera = None
     if args.video:
         from utils.video import FollowCamera
@@ -231,26 +231,6 @@ def main(argv=None) -> int:
               f"vx {seg['error_mean'][0]:.3f} vy {seg['error_mean'][1]:.3f} m/s, yaw {seg['error_mean'][2]:.3f} rad/s")
     print(f"wrote {out}/eval.json")
     return 0
-
-
-def _planar(config: dict) -> bool:
-    options = config["env"].get("task_options") or {}
-    return config["env"].get("task") == "velocity" and any(options.get(name) is not None for name in PLANAR_FIELDS)
-
-
-def parse_command(text: str, planar: bool):
-    """``V`` (a forward speed; for a planar policy (V, 0, 0)) or ``VX,VY,WZ`` (planar only)."""
-    try:
-        values = [float(v) for v in str(text).split(",")]
-    except ValueError:
-        raise ValueError(f"{text!r} is not a number or VX,VY,WZ") from None
-    if len(values) not in (1, 3) or not all(np.isfinite(values)):
-        raise ValueError(f"{text!r}: a command is one finite number or three (VX,VY,WZ)")
-    if len(values) == 3 and not planar:
-        raise ValueError(f"{text!r}: this policy tracks a forward speed only (give one number)")
-    if planar:
-        return values + [0.0, 0.0] if len(values) == 1 else values
-    return values[0]
 
 
 def _command_key(command) -> str:

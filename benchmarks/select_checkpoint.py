@@ -21,8 +21,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from utils.evaluation import parse_command, planar_policy  # noqa: E402
 from utils.selection import METRICS, SelectionConfig, select_checkpoint, wilson_interval  # noqa: E402
-from utils.training import CommandArgumentParser, RunFolderError, check_run_folder, parse_key_values  # noqa: E402
+from utils.training import (CommandArgumentParser, RunFolderError, check_run_folder, load_yaml,  # noqa: E402
+                            parse_key_values)
 
 
 def held_out_seeds(run: Path) -> set[int]:
@@ -32,17 +34,6 @@ def held_out_seeds(run: Path) -> set[int]:
         return set()
     rows = json.loads(path.read_text()).get("per_episode", [])
     return {int(r["seed"]) for r in rows if "seed" in r}
-
-
-def _command(text: str):
-    """``V`` or ``VX,VY,WZ`` as a selection command; ValueError otherwise."""
-    try:
-        values = [float(v) for v in text.split(",")]
-    except ValueError:
-        raise ValueError(f"--command {text!r} is not a number or VX,VY,WZ") from None
-    if len(values) not in (1, 3):
-        raise ValueError(f"--command {text!r}: one number or three (VX,VY,WZ)")
-    return values[0] if len(values) == 1 else values
 
 
 def main(argv=None) -> int:
@@ -66,10 +57,11 @@ def main(argv=None) -> int:
         run = args.run
         if not (run / "config.yaml").is_file():
             check_run_folder(run)  # names what is missing
+        planar = planar_policy(load_yaml(run / "config.yaml"))
         selection = SelectionConfig(args.seeds, args.episodes, args.metric, args.from_steps,
                                     parse_key_values(args.terrain_option, "--terrain-option"),
                                     task_options=parse_key_values(args.task_option, "--task-option"),
-                                    commands=[_command(c) for c in args.command])
+                                    commands=[parse_command(c, planar) for c in args.command])
     except (RunFolderError, ValueError) as err:
         p.error(str(err))
     clash = held_out_seeds(run) & set(range(args.seeds, args.seeds + args.episodes))

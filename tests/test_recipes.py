@@ -383,6 +383,14 @@ def test_selection_commands_cycle_over_the_episodes_and_join_the_cache_key(monke
         score(terrain, terrain / "model.zip", terrain / "vecnormalize.pkl", SelectionConfig(1, 1, commands=[0.5]))
 
 
+def test_select_checkpoint_reads_commands_as_the_run_tracks_them():
+    """``--command`` takes a negative planar value as a value and refuses a planar command for a
+    forward-speed run, before anything is scored."""
+    refused = run("benchmarks/select_checkpoint.py", ROOT / "models" / "flat_sac", "--seeds", 900, "--command",
+                  "-0.4,0,0.5")
+    assert refused.returncode == 2 and "forward speed only" in refused.stderr
+
+
 def test_episode_outcomes_play_the_given_commands_in_pybullet():
     """Two 10 s episodes of models/flat_sac at fixed commands: each row carries its command and
     the error of the settled speed PyBullet measured against it."""

@@ -571,6 +571,12 @@ def _constant_action_walks(config_name: str, commands, seed: int = 1):
     return out
 
 
+def _standing(config_name: str, commands, seed: int = 1):
+    """:func:`_constant_action_walks` without the cells that fell: (command, μ, Hz, mean (vx, vy, ω))."""
+    return [(command, mu, hz, moved) for command, mu, hz, fell, moved in _constant_action_walks(config_name, commands, seed)
+            if not fell]
+
+
 @pytest.mark.slow
 def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_rolls_over():
     """configs/omni_wide.yaml's gait (feet 6 cm out, duty 0.7) under the steering prior, six
@@ -580,17 +586,10 @@ def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_r
     rolls over on most of the same actions (what stopped the first omni stage, docs/steering.md;
     measured 15 and 5 of 18)."""
     commands = [(-0.4, 0.0, 0.0), (0.0, 0.4, 0.0), (0.0, -0.4, 0.0)]
-    stood = {}
-    for name in ("omni", "omni_wide"):
-        stood[name] = 0
-        for command, mu, hz, fell, moved in _constant_action_walks(name, commands):
-            if fell:
-                continue
-            stood[name] += 1
-            vx, vy, _ = moved
-            if name == "omni_wide":
-                assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
-    assert stood["omni_wide"] >= 12 and stood["omni"] <= 8, stood
+    stood = {name: _standing(name, commands) for name in ("omni", "omni_wide")}
+    for command, mu, hz, (vx, vy, _) in stood["omni_wide"]:
+        assert (vx < -0.1) if command[0] < 0 else (vy * np.sign(command[1]) > 0.05), (command, mu, hz)
+    assert len(stood["omni_wide"]) >= 12 and len(stood["omni"]) <= 8, {k: len(v) for k, v in stood.items()}
 
 
 # ------------------------------------------------- foot-placement feedback
@@ -667,18 +666,11 @@ def test_feedback_makes_side_steps_and_turns_on_the_spot_stand_where_the_wide_tr
     stand and each moves the commanded way; configs/omni_wide.yaml's gait without it rolls
     over in some (measured 24 and 19)."""
     commands = [(0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]
-    stood = {}
-    for name in ("omni_wide", "omni_feedback"):
-        stood[name] = 0
-        for command, mu, hz, fell, moved in _constant_action_walks(name, commands):
-            if fell:
-                continue
-            stood[name] += 1
-            _, vy, wz = moved
-            if name == "omni_feedback":
-                assert (vy * np.sign(command[1]) > 0.1) if command[1] else (wz * np.sign(command[2]) > 0.3), \
-                    (command, mu, hz, vy, wz)
-    assert stood["omni_feedback"] == 24 and stood["omni_wide"] <= 21, stood
+    stood = {name: _standing(name, commands) for name in ("omni_wide", "omni_feedback")}
+    for command, mu, hz, (_, vy, wz) in stood["omni_feedback"]:
+        assert (vy * np.sign(command[1]) > 0.1) if command[1] else (wz * np.sign(command[2]) > 0.3), \
+            (command, mu, hz, vy, wz)
+    assert len(stood["omni_feedback"]) == 24 and len(stood["omni_wide"]) <= 21, {k: len(v) for k, v in stood.items()}
 
 
 def test_feedback_needs_the_steering_channel_a_planar_command_and_sane_gains():

@@ -48,6 +48,29 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
     return out
 
 
+def planar_policy(config: dict) -> bool:
+    """Whether a run's config tracks a planar command (vx, vy, ω) rather than a forward speed."""
+    from env.tasks import PLANAR_FIELDS
+
+    options = config["env"].get("task_options") or {}
+    return config["env"].get("task") == "velocity" and any(options.get(name) is not None for name in PLANAR_FIELDS)
+
+
+def parse_command(text: str, planar: bool):
+    """``V`` (a forward speed; for a planar policy (V, 0, 0)) or ``VX,VY,WZ`` (planar only)."""
+    try:
+        values = [float(v) for v in str(text).split(",")]
+    except ValueError:
+        raise ValueError(f"{text!r} is not a number or VX,VY,WZ") from None
+    if len(values) not in (1, 3) or not all(np.isfinite(values)):
+        raise ValueError(f"{text!r}: a command is one finite number or three (VX,VY,WZ)")
+    if len(values) == 3 and not planar:
+        raise ValueError(f"{text!r}: this policy tracks a forward speed only (give one number)")
+    if planar:
+        return values + [0.0, 0.0] if len(values) == 1 else values
+    return values[0]
+
+
 class LoadedPolicy:
     """A run folder's model and statistics, ready to act on raw observations."""
 

@@ -506,8 +506,7 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
                                    "episodes": selection.episodes, "metric": selection.metric,
                                    "terrain_options": selection.terrain_options,
                                    "include_start": selection.include_start,
-                                   **({"commands": [list(c) if isinstance(c, tuple) else c for c in selection.commands]}
-                                      if selection.commands else {}),
+                                   **({"commands": selection.commands} if selection.commands else {}),
                                    "scores": [{k2: r[k2] for k2 in ("steps", "successes", "episodes", "return_mean",
                                                                      "falls")} for r in table["candidates"]],
                                    "chosen_steps": table["chosen_steps"]}

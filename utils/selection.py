@@ -94,8 +94,6 @@ class SelectionConfig:
         for optional in ("task_options", "commands"):
             if not fields[optional]:
                 del fields[optional]
-        if "commands" in fields:
-            fields["commands"] = [list(c) if isinstance(c, tuple) else c for c in fields["commands"]]
         return json.dumps(fields, sort_keys=True)
 
 
@@ -107,7 +105,6 @@ def _commands(commands) -> tuple:
         raise ValueError(f"selection commands must be a list of speeds or [vx, vy, wz] triples, got {commands!r}")
     out = []
     for command in commands:
-        value = command
         try:
             value = float(command) if not isinstance(command, (list, tuple)) else tuple(float(v) for v in command)
         except (TypeError, ValueError):
