@@ -63,3 +63,18 @@ stages:
       planned at 2 M steps (2,002,944 in 59.0 min, 565 env steps/s beside another job), then raised to 3 M
       (999,424 more in 35.9 min, 465 steps/s); the selection chose 2,752,944 steps. Not shipped: 6 of 120
       held-out episodes fall (side-steps) and it over-turns walking right (wip/omni_slow, docs/steering.md)
+  - name: omni_sym
+    config: configs/omni_sym.yaml
+    seed: 27
+    steps: 1500000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    # The fourth stage's corner grid plus a turn each way while walking, where it was lopsided.
+    select:
+      seed: 6000
+      episodes: 80
+      metric: tracking_max
+      from_steps: 500000
+      include_start: true
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]

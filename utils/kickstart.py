@@ -26,8 +26,8 @@ need the envs' terrain and trunk position)::
       teacher_lag_m: 0.3
 
 :class:`TeacherLabels` labels every state as it is collected and writes the label into the
-rollout buffer beside the observation; :class:`KickstartPPO` is SB3's PPO update with the
-anchor term added to each minibatch's loss. A saved model is a plain PPO zip.
+rollout buffer beside the observation; :class:`KickstartPPO` is :class:`utils.auxiliary_ppo.AuxiliaryPPO`
+(SB3's PPO update with extra terms) with the anchor term added to each minibatch's loss. A saved model is a plain PPO zip.
 """
 
 from __future__ import annotations
@@ -38,11 +38,10 @@ from typing import NamedTuple
 
 import numpy as np
 import torch as th
-from stable_baselines3 import PPO
 from stable_baselines3.common.buffers import RolloutBuffer
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.utils import explained_variance
 
+from utils.auxiliary_ppo import AuxiliaryPPO
 from utils.distillation import check_teachers, teacher_key
 
 
@@ -115,7 +114,7 @@ class LabelledRolloutBuffer(RolloutBuffer):
         return LabelledSamples(*super()._get_samples(batch_inds, env), self.to_torch(self.labels[batch_inds]))
 
 
-class KickstartPPO(PPO):
+class KickstartPPO(AuxiliaryPPO):
     """PPO whose loss adds ``anchor_weight`` x the anchor term (module docstring) on every minibatch.
 
     ``anchor_weight`` is set before each update (by :class:`TeacherLabels`); with 0 the update
@@ -136,66 +135,13 @@ class KickstartPPO(PPO):
         normal = self.policy.get_distribution(obs).distribution
         return (((normal.mean - labels) / normal.stddev.detach()) ** 2).sum(dim=-1).mean() / 2
 
-    def train(self) -> None:
-        """SB3's PPO update (clipped surrogate, value loss, entropy bonus, KL early stop) plus the anchor."""
-        import torch.nn.functional as F
+    def auxiliary_losses(self, batch) -> dict:
+        return {"anchor_loss": (float(self.anchor_weight), self.anchor_loss(batch.observations, batch.labels)),
+                **super().auxiliary_losses(batch)}
 
-        self.policy.set_training_mode(True)
-        self._update_learning_rate(self.policy.optimizer)
-        clip_range = self.clip_range(self._current_progress_remaining)
-        clip_range_vf = None if self.clip_range_vf is None else self.clip_range_vf(self._current_progress_remaining)
-        weight = float(self.anchor_weight)
-        logs = {"entropy_loss": [], "policy_gradient_loss": [], "value_loss": [], "clip_fraction": [],
-                "anchor_loss": []}
-        approx_kl_divs = []
-        loss = th.zeros(())
-        for _ in range(self.n_epochs):
-            approx_kl_divs = []
-            stop = False
-            for batch in self.rollout_buffer.get(self.batch_size):
-                values, log_prob, entropy = self.policy.evaluate_actions(batch.observations, batch.actions)
-                values = values.flatten()
-                advantages = batch.advantages
-                if self.normalize_advantage and len(advantages) > 1:
-                    advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
-                ratio = th.exp(log_prob - batch.old_log_prob)
-                policy_loss = -th.min(advantages * ratio,
-                                      advantages * th.clamp(ratio, 1 - clip_range, 1 + clip_range)).mean()
-                values_pred = values if clip_range_vf is None else \
-                    batch.old_values + th.clamp(values - batch.old_values, -clip_range_vf, clip_range_vf)
-                value_loss = F.mse_loss(batch.returns, values_pred)
-                entropy_loss = th.mean(log_prob) if entropy is None else -th.mean(entropy)
-                anchor_loss = self.anchor_loss(batch.observations, batch.labels)
-                loss = policy_loss + self.ent_coef * entropy_loss + self.vf_coef * value_loss + weight * anchor_loss
-                for key, value in (("policy_gradient_loss", policy_loss), ("value_loss", value_loss),
-                                   ("entropy_loss", entropy_loss), ("anchor_loss", anchor_loss)):
-                    logs[key].append(value.item())
-                logs["clip_fraction"].append(th.mean((th.abs(ratio - 1) > clip_range).float()).item())
-                with th.no_grad():
-                    log_ratio = log_prob - batch.old_log_prob
-                    approx_kl = th.mean((th.exp(log_ratio) - 1) - log_ratio).item()
-                approx_kl_divs.append(approx_kl)
-                if self.target_kl is not None and approx_kl > 1.5 * self.target_kl:
-                    stop = True
-                    break
-                self.policy.optimizer.zero_grad()
-                loss.backward()
-                th.nn.utils.clip_grad_norm_(self.policy.parameters(), self.max_grad_norm)
-                self.policy.optimizer.step()
-            self._n_updates += 1
-            if stop:
-                break
-        for key, values in logs.items():
-            self.logger.record(f"train/{key}", float(np.mean(values)) if values else float("nan"))
-        self.logger.record("train/anchor_weight", weight)
-        self.logger.record("train/approx_kl", float(np.mean(approx_kl_divs)) if approx_kl_divs else float("nan"))
-        self.logger.record("train/loss", loss.item())
-        self.logger.record("train/explained_variance",
-                           explained_variance(self.rollout_buffer.values.flatten(), self.rollout_buffer.returns.flatten()))
-        if hasattr(self.policy, "log_std"):
-            self.logger.record("train/std", th.exp(self.policy.log_std).mean().item())
-        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
-        self.logger.record("train/clip_range", clip_range)
+    def record_auxiliary(self) -> None:
+        super().record_auxiliary()
+        self.logger.record("train/anchor_weight", float(self.anchor_weight))
 
 
 class TeacherLabels(BaseCallback):

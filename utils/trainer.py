@@ -100,6 +100,22 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             venv.close()
             eval_env.close()
             raise RunFolderError(f"training.kickstart: {err}") from None
+    symmetry = mirrors = None
+    if t.get("symmetry"):  # PPO with the mirror-symmetry term (utils/auxiliary_ppo.py), checked before anything trains
+        from env.symmetry import env_mirrors
+        from utils.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
+
+        try:
+            symmetry = SymmetryConfig.from_dict(t["symmetry"])
+            if config["algo"] != "ppo":
+                raise ValueError(f"it is for PPO, not {config['algo']}")
+            mirrors = env_mirrors(eval_env)
+        except (TypeError, ValueError) as err:
+            venv.close()
+            eval_env.close()
+            raise ValueError(f"training.symmetry: {err}") from None
+        if kickstart is None:
+            algo_cls = AuxiliaryPPO
     norm = config.get("normalize", {})
     checkpoint_steps = None
 
@@ -153,6 +169,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                 except ValueError as err:
                     refuse(f"--reset-log-std: {err}")
 
+    if symmetry is not None:
+        model.set_symmetry(*mirrors, symmetry.weight)
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
     evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),

@@ -1,0 +1,161 @@
+"""PPO with auxiliary loss terms, and the mirror-symmetry term.
+
+:class:`AuxiliaryPPO` is SB3's PPO update (clipped surrogate, value loss, entropy bonus, KL
+early stop) with named extra terms added to every minibatch's loss, each with its weight
+(:meth:`AuxiliaryPPO.auxiliary_losses`); subclasses add their own (the kickstarting anchor of
+:mod:`utils.kickstart`). A saved model is a plain PPO zip.
+
+The one term it has itself is **mirror symmetry** (``training.symmetry: {weight: w}``): the
+squared distance between the actor's action mean on the mirrored state and the mirror of its
+action mean on the state, sum_i (mu(M_o s)_i - (M_a mu(s))_i)^2 / (2 sigma_i^2) with sigma
+detached, averaged over the minibatch (Yu, Turk & Liu, SIGGRAPH 2018). The maps M_o and M_a are
+:mod:`env.symmetry`'s signed permutations of raw observations; the policy sees observations
+normalised by VecNormalize, so the mirrored input is normalise(M_o · unnormalise(obs)) with the
+statistics of the moment. In the units of PPO's own policy term (a KL between Gaussians of the
+policy's width), so a weight of 1 is on PPO's scale. Why: a policy trained by RL on a symmetric
+robot need not be symmetric, and ours was not (it turned left while walking and over-turned to
+the right, ``docs/steering.md``); the term makes every rollout teach both sides.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch as th
+from stable_baselines3 import PPO
+from stable_baselines3.common.utils import explained_variance
+
+
+@dataclass(frozen=True)
+class SymmetryConfig:
+    """The ``training.symmetry`` section: ``weight`` of the mirror term (1 = PPO's own scale)."""
+
+    weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(float(self.weight)) and float(self.weight) > 0):
+            raise ValueError(f"symmetry weight must be a finite number > 0, got {self.weight}")
+
+    @classmethod
+    def from_dict(cls, section) -> "SymmetryConfig":
+        if not isinstance(section, dict):
+            raise ValueError("training.symmetry must be a mapping, e.g. {weight: 1.0}")
+        unknown = set(section) - {"weight"}
+        if unknown:
+            raise ValueError(f"unknown symmetry keys {sorted(unknown)}; known: weight")
+        return cls(**section)
+
+
+class AuxiliaryPPO(PPO):
+    """PPO whose minibatch loss adds ``weight x term`` for each of :meth:`auxiliary_losses`."""
+
+    symmetry_weight: float = 0.0
+    _mirrors = None
+
+    def _excluded_save_params(self) -> list[str]:
+        return [*super()._excluded_save_params(), "symmetry_weight", "_mirrors"]
+
+    def set_symmetry(self, observation_mirror, action_mirror, weight: float) -> None:
+        """Switch the mirror term on: the raw-observation and action maps (``env.symmetry``) and its weight."""
+        if observation_mirror.size != int(np.prod(self.observation_space.shape)) or \
+                action_mirror.size != int(np.prod(self.action_space.shape)):
+            raise ValueError(f"the mirror maps ({observation_mirror.size} observations, {action_mirror.size} actions) "
+                             f"do not fit the model's spaces {self.observation_space.shape}, {self.action_space.shape}")
+        as_long = lambda p: th.as_tensor(p.index, dtype=th.long, device=self.device)  # noqa: E731
+        as_float = lambda p: th.as_tensor(p.sign, dtype=th.float32, device=self.device)  # noqa: E731
+        self._mirrors = (as_long(observation_mirror), as_float(observation_mirror),
+                         as_long(action_mirror), as_float(action_mirror))
+        self.symmetry_weight = float(weight)
+
+    def mirror_observations(self, obs: th.Tensor) -> th.Tensor:
+        """The normalised observations of the mirrored states, under the current VecNormalize statistics."""
+        o_index, o_sign, _, _ = self._mirrors
+        vecnorm = self.get_vec_normalize_env()
+        if vecnorm is None or not vecnorm.norm_obs:
+            return obs[..., o_index] * o_sign
+        mean = th.as_tensor(vecnorm.obs_rms.mean, dtype=th.float32, device=obs.device)
+        std = th.sqrt(th.as_tensor(vecnorm.obs_rms.var, dtype=th.float32, device=obs.device) + vecnorm.epsilon)
+        raw = obs * std + mean
+        mirrored = raw[..., o_index] * o_sign
+        return th.clamp((mirrored - mean) / std, -vecnorm.clip_obs, vecnorm.clip_obs)
+
+    def symmetry_loss(self, obs: th.Tensor) -> th.Tensor:
+        """Batch mean of sum_i (mu(M_o s)_i - (M_a mu(s))_i)^2 / (2 sigma_i^2), sigma detached."""
+        _, _, a_index, a_sign = self._mirrors
+        normal = self.policy.get_distribution(obs).distribution
+        mirrored = self.policy.get_distribution(self.mirror_observations(obs)).distribution
+        target = normal.mean[..., a_index] * a_sign
+        return (((mirrored.mean - target) / mirrored.stddev.detach()) ** 2).sum(dim=-1).mean() / 2
+
+    def auxiliary_losses(self, batch) -> dict[str, tuple[float, th.Tensor]]:
+        """Name -> (weight, term) of the extra terms on one minibatch."""
+        if self._mirrors is None:
+            return {}
+        return {"symmetry_loss": (self.symmetry_weight, self.symmetry_loss(batch.observations))}
+
+    def record_auxiliary(self) -> None:
+        """Log what the terms' weights were for this update."""
+        if self._mirrors is not None:
+            self.logger.record("train/symmetry_weight", self.symmetry_weight)
+
+    def train(self) -> None:
+        """SB3's PPO update plus the auxiliary terms."""
+        import torch.nn.functional as F
+
+        self.policy.set_training_mode(True)
+        self._update_learning_rate(self.policy.optimizer)
+        clip_range = self.clip_range(self._current_progress_remaining)
+        clip_range_vf = None if self.clip_range_vf is None else self.clip_range_vf(self._current_progress_remaining)
+        logs = {"entropy_loss": [], "policy_gradient_loss": [], "value_loss": [], "clip_fraction": []}
+        approx_kl_divs = []
+        loss = th.zeros(())
+        for _ in range(self.n_epochs):
+            approx_kl_divs = []
+            stop = False
+            for batch in self.rollout_buffer.get(self.batch_size):
+                values, log_prob, entropy = self.policy.evaluate_actions(batch.observations, batch.actions)
+                values = values.flatten()
+                advantages = batch.advantages
+                if self.normalize_advantage and len(advantages) > 1:
+                    advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
+                ratio = th.exp(log_prob - batch.old_log_prob)
+                policy_loss = -th.min(advantages * ratio,
+                                      advantages * th.clamp(ratio, 1 - clip_range, 1 + clip_range)).mean()
+                values_pred = values if clip_range_vf is None else \
+                    batch.old_values + th.clamp(values - batch.old_values, -clip_range_vf, clip_range_vf)
+                value_loss = F.mse_loss(batch.returns, values_pred)
+                entropy_loss = th.mean(log_prob) if entropy is None else -th.mean(entropy)
+                loss = policy_loss + self.ent_coef * entropy_loss + self.vf_coef * value_loss
+                for name, (weight, term) in self.auxiliary_losses(batch).items():
+                    loss = loss + weight * term
+                    logs.setdefault(name, []).append(term.item())
+                for key, value in (("policy_gradient_loss", policy_loss), ("value_loss", value_loss),
+                                   ("entropy_loss", entropy_loss)):
+                    logs[key].append(value.item())
+                logs["clip_fraction"].append(th.mean((th.abs(ratio - 1) > clip_range).float()).item())
+                with th.no_grad():
+                    log_ratio = log_prob - batch.old_log_prob
+                    approx_kl = th.mean((th.exp(log_ratio) - 1) - log_ratio).item()
+                approx_kl_divs.append(approx_kl)
+                if self.target_kl is not None and approx_kl > 1.5 * self.target_kl:
+                    stop = True
+                    break
+                self.policy.optimizer.zero_grad()
+                loss.backward()
+                th.nn.utils.clip_grad_norm_(self.policy.parameters(), self.max_grad_norm)
+                self.policy.optimizer.step()
+            self._n_updates += 1
+            if stop:
+                break
+        for key, values in logs.items():
+            self.logger.record(f"train/{key}", float(np.mean(values)) if values else float("nan"))
+        self.record_auxiliary()
+        self.logger.record("train/approx_kl", float(np.mean(approx_kl_divs)) if approx_kl_divs else float("nan"))
+        self.logger.record("train/loss", loss.item())
+        self.logger.record("train/explained_variance",
+                           explained_variance(self.rollout_buffer.values.flatten(), self.rollout_buffer.returns.flatten()))
+        if hasattr(self.policy, "log_std"):
+            self.logger.record("train/std", th.exp(self.policy.log_std).mean().item())
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        self.logger.record("train/clip_range", clip_range)
