@@ -1,0 +1,251 @@
+"""Mirror symmetry (env/symmetry.py, utils/auxiliary_ppo.py): the maps are checked against what
+PyBullet does with mirrored states and actions, the PPO term against its definition and by
+what a few updates do with it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from env import a1
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.symmetry import (JOINT_SIGNS, MIRROR_LEG, SignedPermutation, action_mirror, env_mirrors, gait_is_symmetric,
+                          heightmap_mirror, per_channel, per_leg)
+from utils.training import ROOT, deep_merge, env_kwargs, load_config, load_yaml, make_env_fn
+
+CONFIGS = ROOT / "configs"
+
+
+def _env(config: str | Path, **changes) -> QuadrupedGymEnv:
+    kwargs = env_kwargs(load_yaml(config) if Path(config).name == "config.yaml" else load_config(CONFIGS / config))
+    kwargs["task_options"] = dict(kwargs.get("task_options") or {}, command_resample_s=None) \
+        if "command_vx_m_s" in (kwargs.get("task_options") or {}) else kwargs.get("task_options")
+    return QuadrupedGymEnv(**deep_merge(kwargs, changes))
+
+
+# ----------------------------------------------------------------- pure maps
+def test_signed_permutations_apply_as_their_matrix_and_refuse_non_permutations():
+    p = SignedPermutation(np.array([2, 0, 1]), np.array([1.0, -1.0, 1.0]))
+    x = np.array([0.5, -2.0, 3.0])
+    np.testing.assert_allclose(p(x), [3.0, -0.5, -2.0])
+    np.testing.assert_allclose(p.matrix() @ x, p(x))
+    with pytest.raises(ValueError, match="signed permutation"):
+        SignedPermutation(np.array([0, 0, 1]), np.ones(3))
+
+
+def test_the_mirror_swaps_left_and_right_legs_and_negates_abduction_and_step_direction():
+    joints = per_leg(JOINT_SIGNS)
+    q = np.arange(12, dtype=float) + 1  # FR 1-3, FL 4-6, RR 7-9, RL 10-12
+    np.testing.assert_allclose(joints(q), [-4, 5, 6, -1, 2, 3, -10, 11, 12, -7, 8, 9])
+    cpg = action_mirror("CPG", ("mu", "omega", "step_direction"))
+    a = np.arange(12, dtype=float) + 1
+    np.testing.assert_allclose(cpg(a), [2, 1, 4, 3, 6, 5, 8, 7, -10, -9, -12, -11])
+    np.testing.assert_allclose(action_mirror("CARTESIAN_PD")(a), [4, -5, 6, 1, -2, 3, 10, -11, 12, 7, -8, 9])
+    assert MIRROR_LEG.tolist() == [a1.LEG_NAMES.index(n) for n in ("FL", "FR", "RL", "RR")]
+
+
+@pytest.mark.parametrize("config", ["omni_slow.yaml", "terrain_mixed.yaml", "ppo.yaml", "slopes.yaml"])
+def test_every_mirror_is_its_own_inverse(config):
+    """Mirroring twice gives the state back: M² = I for every observation layout and action space used."""
+    env = _env(config)
+    try:
+        for m in env_mirrors(env):
+            np.testing.assert_allclose(m.matrix() @ m.matrix(), np.eye(m.size))
+    finally:
+        env.close()
+
+
+def test_gaits_with_a_mirror_and_without():
+    """A gait has a mirror when swapping its left and right legs only shifts its phase table."""
+    assert [g for g in ("trot", "walk", "pace", "bound", "pronk", "gallop") if gait_is_symmetric(g)] == \
+        ["trot", "walk", "pace", "bound", "pronk"]
+    with pytest.raises(ValueError, match="gallop"):
+        action_mirror("CPG", ("mu", "omega"), gait="gallop")
+    with pytest.raises(ValueError, match="CPG action channels"):
+        action_mirror("CPG", ("mu", "wings"))
+
+
+def test_the_heightmap_mirror_needs_a_grid_symmetric_in_y():
+    gx, gy = np.meshgrid([0.0, 0.3], [-0.13, 0.0, 0.13], indexing="ij")
+    points = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    m = heightmap_mirror(points)
+    np.testing.assert_allclose(points[m.index] * [1, -1], points)
+    with pytest.raises(ValueError, match="not symmetric"):
+        heightmap_mirror(points + [0.0, 0.05])
+
+
+# ------------------------------------------------------------- against PyBullet
+def test_mirrored_joint_angles_put_each_foot_at_its_twins_mirror_image_in_pybullet():
+    """Random joint angles and their mirror, PyBullet's forward kinematics (the feet's link
+    positions with the trunk at the origin): each foot lands at (x, −y, z) of its twin."""
+    env = _env("ppo.yaml")
+    rng = np.random.default_rng(3)
+    lower, upper = a1.limits_for_all_joints()
+    try:
+        env.reset(seed=0)
+        for _ in range(5):
+            q = rng.uniform(lower + 0.1, upper - 0.1)
+            feet = []
+            for angles in (q, per_leg(JOINT_SIGNS)(q)):
+                env.robot.reset(joint_position=angles, base_position=np.array([0.0, 0.0, 1.0]))
+                feet.append(env.robot.foot_positions_world() - [0.0, 0.0, 1.0])
+            np.testing.assert_allclose(feet[1], feet[0][MIRROR_LEG] * [1, -1, 1], atol=1e-6)
+    finally:
+        env.close()
+
+
+def _twin_errors(config: str, command, action_of, steps: int = 100, action_mirror_map=None):
+    """Env A from a seeded reset, env B in A's mirror state (joints, CPG phases, the command); A
+    acts ``action_of(k)``, B its mirror, for ``steps`` control steps. Per observation group, the
+    largest |obs_B − M_o(obs_A)|, and the largest |y_A + y_B| of the trunks (m)."""
+    a_env, b_env = _env(config), _env(config)
+    m_obs, m_act = env_mirrors(a_env)
+    m_act = m_act if action_mirror_map is None else action_mirror_map
+    try:
+        command = np.asarray(command, dtype=float)
+        mirrored = command * ([1.0, -1.0, -1.0] if command.size == 3 else [1.0])
+        a_env.reset(seed=3, options={"command": command})
+        b_env.reset(seed=3, options={"command": mirrored})
+        if a_env.cpg_network is not None:
+            b_env.cpg_network.reset(theta=a_env.cpg_network.theta[MIRROR_LEG], r=a_env.cpg_network.r[MIRROR_LEG])
+        b_env.robot.reset(joint_position=per_leg(JOINT_SIGNS)(a_env.state.joint_position),
+                          base_position=np.asarray(a_env.state.base_position) * [1, -1, 1])
+        b_env.sync_state()
+        errors, y = np.zeros(m_obs.size), 0.0
+        for k in range(steps):
+            action = action_of(k)
+            obs_a, *_ = a_env.step(action)
+            obs_b, *_ = b_env.step(m_act(action))
+            errors = np.maximum(errors, np.abs(obs_b - m_obs(obs_a)))
+            y = max(y, abs(a_env.state.base_position[1] + b_env.state.base_position[1]))
+        return {name: float(errors[s].max()) for name, s in a_env.observation_layout.items()}, y
+    finally:
+        a_env.close()
+        b_env.close()
+
+
+SMOOTH_GROUPS = ("joint_position", "base_rpy", "base_linear_velocity", "previous_action", "cpg_r", "cpg_theta",
+                 "command")
+
+
+def test_a_mirrored_state_and_action_walk_the_mirror_image_of_a_steered_trot():
+    """configs/omni_slow.yaml (steering prior, Raibert feedback), a command turning right while
+    walking and side-stepping left, one constant action with a different step direction per leg:
+    the mirror twin walks the mirror path for 1 s (trunk y within 1 cm, joint angles within
+    0.06 rad; measured 3 mm, 0.024 rad), and with the step direction left un-negated it does not
+    (measured 0.23 m, 0.19 rad)."""
+    action = np.r_[np.full(4, -0.3), np.full(4, -0.2), [0.3, -0.2, 0.1, 0.4]]
+    errors, y = _twin_errors("omni_slow.yaml", (0.6, 0.2, -0.5), lambda k: action)
+    assert y < 0.01, y
+    assert errors["joint_position"] < 0.06 and errors["base_rpy"] < 0.03 and errors["base_linear_velocity"] < 0.1, errors
+    assert max(errors[g] for g in SMOOTH_GROUPS if g not in ("joint_position", "base_rpy", "base_linear_velocity")) < 1e-6
+    env = _env("omni_slow.yaml")
+    unsigned = per_channel([1.0] * len(env.config.action.cpg_channels()))
+    env.close()
+    errors, y = _twin_errors("omni_slow.yaml", (0.6, 0.2, -0.5), lambda k: action, action_mirror_map=unsigned)
+    assert y > 0.05 and errors["joint_position"] > 0.1, (y, errors)
+
+
+def test_the_heightmap_and_edge_distances_mirror_on_a_mixed_course():
+    """models/stairs' observation (13 x 3 heightmap, foot and landing edges) on the mixed
+    course: the twin's heightmap, edge distances and CPG states are the mirror of the original's
+    along 1 s of a trot with varying actions."""
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-0.4, 0.4, (100, 16))
+    errors, y = _twin_errors("terrain_mixed.yaml", 0.8, lambda k: actions[k])
+    assert y < 0.01, y
+    assert errors["heightmap"] < 0.02 and errors["foot_edges"] < 0.02 and errors["landing_edges"] < 0.02, errors
+    assert errors["joint_position"] < 0.06, errors
+
+
+# ------------------------------------------------------------- the PPO term
+def _model(config: dict, weight: float, seed: int = 0):
+    import torch
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from utils.auxiliary_ppo import AuxiliaryPPO
+
+    torch.set_num_threads(1)
+    venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(2)]), norm_reward=False)
+    model = AuxiliaryPPO("MlpPolicy", venv, n_steps=32, batch_size=64, n_epochs=4, seed=seed, learning_rate=1e-3,
+                         policy_kwargs={"net_arch": {"pi": [32], "vf": [32]}, "log_std_init": -1.0})
+    model.set_symmetry(*env_mirrors(venv.venv.envs[0]), weight)
+    return model
+
+
+def _omni_config() -> dict:
+    from utils.training import resolve_config_file
+
+    return deep_merge(resolve_config_file(CONFIGS / "omni_slow.yaml"), {"env": {"max_episode_steps": 40}})
+
+
+def test_mirrored_inputs_are_the_normalised_mirror_of_the_raw_observation():
+    """What the term feeds the actor: normalise(M_o · raw) under the running statistics."""
+    import torch
+
+    model = _model(_omni_config(), 1.0)
+    model.learn(64)
+    venv = model.get_vec_normalize_env()
+    raw = np.array([venv.venv.envs[0].unwrapped.raw_observation, venv.get_original_obs()[1]])
+    m_obs, _ = env_mirrors(venv.venv.envs[0])
+    got = model.mirror_observations(torch.as_tensor(venv.normalize_obs(raw), dtype=torch.float32)).numpy()
+    np.testing.assert_allclose(got, venv.normalize_obs(m_obs(raw)), atol=1e-4)
+
+
+def test_the_symmetry_term_makes_a_fresh_actor_symmetric():
+    """An actor made lopsided (random output weights, SB3's own start is near zero and so near
+    symmetric): updates with the term at weight 1 shrink it at least fivefold on the rollout's
+    states, where PPO alone leaves it within a factor of two."""
+    import torch
+
+    def term(model):
+        with torch.no_grad():
+            obs = torch.as_tensor(model.rollout_buffer.observations.reshape(-1, model.observation_space.shape[0]))
+            return model.symmetry_loss(obs).item()
+
+    losses = {}
+    for weight in (0.0, 1.0):
+        model = _model(_omni_config(), weight)
+        with torch.no_grad():
+            torch.manual_seed(1)
+            model.policy.action_net.weight.normal_(0.0, 0.3)
+        model.learn(64)
+        first = term(model)
+        model.learn(1024, reset_num_timesteps=False)
+        losses[weight] = (first, term(model))
+    assert losses[1.0][1] < losses[1.0][0] / 5, losses
+    assert losses[0.0][1] > losses[0.0][0] / 2, losses
+
+
+def _train_config(**symmetry) -> dict:
+    return deep_merge(_omni_config(), {
+        "hyperparams": {"n_steps": 32, "batch_size": 64, "n_epochs": 1},
+        "training": {"seed": 0, "timesteps": 64, "n_envs": 2, "vec": "dummy", "checkpoint_freq": 64, "init_from": None,
+                     "eval_freq": 10 ** 6, "eval_episodes": 1, "symmetry": {"weight": 0.5, **symmetry}}})
+
+
+def test_a_symmetric_run_saves_a_plain_ppo_model_and_resumes_with_its_term(tmp_path):
+    from stable_baselines3 import PPO
+
+    from utils.trainer import train
+
+    run = tmp_path / "run"
+    assert train(_train_config(), run, resuming=False, progress=False).total_steps == 64
+    assert type(PPO.load(str(run / "model.zip"))) is PPO
+    assert train(_train_config(), run, resuming=True, progress=False).total_steps == 128
+
+
+@pytest.mark.parametrize("change, match", [
+    ({"algo": "sac"}, "training.symmetry: it is for PPO"),
+    ({"training": {"symmetry": {"weight": -1}}}, "training.symmetry: symmetry weight"),
+    ({"training": {"symmetry": {"wieght": 1}}}, "unknown symmetry keys"),
+    ({"env": {"action_options": {"cpg": {"gait": "gallop"}}}}, "gallop"),
+])
+def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, match):
+    from utils.trainer import train
+
+    with pytest.raises(ValueError, match=match):
+        train(deep_merge(_train_config(), change), tmp_path / "run", resuming=False, progress=False)
+    assert not (tmp_path / "run" / "model.zip").exists()
