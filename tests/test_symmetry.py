@@ -4,8 +4,6 @@ what a few updates do with it."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
@@ -13,16 +11,17 @@ from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.symmetry import (JOINT_SIGNS, MIRROR_LEG, SignedPermutation, action_mirror, env_mirrors, gait_is_symmetric,
                           heightmap_mirror, per_channel, per_leg)
-from utils.training import ROOT, deep_merge, env_kwargs, load_config, load_yaml, make_env_fn
+from utils.training import ROOT, deep_merge, env_kwargs, load_config, make_env_fn
 
 CONFIGS = ROOT / "configs"
 
 
-def _env(config: str | Path, **changes) -> QuadrupedGymEnv:
-    kwargs = env_kwargs(load_yaml(config) if Path(config).name == "config.yaml" else load_config(CONFIGS / config))
-    kwargs["task_options"] = dict(kwargs.get("task_options") or {}, command_resample_s=None) \
-        if "command_vx_m_s" in (kwargs.get("task_options") or {}) else kwargs.get("task_options")
-    return QuadrupedGymEnv(**deep_merge(kwargs, changes))
+def _env(config: str) -> QuadrupedGymEnv:
+    """The env of ``configs/<config>``, a planar command held for the whole episode."""
+    kwargs = env_kwargs(load_config(CONFIGS / config))
+    if "command_vx_m_s" in (kwargs.get("task_options") or {}):
+        kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
+    return QuadrupedGymEnv(**kwargs)
 
 
 # ----------------------------------------------------------------- pure maps

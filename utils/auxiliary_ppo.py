@@ -62,10 +62,9 @@ class AuxiliaryPPO(PPO):
                 action_mirror.size != int(np.prod(self.action_space.shape)):
             raise ValueError(f"the mirror maps ({observation_mirror.size} observations, {action_mirror.size} actions) "
                              f"do not fit the model's spaces {self.observation_space.shape}, {self.action_space.shape}")
-        as_long = lambda p: th.as_tensor(p.index, dtype=th.long, device=self.device)  # noqa: E731
-        as_float = lambda p: th.as_tensor(p.sign, dtype=th.float32, device=self.device)  # noqa: E731
-        self._mirrors = (as_long(observation_mirror), as_float(observation_mirror),
-                         as_long(action_mirror), as_float(action_mirror))
+        self._mirrors = tuple(th.as_tensor(v, dtype=dtype, device=self.device)
+                              for p in (observation_mirror, action_mirror)
+                              for v, dtype in ((p.index, th.long), (p.sign, th.float32)))
         self.symmetry_weight = float(weight)
 
     def mirror_observations(self, obs: th.Tensor) -> th.Tensor:
