@@ -31,6 +31,7 @@ from env.camera import LiveView, capture_frame
 from env.footholds import FootholdGuard
 from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
 from env.robot import Quadruped, RobotState
+from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
 
@@ -111,6 +112,11 @@ class EnvConfig:
     action_repeat: int = 10
     action_latency_steps: int = 0
     initial_joint_noise_rad: float = 0.02
+    mirror_right_commands: bool = False
+    """A planar-command policy acts in the mirror world whenever the command turns right (ω < 0,
+    or ω = 0 and vy < 0): the env returns the mirrored observation and mirrors the action back
+    (:mod:`env.symmetry`), so the policy only ever sees commands turning left, and what it does
+    there it does to the right too, exactly (``docs/steering.md``)."""
     render_width: int = 480
     render_height: int = 320
 
@@ -168,6 +174,7 @@ class QuadrupedGymEnv(gym.Env):
         robot_options: dict | None = None,
         exact_reset: bool = False,
         initial_joint_noise_rad: float = 0.02,
+        mirror_right_commands: bool = False,
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
@@ -189,6 +196,7 @@ class QuadrupedGymEnv(gym.Env):
             action_repeat=action_repeat,
             action_latency_steps=action_latency_steps,
             initial_joint_noise_rad=initial_joint_noise_rad,
+            mirror_right_commands=bool(mirror_right_commands),
         )
         self.render_mode = render_mode
         self._exact_reset = bool(exact_reset)
@@ -207,6 +215,13 @@ class QuadrupedGymEnv(gym.Env):
         self.observation_space = gym.spaces.Box(self._layout.low.astype(np.float32),
                                                 self._layout.high.astype(np.float32), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(self._mapper.size,), dtype=np.float32)
+        self._mirror = None  # (observation mirror, action mirror) with mirror_right_commands
+        if cfg.mirror_right_commands:
+            if not self._planar:
+                raise ValueError("mirror_right_commands needs a planar velocity command (task velocity with "
+                                 "command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
+            self._mirror = env_mirrors(self)
+        self._mirrored = False  # whether the last observation returned was mirrored
         self._terrain: BuiltTerrain | None = None
         self._layout_seed = 0
         self._payload = None
@@ -403,6 +418,8 @@ class QuadrupedGymEnv(gym.Env):
     # -------------------------------------------------------------------- step
     def step(self, action):
         action = self._mapper.validate(action)
+        if self._mirrored:  # the policy acted in the mirror world of its last observation
+            action = self._mirror[1](action)
         applied = self._delayed(action)
         steer = None if self._heading is None else self._heading.step_scale(self._state.base_position[1],
                                                                             self._state.base_rpy[2])
@@ -590,6 +607,10 @@ class QuadrupedGymEnv(gym.Env):
             values["landing_edges"] = edge_distances(self.predicted_touchdown_x(), self._edges_x,
                                                      self.config.observation.edge_range_m)
         obs = self._layout.build(values)
+        if self._mirror is not None:
+            self._mirrored = turns_right(self._command)
+            if self._mirrored:
+                obs = self._mirror[0](obs)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:
             noise = self.np_random.normal(0.0, 1.0, obs.shape) * self._layout.noise_scale
@@ -650,6 +671,12 @@ class QuadrupedGymEnv(gym.Env):
     def cpg_network(self):
         """CPG mode's Hopf network (read its r, θ, ṙ, θ̇); None in the other modes."""
         return self._mapper.network
+
+    @property
+    def mirrored(self) -> bool:
+        """With ``mirror_right_commands``: the last observation is of the mirror world (the
+        command turns right) and the next action is mirrored back before it acts."""
+        return self._mirrored
 
     @property
     def observation_layout(self) -> dict[str, slice]:

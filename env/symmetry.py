@@ -176,6 +176,13 @@ def observation_mirror(slices: dict[str, slice], action: SignedPermutation,
     return SignedPermutation.concatenate(parts)
 
 
+def turns_right(command) -> bool:
+    """Whether a planar command (vx, vy, ω) is on the right half of the command space: ω < 0,
+    or ω = 0 and vy < 0 (the env's ``mirror_right_commands`` mirrors those)."""
+    _, vy, wz = (float(v) for v in command)
+    return wz < 0 or (wz == 0 and vy < 0)
+
+
 def env_mirrors(env) -> tuple[SignedPermutation, SignedPermutation]:
     """(observation mirror, action mirror) of a :class:`env.quadruped_gym_env.QuadrupedGymEnv`."""
     env = env.unwrapped

@@ -6,7 +6,8 @@
 # the third adds Raibert's foot placement to the gait (configs/omni_feedback.yaml), which makes
 # side-steps and turns on the spot stand with constant actions; the fourth lets the steering prior
 # shorten the strides of slow commands (configs/omni_slow.yaml), so turning on the spot at 1 rad/s
-# is not the gait's 2 rad/s.
+# is not the gait's 2 rad/s; the fifth acts in the mirror world whenever the command turns right
+# (configs/omni_mirror.yaml), so its right turns are its left turns mirrored.
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -63,8 +64,8 @@ stages:
       planned at 2 M steps (2,002,944 in 59.0 min, 565 env steps/s beside another job), then raised to 3 M
       (999,424 more in 35.9 min, 465 steps/s); the selection chose 2,752,944 steps. Not shipped: 6 of 120
       held-out episodes fall (side-steps) and it over-turns walking right (wip/omni_slow, docs/steering.md)
-  - name: omni_sym
-    config: configs/omni_sym.yaml
+  - name: omni_mirror
+    config: configs/omni_mirror.yaml
     seed: 27
     steps: 1500000
     start: previous
