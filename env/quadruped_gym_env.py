@@ -608,7 +608,7 @@ class QuadrupedGymEnv(gym.Env):
                                                      self.config.observation.edge_range_m)
         obs = self._layout.build(values)
         if self._mirror is not None:
-            self._mirrored = turns_right(self._command)
+            self._mirrored = turns_right(values["command"])  # the command the observation shows
             if self._mirrored:
                 obs = self._mirror[0](obs)
         self.raw_observation = obs

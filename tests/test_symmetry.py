@@ -248,3 +248,84 @@ def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, 
     with pytest.raises(ValueError, match=match):
         train(deep_merge(_train_config(), change), tmp_path / "run", resuming=False, progress=False)
     assert not (tmp_path / "run" / "model.zip").exists()
+
+
+# ------------------------------------------------- the env's command mirror
+def _mirror_env(on: bool) -> QuadrupedGymEnv:
+    kwargs = env_kwargs(load_config(CONFIGS / "omni_slow.yaml"))
+    kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
+    return QuadrupedGymEnv(**kwargs, mirror_right_commands=on)
+
+
+def test_turns_right_splits_the_command_space_in_two_mirror_halves():
+    from env.symmetry import turns_right
+
+    assert [turns_right(c) for c in ((0.6, 0, -0.6), (0.6, 0, 0.6), (0, -0.5, 0), (0, 0.5, 0), (1, 0, 0), (0, 0, 0),
+                                     (-0.3, 0.2, -0.5), (0.5, -0.3, 0.1))] == \
+        [True, False, True, False, False, False, True, False]
+
+
+def test_mirror_right_commands_shows_the_policy_the_mirror_world_and_mirrors_its_actions_back():
+    """The same seed and a right-turning command with and without the mirror: the mirrored env
+    acting a and the plain one acting M_a(a) are the same simulation to the bit, the mirrored
+    env's observations are M_o of the plain one's (a command turning left, ω > 0); with a
+    left-turning command the two envs are one."""
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-0.5, 0.5, (30, 12))
+    mirrored, plain = _mirror_env(True), _mirror_env(False)
+    m_obs, m_act = env_mirrors(plain)
+    try:
+        for command, flipped in (((0.6, 0.1, -0.6), True), ((0.6, 0.1, 0.6), False)):
+            obs_m, _ = mirrored.reset(seed=4, options={"command": command})
+            obs_p, _ = plain.reset(seed=4, options={"command": command})
+            assert mirrored.mirrored is flipped and not plain.mirrored
+            for a in actions:
+                np.testing.assert_array_equal(obs_m, m_obs(obs_p) if flipped else obs_p)
+                obs_m, *_ = mirrored.step(a)
+                obs_p, *_ = plain.step(m_act(a) if flipped else a)
+            np.testing.assert_array_equal(mirrored.state.base_position, plain.state.base_position)
+            if flipped:
+                assert obs_m[mirrored.observation_layout["command"]][2] > 0
+    finally:
+        mirrored.close()
+        plain.close()
+
+
+def test_a_new_command_mirrors_from_the_next_observation_on():
+    """Teleop sets the command between steps: the action for the observation already returned
+    is read in that observation's world, the next observation is in the new one's."""
+    env = _mirror_env(True)
+    try:
+        env.reset(seed=1, options={"command": (0.5, 0.0, 0.5)})
+        env.set_command((0.5, 0.0, -0.5))
+        assert not env.mirrored
+        env.step(np.zeros(12))
+        assert env.mirrored
+    finally:
+        env.close()
+
+
+def test_mirror_right_commands_needs_a_planar_command():
+    with pytest.raises(ValueError, match="mirror_right_commands needs a planar velocity command"):
+        QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", mirror_right_commands=True)
+
+
+def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
+    """policy.json of a run with mirror_right_commands holds the maps the env applies, so a
+    controller outside the repo can do what the env does."""
+    import json
+
+    from utils.export import describe
+    from utils.training import resolve_config_file
+
+    config = resolve_config_file(CONFIGS / "omni_mirror.yaml")
+    model = _model(deep_merge(config, {"env": {"max_episode_steps": 40}}), 0.0)
+    env = _mirror_env(True)
+    try:
+        d = json.loads(json.dumps(describe(tmp_path, config, model, model.get_vec_normalize_env(), env), default=float))
+        m_obs, m_act = env_mirrors(env)
+    finally:
+        env.close()
+    mirror = d["mirror_right_commands"]
+    assert mirror["observation_index"] == m_obs.index.tolist() and mirror["action_sign"] == m_act.sign.tolist()
+    assert "yaw rate < 0" in mirror["rule"]

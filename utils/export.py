@@ -134,7 +134,11 @@ def action_channels(env) -> list[dict]:
               "foot_x_offset": ((-cfg.cpg_foot_x_offset_m, cfg.cpg_foot_x_offset_m), "m", "stride centre shift along x"),
               "clearance": (cfg.cpg_clearance_range_m, "m", "swing foot clearance g_c"),
               "foot_z_offset": ((-cfg.cpg_foot_z_offset_m, cfg.cpg_foot_z_offset_m), "m",
-                                "whole foot path shift up (+) / down (-)")}
+                                "whole foot path shift up (+) / down (-)"),
+              "step_direction": ((-cfg.cpg_steering_max_rad, cfg.cpg_steering_max_rad), "rad",
+                                 "step direction psi of the stride about the vertical (0 = straight ahead)" + (
+                                     ", added to the steering prior's psi_c of the command (cpg/steering.py)"
+                                     if cfg.cpg_steering_prior else ""))}
     for g, channel in enumerate(cfg.cpg_channels()):
         (lo, hi), unit, use = ranges[channel]
         for leg, leg_name in enumerate(a1.LEG_NAMES):
@@ -182,6 +186,15 @@ def describe(run: Path, config: dict, model, vecnorm, env) -> dict:
         "task": {"name": c.task.name},
         "env": env_kwargs(config),
     }
+    if c.mirror_right_commands:  # the graph acts in the mirror world of right-turning commands, as in the env
+        from env.symmetry import env_mirrors
+
+        m_obs, m_act = env_mirrors(base)
+        out["mirror_right_commands"] = {
+            "rule": "when the command turns right (yaw rate < 0, or yaw rate = 0 and vy < 0), feed the graph "
+                    "observation[observation_index] * observation_sign and send action[action_index] * action_sign",
+            "observation_index": m_obs.index.tolist(), "observation_sign": m_obs.sign.tolist(),
+            "action_index": m_act.index.tolist(), "action_sign": m_act.sign.tolist()}
     if c.motor_control_mode is MotorControlMode.CPG:
         out["cpg"] = {**asdict(c.action.cpg), "cpg_action": c.action.cpg_action,
                       "initial_phase_noise_rad": c.action.initial_phase_noise_rad}
