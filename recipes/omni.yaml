@@ -67,7 +67,7 @@ stages:
   - name: omni_mirror
     config: configs/omni_mirror.yaml
     seed: 27
-    steps: 1500000
+    steps: 1064160
     start: previous
     hp: {learning_rate: 2.0e-4}
     # The fourth stage's corner grid plus a turn each way while walking, where it was lopsided.
@@ -76,6 +76,24 @@ stages:
       episodes: 80
       metric: tracking_max
       from_steps: 500000
+      include_start: true
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]
+    note: >-
+      planned at 1.5 M steps and stopped with Ctrl-C at 1,064,160 (40.5 min, 438 env steps/s beside one or
+      two other jobs): its side-steps were ~0.26 m/s slow, which its reward barely asked to fix (the next stage)
+  - name: omni_track
+    config: configs/omni_track.yaml
+    seed: 29
+    steps: 1000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the narrower kernels first
+    select:
+      seed: 6000
+      episodes: 80
+      metric: tracking_max
+      from_steps: 250000
       include_start: true
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]
