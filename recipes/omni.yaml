@@ -59,11 +59,11 @@ stages:
       from_steps: 1750000
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4]]
-    shipped: wip/omni_slow         # its selected 2,752,944-step checkpoint, so a next stage can start from it
     note: >-
       planned at 2 M steps (2,002,944 in 59.0 min, 565 env steps/s beside another job), then raised to 3 M
       (999,424 more in 35.9 min, 465 steps/s); the selection chose 2,752,944 steps. Not shipped: 6 of 120
-      held-out episodes fall (side-steps) and it over-turns walking right (wip/omni_slow, docs/steering.md)
+      held-out episodes fall (side-steps) and it over-turns walking right (docs/steering.md); its selected
+      checkpoint was kept in wip/omni_slow until models/omni shipped
   - name: omni_mirror
     config: configs/omni_mirror.yaml
     seed: 27

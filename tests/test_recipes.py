@@ -16,7 +16,7 @@ from utils.training import load_config, load_yaml, resolve_config_file
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
-           "terrain": "terrain", "slopes_sac": "slopes_sac"}
+           "terrain": "terrain", "slopes_sac": "slopes_sac", "omni": "omni"}
 # Keys the algorithm defaults gained after a policy was trained, at values that change nothing.
 ADDED_SINCE = {"training.eval_env": {}, "training.eval_metric": "return"}
 

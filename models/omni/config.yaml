@@ -19,6 +19,8 @@ env:
     zero_command_share: 0.1
     command_resample_s: 5.0
     single_axis_share: 0.3
+    tracking_sigma_m2_s2: 0.1
+    tracking_yaw_sigma_rad2_s2: 0.1
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -38,6 +40,7 @@ env:
   max_episode_steps: 1000
   observation_options:
     heading_free: true
+  mirror_right_commands: true
 replay:
   env:
     initial_joint_noise_rad: 0.02
@@ -46,7 +49,7 @@ replay:
     task_options:
       command_resample_s: null
 training:
-  timesteps: 997056
+  timesteps: 1000000
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -57,10 +60,10 @@ training:
   eval_metric: return
   eval_env: {}
   critic_warmup_steps: 50000
-  seed: 26
+  seed: 29
   init_from:
-    run: /work/train-omni5/wip/omni_feedback
-    total_steps: 1175400
+    run: runs/omni/05-omni_mirror/selected
+    total_steps: 1064160
 normalize:
   norm_obs: true
   norm_reward: true
