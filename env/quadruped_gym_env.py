@@ -117,6 +117,11 @@ class EnvConfig:
     or ω = 0 and vy < 0): the env returns the mirrored observation and mirrors the action back
     (:mod:`env.symmetry`), so the policy only ever sees commands turning left, and what it does
     there it does to the right too, exactly (``docs/steering.md``)."""
+    mirror_straight_share: float = 0.0
+    """With ``mirror_right_commands``: the share of commands with vy = ω = 0 (their own mirror
+    image, so never mirrored by the rule) that the policy walks in the mirror world instead,
+    drawn per command from the env's generator: a policy trained so walks straight as its own
+    mirror image, where one that only ever walked straight in one world can drift to one side."""
     render_width: int = 480
     render_height: int = 320
 
@@ -127,6 +132,10 @@ class EnvConfig:
             raise ValueError(f"action_latency_steps must be a non-negative integer, got {self.action_latency_steps}")
         if not (np.isfinite(self.initial_joint_noise_rad) and 0 <= self.initial_joint_noise_rad <= 0.3):
             raise ValueError(f"initial_joint_noise_rad must lie in [0, 0.3], got {self.initial_joint_noise_rad}")
+        if not (np.isfinite(self.mirror_straight_share) and 0 <= self.mirror_straight_share <= 1):
+            raise ValueError(f"mirror_straight_share must lie in [0, 1], got {self.mirror_straight_share}")
+        if self.mirror_straight_share > 0 and not self.mirror_right_commands:
+            raise ValueError("mirror_straight_share mirrors straight commands for mirror_right_commands: it needs it on")
 
     @property
     def control_dt(self) -> float:
@@ -175,6 +184,7 @@ class QuadrupedGymEnv(gym.Env):
         exact_reset: bool = False,
         initial_joint_noise_rad: float = 0.02,
         mirror_right_commands: bool = False,
+        mirror_straight_share: float = 0.0,
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
@@ -197,6 +207,7 @@ class QuadrupedGymEnv(gym.Env):
             action_latency_steps=action_latency_steps,
             initial_joint_noise_rad=initial_joint_noise_rad,
             mirror_right_commands=bool(mirror_right_commands),
+            mirror_straight_share=float(mirror_straight_share),
         )
         self.render_mode = render_mode
         self._exact_reset = bool(exact_reset)
@@ -222,6 +233,7 @@ class QuadrupedGymEnv(gym.Env):
                                  "command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
             self._mirror = env_mirrors(self)
         self._mirrored = False  # whether the last observation returned was mirrored
+        self._straight_mirrored = False  # mirror_straight_share's draw for the current command
         self._terrain: BuiltTerrain | None = None
         self._layout_seed = 0
         self._payload = None
@@ -298,6 +310,7 @@ class QuadrupedGymEnv(gym.Env):
             self._command = float(rng.uniform(lo, hi)) if hi > lo else lo
         if options and "command" in options:
             self.set_command(options["command"])
+        self._draw_straight_mirror()
         self._previous_action = np.zeros(self._mapper.size)
         self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
         # Contacts of the new pose, not the stale ones of the previous episode's last step.
@@ -521,6 +534,12 @@ class QuadrupedGymEnv(gym.Env):
             return
         self._next_resample_s += self.config.task.command_resample_s
         self._command = self.config.task.sample_planar(self.np_random)
+        self._draw_straight_mirror()
+
+    def _draw_straight_mirror(self) -> None:
+        """``mirror_straight_share``: whether the current command, if straight, is walked mirrored."""
+        if self.config.mirror_straight_share > 0:
+            self._straight_mirrored = bool(self.np_random.random() < self.config.mirror_straight_share)
 
     def _terrain_height(self, position: np.ndarray) -> float:
         if self.config.terrain.name == "flat":
@@ -608,7 +627,8 @@ class QuadrupedGymEnv(gym.Env):
                                                      self.config.observation.edge_range_m)
         obs = self._layout.build(values)
         if self._mirror is not None:
-            self._mirrored = turns_right(values["command"])  # the command the observation shows
+            command = values["command"]  # the command the observation shows
+            self._mirrored = turns_right(command) or (self._straight_mirrored and command[1] == 0 and command[2] == 0)
             if self._mirrored:
                 obs = self._mirror[0](obs)
         self.raw_observation = obs

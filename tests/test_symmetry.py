@@ -329,3 +329,22 @@ def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
     mirror = d["mirror_right_commands"]
     assert mirror["observation_index"] == m_obs.index.tolist() and mirror["action_sign"] == m_act.sign.tolist()
     assert "yaw rate < 0" in mirror["rule"]
+
+
+def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirror_world():
+    """Straight commands (vy = ω = 0) are mirrored in about the share asked for, drawn per
+    command; right turns always, left turns never; the share needs the mirror on."""
+    kwargs = env_kwargs(load_config(CONFIGS / "omni_mirror.yaml"))
+    env = QuadrupedGymEnv(**dict(kwargs, task_options=dict(kwargs["task_options"], command_resample_s=None)),
+                          mirror_straight_share=0.5)
+    try:
+        straight = [env.reset(seed=s, options={"command": (0.5, 0.0, 0.0)}) and env.mirrored for s in range(40)]
+        assert 10 <= sum(straight) <= 30, sum(straight)
+        assert all(env.reset(seed=s, options={"command": (0.5, 0.0, -0.3)}) and env.mirrored for s in range(5))
+        assert not any(env.reset(seed=s, options={"command": (0.5, 0.1, 0.3)}) and env.mirrored for s in range(5))
+    finally:
+        env.close()
+    with pytest.raises(ValueError, match="mirror_straight_share mirrors straight commands"):
+        QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", mirror_straight_share=0.5)
+    with pytest.raises(ValueError, match=r"mirror_straight_share must lie in \[0, 1\]"):
+        QuadrupedGymEnv(**kwargs, mirror_straight_share=1.5)
