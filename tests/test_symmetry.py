@@ -16,12 +16,13 @@ from utils.training import ROOT, deep_merge, env_kwargs, load_config, make_env_f
 CONFIGS = ROOT / "configs"
 
 
-def _env(config: str) -> QuadrupedGymEnv:
-    """The env of ``configs/<config>``, a planar command held for the whole episode."""
+def _env(config: str, **changes) -> QuadrupedGymEnv:
+    """The env of ``configs/<config>`` (with ``changes`` to its keyword arguments), a planar
+    command held for the whole episode."""
     kwargs = env_kwargs(load_config(CONFIGS / config))
     if "command_vx_m_s" in (kwargs.get("task_options") or {}):
         kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
-    return QuadrupedGymEnv(**kwargs)
+    return QuadrupedGymEnv(**kwargs, **changes)
 
 
 # ----------------------------------------------------------------- pure maps
@@ -252,9 +253,7 @@ def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, 
 
 # ------------------------------------------------- the env's command mirror
 def _mirror_env(on: bool) -> QuadrupedGymEnv:
-    kwargs = env_kwargs(load_config(CONFIGS / "omni_slow.yaml"))
-    kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
-    return QuadrupedGymEnv(**kwargs, mirror_right_commands=on)
+    return _env("omni_slow.yaml", mirror_right_commands=on)
 
 
 def test_turns_right_splits_the_command_space_in_two_mirror_halves():
@@ -334,9 +333,7 @@ def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
 def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirror_world():
     """Straight commands (vy = ω = 0) are mirrored in about the share asked for, drawn per
     command; right turns always, left turns never; the share needs the mirror on."""
-    kwargs = env_kwargs(load_config(CONFIGS / "omni_mirror.yaml"))
-    env = QuadrupedGymEnv(**dict(kwargs, task_options=dict(kwargs["task_options"], command_resample_s=None)),
-                          mirror_straight_share=0.5)
+    env = _env("omni_mirror.yaml", mirror_straight_share=0.5)
     try:
         straight = [env.reset(seed=s, options={"command": (0.5, 0.0, 0.0)}) and env.mirrored for s in range(40)]
         assert 10 <= sum(straight) <= 30, sum(straight)
@@ -347,4 +344,4 @@ def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirr
     with pytest.raises(ValueError, match="mirror_straight_share mirrors straight commands"):
         QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", mirror_straight_share=0.5)
     with pytest.raises(ValueError, match=r"mirror_straight_share must lie in \[0, 1\]"):
-        QuadrupedGymEnv(**kwargs, mirror_straight_share=1.5)
+        _env("omni_mirror.yaml", mirror_straight_share=1.5)

@@ -47,6 +47,12 @@ class SymmetryConfig:
         return cls(**section)
 
 
+def mean_kl(mean: th.Tensor, target: th.Tensor, std: th.Tensor) -> th.Tensor:
+    """Batch mean of sum_i (mean_i - target_i)^2 / (2 std_i^2) with std detached: the KL between
+    two Gaussians of the policy's width, the unit of every auxiliary term here."""
+    return (((mean - target) / std.detach()) ** 2).sum(dim=-1).mean() / 2
+
+
 class AuxiliaryPPO(PPO):
     """PPO whose minibatch loss adds ``weight x term`` for each of :meth:`auxiliary_losses`."""
 
@@ -84,8 +90,7 @@ class AuxiliaryPPO(PPO):
         _, _, a_index, a_sign = self._mirrors
         normal = self.policy.get_distribution(obs).distribution
         mirrored = self.policy.get_distribution(self.mirror_observations(obs)).distribution
-        target = normal.mean[..., a_index] * a_sign
-        return (((mirrored.mean - target) / mirrored.stddev.detach()) ** 2).sum(dim=-1).mean() / 2
+        return mean_kl(mirrored.mean, normal.mean[..., a_index] * a_sign, mirrored.stddev)
 
     def auxiliary_losses(self, batch) -> dict[str, tuple[float, th.Tensor]]:
         """Name -> (weight, term) of the extra terms on one minibatch."""

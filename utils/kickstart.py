@@ -41,7 +41,7 @@ import torch as th
 from stable_baselines3.common.buffers import RolloutBuffer
 from stable_baselines3.common.callbacks import BaseCallback
 
-from utils.auxiliary_ppo import AuxiliaryPPO
+from utils.auxiliary_ppo import AuxiliaryPPO, mean_kl
 from utils.distillation import check_teachers, teacher_key
 
 
@@ -133,7 +133,7 @@ class KickstartPPO(AuxiliaryPPO):
     def anchor_loss(self, obs: th.Tensor, labels: th.Tensor) -> th.Tensor:
         """Batch mean of sum_i (mu_i - label_i)^2 / (2 sigma_i^2), sigma detached."""
         normal = self.policy.get_distribution(obs).distribution
-        return (((normal.mean - labels) / normal.stddev.detach()) ** 2).sum(dim=-1).mean() / 2
+        return mean_kl(normal.mean, labels, normal.stddev)
 
     def auxiliary_losses(self, batch) -> dict:
         return {"anchor_loss": (float(self.anchor_weight), self.anchor_loss(batch.observations, batch.labels)),
