@@ -345,3 +345,52 @@ def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirr
         QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", mirror_straight_share=0.5)
     with pytest.raises(ValueError, match=r"mirror_straight_share must lie in \[0, 1\]"):
         _env("omni_mirror.yaml", mirror_straight_share=1.5)
+
+
+def _course_env(**changes) -> QuadrupedGymEnv:
+    """The mixed course of ``configs/terrain_mixed.yaml`` in its replay settings (no noise)."""
+    config = load_config(CONFIGS / "terrain_mixed.yaml")
+    kwargs = env_kwargs(deep_merge(config, {"env": config["replay"]["env"]}))
+    return QuadrupedGymEnv(**{**kwargs, **changes})
+
+
+def test_mirror_share_walks_a_mirrored_episode_as_the_mirror_image_of_a_plain_one():
+    """On the mixed course (its own mirror image) an episode drawn mirrored, acting a, is the
+    plain env's episode acting M_a(a) to the bit, with observations M_o of the plain one's
+    (heightmap rows and per-foot edge distances swapped)."""
+    rng = np.random.default_rng(3)
+    mirrored, plain = _course_env(mirror_share=1.0), _course_env()
+    actions = rng.uniform(-0.6, 0.6, (40,) + plain.action_space.shape)
+    m_obs, m_act = env_mirrors(plain)
+    try:
+        obs_m, _ = mirrored.reset(seed=8)
+        obs_p, _ = plain.reset(seed=8)
+        assert mirrored.mirrored and not plain.mirrored
+        for a in actions:
+            np.testing.assert_array_equal(obs_m, m_obs(obs_p))
+            obs_m, r_m, *_ = mirrored.step(a)
+            obs_p, r_p, *_ = plain.step(m_act(a))
+            assert r_m == r_p
+        np.testing.assert_array_equal(mirrored.state.base_position, plain.state.base_position)
+        assert not np.array_equal(m_obs(obs_p), obs_p)  # the mirror is not the identity here
+    finally:
+        mirrored.close()
+        plain.close()
+
+
+def test_mirror_share_mirrors_about_that_share_of_episodes_and_nothing_without_it():
+    env, plain, default = _course_env(mirror_share=0.5), _course_env(mirror_share=0.0), _course_env()
+    try:
+        drawn = [env.reset(seed=s) and env.mirrored for s in range(40)]
+        assert 10 <= sum(drawn) <= 30, sum(drawn)
+        for s in range(3):  # share 0 draws nothing: the env's generator runs as before the option
+            np.testing.assert_array_equal(plain.reset(seed=s)[0], default.reset(seed=s)[0])
+            assert not plain.mirrored
+    finally:
+        env.close()
+        plain.close()
+        default.close()
+    with pytest.raises(ValueError, match=r"mirror_share must lie in \[0, 1\]"):
+        _course_env(mirror_share=-0.1)
+    with pytest.raises(ValueError, match="mirror_share draws the world per episode"):
+        _env("omni_mirror.yaml", mirror_share=0.5)
