@@ -122,13 +122,6 @@ class EnvConfig:
     image, so never mirrored by the rule) that the policy walks in the mirror world instead,
     drawn per command from the env's generator: a policy trained so walks straight as its own
     mirror image, where one that only ever walked straight in one world can drift to one side."""
-    mirror_share: float = 0.0
-    """The share of episodes (drawn per episode from the env's generator) the policy walks in the
-    mirror world: mirrored observations, its actions mirrored back (:mod:`env.symmetry`). A
-    training augmentation for courses that are their own mirror image (flat ground, gaps, stairs,
-    ramps, the mixed course): every rollout then teaches the policy a move and its mirror twin, so
-    nothing it learns can favour one side. Not with ``mirror_right_commands`` (which decides the
-    world by the command); replay and deployment run with 0."""
     render_width: int = 480
     render_height: int = 320
 
@@ -143,11 +136,6 @@ class EnvConfig:
             raise ValueError(f"mirror_straight_share must lie in [0, 1], got {self.mirror_straight_share}")
         if self.mirror_straight_share > 0 and not self.mirror_right_commands:
             raise ValueError("mirror_straight_share mirrors straight commands for mirror_right_commands: it needs it on")
-        if not (np.isfinite(self.mirror_share) and 0 <= self.mirror_share <= 1):
-            raise ValueError(f"mirror_share must lie in [0, 1], got {self.mirror_share}")
-        if self.mirror_share > 0 and self.mirror_right_commands:
-            raise ValueError("mirror_share draws the world per episode, mirror_right_commands by the command: "
-                             "use one (mirror_straight_share mirrors straight commands under the second)")
 
     @property
     def control_dt(self) -> float:
@@ -197,7 +185,6 @@ class QuadrupedGymEnv(gym.Env):
         initial_joint_noise_rad: float = 0.02,
         mirror_right_commands: bool = False,
         mirror_straight_share: float = 0.0,
-        mirror_share: float = 0.0,
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
@@ -221,7 +208,6 @@ class QuadrupedGymEnv(gym.Env):
             initial_joint_noise_rad=initial_joint_noise_rad,
             mirror_right_commands=bool(mirror_right_commands),
             mirror_straight_share=float(mirror_straight_share),
-            mirror_share=float(mirror_share),
         )
         self.render_mode = render_mode
         self._exact_reset = bool(exact_reset)
@@ -240,16 +226,14 @@ class QuadrupedGymEnv(gym.Env):
         self.observation_space = gym.spaces.Box(self._layout.low.astype(np.float32),
                                                 self._layout.high.astype(np.float32), dtype=np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(self._mapper.size,), dtype=np.float32)
-        self._mirror = None  # (observation mirror, action mirror) with mirror_right_commands or mirror_share
+        self._mirror = None  # (observation mirror, action mirror) with mirror_right_commands
         if cfg.mirror_right_commands:
             if not self._planar:
                 raise ValueError("mirror_right_commands needs a planar velocity command (task velocity with "
                                  "command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
-        if cfg.mirror_right_commands or cfg.mirror_share > 0:
             self._mirror = env_mirrors(self)
         self._mirrored = False  # whether the last observation returned was mirrored
         self._straight_mirrored = False  # mirror_straight_share's draw for the current command
-        self._episode_mirrored = False  # mirror_share's draw for the current episode
         self._terrain: BuiltTerrain | None = None
         self._layout_seed = 0
         self._payload = None
@@ -327,8 +311,6 @@ class QuadrupedGymEnv(gym.Env):
         if options and "command" in options:
             self.set_command(options["command"])
         self._draw_straight_mirror()
-        if self.config.mirror_share > 0:
-            self._episode_mirrored = bool(self.np_random.random() < self.config.mirror_share)
         self._previous_action = np.zeros(self._mapper.size)
         self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
         # Contacts of the new pose, not the stale ones of the previous episode's last step.
@@ -644,12 +626,10 @@ class QuadrupedGymEnv(gym.Env):
             values["landing_edges"] = edge_distances(self.predicted_touchdown_x(), self._edges_x,
                                                      self.config.observation.edge_range_m)
         obs = self._layout.build(values)
-        if self.config.mirror_right_commands:
+        if self._mirror is not None:
             command = values["command"]  # the command the observation shows
             self._mirrored = turns_right(command) or (self._straight_mirrored and command[1] == 0 and command[2] == 0)
-        else:
-            self._mirrored = self._episode_mirrored
-        if self._mirrored:
+            if self._mirrored:
                 obs = self._mirror[0](obs)
         self.raw_observation = obs
         if self.config.observation.noise_std > 0:
@@ -714,9 +694,8 @@ class QuadrupedGymEnv(gym.Env):
 
     @property
     def mirrored(self) -> bool:
-        """With ``mirror_right_commands`` or ``mirror_share``: the last observation is of the
-        mirror world (the command turns right, or the episode was drawn mirrored) and the next
-        action is mirrored back before it acts."""
+        """With ``mirror_right_commands``: the last observation is of the mirror world (the
+        command turns right) and the next action is mirrored back before it acts."""
         return self._mirrored
 
     @property
