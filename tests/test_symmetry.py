@@ -219,6 +219,29 @@ def test_the_symmetry_term_makes_a_fresh_actor_symmetric():
     assert losses[0.0][1] > losses[0.0][0] / 2, losses
 
 
+def test_the_straight_states_term_is_the_term_on_the_straight_command_states_alone():
+    """``states: straight``: of normalised observations it keeps those whose raw command has
+    vy = ω = 0 (standing still included) and is the full term on them; a batch without one
+    gives 0."""
+    import torch
+
+    model = _model(_omni_config(), 1.0)
+    model.learn(64)
+    venv = model.get_vec_normalize_env()
+    env = venv.venv.envs[0].unwrapped
+    command = env.observation_layout["command"]
+    raw = np.repeat(env.raw_observation[None], 5, axis=0)
+    raw[:, command] = [(0.5, 0.0, 0.0), (0.0, 0.0, 0.0), (0.5, 0.1, 0.0), (0.5, 0.0, 0.2), (-0.3, 0.0, 0.0)]
+    obs = torch.as_tensor(venv.normalize_obs(raw), dtype=torch.float32)
+    with torch.no_grad():
+        everywhere = [model.symmetry_loss(obs[i:i + 1]).item() for i in range(5)]
+        model.set_symmetry(*env_mirrors(env), 1.0, straight_index=(command.start + 1, command.start + 2))
+        assert model.straight_mask(obs).tolist() == [True, True, False, False, True]
+        assert model.symmetry_loss(obs).item() == pytest.approx(np.mean([everywhere[i] for i in (0, 1, 4)]), rel=1e-5)
+        assert model.symmetry_loss(obs[2:4]).item() == 0.0
+    assert min(everywhere) > 0
+
+
 def _train_config(**symmetry) -> dict:
     return deep_merge(_omni_config(), {
         "hyperparams": {"n_steps": 32, "batch_size": 64, "n_epochs": 1},
@@ -235,12 +258,15 @@ def test_a_symmetric_run_saves_a_plain_ppo_model_and_resumes_with_its_term(tmp_p
     assert train(_train_config(), run, resuming=False, progress=False).total_steps == 64
     assert type(PPO.load(str(run / "model.zip"))) is PPO
     assert train(_train_config(), run, resuming=True, progress=False).total_steps == 128
+    straight = tmp_path / "straight"
+    assert train(_train_config(states="straight"), straight, resuming=False, progress=False).total_steps == 64
 
 
 @pytest.mark.parametrize("change, match", [
     ({"algo": "sac"}, "training.symmetry: it is for PPO"),
     ({"training": {"symmetry": {"weight": -1}}}, "training.symmetry: symmetry weight"),
     ({"training": {"symmetry": {"wieght": 1}}}, "unknown symmetry keys"),
+    ({"training": {"symmetry": {"states": "curved"}}}, "symmetry states must be 'all' or 'straight'"),
     ({"env": {"action_options": {"cpg": {"gait": "gallop"}}}}, "gallop"),
 ])
 def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, match):

@@ -15,6 +15,13 @@ statistics of the moment. In the units of PPO's own policy term (a KL between Ga
 policy's width), so a weight of 1 is on PPO's scale. Why: a policy trained by RL on a symmetric
 robot need not be symmetric, and ours was not (it turned left while walking and over-turned to
 the right, ``docs/steering.md``); the term makes every rollout teach both sides.
+
+``states: straight`` restricts the term to states whose planar command is straight (vy = ω = 0).
+Under the env's ``mirror_right_commands`` the policy acts only on the left half of the command
+space and the right half is its mirror by construction; the straight commands are the seam, their
+own mirror images, where nothing but this term ties the policy to its mirror (walking straight it
+can turn to one side, and a mirror share of straight episodes does not change that: the mirror
+world is the same problem). A policy symmetric there has no side to drift to.
 """
 
 from __future__ import annotations
@@ -29,21 +36,25 @@ from stable_baselines3.common.utils import explained_variance
 
 @dataclass(frozen=True)
 class SymmetryConfig:
-    """The ``training.symmetry`` section: ``weight`` of the mirror term (1 = PPO's own scale)."""
+    """The ``training.symmetry`` section: ``weight`` of the mirror term (1 = PPO's own scale) and
+    the ``states`` it is on: ``all``, or ``straight`` (those whose planar command has vy = ω = 0)."""
 
     weight: float = 1.0
+    states: str = "all"
 
     def __post_init__(self) -> None:
         if not (np.isfinite(float(self.weight)) and float(self.weight) > 0):
             raise ValueError(f"symmetry weight must be a finite number > 0, got {self.weight}")
+        if self.states not in ("all", "straight"):
+            raise ValueError(f"symmetry states must be 'all' or 'straight', got {self.states!r}")
 
     @classmethod
     def from_dict(cls, section) -> "SymmetryConfig":
         if not isinstance(section, dict):
             raise ValueError("training.symmetry must be a mapping, e.g. {weight: 1.0}")
-        unknown = set(section) - {"weight"}
+        unknown = set(section) - {"weight", "states"}
         if unknown:
-            raise ValueError(f"unknown symmetry keys {sorted(unknown)}; known: weight")
+            raise ValueError(f"unknown symmetry keys {sorted(unknown)}; known: states, weight")
         return cls(**section)
 
 
@@ -58,12 +69,18 @@ class AuxiliaryPPO(PPO):
 
     symmetry_weight: float = 0.0
     _mirrors = None
+    _straight_index = None
+
+    #: |vy|, |ω| of a raw command below this (m/s, rad/s) count as zero after the normalisation's round trip
+    STRAIGHT_TOLERANCE = 1e-3
 
     def _excluded_save_params(self) -> list[str]:
-        return [*super()._excluded_save_params(), "symmetry_weight", "_mirrors"]
+        return [*super()._excluded_save_params(), "symmetry_weight", "_mirrors", "_straight_index"]
 
-    def set_symmetry(self, observation_mirror, action_mirror, weight: float) -> None:
-        """Switch the mirror term on: the raw-observation and action maps (``env.symmetry``) and its weight."""
+    def set_symmetry(self, observation_mirror, action_mirror, weight: float, straight_index=None) -> None:
+        """Switch the mirror term on: the raw-observation and action maps (``env.symmetry``) and its
+        weight; ``straight_index`` (the observation indices of the command's vy and ω) limits it
+        to states whose command is straight."""
         if observation_mirror.size != int(np.prod(self.observation_space.shape)) or \
                 action_mirror.size != int(np.prod(self.action_space.shape)):
             raise ValueError(f"the mirror maps ({observation_mirror.size} observations, {action_mirror.size} actions) "
@@ -72,22 +89,46 @@ class AuxiliaryPPO(PPO):
                               for p in (observation_mirror, action_mirror)
                               for v, dtype in ((p.index, th.long), (p.sign, th.float32)))
         self.symmetry_weight = float(weight)
+        self._straight_index = None if straight_index is None else th.as_tensor(list(straight_index), dtype=th.long)
+
+    def _statistics(self, obs: th.Tensor):
+        """(mean, std, clip) of the current VecNormalize observation statistics, or None without them."""
+        vecnorm = self.get_vec_normalize_env()
+        if vecnorm is None or not vecnorm.norm_obs:
+            return None
+        mean = th.as_tensor(vecnorm.obs_rms.mean, dtype=th.float32, device=obs.device)
+        std = th.sqrt(th.as_tensor(vecnorm.obs_rms.var, dtype=th.float32, device=obs.device) + vecnorm.epsilon)
+        return mean, std, vecnorm.clip_obs
+
+    def _raw(self, obs: th.Tensor) -> th.Tensor:
+        """The observations in raw units under the current VecNormalize statistics."""
+        stats = self._statistics(obs)
+        return obs if stats is None else obs * stats[1] + stats[0]
+
+    def straight_mask(self, obs: th.Tensor) -> th.Tensor:
+        """Which observations (normalised) show a straight command: |vy| and |ω| under the tolerance."""
+        command = self._raw(obs)[..., self._straight_index.to(obs.device)]
+        return (command.abs() < self.STRAIGHT_TOLERANCE).all(dim=-1)
 
     def mirror_observations(self, obs: th.Tensor) -> th.Tensor:
         """The normalised observations of the mirrored states, under the current VecNormalize statistics."""
         o_index, o_sign, _, _ = self._mirrors
-        vecnorm = self.get_vec_normalize_env()
-        if vecnorm is None or not vecnorm.norm_obs:
+        stats = self._statistics(obs)
+        if stats is None:
             return obs[..., o_index] * o_sign
-        mean = th.as_tensor(vecnorm.obs_rms.mean, dtype=th.float32, device=obs.device)
-        std = th.sqrt(th.as_tensor(vecnorm.obs_rms.var, dtype=th.float32, device=obs.device) + vecnorm.epsilon)
-        raw = obs * std + mean
-        mirrored = raw[..., o_index] * o_sign
-        return th.clamp((mirrored - mean) / std, -vecnorm.clip_obs, vecnorm.clip_obs)
+        mean, std, clip = stats
+        mirrored = (obs * std + mean)[..., o_index] * o_sign
+        return th.clamp((mirrored - mean) / std, -clip, clip)
 
     def symmetry_loss(self, obs: th.Tensor) -> th.Tensor:
-        """Batch mean of sum_i (mu(M_o s)_i - (M_a mu(s))_i)^2 / (2 sigma_i^2), sigma detached."""
+        """Batch mean of sum_i (mu(M_o s)_i - (M_a mu(s))_i)^2 / (2 sigma_i^2), sigma detached
+        (with ``states: straight``, over the straight-command states of the batch; 0 without any)."""
         _, _, a_index, a_sign = self._mirrors
+        if self._straight_index is not None:
+            keep = self.straight_mask(obs)
+            if not bool(keep.any()):
+                return obs.new_zeros(())
+            obs = obs[keep]
         normal = self.policy.get_distribution(obs).distribution
         mirrored = self.policy.get_distribution(self.mirror_observations(obs)).distribution
         return mean_kl(mirrored.mean, normal.mean[..., a_index] * a_sign, mirrored.stddev)

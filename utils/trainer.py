@@ -110,6 +110,12 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             if config["algo"] != "ppo":
                 raise ValueError(f"it is for PPO, not {config['algo']}")
             mirrors = env_mirrors(eval_env)
+            straight_index = None
+            if symmetry.states == "straight":
+                if not eval_env.unwrapped.config.task.planar:
+                    raise ValueError("states: straight needs a planar velocity command")
+                command = eval_env.unwrapped.observation_layout["command"]
+                straight_index = (command.start + 1, command.start + 2)
         except (TypeError, ValueError) as err:
             venv.close()
             eval_env.close()
@@ -170,7 +176,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
                     refuse(f"--reset-log-std: {err}")
 
     if symmetry is not None:
-        model.set_symmetry(*mirrors, symmetry.weight)
+        model.set_symmetry(*mirrors, symmetry.weight, straight_index)
     every = max(1, int(t["checkpoint_freq"]) // n_envs)
     # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
     evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
