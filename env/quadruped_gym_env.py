@@ -120,8 +120,11 @@ class EnvConfig:
     mirror_straight_share: float = 0.0
     """With ``mirror_right_commands``: the share of commands with vy = ω = 0 (their own mirror
     image, so never mirrored by the rule) that the policy walks in the mirror world instead,
-    drawn per command from the env's generator: a policy trained so walks straight as its own
-    mirror image, where one that only ever walked straight in one world can drift to one side."""
+    drawn per command from the env's generator. It does not make the straight walk symmetric:
+    robot, ground and start states being their own mirror images, a mirrored straight episode is
+    the same problem to the policy as a plain one (measured: the seventh omni stage still turns to
+    its own right walking straight, in either world). ``training.symmetry: {states: straight}``
+    is what ties the straight walk to its mirror (``docs/steering.md``)."""
     render_width: int = 480
     render_height: int = 320
 
