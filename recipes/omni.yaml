@@ -7,7 +7,11 @@
 # side-steps and turns on the spot stand with constant actions; the fourth lets the steering prior
 # shorten the strides of slow commands (configs/omni_slow.yaml), so turning on the spot at 1 rad/s
 # is not the gait's 2 rad/s; the fifth acts in the mirror world whenever the command turns right
-# (configs/omni_mirror.yaml), so its right turns are its left turns mirrored.
+# (configs/omni_mirror.yaml), so its right turns are its left turns mirrored; the sixth narrows the
+# tracking kernels; the seventh trains on (its mirrored straight commands changed nothing, its
+# steps mended the side-steps); the eighth puts the mirror-symmetry term on the straight commands,
+# which stops the straight walk turning; the ninth lets the prior shorten the strides of every
+# command slower than 0.8 m/s, so 0.5 m/s straight is not the gait's 0.8 (docs/steering.md).
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -97,3 +101,50 @@ stages:
       include_start: true
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]
+    note: >-
+      not shipped since the ninth stage: 1 fall in 150 held-out episodes and walking straight at 0.5 m/s it
+      turned right at 0.36-0.83 rad/s (docs/steering.md)
+  # The sixth stage's grid plus walking straight at 0.45 and 0.7 m/s, where it turned.
+  - name: omni_straight
+    config: configs/omni_straight.yaml
+    seed: 31
+    steps: 1095008
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    select:
+      seed: 6000
+      episodes: 80
+      metric: tracking_max
+      from_steps: 750000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0]]
+    note: >-
+      planned at 1 M steps and stopped with Ctrl-C at the end of a session at 791,904 (28.1 min, 470 env steps/s
+      beside a CI run), resumed for 303,104 more (12.6 min, 401 steps/s); the selection chose the final model
+      (worst episode 0.244, the sixth stage's 0.393 on the same grid)
+  - name: omni_straight_symmetry
+    config: configs/omni_straight_symmetry.yaml
+    seed: 33
+    steps: 500000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    note: >-
+      ran 961,056 steps in two starts (753,664 in 27.6 min, 207,392 in 7.9 min, stopped with Ctrl-C); the next
+      stage started from its 500,000-step checkpoint, where a run of this stage's 500,000 steps ends one PPO
+      update later (503,808 steps). It walked straight, 0.25-0.3 m/s too fast at 0.5-0.7 m/s
+  - name: omni_slow_symmetry
+    config: configs/omni_slow_symmetry.yaml
+    seed: 34
+    steps: 1000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    select:
+      seed: 6000
+      episodes: 80
+      metric: tracking_max
+      from_steps: 500000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0]]
+    note: >-
+      1,003,520 steps in 36.3 min (460 env steps/s beside another job); the selection chose 1,000,000 (worst
+      episode 0.208). The same stage with seed 35 (784,752 steps in 26.6 min, stopped) scored 0.214-0.240

@@ -750,17 +750,20 @@ def test_slow_prior_needs_the_prior_and_a_sane_speed():
 
 
 @pytest.mark.slow
-def test_models_omni_turns_both_ways_while_walking():
+def test_models_omni_walks_straight_and_steps_both_ways():
     """The shipped planar policy on seeds it was neither trained, selected nor evaluated on:
-    walking turns left and right at 0.8 m/s and ±0.6 rad/s stand and track within the issue's
-    0.15 m/s and 0.2 rad/s (the right turn is the left one mirrored, mirror_right_commands)."""
+    walking straight at 0.5 m/s (where the sixth stage turned right at up to 0.8 rad/s) and
+    side-stepping left and right at 0.5 m/s (the right step is the left one mirrored,
+    mirror_right_commands) stand and track within the issue's 0.15 m/s and 0.2 rad/s."""
     from pathlib import Path
 
     from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
 
     policy = LoadedPolicy(Path(__file__).resolve().parent.parent / "models" / "omni")
     config = replay_config(policy.config)
-    rows = episode_outcomes(policy, config, [31, 32], commands=[(0.8, 0.0, 0.6), (0.8, 0.0, -0.6)])
+    rows = episode_outcomes(policy, config, list(range(31, 37)),
+                            commands=[(0.5, 0.0, 0.0), (0.0, 0.5, 0.0), (0.0, -0.5, 0.0)] * 2)
+    assert len(rows) == 6
     for row in rows:
         vx, vy, wz = row["planar_error"]
         assert not row["fell"] and vx < 0.15 and vy < 0.15 and wz < 0.2, row

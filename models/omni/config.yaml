@@ -32,7 +32,7 @@ env:
     cpg_duty_factor: 0.7
     cpg_velocity_feedback_s: 0.1
     cpg_velocity_feedback_max_m: 0.08
-    cpg_steering_slow_m_s: 0.5
+    cpg_steering_slow_m_s: 0.8
   initial_joint_noise_rad: 0.05
   terrain: flat
   terrain_options: {}
@@ -59,11 +59,13 @@ training:
   eval_episodes: 8
   eval_metric: return
   eval_env: {}
-  critic_warmup_steps: 50000
-  seed: 29
+  symmetry:
+    weight: 0.02
+    states: straight
+  seed: 34
   init_from:
-    run: runs/omni/05-omni_mirror/selected
-    total_steps: 1064160
+    run: runs/sym500k_start
+    total_steps: null
 normalize:
   norm_obs: true
   norm_reward: true

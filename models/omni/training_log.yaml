@@ -2,5 +2,5 @@
   status: finished
   steps: 1003520
   total_steps: 1003520
-  wall_minutes: 31.42
-  steps_per_s: 532.4
+  wall_minutes: 36.34
+  steps_per_s: 460.3
