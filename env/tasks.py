@@ -257,6 +257,9 @@ class TaskConfig:
         command one axis alone, drawn uniformly among the axes with a range, the others 0: walking
         straight back, side-stepping and turning on the spot are corners of the command box that
         independent uniform draws almost never reach (under 1 % of draws near each).
+    walk_turn_share: planar command: the share of the remaining samples (neither standing still
+        nor one axis alone) with no sideways part (vy = 0): walking while turning, a remote's
+        usual drive, is a plane of the command box that uniform draws never land on.
     command_resample_s: planar command: draw a new command every this many seconds within
         an episode (None: one per episode).
     tracking_yaw_sigma_rad2_s2: kernel width σ_ω of the ``yaw_tracking`` term (rad²/s²).
@@ -285,6 +288,7 @@ class TaskConfig:
     command_yaw_rad_s: float | tuple[float, float] | None = None
     zero_command_share: float = 0.0
     single_axis_share: float = 0.0
+    walk_turn_share: float = 0.0
     command_resample_s: float | None = None
     tracking_yaw_sigma_rad2_s2: float = 0.25
     command_yaw_limit_rad_s: float = 3.0
@@ -346,7 +350,8 @@ class TaskConfig:
 
     def sample_planar(self, rng: np.random.Generator) -> np.ndarray:
         """One planar command: zero with probability ``zero_command_share``, one axis alone with
-        probability ``single_axis_share`` of the rest, else uniform per axis."""
+        probability ``single_axis_share`` of the rest, else uniform per axis (with vy = 0 with
+        probability ``walk_turn_share``)."""
         if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
             return np.zeros(3)
         ranges = self.planar_ranges()
@@ -355,7 +360,9 @@ class TaskConfig:
             axes = np.flatnonzero(ranges[:, 1] > ranges[:, 0])
             if axes.size:
                 keep = rng.choice(axes)
-                command = np.where(np.arange(3) == keep, command, 0.0)
+                return np.where(np.arange(3) == keep, command, 0.0)
+        if self.walk_turn_share > 0 and rng.uniform() < self.walk_turn_share:
+            command[1] = 0.0
         return command
 
     def _check_planar(self) -> None:
@@ -378,6 +385,8 @@ class TaskConfig:
             raise ValueError(f"zero_command_share must lie in [0, 1], got {self.zero_command_share}")
         if not (np.isfinite(self.single_axis_share) and 0 <= self.single_axis_share <= 1):
             raise ValueError(f"single_axis_share must lie in [0, 1], got {self.single_axis_share}")
+        if not (np.isfinite(self.walk_turn_share) and 0 <= self.walk_turn_share <= 1):
+            raise ValueError(f"walk_turn_share must lie in [0, 1], got {self.walk_turn_share}")
         if self.command_resample_s is not None and not (np.isfinite(self.command_resample_s)
                                                          and self.command_resample_s > 0):
             raise ValueError(f"command_resample_s must be positive (or None), got {self.command_resample_s}")

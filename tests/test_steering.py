@@ -248,6 +248,13 @@ def test_task_config_planar_command_validation_and_sampling():
     np.testing.assert_array_equal(TaskConfig(name="velocity", **PLANAR).sample_planar(np.random.default_rng(3)),
                                   TaskConfig(name="velocity", single_axis_share=0.0, **PLANAR).sample_planar(
                                       np.random.default_rng(3)))
+    turning = TaskConfig(name="velocity", single_axis_share=0.3, walk_turn_share=0.5, **PLANAR)
+    draws = np.array([turning.sample_planar(rng) for _ in range(3000)])
+    walk_turn = (draws[:, 1] == 0) & (draws[:, 0] != 0) & (draws[:, 2] != 0)
+    assert 0.30 < np.mean(walk_turn) < 0.40             # 0.7 × 0.5 of the draws
+    assert np.ptp(draws[walk_turn, 0]) > 1.8 and np.ptp(draws[walk_turn, 2]) > 1.8
+    assert 0.25 < np.mean(np.count_nonzero(draws, axis=1) == 1) < 0.35
+    assert 0.30 < np.mean(np.count_nonzero(draws, axis=1) == 3) < 0.40
     only_yaw = TaskConfig(name="velocity", command_yaw_rad_s=0.5)
     np.testing.assert_array_equal(only_yaw.sample_planar(rng), [0.0, 0.0, 0.5])
     ramp = TaskConfig(name="velocity", command_ramp_s=1.0, command_ramp_start_m_s=0.5, **PLANAR)
@@ -257,6 +264,7 @@ def test_task_config_planar_command_validation_and_sampling():
                        ({"name": "velocity", "command_yaw_rad_s": 9.0}, "ranges"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "zero_command_share": 1.5}, "zero_command_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "single_axis_share": -0.1}, "single_axis_share"),
+                       ({"name": "velocity", "command_vx_m_s": 1.0, "walk_turn_share": 1.2}, "walk_turn_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "command_resample_s": 0.0}, "command_resample_s"),
                        ({"name": "velocity", "command_vx_m_s": [1.0, 2.0, 3.0]}, "number or")]:
         with pytest.raises(ValueError, match=match):
