@@ -257,6 +257,10 @@ class TaskConfig:
         command one axis alone, drawn uniformly among the axes with a range, the others 0: walking
         straight back, side-stepping and turning on the spot are corners of the command box that
         independent uniform draws almost never reach (under 1 % of draws near each).
+    edge_share: planar command: the share of the remaining samples (neither standing still nor
+        one axis alone) with every axis drawn from the outer quarter of its range, at either end
+        at random: the box's corners, where the axes' speeds add up (backing up diagonally at
+        0.7 m/s), which uniform draws reach about once in a hundred.
     walk_turn_share: planar command: the share of the remaining samples (neither standing still
         nor one axis alone) with no sideways part (vy = 0): walking while turning, a remote's
         usual drive, is a plane of the command box that uniform draws never land on.
@@ -288,6 +292,7 @@ class TaskConfig:
     command_yaw_rad_s: float | tuple[float, float] | None = None
     zero_command_share: float = 0.0
     single_axis_share: float = 0.0
+    edge_share: float = 0.0
     walk_turn_share: float = 0.0
     command_resample_s: float | None = None
     tracking_yaw_sigma_rad2_s2: float = 0.25
@@ -350,8 +355,9 @@ class TaskConfig:
 
     def sample_planar(self, rng: np.random.Generator) -> np.ndarray:
         """One planar command: zero with probability ``zero_command_share``, one axis alone with
-        probability ``single_axis_share`` of the rest, else uniform per axis (with vy = 0 with
-        probability ``walk_turn_share``)."""
+        probability ``single_axis_share`` of the rest, else uniform per axis (or in the outer
+        quarter of each axis with probability ``edge_share``; then vy = 0 with probability
+        ``walk_turn_share``)."""
         if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
             return np.zeros(3)
         ranges = self.planar_ranges()
@@ -361,6 +367,10 @@ class TaskConfig:
             if axes.size:
                 keep = rng.choice(axes)
                 return np.where(np.arange(3) == keep, command, 0.0)
+        if self.edge_share > 0 and rng.uniform() < self.edge_share:
+            outer = rng.uniform(0.75, 1.0, size=3)
+            command = np.where(rng.uniform(size=3) < 0.5, ranges[:, 0] + (1 - outer) * np.ptp(ranges, axis=1),
+                               ranges[:, 0] + outer * np.ptp(ranges, axis=1))
         if self.walk_turn_share > 0 and rng.uniform() < self.walk_turn_share:
             command[1] = 0.0
         return command
@@ -385,6 +395,8 @@ class TaskConfig:
             raise ValueError(f"zero_command_share must lie in [0, 1], got {self.zero_command_share}")
         if not (np.isfinite(self.single_axis_share) and 0 <= self.single_axis_share <= 1):
             raise ValueError(f"single_axis_share must lie in [0, 1], got {self.single_axis_share}")
+        if not (np.isfinite(self.edge_share) and 0 <= self.edge_share <= 1):
+            raise ValueError(f"edge_share must lie in [0, 1], got {self.edge_share}")
         if not (np.isfinite(self.walk_turn_share) and 0 <= self.walk_turn_share <= 1):
             raise ValueError(f"walk_turn_share must lie in [0, 1], got {self.walk_turn_share}")
         if self.command_resample_s is not None and not (np.isfinite(self.command_resample_s)

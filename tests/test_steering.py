@@ -255,6 +255,15 @@ def test_task_config_planar_command_validation_and_sampling():
     assert np.ptp(draws[walk_turn, 0]) > 1.8 and np.ptp(draws[walk_turn, 2]) > 1.8
     assert 0.25 < np.mean(np.count_nonzero(draws, axis=1) == 1) < 0.35
     assert 0.30 < np.mean(np.count_nonzero(draws, axis=1) == 3) < 0.40
+    edges = TaskConfig(name="velocity", edge_share=1.0, **PLANAR)
+    draws = np.array([edges.sample_planar(rng) for _ in range(2000)])
+    low, high = edges.planar_ranges().T
+    quarter = (high - low) / 4
+    near_low, near_high = draws <= low + quarter + 1e-12, draws >= high - quarter - 1e-12
+    assert np.all(near_low | near_high) and np.all(draws >= low) and np.all(draws <= high)
+    corners = {tuple(row) for row in near_high.astype(int)}
+    assert len(corners) == 8                             # every corner of the box
+    assert np.all(np.abs(near_high.mean(axis=0) - 0.5) < 0.05)
     only_yaw = TaskConfig(name="velocity", command_yaw_rad_s=0.5)
     np.testing.assert_array_equal(only_yaw.sample_planar(rng), [0.0, 0.0, 0.5])
     ramp = TaskConfig(name="velocity", command_ramp_s=1.0, command_ramp_start_m_s=0.5, **PLANAR)
@@ -265,6 +274,7 @@ def test_task_config_planar_command_validation_and_sampling():
                        ({"name": "velocity", "command_vx_m_s": 1.0, "zero_command_share": 1.5}, "zero_command_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "single_axis_share": -0.1}, "single_axis_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "walk_turn_share": 1.2}, "walk_turn_share"),
+                       ({"name": "velocity", "command_vx_m_s": 1.0, "edge_share": float("nan")}, "edge_share"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "command_resample_s": 0.0}, "command_resample_s"),
                        ({"name": "velocity", "command_vx_m_s": [1.0, 2.0, 3.0]}, "number or")]:
         with pytest.raises(ValueError, match=match):
