@@ -11,7 +11,9 @@
 # tracking kernels; the seventh trains on (its mirrored straight commands changed nothing, its
 # steps mended the side-steps); the eighth puts the mirror-symmetry term on the straight commands,
 # which stops the straight walk turning; the ninth lets the prior shorten the strides of every
-# command slower than 0.8 m/s, so 0.5 m/s straight is not the gait's 0.8 (docs/steering.md).
+# command slower than 0.8 m/s, so 0.5 m/s straight is not the gait's 0.8; the tenth halves the
+# planar-velocity kernel, so 0.13 m/s too fast costs what it should; the eleventh draws more
+# commands where uniform draws miss: walking while turning and the box's corners (docs/steering.md).
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -148,3 +150,41 @@ stages:
     note: >-
       1,003,520 steps in 36.3 min (460 env steps/s beside another job); the selection chose 1,000,000 (worst
       episode 0.208). The same stage with seed 35 (784,752 steps in 26.6 min, stopped) scored 0.214-0.240
+  # The ninth stage's grid plus two walking turns near 0.8 m/s, where the ninth stage overshot.
+  - name: omni_narrow
+    config: configs/omni_narrow.yaml
+    seed: 37
+    steps: 1000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    select:
+      seed: 6000
+      episodes: 84
+      metric: tracking_max
+      from_steps: 750000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
+                 [0.85, 0, 0.55], [0.75, 0, -0.65]]
+    note: >-
+      1,003,520 steps in 36.1 min (464 env steps/s beside another job); the selection chose the final model
+      (worst episode 0.126; 750,000 0.127; the ninth stage 0.236 on the same grid). Resumed for 503,808 more
+      steps (14.9 min) as a probe: its checkpoints at 1.25 M and 1.5 M scored 0.140 and 0.128, no better
+  # The grid above plus a back-diagonal corner and a fast turning side-step.
+  - name: omni_narrow_cover
+    config: configs/omni_narrow_cover.yaml
+    seed: 40
+    steps: 1000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    select:
+      seed: 6000
+      episodes: 96
+      metric: tracking_max
+      from_steps: 500000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
+                 [0.85, 0, 0.55], [0.75, 0, -0.65], [-0.45, 0.45, 0], [1.3, -0.4, 0.7]]
+    note: >-
+      1,003,520 steps in 28.9 min (578 env steps/s beside another job); the selection chose 1,000,000 (worst
+      episode 0.127, mean 0.075; 500 k 0.142, 750 k 0.151, final 0.132; the tenth stage's continuation to 1.5 M
+      steps, all of whose checkpoints from 750 k scored 0.127-0.140, was the other candidate)

@@ -768,11 +768,13 @@ def test_slow_prior_needs_the_prior_and_a_sane_speed():
 
 
 @pytest.mark.slow
-def test_models_omni_walks_straight_and_steps_both_ways():
+def test_models_omni_walks_turns_steps_and_backs_up():
     """The shipped planar policy on seeds it was neither trained, selected nor evaluated on:
-    walking straight at 0.5 m/s (where the sixth stage turned right at up to 0.8 rad/s) and
+    walking straight at 0.5 m/s (where the sixth stage turned right at up to 0.8 rad/s),
     side-stepping left and right at 0.5 m/s (the right step is the left one mirrored,
-    mirror_right_commands) stand and track within the issue's 0.15 m/s and 0.2 rad/s."""
+    mirror_right_commands), a walking turn at 0.8 m/s (where the ninth stage turned 0.3 rad/s too
+    fast), backing up at 0.5 m/s (0.24 m/s too slow there) and turning right on the spot stand
+    and track within the issue's 0.15 m/s and 0.2 rad/s."""
     from pathlib import Path
 
     from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
@@ -780,7 +782,8 @@ def test_models_omni_walks_straight_and_steps_both_ways():
     policy = LoadedPolicy(Path(__file__).resolve().parent.parent / "models" / "omni")
     config = replay_config(policy.config)
     rows = episode_outcomes(policy, config, list(range(31, 37)),
-                            commands=[(0.5, 0.0, 0.0), (0.0, 0.5, 0.0), (0.0, -0.5, 0.0)] * 2)
+                            commands=[(0.5, 0.0, 0.0), (0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.8, 0.0, 0.6),
+                                      (-0.5, 0.0, 0.0), (0.0, 0.0, -1.0)])
     assert len(rows) == 6
     for row in rows:
         vx, vy, wz = row["planar_error"]

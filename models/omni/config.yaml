@@ -19,8 +19,10 @@ env:
     zero_command_share: 0.1
     command_resample_s: 5.0
     single_axis_share: 0.3
-    tracking_sigma_m2_s2: 0.1
+    tracking_sigma_m2_s2: 0.05
     tracking_yaw_sigma_rad2_s2: 0.1
+    walk_turn_share: 0.4
+    edge_share: 0.2
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -62,10 +64,10 @@ training:
   symmetry:
     weight: 0.02
     states: straight
-  seed: 34
+  seed: 40
   init_from:
-    run: runs/sym500k_start
-    total_steps: null
+    run: runs/omni_narrow/selected
+    total_steps: 1003520
 normalize:
   norm_obs: true
   norm_reward: true

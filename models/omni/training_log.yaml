@@ -2,5 +2,5 @@
   status: finished
   steps: 1003520
   total_steps: 1003520
-  wall_minutes: 36.34
-  steps_per_s: 460.3
+  wall_minutes: 28.93
+  steps_per_s: 578.1
