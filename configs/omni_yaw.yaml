@@ -1,7 +1,8 @@
-# A twelfth omni stage, in training (wip/README.md): configs/omni_narrow_cover.yaml with the yaw
-# tracking term at weight 1.0 instead of 0.5. The eleventh stage's misses are yaw: backing up
-# while turning, (-0.45, 0.17, 0.84) at 0.31 rad/s and (-0.5, 0.5, 1) at 0.28 rad/s too fast
-# (seeds 6500-6529, 6600-6611), while its speeds are within 0.15 m/s off the box's far corners.
+# models/omni's twelfth stage (recipes/omni.yaml): configs/omni_narrow_cover.yaml with the yaw
+# tracking term at weight 1.0 instead of 0.5. The eleventh stage's misses are yaw, on commands
+# that move sideways and turn at once: (0.7, 0.45, 0.6) 0.29 rad/s, (-0.45, 0.35, 0.6) 0.31 and
+# (0.55, 0.45, 0.5) 0.24 rad/s off (seeds 6700-6701), while its speeds are within 0.15 m/s away from
+# the box's far corners.
 extends: omni_narrow_cover.yaml
 env:
   task_options:

@@ -13,7 +13,8 @@
 # which stops the straight walk turning; the ninth lets the prior shorten the strides of every
 # command slower than 0.8 m/s, so 0.5 m/s straight is not the gait's 0.8; the tenth halves the
 # planar-velocity kernel, so 0.13 m/s too fast costs what it should; the eleventh draws more
-# commands where uniform draws miss: walking while turning and the box's corners (docs/steering.md).
+# commands where uniform draws miss: walking while turning and the box's corners; the twelfth doubles
+# the yaw term's weight, for the commands that move sideways and turn at once (docs/steering.md).
 name: omni
 description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground, from models/flat_nominal.
 shipped: models/omni
@@ -188,3 +189,21 @@ stages:
       1,003,520 steps in 28.9 min (578 env steps/s beside another job); the selection chose 1,000,000 (worst
       episode 0.127, mean 0.075; 500 k 0.142, 750 k 0.151, final 0.132; the tenth stage's continuation to 1.5 M
       steps, all of whose checkpoints from 750 k scored 0.127-0.140, was the other candidate)
+  # The same grid as the eleventh stage.
+  - name: omni_yaw
+    config: configs/omni_yaw.yaml
+    seed: 41
+    steps: 1000000
+    start: previous
+    hp: {learning_rate: 2.0e-4}
+    select:
+      seed: 6000
+      episodes: 96
+      metric: tracking_max
+      from_steps: 500000
+      commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
+                 [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
+                 [0.85, 0, 0.55], [0.75, 0, -0.65], [-0.45, 0.45, 0], [1.3, -0.4, 0.7]]
+    note: >-
+      1,003,520 steps in 32.8 min (509 env steps/s beside other jobs); the selection chose 500,000 (worst episode
+      0.114, mean 0.064; 750 k 0.127, 1 M 0.122, final 0.126; the eleventh stage 0.127, mean 0.075)

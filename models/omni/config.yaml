@@ -23,6 +23,8 @@ env:
     tracking_yaw_sigma_rad2_s2: 0.1
     walk_turn_share: 0.4
     edge_share: 0.2
+    extra_weights:
+      yaw_tracking: 1.0
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -64,9 +66,9 @@ training:
   symmetry:
     weight: 0.02
     states: straight
-  seed: 40
+  seed: 41
   init_from:
-    run: runs/omni_narrow/selected
+    run: runs/narrow_cover1M
     total_steps: 1003520
 normalize:
   norm_obs: true
