@@ -369,8 +369,8 @@ class TaskConfig:
                 return np.where(np.arange(3) == keep, command, 0.0)
         if self.edge_share > 0 and rng.uniform() < self.edge_share:
             outer = rng.uniform(0.75, 1.0, size=3)
-            command = np.where(rng.uniform(size=3) < 0.5, ranges[:, 0] + (1 - outer) * np.ptp(ranges, axis=1),
-                               ranges[:, 0] + outer * np.ptp(ranges, axis=1))
+            fraction = np.where(rng.uniform(size=3) < 0.5, 1 - outer, outer)
+            command = ranges[:, 0] + fraction * np.ptp(ranges, axis=1)
         if self.walk_turn_share > 0 and rng.uniform() < self.walk_turn_share:
             command[1] = 0.0
         return command
