@@ -188,6 +188,7 @@ class HopfNetwork:
         self._theta = theta % (2 * np.pi)
         self._mu = np.full(4, self.params.mu)
         self._omega = None
+        self._frequency_scale = np.ones(4)
         self._dr, self._dtheta = self._derivatives(self._r, self._theta)
 
     def advance(self, times_s: np.ndarray, mu: np.ndarray | None = None,
@@ -232,11 +233,24 @@ class HopfNetwork:
         """θ̇ at the current state."""
         return self._dtheta.copy()
 
+    @property
+    def frequency_scale(self) -> np.ndarray:
+        """Per-leg factor (4,) on the gait's own ω_swing and ω_stance (1 after :meth:`reset`;
+        ignored while a given ω drives the network)."""
+        return self._frequency_scale.copy()
+
+    @frequency_scale.setter
+    def frequency_scale(self, value) -> None:
+        scale = np.broadcast_to(np.asarray(value, dtype=float), (4,)).copy()
+        if not (np.all(np.isfinite(scale)) and np.all(scale > 0)):
+            raise ValueError(f"frequency scales must be positive and finite, got {scale}")
+        self._frequency_scale = scale
+
     def _frequencies(self, theta: np.ndarray) -> np.ndarray:
         if self._omega is not None:
             return self._omega
         p = self.params
-        return np.where(np.sin(theta) > 0, p.omega_swing_rad_s, p.omega_stance_rad_s)
+        return self._frequency_scale * np.where(np.sin(theta) > 0, p.omega_swing_rad_s, p.omega_stance_rad_s)
 
     def _phase_coupling(self, r: np.ndarray, theta: np.ndarray) -> np.ndarray:
         if self.params.coupling_strength == 0.0:

@@ -29,7 +29,9 @@
   ``cpg_action="stride_scale"`` replaces μ and ω by 4 per-leg stride scales s = 1 + a
   ∈ [0, 2] on d_step: the oscillators run the gait's own μ, ω_swing and ω_stance and
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
-  ramp and heading correction setting s). ``cpg_cartesian_pd`` adds Cartesian PD on the
+  ramp and heading correction setting s). With it, ``cpg_frequency_scale_max`` > 0 adds a
+  per-leg frequency scale k = 1 + a · that on both ω_swing and ω_stance (the gait's rhythm:
+  a slower trot takes longer steps at the same speed), appended after the other channels. ``cpg_cartesian_pd`` adds Cartesian PD on the
   CPG's foot targets to the joint PD on their IK.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
@@ -122,6 +124,8 @@ class ActionConfig:
         stand in 63 of 63 side-step, back-up and turn-on-the-spot cells where 0 stands in 37
         (docs/steering.md). 0: off.
     cpg_velocity_feedback_max_m: the largest shift of that feedback per axis (m).
+    cpg_frequency_scale_max: ``stride_scale`` only, > 0 adds the per-leg frequency channel
+        (module docstring): ω_swing and ω_stance times 1 + a · this, in (0, 0.9]. 0: off.
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -151,6 +155,7 @@ class ActionConfig:
     cpg_duty_factor: float | None = None
     cpg_velocity_feedback_s: float = 0.0
     cpg_velocity_feedback_max_m: float = 0.08
+    cpg_frequency_scale_max: float = 0.0
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -205,6 +210,11 @@ class ActionConfig:
             raise ValueError("cpg_steering_slow_m_s scales the steering prior's strides: it needs cpg_steering_prior: true")
         if self.cpg_steering_prior and not self.cpg_steering:
             raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
+        if not (np.isfinite(self.cpg_frequency_scale_max) and 0 <= self.cpg_frequency_scale_max <= 0.9):
+            raise ValueError(f"cpg_frequency_scale_max must lie in [0, 0.9] (0: off), got {self.cpg_frequency_scale_max}")
+        if self.cpg_frequency_scale_max > 0 and self.cpg_action != "stride_scale":
+            raise ValueError("cpg_frequency_scale_max scales the gait's own frequencies: it needs cpg_action: stride_scale "
+                             "(modulate sets omega itself)")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -217,7 +227,8 @@ class ActionConfig:
         extra = (("foot_x_offset",) * (self.cpg_foot_x_offset_m > 0)
                  + ("clearance",) * (self.cpg_clearance_range_m is not None)
                  + ("foot_z_offset",) * (self.cpg_foot_z_offset_m > 0)
-                 + ("step_direction",) * bool(self.cpg_steering))
+                 + ("step_direction",) * bool(self.cpg_steering)
+                 + ("frequency",) * (self.cpg_frequency_scale_max > 0))
         return (("mu", "omega") if self.cpg_action == "modulate" else ("stride_scale",)) + extra
 
     def action_size(self, mode: "MotorControlMode") -> int:
@@ -292,12 +303,14 @@ class ActionMapper:
         self._clearance_slice = _group(channels, "clearance")
         self._z_slice = _group(channels, "foot_z_offset")
         self._direction_slice = _group(channels, "step_direction")
+        self._frequency_slice = _group(channels, "frequency")
         if config.cpg_clearance_range_m is not None:
             c_lo, c_hi = config.cpg_clearance_range_m
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
         self._planar = config.cpg.y_offset_m == 0.0 and self._direction_slice is None
         self._stride_centres = stride_centres_m(config.cpg)
-        self._last_channels = (1.0, 0.0, None, 0.0)  # stride scale, x shift, ω, ψ of the last control step
+        # stride scale, x shift, ω, ψ and frequency scale of the last control step
+        self._last_channels = (1.0, 0.0, None, 0.0, 1.0)
 
     @property
     def network(self):
@@ -323,7 +336,7 @@ class ActionMapper:
             amplitude = np.sqrt(self.config.mu_range[0]) if self._stride_slice is None else None
             self.planner.reset(rng, self.config.initial_phase_noise_rad, amplitude)
             self._last_channels = (1.0, 0.0, None if self._stride_slice is not None else np.full(4, self._omega_offset),
-                                   0.0)
+                                   0.0, 1.0)
 
     def start_pose(self) -> tuple[np.ndarray, float] | None:
         """With ``cpg_start_pose`` (CPG mode, after :meth:`reset`): the joint angles (12,) the
@@ -388,15 +401,17 @@ class ActionMapper:
         as commanded, without the coupling's pull; a prediction)."""
         net, p = self.planner.network, self.config.cpg
         if action is None:
-            step_scale, x_shift, omega, direction = self._last_channels
+            step_scale, x_shift, omega, direction, frequency = self._last_channels
         else:
             _, omega, step_scale, x_shift, _, _, direction = self._channels(action, direction_offset_rad)
+            frequency = self._frequency_scale(action)
             direction = 0.0 if direction is None else direction
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
-            w_swing, w_stance = np.full(4, p.omega_swing_rad_s), np.full(4, p.omega_stance_rad_s)
+            w_swing = p.omega_swing_rad_s * np.broadcast_to(frequency, (4,))
+            w_stance = p.omega_stance_rad_s * np.broadcast_to(frequency, (4,))
         else:
             w_swing, w_stance = self._swing_stance(np.maximum(np.asarray(omega), 1e-3))
         theta = np.mod(net.theta, 2 * np.pi)
@@ -412,7 +427,10 @@ class ActionMapper:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction)
+        frequency = self._frequency_scale(action)
+        self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction, frequency)
+        if self._frequency_slice is not None:  # the gait's own swing and stance speeds, scaled
+            self.planner.network.frequency_scale = frequency
         if omega is not None and self.config.cpg_duty_factor is not None:
             w_swing, w_stance = self._swing_stance(omega)
             omega = np.where(np.sin(self.planner.network.theta) > 0, w_swing, w_stance)
@@ -423,6 +441,12 @@ class ActionMapper:
             return x, z, self.planner.foot_y
         return self.planner.plan(mu, omega, step_scale, x_shift, clearance, z_shift, direction,
                                  0.0 if extra_y_shift_m is None else extra_y_shift_m)
+
+    def _frequency_scale(self, action: np.ndarray):
+        """The per-leg frequency scales (4,) of the frequency channel, or 1.0 without it."""
+        if self._frequency_slice is None:
+            return 1.0
+        return 1.0 + action[self._frequency_slice] * self.config.cpg_frequency_scale_max
 
     def _swing_stance(self, omega) -> tuple:
         """Swing and stance phase speeds (rad/s) for the cycle rate ``omega`` (``cpg_duty_factor``)."""

@@ -103,7 +103,7 @@ def per_channel(channel_signs) -> SignedPermutation:
 
 
 CPG_CHANNEL_SIGNS = {"mu": 1.0, "omega": 1.0, "stride_scale": 1.0, "foot_x_offset": 1.0, "clearance": 1.0,
-                     "foot_z_offset": 1.0, "step_direction": -1.0}
+                     "foot_z_offset": 1.0, "step_direction": -1.0, "frequency": 1.0}
 
 
 def action_mirror(mode: str, cpg_channels: tuple[str, ...] = (), gait: str = "trot") -> SignedPermutation:

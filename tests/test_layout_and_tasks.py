@@ -385,3 +385,67 @@ def test_progress_terms_clip_or_track_the_forward_speed():
     assert reward_progress_tracking(moved(0.3), c) == pytest.approx(reward_progress_tracking(moved(1.3), c))
     with pytest.raises(ValueError, match="progress_target_m_s"):
         TaskConfig(progress_target_m_s=float("nan"))
+
+
+def _trot_channels(frequency: bool) -> dict:
+    return {"cpg_action": "stride_scale", "cpg_foot_x_offset_m": 0.07, "initial_phase_noise_rad": 0.0,
+            "cpg_frequency_scale_max": 0.4 if frequency else 0.0,
+            "cpg": {"gait": "trot", "omega_swing_rad_s": 60.0, "omega_stance_rad_s": 30.0, "coupling_strength": 2.0,
+                    "d_step_m": 0.07, "h_m": 0.24}}
+
+
+def _touchdown_period_s(env, action: np.ndarray, seconds: float = 3.0) -> float:
+    """The mean time (s) between PyBullet touchdowns of the front-left foot after a 1 s settle."""
+    dt = env.config.control_dt
+    touchdowns, before = [], True
+    for k in range(int(seconds / dt)):
+        _, _, terminated, _, info = env.step(action)
+        assert not terminated
+        contact = bool(info["foot_contact"][0])
+        if contact and not before and k * dt > 1.0:
+            touchdowns.append(k * dt)
+        before = contact
+    return float(np.mean(np.diff(touchdowns)))
+
+
+def test_frequency_channel_is_neutral_at_zero_and_slows_the_trot_in_pybullet():
+    """At a = 0 the frequency channel changes nothing (same targets as without it, to the bit);
+    at a = −1 (k = 0.6) the oscillators and PyBullet's foot contacts run at 0.6 times the rate."""
+    plain = QuadrupedGymEnv(motor_control_mode="CPG", action_options=_trot_channels(False))
+    freq = QuadrupedGymEnv(motor_control_mode="CPG", action_options=_trot_channels(True))
+    assert plain.action_space.shape == (8,) and freq.action_space.shape == (12,)
+    assert freq.config.action.cpg_channels() == ("stride_scale", "foot_x_offset", "frequency")
+    plain.reset(seed=4)
+    freq.reset(seed=4)
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        a = rng.uniform(-0.5, 0.5, 8)
+        obs_p, *_ = plain.step(a)
+        obs_f, *_ = freq.step(np.concatenate([a, np.zeros(4)]))
+        np.testing.assert_array_equal(freq.targets.joint_rows, plain.targets.joint_rows)
+    np.testing.assert_array_equal(freq.cpg_network.theta, plain.cpg_network.theta)
+    periods = {}
+    for k in (0.0, -1.0):
+        freq.reset(seed=5)
+        theta0 = freq.cpg_network.theta
+        freq.step(np.concatenate([np.zeros(8), np.full(4, k)]))
+        advance = np.mod(freq.cpg_network.theta - theta0, 2 * np.pi)
+        freq.reset(seed=5)
+        periods[k] = _touchdown_period_s(freq, np.concatenate([np.zeros(8), np.full(4, k)]))
+        if k == -1.0:
+            assert np.all(advance < 0.65 * np.pi * freq.config.control_dt * 60), advance
+    ratio = periods[-1.0] / periods[0.0]
+    assert 1 / 0.6 - 0.15 < ratio < 1 / 0.6 + 0.15, periods
+    # The landing prediction uses the scaled frequencies too: time to touchdown grows by 1 / 0.6.
+    freq.reset(seed=6)
+    slow = np.concatenate([np.zeros(8), -np.ones(4)])
+    _, t_fast = freq._mapper.touchdowns(np.zeros(12))
+    _, t_slow = freq._mapper.touchdowns(slow)
+    np.testing.assert_allclose(t_slow, t_fast / 0.6)
+    plain.close()
+    freq.close()
+    with pytest.raises(ValueError, match="cpg_frequency_scale_max"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_frequency_scale_max": 0.5})  # modulate
+    with pytest.raises(ValueError, match="cpg_frequency_scale_max"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_action": "stride_scale",
+                                                                  "cpg_frequency_scale_max": 1.5})

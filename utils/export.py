@@ -135,6 +135,8 @@ def action_channels(env) -> list[dict]:
               "clearance": (cfg.cpg_clearance_range_m, "m", "swing foot clearance g_c"),
               "foot_z_offset": ((-cfg.cpg_foot_z_offset_m, cfg.cpg_foot_z_offset_m), "m",
                                 "whole foot path shift up (+) / down (-)"),
+              "frequency": ((1.0 - cfg.cpg_frequency_scale_max, 1.0 + cfg.cpg_frequency_scale_max), "",
+                            "scale on the gait's swing and stance frequencies"),
               "step_direction": ((-cfg.cpg_steering_max_rad, cfg.cpg_steering_max_rad), "rad",
                                  "step direction psi of the stride about the vertical (0 = straight ahead)" + (
                                      ", added to the steering prior's psi_c of the command (cpg/steering.py)"
