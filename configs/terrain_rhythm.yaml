@@ -8,6 +8,7 @@ env:
   action_options:
     cpg_frequency_scale_max: 0.4
 hyperparams:
+  learning_rate: 1.0e-4             # as the recipe's fine-tuning (the default 3e-4 moved the policy by a KL of 0.7-1.9 per update)
   policy_kwargs:
     log_std_init: -1.6             # the new channel's noise: sigma 0.2 (k +- 0.08); the others keep their learnt noise
 training:

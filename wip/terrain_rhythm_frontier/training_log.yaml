@@ -1,0 +1,18 @@
+- start: 0
+  status: interrupted
+  steps: 1022704
+  total_steps: 1022704
+  wall_minutes: 73.54
+  steps_per_s: 231.8
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 4
+  - 3
+  - 0
+  - 1
+  - 0
