@@ -31,8 +31,8 @@
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
   ramp and heading correction setting s). With it, ``cpg_frequency_scale_max`` > 0 adds a
   per-leg frequency scale k = 1 + a · that on both ω_swing and ω_stance (the gait's rhythm:
-  a slower trot takes longer steps at the same speed), appended after the other channels. ``cpg_cartesian_pd`` adds Cartesian PD on the
-  CPG's foot targets to the joint PD on their IK.
+  a slower trot takes longer steps at the same speed), appended after the other channels.
+  ``cpg_cartesian_pd`` adds Cartesian PD on the CPG's foot targets to the joint PD on their IK.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """

@@ -420,20 +420,21 @@ def test_frequency_channel_is_neutral_at_zero_and_slows_the_trot_in_pybullet():
     rng = np.random.default_rng(0)
     for _ in range(50):
         a = rng.uniform(-0.5, 0.5, 8)
-        obs_p, *_ = plain.step(a)
-        obs_f, *_ = freq.step(np.concatenate([a, np.zeros(4)]))
+        plain.step(a)
+        freq.step(np.concatenate([a, np.zeros(4)]))
         np.testing.assert_array_equal(freq.targets.joint_rows, plain.targets.joint_rows)
     np.testing.assert_array_equal(freq.cpg_network.theta, plain.cpg_network.theta)
-    periods = {}
+    periods, advance = {}, {}
     for k in (0.0, -1.0):
+        action = np.concatenate([np.zeros(8), np.full(4, k)])
         freq.reset(seed=5)
         theta0 = freq.cpg_network.theta
-        freq.step(np.concatenate([np.zeros(8), np.full(4, k)]))
-        advance = np.mod(freq.cpg_network.theta - theta0, 2 * np.pi)
+        freq.step(action)
+        advance[k] = np.mod(freq.cpg_network.theta - theta0, 2 * np.pi)
         freq.reset(seed=5)
-        periods[k] = _touchdown_period_s(freq, np.concatenate([np.zeros(8), np.full(4, k)]))
-        if k == -1.0:
-            assert np.all(advance < 0.65 * np.pi * freq.config.control_dt * 60), advance
+        periods[k] = _touchdown_period_s(freq, action)
+    # One control step on the trot table (no coupling pull): the phases move 0.6 times as far.
+    np.testing.assert_allclose(advance[-1.0], 0.6 * advance[0.0], rtol=1e-6)
     ratio = periods[-1.0] / periods[0.0]
     assert 1 / 0.6 - 0.15 < ratio < 1 / 0.6 + 0.15, periods
     # The landing prediction uses the scaled frequencies too: time to touchdown grows by 1 / 0.6.
