@@ -12,7 +12,7 @@ import yaml
 
 from conftest import run_main
 from utils import recipes
-from utils.training import load_config, load_yaml, resolve_config_file
+from utils.training import checkpoints, load_config, load_yaml, newest_checkpoint, resolve_config_file
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
@@ -234,13 +234,13 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
     command = [sys.executable, "run_sb3.py", "--recipe", str(recipe), "--out", str(out), "--no-progress"]
     proc = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 300
-    folder = out / "02-b" / "checkpoints"
-    while time.time() < deadline and len(list(folder.glob("model_vecnormalize_*_steps.pkl"))) < 2:
+    # A checkpoint writes its statistics first and its model last: count the complete ones.
+    while time.time() < deadline and len(checkpoints(out / "02-b")) < 2:
         time.sleep(0.3)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert not (out / "02-b" / "model.zip").exists(), "the stage finished before it was killed"
-    killed_at = max(int(p.stem.split("_")[2]) for p in folder.glob("model_vecnormalize_*_steps.pkl"))
+    killed_at = newest_checkpoint(out / "02-b")[2]
     result = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")  # the same command, in-process
     assert result.returncode == 0, result.stderr[-3000:]
     assert "stage a: done earlier" in result.stdout
