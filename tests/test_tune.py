@@ -167,6 +167,32 @@ def test_two_workers_on_one_machine_share_a_study(tmp_path, backend):
     assert len({p.name for p in (out / study).glob("trial-*")}) == 4
 
 
+@pytest.mark.parametrize("message, retried", [("relation \"studies\" already exists", True),
+                                              ("permission denied for schema public", False)])
+def test_a_storage_racing_another_worker_to_create_its_tables_retries(monkeypatch, tmp_path, message, retried):
+    """PostgreSQL reports the loser of two workers creating a fresh study's tables as a programming error."""
+    import optuna
+    import sqlalchemy.exc
+
+    real, calls = optuna.storages.RDBStorage, []
+
+    def flaky(url, **kwargs):
+        calls.append(url)
+        if len(calls) == 1:
+            raise sqlalchemy.exc.ProgrammingError("CREATE TABLE studies", {}, Exception(message))
+        return real(url, **kwargs)
+
+    monkeypatch.setattr(optuna.storages, "RDBStorage", flaky)
+    monkeypatch.setattr(tuning.time, "sleep", lambda s: None)
+    url = f"sqlite:///{tmp_path / 'race.db'}"
+    if retried:
+        assert isinstance(tuning.make_storage(url), real) and len(calls) == 2
+    else:
+        with pytest.raises(sqlalchemy.exc.ProgrammingError, match="permission denied"):
+            tuning.make_storage(url)
+        assert len(calls) == 1
+
+
 @pytest.mark.parametrize("space, storage, message", [
     ({"hyperparams.learnin_rate": {"type": "float", "low": 1e-4, "high": 1e-3}}, None, "no hyperparameter"),
     ({"hyperparams.learning_rate": {"type": "float", "low": 1e-3, "high": 1e-3}}, None, "low < high"),

@@ -172,9 +172,12 @@ def make_storage(url: str, heartbeat_s: int = 60):
             return optuna.storages.RDBStorage(
                 url, engine_kwargs=engine, heartbeat_interval=heartbeat_s, grace_period=2 * heartbeat_s,
                 heartbeat_stale_trial_callback=_retry_class()(max_retry=2))
-        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError):
-            # Two workers starting together both create the tables; the second one retries.
-            if attempt == 4:
+        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError, sqlalchemy.exc.ProgrammingError) as err:
+            # Two workers starting together on a fresh database both create the tables: the loser sees a duplicate
+            # key (SQLite, PostgreSQL's type catalogue), a lock (SQLite) or "relation already exists" (PostgreSQL)
+            # and retries, finding the tables made. Any other programming error (permissions, a bad schema) is real.
+            racing = not isinstance(err, sqlalchemy.exc.ProgrammingError) or "already exists" in str(err)
+            if attempt == 4 or not racing:
                 raise
             time.sleep(0.5 + attempt)
 
