@@ -33,6 +33,8 @@
   per-leg frequency scale k = 1 + a · that on both ω_swing and ω_stance (the gait's rhythm:
   a slower trot takes longer steps at the same speed), appended after the other channels.
   ``cpg_cartesian_pd`` adds Cartesian PD on the CPG's foot targets to the joint PD on their IK.
+  ``stumble_lift_m`` > 0 adds the stumbling corrective reflex (:mod:`env.reflexes`): a swing
+  foot pushing on a riser or a gap wall is lifted over it; no action channel.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -126,6 +128,12 @@ class ActionConfig:
     cpg_velocity_feedback_max_m: the largest shift of that feedback per axis (m).
     cpg_frequency_scale_max: ``stride_scale`` only, > 0 adds the per-leg frequency channel
         (module docstring): ω_swing and ω_stance times 1 + a · this, in (0, 0.9]. 0: off.
+    stumble_lift_m: CPG mode, > 0 turns on the stumbling corrective reflex (:mod:`env.reflexes`):
+        a swinging foot that meets a riser or a gap wall (a contact normal with |n_z| below
+        ``stumble_normal_max_z``) has its foot path raised by this (m) for the rest of the swing,
+        fading out over the stance that follows. 0: off.
+    stumble_normal_max_z: the reflex's test for a face rather than a tread, in (0, 1) (0.7: more
+        than 45° from vertical; a 30° ramp is 0.87).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -156,6 +164,8 @@ class ActionConfig:
     cpg_velocity_feedback_s: float = 0.0
     cpg_velocity_feedback_max_m: float = 0.08
     cpg_frequency_scale_max: float = 0.0
+    stumble_lift_m: float = 0.0
+    stumble_normal_max_z: float = 0.7
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -215,6 +225,10 @@ class ActionConfig:
         if self.cpg_frequency_scale_max > 0 and self.cpg_action != "stride_scale":
             raise ValueError("cpg_frequency_scale_max scales the gait's own frequencies: it needs cpg_action: stride_scale "
                              "(modulate sets omega itself)")
+        if not (np.isfinite(self.stumble_lift_m) and 0 <= self.stumble_lift_m <= 0.15):
+            raise ValueError(f"stumble_lift_m must lie in [0, 0.15] m (0: off), got {self.stumble_lift_m}")
+        if not (np.isfinite(self.stumble_normal_max_z) and 0 < self.stumble_normal_max_z < 1):
+            raise ValueError(f"stumble_normal_max_z must lie in (0, 1), got {self.stumble_normal_max_z}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -369,11 +383,11 @@ class ActionMapper:
 
     def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
                 step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None,
-                extra_y_shift_m: np.ndarray | None = None) -> Targets:
+                extra_y_shift_m: np.ndarray | None = None, extra_z_shift_m: np.ndarray | None = None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
         ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation,
-        foot-placement feedback) and ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
-        needs the step-direction channel),
+        foot-placement feedback), ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
+        needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height (the stumble reflex),
         multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
         prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
         (the steering prior's ψ_c)."""
@@ -384,7 +398,8 @@ class ActionMapper:
             p = NOMINAL_FEET_M + action.reshape(4, 3) * self._foot_box
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
-        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad, extra_y_shift_m)
+        x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad, extra_y_shift_m,
+                                 extra_z_shift_m)
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
@@ -420,11 +435,13 @@ class ActionMapper:
         return x_td, t_td
 
     def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None,
-                  extra_y_shift_m=None) -> tuple:
+                  extra_y_shift_m=None, extra_z_shift_m=None) -> tuple:
         """x, z and y (m) of the control step's foot targets in the leg frames."""
         mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action, direction_offset_rad)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
+        if extra_z_shift_m is not None:
+            z_shift = z_shift + np.asarray(extra_z_shift_m, dtype=float)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         frequency = self._frequency_scale(action)

@@ -30,6 +30,7 @@ from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
 from env.camera import LiveView, capture_frame
 from env.footholds import FootholdGuard
 from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
+from env.reflexes import StumbleReflex
 from env.robot import Quadruped, RobotState
 from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
@@ -258,6 +259,11 @@ class QuadrupedGymEnv(gym.Env):
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
             self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
+        self._stumble = None
+        if cfg.action.stumble_lift_m > 0:
+            if cfg.motor_control_mode is not MotorControlMode.CPG:
+                raise ValueError("the stumble reflex (stumble_lift_m > 0) needs motor_control_mode CPG")
+            self._stumble = StumbleReflex(cfg.action.stumble_lift_m, cfg.action.stumble_normal_max_z)
         self._rpy_mask = np.array([1.0, 1.0, 0.0]) if cfg.observation.heading_free else None
         self._steering_prior = cfg.action.cpg_steering_prior
         if self._steering_prior and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
@@ -297,6 +303,8 @@ class QuadrupedGymEnv(gym.Env):
         self._mapper.reset(rng)
         if self._footholds is not None:
             self._footholds.reset()
+        if self._stumble is not None:
+            self._stumble.reset()
         pose = self._mapper.start_pose()
         if pose is None:
             self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
@@ -449,7 +457,9 @@ class QuadrupedGymEnv(gym.Env):
                                                     self._state.base_angular_velocity_body[2], self._command_now())
             x_shift = feedback[:, 0] if x_shift is None else x_shift + feedback[:, 0]
             y_shift = feedback[:, 1]
-        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift)
+        lift = None if self._stumble is None else self._stumble.update(self._mapper.network.theta,
+                                                                        self._state.foot_contact_normal_z)
+        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state
