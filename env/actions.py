@@ -131,7 +131,8 @@ class ActionConfig:
     stumble_lift_m: CPG mode, > 0 turns on the stumbling corrective reflex (:mod:`env.reflexes`):
         a swinging foot that meets a riser or a gap wall (a contact normal with |n_z| below
         ``stumble_normal_max_z``) has its foot path raised by this (m) for the rest of the swing,
-        fading out over the stance that follows, and its next swing this much higher. 0: off.
+        and its next swing raised as much (from the ground over its first half), each raise fading
+        out over the stance that follows. 0: off.
     stumble_normal_max_z: the reflex's test for a face rather than a tread, in (0, 1) (0.7: more
         than 45° from vertical; a 30° ramp is 0.87).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
@@ -383,13 +384,11 @@ class ActionMapper:
 
     def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
                 step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None,
-                extra_y_shift_m: np.ndarray | None = None, extra_z_shift_m: np.ndarray | None = None,
-                extra_clearance_m: np.ndarray | None = None) -> Targets:
+                extra_y_shift_m: np.ndarray | None = None, extra_z_shift_m: np.ndarray | None = None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
         ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation,
         foot-placement feedback), ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
-        needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height and
-        ``extra_clearance_m`` (4,) to the swing height (the stumble reflex),
+        needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height (the stumble reflex),
         multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
         prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
         (the steering prior's ψ_c)."""
@@ -401,7 +400,7 @@ class ActionMapper:
             q = kinematics.inverse_kinematics_unchecked(p, a1.LEG_SIDE_SIGN, clamp=True).reshape(12)
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
         x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad, extra_y_shift_m,
-                                 extra_z_shift_m, extra_clearance_m)
+                                 extra_z_shift_m)
         if self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
@@ -437,15 +436,13 @@ class ActionMapper:
         return x_td, t_td
 
     def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None,
-                  extra_y_shift_m=None, extra_z_shift_m=None, extra_clearance_m=None) -> tuple:
+                  extra_y_shift_m=None, extra_z_shift_m=None) -> tuple:
         """x, z and y (m) of the control step's foot targets in the leg frames."""
         mu, omega, step_scale, x_shift, clearance, z_shift, direction = self._channels(action, direction_offset_rad)
         if extra_x_shift_m is not None:
             x_shift = x_shift + np.asarray(extra_x_shift_m)
         if extra_z_shift_m is not None:
             z_shift = z_shift + np.asarray(extra_z_shift_m, dtype=float)
-        if extra_clearance_m is not None:
-            clearance = (self.config.cpg.g_c_m if clearance is None else clearance) + np.asarray(extra_clearance_m, dtype=float)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
         frequency = self._frequency_scale(action)

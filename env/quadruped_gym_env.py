@@ -457,10 +457,9 @@ class QuadrupedGymEnv(gym.Env):
                                                     self._state.base_angular_velocity_body[2], self._command_now())
             x_shift = feedback[:, 0] if x_shift is None else x_shift + feedback[:, 0]
             y_shift = feedback[:, 1]
-        lift = clearance = None
-        if self._stumble is not None:
-            lift, clearance = self._stumble.update(self._mapper.network.theta, self._state.foot_contact_normal_z)
-        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift, clearance)
+        lift = None if self._stumble is None else self._stumble.update(self._mapper.network.theta,
+                                                                        self._state.foot_contact_normal_z)
+        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
         previous = self._state

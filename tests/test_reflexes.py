@@ -11,34 +11,32 @@ from env.reflexes import StumbleReflex
 FREE = np.ones(4)
 
 
-def test_a_stumble_raises_the_rest_of_the_swing_fades_over_stance_and_lifts_the_next_swing():
+def test_a_stumble_raises_the_rest_of_the_swing_and_the_next_one_each_fading_over_its_stance():
     r = StumbleReflex(0.06, 0.7)
-    lift, apex = r.update(np.full(4, 0.2 * np.pi), FREE)
-    assert np.all(lift == 0) and np.all(apex == 0)
+    assert np.all(r.update(np.full(4, 0.2 * np.pi), FREE) == 0)
     # Leg 0 presses on a face (|n_z| 0.1) late in its swing; leg 1 lands on a tread (|n_z| 1).
-    lift, apex = r.update(np.full(4, 0.8 * np.pi), np.array([0.1, 1.0, 1.0, 1.0]))
-    assert lift == pytest.approx([0.06, 0, 0, 0]) and np.all(apex == 0) and r.stumbles == 1
-    lift, _ = r.update(np.full(4, 0.9 * np.pi), np.array([0.1, 1.0, 1.0, 1.0]))
+    lift = r.update(np.full(4, 0.8 * np.pi), np.array([0.1, 1.0, 1.0, 1.0]))
+    assert lift == pytest.approx([0.06, 0, 0, 0]) and r.stumbles == 1
+    lift = r.update(np.full(4, 0.9 * np.pi), np.array([0.1, 1.0, 1.0, 1.0]))
     assert lift == pytest.approx([0.06, 0, 0, 0]) and r.stumbles == 1  # one stumble per swing
-    lift, apex = r.update(np.full(4, 1.5 * np.pi), FREE)  # halfway through stance: half the raise
-    assert lift == pytest.approx([0.03, 0, 0, 0]) and np.all(apex == 0)
-    lift, apex = r.update(np.full(4, 0.1 * np.pi), FREE)  # the next swing: unraised, its apex higher
-    assert np.all(lift == 0) and apex == pytest.approx([0.06, 0, 0, 0])
-    lift, apex = r.update(np.full(4, 1.2 * np.pi), FREE)
-    assert np.all(lift == 0) and np.all(apex == 0)
-    lift, apex = r.update(np.full(4, 2.1 * np.pi), FREE)  # phases wrap: a third swing, back to normal
-    assert np.all(lift == 0) and np.all(apex == 0)
+    assert r.update(np.full(4, 1.5 * np.pi), FREE) == pytest.approx([0.03, 0, 0, 0])  # half through stance
+    # The next swing rises from the ground over its first half, then holds the raise to touchdown.
+    assert r.update(np.full(4, 0.25 * np.pi), FREE) == pytest.approx([0.03, 0, 0, 0])
+    assert r.update(np.full(4, 0.75 * np.pi), FREE) == pytest.approx([0.06, 0, 0, 0])
+    assert r.update(np.full(4, 1.75 * np.pi), FREE) == pytest.approx([0.015, 0, 0, 0])
+    assert np.all(r.update(np.full(4, 2.3 * np.pi), FREE) == 0)  # phases wrap: a third swing, unraised
+    assert r.stumbles == 1
 
 
 def test_a_face_touched_in_stance_or_a_ramp_is_no_stumble():
     r = StumbleReflex(0.06, 0.7)
-    lift, apex = r.update(np.full(4, 1.3 * np.pi), np.full(4, 0.05))  # stance: the foot pushes, no reflex
-    assert np.all(lift == 0) and np.all(apex == 0)
-    lift, apex = r.update(np.full(4, 0.5 * np.pi), np.full(4, np.cos(np.radians(30))))  # a 30° ramp
-    assert np.all(lift == 0) and r.stumbles == 0
+    assert np.all(r.update(np.full(4, 1.3 * np.pi), np.full(4, 0.05)) == 0)  # stance: the foot pushes
+    assert np.all(r.update(np.full(4, 0.5 * np.pi), np.full(4, np.cos(np.radians(30)))) == 0)  # a 30° ramp
+    assert r.stumbles == 0
     r.update(np.full(4, 0.6 * np.pi), np.array([1.0, 1.0, 1.0, 0.2]))
     r.reset()
-    assert np.all(r.update(np.full(4, 0.1 * np.pi), FREE)[1] == 0) and r.stumbles == 0
+    assert np.all(r.update(np.full(4, 1.1 * np.pi), FREE) == 0)
+    assert np.all(r.update(np.full(4, 0.1 * np.pi), FREE) == 0) and r.stumbles == 0
 
 
 @pytest.mark.parametrize("lift, normal", [(0.0, 0.7), (-0.01, 0.7), (float("nan"), 0.7), (0.06, 1.0), (0.06, 0.0)])
@@ -90,7 +88,7 @@ def _box_run(lift: float, face_x: float, top_z: float, y: float) -> dict:
 
 def test_on_the_rack_a_foot_swinging_into_a_box_is_stopped_by_its_face_and_the_reflex_puts_it_on_top():
     """Without the reflex the foot presses on the face (PyBullet's contact normal horizontal) and never
-    gets above the box; with it the next swing goes over and the foot stands on the top."""
+    gets above the box; with it the next swing comes down higher and the foot stands on the top."""
     e = _on_rack(0.0, {"on_rack": True})
     path = []
     for _ in range(150):
