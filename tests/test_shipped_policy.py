@@ -85,15 +85,22 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
 
 @pytest.mark.slow
 def test_shipped_sac_slopes_policy_replays_its_eval(tmp_path):
-    """models/slopes_sac, the first two seeds of its held-out evaluation on 20 degree ramps: the
-    outcome and the speed eval.json recorded for each (replay needs only the folder)."""
-    replay = _replay(tmp_path, "slopes_sac", "--episodes", 2, "--seed", 50020)
+    """models/slopes_sac, the first ten seeds of its held-out evaluation on 20 degree ramps (98/100
+    there): at least 8 successes, and at least 8 episodes replay the speed eval.json recorded for
+    their seed to 0.01 m/s (replay needs only the folder). Not all ten: one ramp episode is chaotic
+    enough that another CPU's last-bit float differences make it fall (seed 50021 on one CI machine,
+    with the nine others identical to the recorded ones)."""
+    replay = _replay(tmp_path, "slopes_sac", "--episodes", REPLAY_EPISODES, "--seed", 50020)
     shipped = json.loads((ROOT / "models" / "slopes_sac" / "eval.json").read_text())
     recorded = {e["seed"]: e for e in shipped["per_episode"]}
-    for episode in replay["per_episode"]:
-        assert episode["terrain_instance"]["slope_deg"] == 20.0
-        assert episode["success"] == recorded[episode["seed"]]["success"]
-        assert episode["forward_speed_m_s"] == pytest.approx(recorded[episode["seed"]]["forward_speed_m_s"], abs=0.01)
+    episodes = replay["per_episode"]
+    assert len(episodes) == REPLAY_EPISODES
+    assert all(e["terrain_instance"]["slope_deg"] == 20.0 for e in episodes)
+    assert sum(e["success"] for e in episodes) >= REPLAY_MIN_SUCCESSES
+    same = [e["seed"] for e in episodes
+            if abs(e["forward_speed_m_s"] - recorded[e["seed"]]["forward_speed_m_s"]) <= 0.01
+            and e["success"] == recorded[e["seed"]]["success"]]
+    assert len(same) >= REPLAY_MIN_SUCCESSES, f"only seeds {same} replay their recorded episode"
 
 
 def _replay_on_terrain(tmp_path, name, *terrain_options):
