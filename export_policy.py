@@ -14,6 +14,8 @@ differs by more than 1e-5. Needs ``pip install -e ".[deploy]"`` (onnx, onnxrunti
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import sys
 from pathlib import Path

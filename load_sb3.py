@@ -13,6 +13,8 @@ norm_reward=False); actions are deterministic unless --stochastic.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import dataclasses
 import json

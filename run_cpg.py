@@ -11,6 +11,8 @@ headless unless --gui. Examples::
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import dataclasses
 import json

@@ -10,6 +10,8 @@ SIGTERM stops training and saves the model and its VecNormalize statistics first
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import datetime
 import shlex

@@ -15,6 +15,8 @@ confidence interval of the objective and of the final evaluation speed.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import shlex
 import sys

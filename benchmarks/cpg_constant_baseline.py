@@ -12,6 +12,8 @@ one of a training config (default configs/ppo.yaml) or of a run folder's config.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import itertools
 import json

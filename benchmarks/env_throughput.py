@@ -14,6 +14,8 @@ ratio is env / bare (median over rounds). Run::
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import time
 

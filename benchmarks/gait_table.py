@@ -10,6 +10,8 @@ stability margin. Writes table.md and rows.json into --out.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import json
 from pathlib import Path

@@ -14,6 +14,8 @@ so the ratios between them are measured on the same machine state. Writes
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import json
 import time

@@ -13,6 +13,8 @@ and the actions must be identical to the bit. Run::
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import time
 from pathlib import Path

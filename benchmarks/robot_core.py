@@ -11,6 +11,8 @@ the same quantities.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import numpy as np
 import pybullet as pb
 

@@ -15,6 +15,8 @@ each factor) and prints the table.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import csv
 from pathlib import Path

@@ -13,6 +13,8 @@ that the run's own ``eval.json`` was measured on are refused: they are held out.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import csv
 import json

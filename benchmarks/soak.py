@@ -12,6 +12,8 @@ terrain has been built once, the number of NaN or inf values in observations and
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import itertools
 import resource

@@ -13,6 +13,8 @@ survives is one PPO has to find a gait for, not only a speed. ::
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import json
 from pathlib import Path

@@ -18,6 +18,8 @@ restart and evaluates periodically on 10000 + k). Velocity-task policies walk at
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import csv
 import json

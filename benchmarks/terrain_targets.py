@@ -16,6 +16,8 @@ and course) to ``--out`` and prints the table.
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import csv
 import json

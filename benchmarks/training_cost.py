@@ -15,6 +15,8 @@ goal evaluation's ``abs(speed - 1.0)``::
 
 from __future__ import annotations
 
+import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
+
 import argparse
 import json
 import time

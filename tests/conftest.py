@@ -1,6 +1,8 @@
 """Shared fixtures: a headless PyBullet world per test; a script's ``main`` run in-process; a
 tiny warm-started pair of runs."""
 
+import utils.reproducibility  # noqa: F401  (before numpy: the recorded episodes replay to the bit)
+
 import importlib.util
 import subprocess
 import sys

@@ -87,9 +87,10 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
 def test_shipped_sac_slopes_policy_replays_its_eval(tmp_path):
     """models/slopes_sac, the first ten seeds of its held-out evaluation on 20 degree ramps (98/100
     there): at least 8 successes, and at least 8 episodes replay the speed eval.json recorded for
-    their seed to 0.01 m/s (replay needs only the folder). Not all ten: one ramp episode is chaotic
-    enough that another CPU's last-bit float differences make it fall (seed 50021 on one CI machine,
-    with the nine others identical to the recorded ones)."""
+    their seed to 0.01 m/s (replay needs only the folder). Not all ten: where numpy's kernels round
+    differently from those the eval was recorded with (an ARM machine, or an AVX-512 one without
+    utils/reproducibility.py's cap), one ramp episode is chaotic enough to fall (seed 50021 on an
+    AVX-512 machine, with the nine others identical to the recorded ones)."""
     replay = _replay(tmp_path, "slopes_sac", "--episodes", REPLAY_EPISODES, "--seed", 50020)
     shipped = json.loads((ROOT / "models" / "slopes_sac" / "eval.json").read_text())
     recorded = {e["seed"]: e for e in shipped["per_episode"]}
