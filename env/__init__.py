@@ -3,8 +3,6 @@
 Importing the package registers ``QuadrupedA1-v0`` (10 s episodes at 100 Hz).
 """
 
-import utils.reproducibility  # noqa: F401  (before numpy: the same episode on every x86 CPU)
-
 import gymnasium
 
 ENV_ID = "QuadrupedA1-v0"

@@ -8,10 +8,10 @@ episodes as its ``eval.json`` recorded them (25 of 40 with the same outcome, 29 
 against 32), and with the cap every one of them to the last digit. The shipped results were
 recorded with the AVX2 kernels, so the cap makes them replay exactly on any x86 CPU with AVX2.
 
-Importing this module (every script does, first; so do the ``env`` and ``cpg`` packages) sets
-``NPY_DISABLE_CPU_FEATURES`` for this process and the processes it starts, unless the user set
-it already (an empty value keeps every kernel) or numpy is loaded already (then nothing can
-change). Elsewhere (ARM, numpy before 2.4, whose feature names differ) it does nothing and
+Importing this module (every script does, first; a program of your own that uses ``env``
+should too, before numpy) sets ``NPY_DISABLE_CPU_FEATURES`` for this process and the processes
+it starts, unless the user set it already (an empty value keeps every kernel) or numpy is loaded
+already (then nothing can change). Elsewhere (ARM, numpy before 2.4, whose feature names differ) it does nothing and
 episodes agree with the recorded ones in distribution, not one by one.
 """
 
