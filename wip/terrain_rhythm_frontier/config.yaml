@@ -112,7 +112,7 @@ replay:
       slope_deg: 20.0
       join_length_m: 1.0
 training:
-  timesteps: 2000000
+  timesteps: 1000000
   n_envs: 8
   vec: dummy
   torch_threads: 1

@@ -16,3 +16,21 @@
   - 0
   - 1
   - 0
+- start: 1
+  status: interrupted
+  steps: 512968
+  total_steps: 1535672
+  wall_minutes: 20.6
+  steps_per_s: 415.1
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 2
+  - 3
+  - 1
+  - 2
+  - 0
+  - 0
