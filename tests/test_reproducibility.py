@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from utils.reproducibility import AVX512_FEATURES, X86_64_MACHINES, cap_numpy_simd
+
 ROOT = Path(__file__).resolve().parents[1]
-X86 = platform.machine().lower() in ("x86_64", "amd64")
-NUMPY_2_4 = tuple(int(p) for p in np.__version__.split(".")[:2]) >= (2, 4)
+X86 = platform.machine().lower() in X86_64_MACHINES
 
 _DIGEST = """
 import hashlib, os, sys
@@ -33,13 +34,11 @@ def _digest(prelude: str, **env) -> tuple[str, str]:
     return features, digest
 
 
-@pytest.mark.skipif(not (X86 and NUMPY_2_4), reason="the cap applies on x86-64 with numpy >= 2.4")
+@pytest.mark.skipif(not X86, reason="the cap applies on x86-64")
 def test_importing_the_module_first_gives_the_avx2_kernels_bit_for_bit():
     """The module, imported before numpy, sets the cap, and numpy's results are those of a process
     started with the AVX-512 targets disabled by hand (on an AVX-512 CPU they differ from the
     uncapped ones; on an AVX2 one all three agree)."""
-    from utils.reproducibility import AVX512_FEATURES
-
     capped = _digest("import utils.reproducibility")
     by_hand = _digest("", NPY_DISABLE_CPU_FEATURES=AVX512_FEATURES)
     assert capped[0] == AVX512_FEATURES
@@ -52,8 +51,6 @@ def test_a_users_own_setting_wins_and_a_loaded_numpy_is_left_alone():
     already loaded the module changes nothing and says so."""
     assert _digest("import utils.reproducibility", NPY_DISABLE_CPU_FEATURES="")[0] == ""
     assert _digest("import numpy\nimport utils.reproducibility")[0] == "<unset>"
-    from utils.reproducibility import cap_numpy_simd
-
     assert cap_numpy_simd() is False  # numpy is loaded in this process
 
 
@@ -65,7 +62,7 @@ def _avx2() -> bool:
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not (X86 and NUMPY_2_4 and _avx2()), reason="the recorded episodes used numpy's AVX2 kernels")
+@pytest.mark.skipif(not (X86 and _avx2()), reason="the recorded episodes used numpy's AVX2 kernels")
 def test_shipped_terrain_policy_replays_its_recorded_held_out_episodes_to_the_last_digit(tmp_path):
     """load_sb3.py (a fresh process) on the first two held-out seeds of models/terrain's eval.json:
     the same return and length as recorded, to the last printed digit (an uncapped AVX-512

@@ -11,8 +11,9 @@ recorded with the AVX2 kernels, so the cap makes them replay exactly on any x86 
 Importing this module (every script does, first; a program of your own that uses ``env``
 should too, before numpy) sets ``NPY_DISABLE_CPU_FEATURES`` for this process and the processes
 it starts, unless the user set it already (an empty value keeps every kernel) or numpy is loaded
-already (then nothing can change). Elsewhere (ARM, numpy before 2.4, whose feature names differ) it does nothing and
-episodes agree with the recorded ones in distribution, not one by one.
+already (then nothing can change). On other CPUs (ARM) it does nothing, and episodes agree with
+the recorded ones in distribution, not one by one. The feature names are numpy ≥ 2.4's, the
+project's floor (``pyproject.toml``).
 """
 
 from __future__ import annotations
@@ -20,22 +21,17 @@ from __future__ import annotations
 import os
 import platform
 import sys
-from importlib import metadata
 
 AVX512_FEATURES = "X86_V4 AVX512_ICL AVX512_SPR"
 """numpy's (≥ 2.4) dispatch targets above AVX2 on x86-64."""
+X86_64_MACHINES = ("x86_64", "amd64")
+"""``platform.machine()`` (lower case) of an x86-64 CPU."""
 
 
 def cap_numpy_simd() -> bool:
-    """Set ``NPY_DISABLE_CPU_FEATURES`` to the AVX-512 targets where that will take effect;
-    True if numpy will load with the cap (set here or by the user before)."""
-    if platform.machine().lower() not in ("x86_64", "amd64") or "numpy" in sys.modules:
-        return False
-    try:
-        major, minor = (int(part) for part in metadata.version("numpy").split(".")[:2])
-    except (metadata.PackageNotFoundError, ValueError):
-        return False
-    if (major, minor) < (2, 4):
+    """Set ``NPY_DISABLE_CPU_FEATURES`` to the AVX-512 targets unless the user set it; True if this
+    process's numpy is still to load on an x86-64 CPU (so the variable takes effect), else False."""
+    if platform.machine().lower() not in X86_64_MACHINES or "numpy" in sys.modules:
         return False
     os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", AVX512_FEATURES)
     return True
