@@ -161,7 +161,7 @@ def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: 
 class CurriculumWrapper(gym.Wrapper):
     """Applies the per-env level rule: after each episode, the next level's terrain is set.
 
-    ``info["terrain_level"]`` reports the level of the running episode at every step, and
+    ``info["terrain_level"]`` reports the level of the running episode at every step and
     ``info["course_replay"]`` whether it replays a failed course.
     """
 
@@ -238,6 +238,7 @@ class CurriculumWrapper(gym.Wrapper):
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         info["terrain_level"] = self._level if self._episode is None else self._episode[1]
+        info["course_replay"] = self._episode is not None and self._episode[2] > 0
         if terminated or truncated:
             command = float(info["command"]) if self._uses_command else None
             self._outcome = (bool(info["is_success"]), float(info["distance"]), command)

@@ -200,6 +200,7 @@ def test_failed_courses_are_replayed_at_their_level_until_the_tries_run_out():
     for _ in range(300):
         _, _, _, _, info = wrapper.step(0)  # every episode fails
         levels.append(info["terrain_level"])
+        assert info["course_replay"] == (len(replays) > 0 and replays[-1])
         _, reset_info = wrapper.reset()
         replays.append(reset_info["course_replay"])
     seeds = course.seeds
@@ -266,3 +267,23 @@ def test_real_env_replays_the_same_course_and_start_state():
         match = [o for o, t, rep in runs if not rep and t == terrain]
         assert match and np.array_equal(match[0], obs)
     wrapper.close()
+
+
+def test_training_envs_log_course_replays_in_their_monitor_files(tmp_path):
+    from utils.training import make_env_fn
+
+    cfg = {"env": {"motor_control_mode": "CPG", "task": "traverse", "terrain": "gaps", "max_episode_steps": 5},
+           "curriculum": {"parameter": "gap_width", "low": 0.05, "high": 0.30, "num_levels": 6,
+                          "replay_fraction": 0.5}}
+    env = make_env_fn(cfg, 0, 3, tmp_path, curriculum=True)()
+    for _ in range(8):
+        done = False
+        while not done:
+            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+            done = terminated or truncated
+        env.reset()
+    env.close()
+    rows = (tmp_path / "env0.monitor.csv").read_text().splitlines()
+    header = rows[1].split(",")
+    replays = [rows[i].split(",")[header.index("course_replay")] for i in range(2, len(rows))]
+    assert len(replays) == 8 and "True" in replays and "False" in replays

@@ -219,7 +219,10 @@ class _EnvFactory:
         if self.monitor_dir is not None:
             Path(self.monitor_dir).mkdir(parents=True, exist_ok=True)
             filename = str(Path(self.monitor_dir) / f"{self.prefix}env{self.rank}")
-        keywords = ("is_success", "terrain_level") if self.curriculum else ("is_success",)
+        keywords = ("is_success",)
+        if self.curriculum:
+            replay = curriculum_config(self.config).replay_fraction > 0
+            keywords = ("is_success", "terrain_level", "course_replay") if replay else ("is_success", "terrain_level")
         e = Monitor(e, filename, info_keywords=keywords)
         e.reset(seed=self.seed + self.rank)
         e.action_space.seed(self.seed + self.rank)
