@@ -31,7 +31,9 @@
   start at amplitude 0.1 (the hand-tuned gaits of ``run_cpg.py`` run this way, their
   ramp and heading correction setting s). With it, ``cpg_frequency_scale_max`` > 0 adds a
   per-leg frequency scale k = 1 + a · that on both ω_swing and ω_stance (the gait's rhythm:
-  a slower trot takes longer steps at the same speed), appended after the other channels.
+  a slower trot takes longer steps at the same speed), appended after the other channels;
+  ``cpg_cadence_stride_exponent`` > 0 slows the cadence as the mean stride scale grows past 1
+  (no action channel), so longer strides are longer steps rather than a faster trot.
   ``cpg_cartesian_pd`` adds Cartesian PD on the CPG's foot targets to the joint PD on their IK.
   ``stumble_lift_m`` > 0 adds the stumbling corrective reflex (:mod:`env.reflexes`): a swing
   foot pushing on a riser or a gap wall is lifted over it; no action channel.
@@ -128,6 +130,13 @@ class ActionConfig:
     cpg_velocity_feedback_max_m: the largest shift of that feedback per axis (m).
     cpg_frequency_scale_max: ``stride_scale`` only, > 0 adds the per-leg frequency channel
         (module docstring): ω_swing and ω_stance times 1 + a · this, in (0, 0.9]. 0: off.
+    cpg_cadence_stride_exponent: ``stride_scale`` only, γ > 0 couples the gait's cadence to its
+        stride: with s̄ the mean stride scale of the four legs, ω_swing and ω_stance run at
+        max(s̄^−γ, ``cpg_cadence_min``) times their speed once s̄ > 1 (unchanged below). At γ = 1 a
+        longer stride is a longer step at the unit stride's trunk speed (about 0.9 m/s on the
+        terrain trot), not a faster run: a 20 cm gap needs 1.3-1.6 m/s at the fixed 6.4 Hz
+        cadence, and the slower swing is one the PD-driven leg follows. In [0, 2]; 0: off.
+    cpg_cadence_min: the lowest cadence factor of that coupling, in (0, 1].
     stumble_lift_m: CPG mode, > 0 turns on the stumbling corrective reflex (:mod:`env.reflexes`):
         a swinging foot that meets a riser or a gap wall (a contact normal with |n_z| below
         ``stumble_normal_max_z``) has its foot path raised by this (m) for the rest of the swing,
@@ -165,6 +174,8 @@ class ActionConfig:
     cpg_velocity_feedback_s: float = 0.0
     cpg_velocity_feedback_max_m: float = 0.08
     cpg_frequency_scale_max: float = 0.0
+    cpg_cadence_stride_exponent: float = 0.0
+    cpg_cadence_min: float = 0.5
     stumble_lift_m: float = 0.0
     stumble_normal_max_z: float = 0.7
 
@@ -223,6 +234,13 @@ class ActionConfig:
             raise ValueError("cpg_steering_prior adds to the step-direction channel: it needs cpg_steering: true")
         if not (np.isfinite(self.cpg_frequency_scale_max) and 0 <= self.cpg_frequency_scale_max <= 0.9):
             raise ValueError(f"cpg_frequency_scale_max must lie in [0, 0.9] (0: off), got {self.cpg_frequency_scale_max}")
+        if not (np.isfinite(self.cpg_cadence_stride_exponent) and 0 <= self.cpg_cadence_stride_exponent <= 2):
+            raise ValueError(f"cpg_cadence_stride_exponent must lie in [0, 2] (0: off), got {self.cpg_cadence_stride_exponent}")
+        if not (np.isfinite(self.cpg_cadence_min) and 0 < self.cpg_cadence_min <= 1):
+            raise ValueError(f"cpg_cadence_min must lie in (0, 1], got {self.cpg_cadence_min}")
+        if self.cpg_cadence_stride_exponent > 0 and self.cpg_action != "stride_scale":
+            raise ValueError("cpg_cadence_stride_exponent couples the cadence to the stride scale: it needs "
+                             f"cpg_action: stride_scale, got {self.cpg_action!r}")
         if self.cpg_frequency_scale_max > 0 and self.cpg_action != "stride_scale":
             raise ValueError("cpg_frequency_scale_max scales the gait's own frequencies: it needs cpg_action: stride_scale "
                              "(modulate sets omega itself)")
@@ -260,6 +278,15 @@ def stride_centres_m(params: CPGParams) -> np.ndarray:
     """The CPG feet's stride centres (4, 2) in the trunk frame (m): hip offset plus the
     gait's x offset and lateral foot position."""
     return a1.HIP_OFFSETS_M[:, :2] + np.column_stack([np.full(4, params.x_offset_m), foot_y(params)])
+
+
+def cadence_factor(step_scale, exponent: float, minimum: float) -> float:
+    """The cadence factor max(s̄^−γ, minimum) for the mean stride scale s̄ of the legs once s̄ > 1,
+    else 1 (``ActionConfig.cpg_cadence_stride_exponent``); 1 when γ = 0."""
+    if exponent <= 0:
+        return 1.0
+    mean = max(float(np.mean(step_scale)), 1.0)
+    return max(mean ** -exponent, minimum)
 
 
 def _group(channels: tuple[str, ...], name: str) -> slice | None:
@@ -420,10 +447,10 @@ class ActionMapper:
             step_scale, x_shift, omega, direction, frequency = self._last_channels
         else:
             _, omega, step_scale, x_shift, _, _, direction = self._channels(action, direction_offset_rad)
-            frequency = self._frequency_scale(action)
             direction = 0.0 if direction is None else direction
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
+            frequency = self._frequency_scale(action) * self._cadence(step_scale)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing = p.omega_swing_rad_s * np.broadcast_to(frequency, (4,))
@@ -445,10 +472,10 @@ class ActionMapper:
             z_shift = z_shift + np.asarray(extra_z_shift_m, dtype=float)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        frequency = self._frequency_scale(action)
+        frequency = self._frequency_scale(action) * self._cadence(step_scale)
         self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction, frequency)
-        if self._frequency_slice is not None:  # the gait's own swing and stance speeds, scaled
-            self.planner.network.frequency_scale = frequency
+        if self._frequency_slice is not None or self.config.cpg_cadence_stride_exponent > 0:
+            self.planner.network.frequency_scale = frequency  # the gait's own swing and stance speeds, scaled
         if omega is not None and self.config.cpg_duty_factor is not None:
             w_swing, w_stance = self._swing_stance(omega)
             omega = np.where(np.sin(self.planner.network.theta) > 0, w_swing, w_stance)
@@ -465,6 +492,10 @@ class ActionMapper:
         if self._frequency_slice is None:
             return 1.0
         return 1.0 + action[self._frequency_slice] * self.config.cpg_frequency_scale_max
+
+    def _cadence(self, step_scale) -> float:
+        """The stride-cadence coupling's factor on the gait's phase speeds (1.0 when off)."""
+        return cadence_factor(step_scale, self.config.cpg_cadence_stride_exponent, self.config.cpg_cadence_min)
 
     def _swing_stance(self, omega) -> tuple:
         """Swing and stance phase speeds (rad/s) for the cycle rate ``omega`` (``cpg_duty_factor``)."""

@@ -450,3 +450,56 @@ def test_frequency_channel_is_neutral_at_zero_and_slows_the_trot_in_pybullet():
     with pytest.raises(ValueError, match="cpg_frequency_scale_max"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_action": "stride_scale",
                                                                   "cpg_frequency_scale_max": 1.5})
+
+
+def test_cadence_factor_is_one_up_to_the_unit_stride_then_falls_as_its_power():
+    from env.actions import cadence_factor
+
+    assert cadence_factor([0.3, 0.8, 1.0, 0.9], 1.0, 0.5) == 1.0
+    assert cadence_factor([1.5] * 4, 1.0, 0.5) == pytest.approx(1 / 1.5)
+    assert cadence_factor([1.2, 1.8, 1.5, 1.5], 0.5, 0.5) == pytest.approx(1.5 ** -0.5)
+    assert cadence_factor([2.0] * 4, 2.0, 0.5) == 0.5  # the floor
+    assert cadence_factor([2.0] * 4, 0.0, 0.5) == 1.0  # off
+
+
+def _coupled_trot(exponent: float) -> QuadrupedGymEnv:
+    options = {**_trot_channels(False), "cpg_cadence_stride_exponent": exponent}
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", action_options=options)
+    env.reset(seed=3)
+    return env
+
+
+def test_stride_cadence_coupling_slows_the_trot_only_past_the_unit_stride_in_pybullet():
+    """Up to the unit stride the coupling changes nothing (the same targets to the bit); at a
+    stride scale of 1.4 with γ = 1 the oscillators and PyBullet's foot contacts run at about
+    1/1.4 of the uncoupled trot's rate, so the same stride is a longer-lasting step."""
+    plain, coupled = _coupled_trot(0.0), _coupled_trot(1.0)
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        a = np.concatenate([rng.uniform(-0.5, 0.0, 4), rng.uniform(-0.5, 0.5, 4)])
+        plain.step(a)
+        coupled.step(a)
+        np.testing.assert_array_equal(coupled.targets.joint_rows, plain.targets.joint_rows)
+    long_stride = np.concatenate([np.full(4, 0.4), np.zeros(4)])
+    rates = []
+    for env in (plain, coupled):
+        advance, before = np.zeros(4), env.cpg_network.theta.copy()
+        for _ in range(100):
+            env.step(long_stride)
+            now = env.cpg_network.theta.copy()
+            advance += np.mod(now - before, 2 * np.pi)
+            before = now
+        rates.append(advance / (2 * np.pi) / (100 * env.config.control_dt))
+    np.testing.assert_allclose(rates[1] / rates[0], 1 / 1.4, rtol=0.05)
+    assert coupled.cpg_network.frequency_scale == pytest.approx(np.full(4, 1 / 1.4))
+    periods = [_touchdown_period_s(env, long_stride, seconds=3.0) for env in (plain, coupled)]
+    assert periods[1] / periods[0] == pytest.approx(1.4, rel=0.15)
+    plain.close()
+    coupled.close()
+    with pytest.raises(ValueError, match="cpg_cadence_stride_exponent"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_cadence_stride_exponent": 1.0})  # modulate
+    with pytest.raises(ValueError, match="cpg_cadence_stride_exponent"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={**_trot_channels(False),
+                                                                  "cpg_cadence_stride_exponent": float("nan")})
+    with pytest.raises(ValueError, match="cpg_cadence_min"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={**_trot_channels(False), "cpg_cadence_min": 0.0})
