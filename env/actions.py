@@ -137,6 +137,9 @@ class ActionConfig:
         terrain trot), not a faster run: a 20 cm gap needs 1.3-1.6 m/s at the fixed 6.4 Hz
         cadence, and the slower swing is one the PD-driven leg follows. In [0, 2]; 0: off.
     cpg_cadence_min: the lowest cadence factor of that coupling, in (0, 1].
+    swing_terrain_lift_max_m: CPG mode, > 0 raises each swing over the ground ahead
+        (:mod:`env.swing`): at lift-off, by the rise of the terrain between the foot and its
+        predicted touchdown above the terrain under it, at most this (m). 0: off.
     stumble_lift_m: CPG mode, > 0 turns on the stumbling corrective reflex (:mod:`env.reflexes`):
         a swinging foot that meets a riser or a gap wall (a contact normal with |n_z| below
         ``stumble_normal_max_z``) has its foot path raised by this (m) for the rest of the swing,
@@ -177,6 +180,7 @@ class ActionConfig:
     cpg_cadence_stride_exponent: float = 0.0
     cpg_cadence_min: float = 0.5
     stumble_lift_m: float = 0.0
+    swing_terrain_lift_max_m: float = 0.0
     stumble_normal_max_z: float = 0.7
 
     def __post_init__(self) -> None:
@@ -244,6 +248,8 @@ class ActionConfig:
         if self.cpg_frequency_scale_max > 0 and self.cpg_action != "stride_scale":
             raise ValueError("cpg_frequency_scale_max scales the gait's own frequencies: it needs cpg_action: stride_scale "
                              "(modulate sets omega itself)")
+        if not (np.isfinite(self.swing_terrain_lift_max_m) and 0 <= self.swing_terrain_lift_max_m <= 0.2):
+            raise ValueError(f"swing_terrain_lift_max_m must lie in [0, 0.2] m (0: off), got {self.swing_terrain_lift_max_m}")
         if not (np.isfinite(self.stumble_lift_m) and 0 <= self.stumble_lift_m <= 0.15):
             raise ValueError(f"stumble_lift_m must lie in [0, 0.15] m (0: off), got {self.stumble_lift_m}")
         if not (np.isfinite(self.stumble_normal_max_z) and 0 < self.stumble_normal_max_z < 1):

@@ -32,6 +32,7 @@ from env.footholds import FootholdGuard
 from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
 from env.reflexes import StumbleReflex
 from env.robot import Quadruped, RobotState
+from env.swing import TerrainSwingLift
 from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
@@ -259,6 +260,11 @@ class QuadrupedGymEnv(gym.Env):
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
             self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
+        self._swing_lift = None
+        if cfg.action.swing_terrain_lift_max_m > 0:
+            if cfg.motor_control_mode is not MotorControlMode.CPG:
+                raise ValueError("the terrain-aware swing (swing_terrain_lift_max_m > 0) needs motor_control_mode CPG")
+            self._swing_lift = TerrainSwingLift(cfg.action.swing_terrain_lift_max_m)
         self._stumble = None
         if cfg.action.stumble_lift_m > 0:
             if cfg.motor_control_mode is not MotorControlMode.CPG:
@@ -305,6 +311,8 @@ class QuadrupedGymEnv(gym.Env):
             self._footholds.reset()
         if self._stumble is not None:
             self._stumble.reset()
+        if self._swing_lift is not None:
+            self._swing_lift.reset()
         pose = self._mapper.start_pose()
         if pose is None:
             self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
@@ -459,6 +467,9 @@ class QuadrupedGymEnv(gym.Env):
             y_shift = feedback[:, 1]
         lift = None if self._stumble is None else self._stumble.update(self._mapper.network.theta,
                                                                         self._state.foot_contact_normal_z)
+        if self._swing_lift is not None:
+            raise_m = self._swing_lift.update(self._mapper.network.theta, self._ground_rise_m)
+            lift = raise_m if lift is None else lift + raise_m
         self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
@@ -553,6 +564,27 @@ class QuadrupedGymEnv(gym.Env):
         """``mirror_straight_share``: whether the current command, if straight, is walked mirrored."""
         if self.config.mirror_straight_share > 0:
             self._straight_mirrored = bool(self.np_random.random() < self.config.mirror_straight_share)
+
+    def _ground_rise_m(self, legs: np.ndarray, samples: int = 8, margin_m: float = 0.04) -> np.ndarray:
+        """For the legs ``legs``: the highest terrain between the foot and its predicted touchdown
+        (plus ``margin_m``) above the terrain under the foot (m), by ray casts along the heading."""
+        feet = self.robot.foot_positions_world()[legs]
+        x_td, _ = self._mapper.touchdowns()
+        x_now = self._targets.feet[-1, legs, 0] if self._targets is not None and self._targets.feet is not None \
+            else np.zeros(len(legs))
+        reach = np.clip(np.asarray(x_td)[legs] - x_now + margin_m, margin_m, 0.4)
+        yaw = self._state.base_rpy[2]
+        heading = np.array([np.cos(yaw), np.sin(yaw)])
+        ahead = np.linspace(0.0, 1.0, samples)[None, :, None] * reach[:, None, None] * heading
+        xy = (feet[:, None, :2] + ahead).reshape(-1, 2)
+        top = np.full(len(xy), float(self._state.base_position[2]) + 1.0)
+        hits = pb.rayTestBatch(np.column_stack([xy, top]).tolist(), np.column_stack([xy, np.full(len(xy), -2.0)]).tolist(),
+                               physicsClientId=self._client, collisionFilterMask=TERRAIN_COLLISION_GROUP)
+        heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits]).reshape(len(legs), samples)
+        # The ground under a foot at lift-off is where its sphere's bottom is: a ray at its centre
+        # misses a tread whose edge the foot stands on.
+        ground = feet[:, 2] - a1.FOOT_RADIUS_M
+        return heights.max(axis=1) - ground
 
     def _terrain_height(self, position: np.ndarray) -> float:
         if self.config.terrain.name == "flat":
