@@ -1,6 +1,6 @@
 # models/terrain: one policy for gaps, stairs, slopes and the mixed course. A slopes teacher in
 # models/stairs' action space, then DAgger from the three specialists into one student, then PPO
-# on the mixed course with the difficulty curriculum.
+# on the mixed course with the difficulty curriculum, then PPO with the terrain-aware swing.
 name: terrain
 description: One policy for every terrain, distilled from the specialists and fine-tuned on the mixed course.
 shipped: models/terrain
@@ -42,3 +42,14 @@ stages:
     note: >-
       planned at 2,000,000 steps and stopped with Ctrl-C after the 1,500,000-step checkpoint (1,507,816
       steps, 86.9 min at 289 env steps/s beside two or three other jobs) to leave time for the selection
+  - name: swing
+    config: configs/terrain_swing.yaml
+    seed: 107
+    steps: 500000
+    start: previous
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 300000, include_start: true}
+    note: >-
+      planned at 1,500,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (500,008 steps,
+      30.6 min at 272 env steps/s beside two other jobs) to leave time for the selection; scored on the
+      selection seeds: the start (the finetune stage's model with the swing on) 68/80, 300 k 67, 400 k
+      69 (kept), 500 k 65

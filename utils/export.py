@@ -198,9 +198,16 @@ def describe(run: Path, config: dict, model, vecnorm, env) -> dict:
             "observation_index": m_obs.index.tolist(), "observation_sign": m_obs.sign.tolist(),
             "action_index": m_act.index.tolist(), "action_sign": m_act.sign.tolist()}
     if c.motor_control_mode is MotorControlMode.CPG:
+        # What the env does to the CPG's targets beside the policy's action: a deployment has to do it too.
+        env_side = {name: getattr(c.action, name) for name in ENV_SIDE_CPG_FEATURES if getattr(c.action, name)}
         out["cpg"] = {**asdict(c.action.cpg), "cpg_action": c.action.cpg_action,
-                      "initial_phase_noise_rad": c.action.initial_phase_noise_rad}
+                      "initial_phase_noise_rad": c.action.initial_phase_noise_rad, "env_side": env_side}
     return out
+
+
+ENV_SIDE_CPG_FEATURES = ("heading_assist_gain_per_rad", "foothold_margin_m", "stumble_lift_m", "swing_terrain_lift_max_m",
+                         "cpg_cadence_stride_exponent")
+"""ActionConfig fields (0: off) of env-side CPG features with no action channel (docs/environment.md)."""
 
 
 def export(run: Path, out: Path, policy=None) -> dict:

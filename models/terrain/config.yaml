@@ -38,6 +38,7 @@ env:
     - 0.16
     cpg_foot_z_offset_m: 0.08
     heading_assist_gain_per_rad: 1.0
+    swing_terrain_lift_max_m: 0.12
   initial_joint_noise_rad: 0.05
   terrain: mixed
   terrain_options:
@@ -111,12 +112,12 @@ replay:
       slope_deg: 20.0
       join_length_m: 1.0
 training:
-  timesteps: 2000000
+  timesteps: 1500000
   n_envs: 8
   vec: dummy
   torch_threads: 1
   device: cpu
-  checkpoint_freq: 250000
+  checkpoint_freq: 100000
   eval_freq: 100000
   eval_episodes: 8
   eval_metric: success
@@ -128,11 +129,11 @@ training:
       stair_depth: 0.3
       slope_deg: 20.0
       join_length_m: 1.0
-  critic_warmup_steps: 250000
-  seed: 94
+  critic_warmup_steps: 50000
+  seed: 107
   init_from:
-    run: runs/terrain_v2/02-distill
-    total_steps: 1952652
+    run: models/terrain
+    total_steps: 1507816
 normalize:
   norm_obs: true
   norm_reward: true
@@ -142,7 +143,7 @@ hyperparams:
   n_steps: 512
   batch_size: 1024
   n_epochs: 10
-  learning_rate: 0.0001
+  learning_rate: 5.0e-05
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
@@ -162,3 +163,4 @@ curriculum:
   parameter: difficulty
   num_levels: 11
   demote_speed_m_s: 0.4
+  promote_fraction: 1.0

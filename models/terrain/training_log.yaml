@@ -1,9 +1,9 @@
 - start: 0
   status: interrupted
-  steps: 1507816
-  total_steps: 1507816
-  wall_minutes: 86.85
-  steps_per_s: 289.4
+  steps: 500008
+  total_steps: 500008
+  wall_minutes: 30.59
+  steps_per_s: 272.4
   curriculum_levels:
   - 0
   - 0
@@ -13,6 +13,6 @@
   - 0
   - 2
   - 2
+  - 4
   - 0
-  - 3
-  - 1
+  - 0
