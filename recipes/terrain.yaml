@@ -47,9 +47,9 @@ stages:
     seed: 107
     steps: 500000
     start: previous
-    select: {seed: 45000, episodes: 80, metric: success, from_steps: 300000, include_start: true}
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 300000}
     note: >-
       planned at 1,500,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (500,008 steps,
       30.6 min at 272 env steps/s beside two other jobs) to leave time for the selection; scored on the
-      selection seeds: the start (the finetune stage's model with the swing on) 68/80, 300 k 67, 400 k
-      69 (kept), 500 k 65
+      selection seeds: 300 k 67/80, 400 k 69 (kept), 500 k 65; for reference, the start (the finetune
+      stage's model replayed with the swing on, not a candidate: its config is the finetune stage's) 68
