@@ -197,7 +197,7 @@ class CurriculumWrapper(gym.Wrapper):
         return len(self._failed)
 
     def reset(self, **kwargs):
-        replayed = self._episode is not None and self._episode[2] > 0
+        replayed = self._replaying
         if self._outcome is not None:
             success, distance, command = self._outcome
             if not replayed:
@@ -215,7 +215,7 @@ class CurriculumWrapper(gym.Wrapper):
         base = self.env.unwrapped
         self._course = (info["terrain"]["start_length_m"], info["finish_x"] + base.config.task.finish_margin_m)
         info["terrain_level"] = level
-        info["course_replay"] = self._episode is not None and self._episode[2] > 0
+        info["course_replay"] = self._replaying
         return obs, info
 
     def _seeded(self, kwargs: dict) -> dict:
@@ -230,15 +230,19 @@ class CurriculumWrapper(gym.Wrapper):
 
     def _take_random(self) -> tuple:
         index = int(self._rng.integers(len(self._failed)))
-        self._failed.rotate(-index)
-        item = self._failed.popleft()
-        self._failed.rotate(index)
+        item = self._failed[index]
+        del self._failed[index]
         return item
+
+    @property
+    def _replaying(self) -> bool:
+        """The running episode replays a failed course."""
+        return self._episode is not None and self._episode[2] > 0
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         info["terrain_level"] = self._level if self._episode is None else self._episode[1]
-        info["course_replay"] = self._episode is not None and self._episode[2] > 0
+        info["course_replay"] = self._replaying
         if terminated or truncated:
             command = float(info["command"]) if self._uses_command else None
             self._outcome = (bool(info["is_success"]), float(info["distance"]), command)

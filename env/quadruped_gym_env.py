@@ -577,10 +577,7 @@ class QuadrupedGymEnv(gym.Env):
         heading = np.array([np.cos(yaw), np.sin(yaw)])
         ahead = np.linspace(0.0, 1.0, samples)[None, :, None] * reach[:, None, None] * heading
         xy = (feet[:, None, :2] + ahead).reshape(-1, 2)
-        top = np.full(len(xy), float(self._state.base_position[2]) + 1.0)
-        hits = pb.rayTestBatch(np.column_stack([xy, top]).tolist(), np.column_stack([xy, np.full(len(xy), -2.0)]).tolist(),
-                               physicsClientId=self._client, collisionFilterMask=TERRAIN_COLLISION_GROUP)
-        heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits]).reshape(len(legs), samples)
+        heights = self._ground_heights(xy, float(self._state.base_position[2]) + 1.0).reshape(len(legs), samples)
         # The ground under a foot at lift-off is where its sphere's bottom is: a ray at its centre
         # misses a tread whose edge the foot stands on.
         ground = feet[:, 2] - a1.FOOT_RADIUS_M
@@ -682,16 +679,21 @@ class QuadrupedGymEnv(gym.Env):
             obs = obs + noise * self.config.observation.noise_std
         return np.clip(obs, self._layout.low, self._layout.high).astype(np.float32)
 
+    def _ground_heights(self, xy: np.ndarray, top_z: float) -> np.ndarray:
+        """Terrain heights (m) at the world points ``xy`` (n, 2), vertical ray casts from ``top_z``
+        down to −2 m (−2 where a ray meets no terrain)."""
+        starts = np.column_stack([xy, np.full(len(xy), top_z)])
+        ends = np.column_stack([xy, np.full(len(xy), -2.0)])
+        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
+                               collisionFilterMask=TERRAIN_COLLISION_GROUP)
+        return np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
+
     def heightmap(self) -> np.ndarray:
         """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
         pos, yaw = self._state.base_position, self._state.base_rpy[2]
         c, s = np.cos(yaw), np.sin(yaw)
         xy = pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
-        starts = np.column_stack([xy, np.full(len(xy), pos[2] + 1.0)])
-        ends = np.column_stack([xy, np.full(len(xy), -2.0)])
-        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
-                               collisionFilterMask=TERRAIN_COLLISION_GROUP)
-        heights = np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
+        heights = self._ground_heights(xy, pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
         return np.clip(heights - pos[2], -clip, clip)
 
