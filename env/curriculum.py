@@ -25,7 +25,14 @@ With ``parameter: difficulty`` one level sets several fields together (legged_gy
 ``difficulty = level / num_levels``): each field of ``ranges`` (default
 :data:`env.terrain.DIFFICULTY_RANGES`: gap width, step height, ramp angle) goes from its easy
 to its hard end as the difficulty goes from 0 to 1, so every section of a mixed course gets
-harder at once.
+harder at once. With ``per_section`` as well, each kind of section (gaps, stairs, ramps) has
+a level of its own, set by its own fields of ``ranges`` (:data:`env.terrain.SECTION_FIELDS`),
+so a skill the policy has mastered keeps getting harder while one it lags in waits, where one
+shared level stops at the hardest course the weakest skill can cross. After an episode every
+kind of section the trunk crossed (got ``section_clear_m`` past its end) is promoted, the one
+it failed on (the first it reached and did not cross) is demoted, and the ones it never
+reached keep their level; a finished course promotes them all. Each kind thus settles where it
+is crossed about half the times it is reached: the frontier of that skill.
 
 Start levels are drawn uniformly from ``0 … start_level_max`` (default: the lower half).
 :class:`CurriculumWrapper` applies the rule around one env; the run folder keeps the
@@ -35,13 +42,15 @@ levels (``curriculum.yaml``) so ``run_sb3.py --resume`` continues from them.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from collections import deque
 from dataclasses import dataclass
 
 import gymnasium as gym
 import numpy as np
 
-from env.terrain import DIFFICULTY_RANGES, NON_NUMERIC_FIELDS, TerrainConfig, difficulty_options
+from env.terrain import (DIFFICULTY_RANGES, NON_NUMERIC_FIELDS, SECTION_FIELDS, TerrainConfig, TerrainInstance,
+                         difficulty_options)
 
 
 @dataclass(frozen=True)
@@ -64,6 +73,10 @@ class CurriculumConfig:
         resets keep the env's own seed stream as before).
     replay_buffer_size: how many failed courses an env keeps (the oldest go first).
     replay_max_tries: replays of one failed course before it is dropped.
+    per_section: with ``difficulty``, one level per kind of section (module docstring) instead
+        of one for the whole course; every field of ``ranges`` must shape a section.
+    section_clear_m: how far past a section's end (m) the trunk must get for it to count as
+        crossed (a fall just after the last gap is the gaps' failure).
     """
 
     parameter: str
@@ -79,6 +92,8 @@ class CurriculumConfig:
     replay_fraction: float = 0.0
     replay_buffer_size: int = 32
     replay_max_tries: int = 3
+    per_section: bool = False
+    section_clear_m: float = 0.5
 
     def __post_init__(self) -> None:
         names = {f.name for f in dataclasses.fields(TerrainConfig)} - {*NON_NUMERIC_FIELDS, "course_width_m",
@@ -116,6 +131,15 @@ class CurriculumConfig:
             raise ValueError("promote_fraction must lie in (0, 1], demote_fraction in [0, 1], demote_speed_m_s >= 0")
         if not (np.isfinite(self.replay_fraction) and 0 <= self.replay_fraction < 1):
             raise ValueError(f"replay_fraction must lie in [0, 1), got {self.replay_fraction}")
+        if self.per_section:
+            if self.parameter != "difficulty":
+                raise ValueError("per_section levels go with parameter: difficulty")
+            loose = [f for f in self.ranges if _section_of(f) is None]
+            if loose:
+                raise ValueError(f"per_section levels need every ranges field to shape a section; {loose} do not "
+                                 f"(section fields: {SECTION_FIELDS})")
+        if not (np.isfinite(self.section_clear_m) and self.section_clear_m >= 0):
+            raise ValueError(f"section_clear_m must be >= 0 (m), got {self.section_clear_m}")
         if int(self.replay_buffer_size) < 1 or int(self.replay_max_tries) < 1:
             raise ValueError(f"replay_buffer_size and replay_max_tries must be >= 1, got {self.replay_buffer_size}, "
                              f"{self.replay_max_tries}")
@@ -129,8 +153,21 @@ class CurriculumConfig:
         values = section.get("values") or ()
         return cls(**{**section, "values": tuple(values)})
 
-    def terrain_at(self, terrain: TerrainConfig, level: int) -> TerrainConfig:
-        """``terrain`` with the parameter set to the level's value (validated)."""
+    @property
+    def sections(self) -> tuple[str, ...]:
+        """With ``per_section``: the kinds of section that have a level, in ``ranges`` order."""
+        if not self.per_section:
+            return ()
+        return tuple(dict.fromkeys(_section_of(f) for f in self.ranges))
+
+    def terrain_at(self, terrain: TerrainConfig, level) -> TerrainConfig:
+        """``terrain`` with the parameter set to the level's value (validated); with
+        ``per_section``, ``level`` maps each kind of section to its level."""
+        if self.per_section:
+            options = {}
+            for name, ends in self.ranges.items():
+                options.update(difficulty_options(self.values[level[_section_of(name)]], {name: ends}))
+            return dataclasses.replace(terrain, **options)
         if self.parameter == "difficulty":
             return dataclasses.replace(terrain, **difficulty_options(self.values[level], self.ranges))
         return dataclasses.replace(terrain, **{self.parameter: self.values[level]})
@@ -138,7 +175,18 @@ class CurriculumConfig:
     def validate(self, terrain: TerrainConfig) -> None:
         """Build every level's terrain config once, so an impossible level fails before training."""
         for level in range(self.num_levels):
-            self.terrain_at(terrain, level)
+            self.terrain_at(terrain, {k: level for k in self.sections} if self.per_section else level)
+        if self.per_section:
+            for corner in itertools.product((0, self.num_levels - 1), repeat=len(self.sections)):
+                self.terrain_at(terrain, dict(zip(self.sections, corner)))
+
+
+def _section_of(field_name: str) -> str | None:
+    return next((k for k, names in SECTION_FIELDS.items() if field_name in names), None)
+
+
+def _promoted(config: CurriculumConfig, level: int, rng: np.random.Generator) -> int:
+    return level + 1 if level + 1 < config.num_levels else int(rng.integers(config.num_levels))
 
 
 def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: float, course: tuple[float, float],
@@ -151,45 +199,98 @@ def next_level(config: CurriculumConfig, level: int, success: bool, distance_m: 
     start, end = course
     promote = success or distance_m > start + config.promote_fraction * (end - start)
     if promote:
-        return level + 1 if level + 1 < config.num_levels else int(rng.integers(config.num_levels))
+        return _promoted(config, level, rng)
     speed = config.demote_speed_m_s if command_m_s is None else command_m_s
     if distance_m < config.demote_fraction * speed * episode_time_s:
         return max(level - 1, 0)
     return level
 
 
+def next_section_levels(config: CurriculumConfig, levels: dict, success: bool, distance_m: float,
+                        spans: list[tuple[str, float, float]], rng: np.random.Generator) -> dict:
+    """The per-section levels after one episode (pure function of the outcome; see the module
+    docstring). ``spans``: (kind, start, end) of the course's sections as distances (m) from the
+    robot's start, in course order."""
+    if success:
+        return {k: _promoted(config, v, rng) for k, v in levels.items()}
+    crossed = {k: True for k in levels}
+    failed = None
+    for kind, start, end in spans:
+        if kind not in levels:
+            continue
+        if distance_m < end + config.section_clear_m:
+            crossed[kind] = False
+            if failed is None and distance_m >= start - config.section_clear_m:
+                failed = kind
+    reached = {kind for kind, start, _ in spans if distance_m >= start - config.section_clear_m}
+    out = dict(levels)
+    for kind in levels:
+        if kind == failed:
+            out[kind] = max(levels[kind] - 1, 0)
+        elif crossed[kind] and kind in reached:
+            out[kind] = _promoted(config, levels[kind], rng)
+    return out
+
+
 class CurriculumWrapper(gym.Wrapper):
     """Applies the per-env level rule: after each episode, the next level's terrain is set.
 
-    ``info["terrain_level"]`` reports the level of the running episode at every step and
-    ``info["course_replay"]`` whether it replays a failed course.
+    ``info["terrain_level"]`` reports the level of the running episode at every step (with
+    ``per_section``, the mean of its section levels, rounded down) and ``info["course_replay"]``
+    whether it replays a failed course.
     """
 
     def __init__(self, env: gym.Env, config: CurriculumConfig, episode_time_s: float, seed: int = 0,
-                 level: int | None = None):
+                 level: int | dict | None = None):
         super().__init__(env)
         self.curriculum = config
         self.episode_time_s = float(episode_time_s)
         self._rng = np.random.default_rng(seed)
         self._base_terrain = env.unwrapped.config.terrain
         config.validate(self._base_terrain)
-        self._level = int(self._rng.integers(config.start_level_max + 1)) if level is None else int(level)
+        if level is not None:
+            self._level = self._checked(level)
+        elif config.per_section:
+            self._level = {k: int(self._rng.integers(config.start_level_max + 1)) for k in config.sections}
+        else:
+            self._level = int(self._rng.integers(config.start_level_max + 1))
         self._outcome = None
         self._course = (0.0, 0.0)
+        self._spans: list = []
         self._uses_command = env.unwrapped.config.task.name == "velocity"
         self._failed: deque = deque(maxlen=int(config.replay_buffer_size))  # (seed, level, tries)
         self._episode = None  # (seed, level, tries) of the running episode, with replay on
 
     @property
     def level(self) -> int:
-        return self._level
+        """The env's level (with ``per_section``, the mean of its section levels, rounded down)."""
+        return _summary(self._level)
 
-    def set_level(self, level: int) -> None:
-        """Put the env at ``level`` from its next reset on (e.g. when resuming a run)."""
-        if not 0 <= int(level) < self.curriculum.num_levels:
-            raise ValueError(f"level must lie in [0, {self.curriculum.num_levels - 1}], got {level}")
-        self._level = int(level)
+    @property
+    def section_levels(self) -> dict | None:
+        """With ``per_section``: the level of each kind of section; otherwise None."""
+        return dict(self._level) if isinstance(self._level, dict) else None
+
+    def set_level(self, level: int | dict) -> None:
+        """Put the env at ``level`` from its next reset on (e.g. when resuming a run); with
+        ``per_section``, a mapping of section kinds to levels, or one level for all of them."""
+        self._level = self._checked(level)
         self._outcome = None
+
+    def _checked(self, level: int | dict) -> int | dict:
+        top = self.curriculum.num_levels - 1
+        if self.curriculum.per_section:
+            if not isinstance(level, dict):
+                level = {k: level for k in self.curriculum.sections}
+            if set(level) != set(self.curriculum.sections):
+                raise ValueError(f"section levels must name {list(self.curriculum.sections)}, got {sorted(level)}")
+            bad = {k: v for k, v in level.items() if not 0 <= int(v) <= top}
+            if bad:
+                raise ValueError(f"section levels must lie in [0, {top}], got {bad}")
+            return {k: int(level[k]) for k in self.curriculum.sections}
+        if isinstance(level, dict) or not 0 <= int(level) <= top:
+            raise ValueError(f"level must lie in [0, {top}], got {level}")
+        return int(level)
 
     @property
     def failed_courses(self) -> int:
@@ -200,7 +301,10 @@ class CurriculumWrapper(gym.Wrapper):
         replayed = self._replaying
         if self._outcome is not None:
             success, distance, command = self._outcome
-            if not replayed:
+            if not replayed and self.curriculum.per_section:
+                self._level = next_section_levels(self.curriculum, self._level, success, distance, self._spans,
+                                                  self._rng)
+            elif not replayed:
                 self._level = next_level(self.curriculum, self._level, success, distance, self._course, command,
                                          self.episode_time_s, self._rng)
             if self._episode is not None and not success and self._episode[2] < self.curriculum.replay_max_tries:
@@ -214,7 +318,9 @@ class CurriculumWrapper(gym.Wrapper):
         obs, info = self.env.reset(**kwargs)
         base = self.env.unwrapped
         self._course = (info["terrain"]["start_length_m"], info["finish_x"] + base.config.task.finish_margin_m)
-        info["terrain_level"] = level
+        if self.curriculum.per_section:
+            self._spans = TerrainInstance(**info["terrain"]).section_spans()
+        info["terrain_level"] = _summary(level)
         info["course_replay"] = self._replaying
         return obs, info
 
@@ -241,12 +347,16 @@ class CurriculumWrapper(gym.Wrapper):
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
-        info["terrain_level"] = self._level if self._episode is None else self._episode[1]
+        info["terrain_level"] = _summary(self._level if self._episode is None else self._episode[1])
         info["course_replay"] = self._replaying
         if terminated or truncated:
             command = float(info["command"]) if self._uses_command else None
             self._outcome = (bool(info["is_success"]), float(info["distance"]), command)
         return obs, reward, terminated, truncated, info
+
+
+def _summary(level: int | dict) -> int:
+    return int(np.floor(np.mean(list(level.values())))) if isinstance(level, dict) else int(level)
 
 
 def level_histogram(levels, num_levels: int) -> list[int]:

@@ -42,6 +42,11 @@ SECTION_ORDERS = ("random", "fixed")
 DIFFICULTY_RANGES = {"gap_width": (0.05, 0.30), "stair_height": (0.02, 0.15), "slope_deg": (5.0, 30.0)}
 """Easy (difficulty 0) and hard (difficulty 1) ends of the fields a difficulty sets: 5-30 cm gaps,
 2-15 cm steps, 5-30 degree ramps. Difficulty 0.6 is 20 cm, 9.8 cm and 20 degrees."""
+SECTION_FIELDS = {"gaps": ("gap_width", "gap_spacing", "num_gaps"),
+                  "stairs": ("stair_height", "stair_depth", "num_stairs"),
+                  "slopes": ("slope_deg", "ramp_length_m"),
+                  "random": ("box_height_max_m", "box_size_m")}
+"""The terrain fields that shape each kind of section (what a per-section curriculum level sets)."""
 TERRAIN_COLLISION_GROUP = 1
 """Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
 PIT_DEPTH_M = 1.0

@@ -4,10 +4,11 @@ from types import SimpleNamespace
 
 import gymnasium as gym
 import numpy as np
+import pybullet as pb
 import pytest
 import yaml
 
-from env.curriculum import CurriculumConfig, CurriculumWrapper, level_histogram, next_level
+from env.curriculum import CurriculumConfig, CurriculumWrapper, level_histogram, next_level, next_section_levels
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import TaskConfig
 from env.terrain import TerrainConfig
@@ -287,3 +288,115 @@ def test_training_envs_log_course_replays_in_their_monitor_files(tmp_path):
     header = rows[1].split(",")
     replays = [rows[i].split(",")[header.index("course_replay")] for i in range(2, len(rows))]
     assert len(replays) == 8 and "True" in replays and "False" in replays
+
+
+SECTIONS = CurriculumConfig.from_dict({"parameter": "difficulty", "num_levels": 6, "per_section": True})
+# A mixed course: gaps 1.5-3.5 m, stairs 4.5-7.5 m, ramps 8.5-13.5 m (distances from the start).
+SPANS = [("gaps", 1.5, 3.5), ("stairs", 4.5, 7.5), ("slopes", 8.5, 13.5)]
+
+
+def test_per_section_rule_promotes_what_was_crossed_and_demotes_where_it_failed():
+    rng = np.random.default_rng(0)
+    levels = {"gaps": 2, "stairs": 3, "slopes": 4}
+
+    def after(success, distance):
+        return next_section_levels(SECTIONS, levels, success, distance, SPANS, rng)
+
+    assert after(True, 14.0) == {"gaps": 3, "stairs": 4, "slopes": 5}
+    # Fell on the stairs after crossing the gaps; the ramps were never reached.
+    assert after(False, 6.0) == {"gaps": 3, "stairs": 2, "slopes": 4}
+    # A fall within section_clear_m (0.5 m) of the last gap is the gaps' failure.
+    assert after(False, 3.8) == {"gaps": 1, "stairs": 3, "slopes": 4}
+    # Down on the start platform, short of every section: nothing moves.
+    assert after(False, 0.5) == levels
+    # The top level of a crossed section restarts at a random level; level 0 stays.
+    top = next_section_levels(SECTIONS, {"gaps": 5, "stairs": 0, "slopes": 0}, False, 6.0, SPANS, rng)
+    assert 0 <= top["gaps"] <= 5 and top["stairs"] == 0 and top["slopes"] == 0
+
+
+def test_per_section_levels_set_each_sections_fields_and_bad_settings_are_refused():
+    assert SECTIONS.sections == ("gaps", "stairs", "slopes")
+    t = SECTIONS.terrain_at(TerrainConfig(name="mixed"), {"gaps": 5, "stairs": 0, "slopes": 3})
+    assert (t.gap_width, t.stair_height, t.slope_deg) == pytest.approx((0.30, 0.02, 20.0))
+    with pytest.raises(ValueError, match="go with parameter: difficulty"):
+        CurriculumConfig.from_dict({"parameter": "gap_width", "low": 0.1, "high": 0.2, "per_section": True})
+    with pytest.raises(ValueError, match="shape a section"):
+        CurriculumConfig.from_dict({"parameter": "difficulty", "per_section": True,
+                                    "ranges": {"gap_width": [0.1, 0.2], "friction": [1.0, 0.5]}})
+    with pytest.raises(ValueError, match="section_clear_m"):
+        CurriculumConfig.from_dict({"parameter": "difficulty", "per_section": True, "section_clear_m": -1})
+    wrapper = CurriculumWrapper(ScriptedCourse(), SECTIONS, 10.0, seed=0)
+    with pytest.raises(ValueError, match="must name"):
+        wrapper.set_level({"gaps": 1})
+    with pytest.raises(ValueError, match=r"lie in \[0, 5\]"):
+        wrapper.set_level({"gaps": 1, "stairs": 9, "slopes": 0})
+
+
+def test_real_env_stopped_at_a_section_demotes_that_section_alone():
+    """In the A1 env on a mixed course whose first section is gaps, a robot that stands still on the
+    start platform moves no level; one that stands at the first gap's rim demotes the gaps alone,
+    and the world is rebuilt with narrower gaps and the stairs and ramps as they were."""
+    terrain = {"sections": ["gaps", "stairs", "slopes"], "section_order": "fixed"}
+    env = gym.wrappers.TimeLimit(QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", terrain="mixed",
+                                                 terrain_options=terrain), 30)
+    wrapper = CurriculumWrapper(env, SECTIONS, 0.3, seed=0, level={"gaps": 3, "stairs": 2, "slopes": 4})
+    _, info = wrapper.reset(seed=0)
+    assert (info["terrain"]["gap_width"], info["terrain"]["stair_height"], info["terrain"]["slope_deg"]) == \
+        pytest.approx((0.20, 0.072, 25.0))
+    assert info["terrain_level"] == 3 and wrapper.section_levels == {"gaps": 3, "stairs": 2, "slopes": 4}
+    stand = np.array([-1.0] * 8)
+
+    def stand_out_the_episode():
+        done = False
+        while not done:
+            _, _, terminated, truncated, info = wrapper.step(stand)
+            done = terminated or truncated
+        return info
+
+    assert stand_out_the_episode()["distance"] < 0.1
+    wrapper.reset()
+    assert wrapper.section_levels == {"gaps": 3, "stairs": 2, "slopes": 4}
+    base = env.unwrapped
+    rim = base._terrain.instance.gaps_x()[0, 0]
+    pos, orn = pb.getBasePositionAndOrientation(base.robot.uid, physicsClientId=base._client)
+    pb.resetBasePositionAndOrientation(base.robot.uid, [rim - 0.25, 0.0, pos[2]], orn, physicsClientId=base._client)
+    assert stand_out_the_episode()["distance"] > rim - 0.5
+    _, info = wrapper.reset()
+    assert wrapper.section_levels == {"gaps": 2, "stairs": 2, "slopes": 4}
+    assert info["terrain"]["gap_width"] == pytest.approx(0.15) and info["terrain"]["stair_height"] == pytest.approx(0.072)
+    wrapper.close()
+
+
+def test_curriculum_yaml_round_trip_with_section_levels(tmp_path):
+    from utils.callbacks import load_levels, save_levels
+
+    sections = [{"gaps": 1, "stairs": 4, "slopes": 2}, {"gaps": 0, "stairs": 0, "slopes": 5}]
+    save_levels(tmp_path / "curriculum.yaml", [2, 1], 4096, sections)
+    assert load_levels(tmp_path / "curriculum.yaml", 3) == [sections[0], sections[1], sections[0]]
+
+
+@pytest.mark.slow
+def test_training_with_per_section_levels_logs_and_resumes_them(tmp_path):
+    from conftest import run_main
+
+    cfg = {"env": {"motor_control_mode": "CPG", "task": "traverse", "terrain": "mixed", "max_episode_steps": 40},
+           "curriculum": {"parameter": "difficulty", "num_levels": 6, "per_section": True},
+           "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 0},
+           "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "run"
+    proc = run_main("run_sb3.py", "--config", tmp_path / "c.yaml", "--timesteps", 192, "--out", out, "--seed", 4,
+                    "--no-progress")
+    assert proc.returncode == 0, proc.stderr
+    saved = yaml.safe_load((out / "curriculum.yaml").read_text())["section_levels"]
+    assert len(saved) == 2 and all(set(v) == {"gaps", "stairs", "slopes"} for v in saved)
+    log = yaml.safe_load((out / "training_log.yaml").read_text())[0]["curriculum_section_levels"]
+    assert {k: sum(v) for k, v in log.items()} == {"gaps": 2, "stairs": 2, "slopes": 2}
+    assert log["stairs"] == level_histogram([v["stairs"] for v in saved], 6)
+    from utils.callbacks import load_levels
+    from utils.training import make_env_fn
+
+    # A resumed env starts from the saved section levels.
+    env = make_env_fn(cfg, 1, 0, None, curriculum=True, curriculum_level=load_levels(out / "curriculum.yaml", 2)[1])()
+    assert env.get_wrapper_attr("section_levels") == saved[1]
+    env.close()

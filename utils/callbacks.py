@@ -141,13 +141,16 @@ class PeriodicEvaluation(BaseCallback):
 
 class CurriculumLog(BaseCallback):
     """After every rollout: the curriculum's level distribution to TensorBoard and to
-    ``<run>/curriculum.yaml`` (the per-env levels that ``--resume`` restarts from)."""
+    ``<run>/curriculum.yaml`` (the per-env levels that ``--resume`` restarts from; with
+    per-section levels, each env's level per kind of section as well)."""
 
-    def __init__(self, path: Path, num_levels: int):
+    def __init__(self, path: Path, num_levels: int, per_section: bool = False):
         super().__init__()
         self.path = Path(path)
         self.num_levels = num_levels
+        self.per_section = per_section
         self.levels: list[int] = []
+        self.section_levels: list[dict] = []
 
     def _on_step(self) -> bool:
         return True
@@ -161,24 +164,36 @@ class CurriculumLog(BaseCallback):
         self.logger.record("curriculum/level_max", int(max(self.levels)))
         for level, count in enumerate(counts):
             self.logger.record(f"curriculum/fraction_level_{level:02d}", count / len(self.levels))
-        save_levels(self.path, self.levels, self.model.num_timesteps)
+        if self.per_section:
+            self.section_levels = [dict(v) for v in self.training_env.get_attr("section_levels")]
+            for kind in self.section_levels[0]:
+                self.logger.record(f"curriculum/{kind}_level_mean", float(np.mean([v[kind] for v in self.section_levels])))
+        save_levels(self.path, self.levels, self.model.num_timesteps, self.section_levels or None)
 
 
-def save_levels(path: Path, levels: list[int], steps: int) -> None:
+def save_levels(path: Path, levels: list[int], steps: int, section_levels: list[dict] | None = None) -> None:
     import yaml
 
+    content = {"steps": int(steps), "levels": [int(v) for v in levels]}
+    if section_levels:
+        content["section_levels"] = [{k: int(v) for k, v in d.items()} for d in section_levels]
     tmp = Path(path).with_suffix(".tmp")
-    tmp.write_text(yaml.safe_dump({"steps": int(steps), "levels": [int(v) for v in levels]}))
+    tmp.write_text(yaml.safe_dump(content))
     tmp.replace(path)
 
 
-def load_levels(path: Path, n_envs: int) -> list[int] | None:
-    """Per-env levels saved by :class:`CurriculumLog` (cycled if the env count changed)."""
+def load_levels(path: Path, n_envs: int) -> list | None:
+    """Per-env levels saved by :class:`CurriculumLog` (cycled if the env count changed): the
+    per-section levels (dicts) where it saved them, else one level per env."""
     import yaml
 
     if not Path(path).is_file():
         return None
-    levels = yaml.safe_load(Path(path).read_text()).get("levels") or []
+    saved = yaml.safe_load(Path(path).read_text()) or {}
+    sections = saved.get("section_levels") or []
+    if sections:
+        return [{k: int(v) for k, v in sections[i % len(sections)].items()} for i in range(n_envs)]
+    levels = saved.get("levels") or []
     return [int(levels[i % len(levels)]) for i in range(n_envs)] if levels else None
 
 

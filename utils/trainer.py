@@ -186,7 +186,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     callbacks = [AtomicCheckpoint(run / "checkpoints", every), evaluation]
     curriculum_log = None
     if curriculum is not None:
-        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels)
+        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section)
         callbacks.append(curriculum_log)
     warmup = int(t.get("critic_warmup_steps", 0) or 0)
     if warmup:
@@ -240,6 +240,10 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
             from env.curriculum import level_histogram
 
             entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
+            if curriculum_log.section_levels:
+                entry["curriculum_section_levels"] = {
+                    kind: level_histogram([v[kind] for v in curriculum_log.section_levels], curriculum.num_levels)
+                    for kind in curriculum.sections}
         history.append(entry)
         log_path.write_text(yaml.safe_dump(history, sort_keys=False))
     finally:
