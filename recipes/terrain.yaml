@@ -45,11 +45,22 @@ stages:
   - name: swing
     config: configs/terrain_swing.yaml
     seed: 107
-    steps: 500000
+    steps: 858424
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 300000}
     note: >-
-      planned at 1,500,000 steps and stopped with Ctrl-C at the 500,000-step checkpoint (500,008 steps,
-      30.6 min at 272 env steps/s beside two other jobs) to leave time for the selection; scored on the
-      selection seeds: 300 k 67/80, 400 k 69 (kept), 500 k 65; for reference, the start (the finetune
-      stage's model replayed with the swing on, not a candidate: its config is the finetune stage's) 68
+      trained in two parts: 500,008 steps in 30.6 min (272 env steps/s beside two other jobs), then
+      resumed with --resume for 358,416 steps in 24.8 min; scored on the selection seeds: 300 k 67/80,
+      400 k 69, 500 k 65, 600 k 70, 700 k 70, 800 k 69, 858 k (the final model) 72 (kept); for
+      reference, the start (the finetune stage's model replayed with the swing on, not a candidate: its
+      config is the finetune stage's) 68
+  - name: sections
+    config: configs/terrain_sections.yaml
+    seed: 109
+    steps: 1200000
+    start: previous
+    select: {seed: 45000, episodes: 80, metric: success, from_steps: 900000}
+    note: >-
+      run to 1,503,232 steps (97.4 min at 257 env steps/s beside one to three other jobs); scored on the
+      selection seeds: 500 k 62/80, 900 k 72, 1.0 M 75 (kept), 1.1 M 73, 1.2 M 73; the 1.3-1.5 M
+      checkpoints were not scored (the end of the sitting), so the stage is the run's first 1.2 M steps

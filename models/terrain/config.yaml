@@ -130,10 +130,10 @@ training:
       slope_deg: 20.0
       join_length_m: 1.0
   critic_warmup_steps: 50000
-  seed: 107
+  seed: 109
   init_from:
-    run: models/terrain
-    total_steps: 1507816
+    run: wip/terrain_swing
+    total_steps: 858424
 normalize:
   norm_obs: true
   norm_reward: true
@@ -161,6 +161,17 @@ hyperparams:
     log_std_init: -1.9
 curriculum:
   parameter: difficulty
-  num_levels: 11
+  num_levels: 13
   demote_speed_m_s: 0.4
   promote_fraction: 1.0
+  per_section: true
+  ranges:
+    gap_width:
+    - 0.05
+    - 0.35
+    stair_height:
+    - 0.02
+    - 0.18
+    slope_deg:
+    - 5.0
+    - 35.0
