@@ -248,6 +248,7 @@ class QuadrupedGymEnv(gym.Env):
         self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._needs_foot_edges = "foot_edge" in self._task.weights
         self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
+        self._needs_section = bool(self.config.task.overspeed_free_terrains)
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
@@ -498,6 +499,8 @@ class QuadrupedGymEnv(gym.Env):
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
             lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
+            terrain_section=(self._terrain.instance.section_at(float(state.base_position[0]))
+                             if self._needs_section else None),
         ))
         self._previous_action = action
         self._resample_if_due()

@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 TASK_NAMES = ("forward", "velocity", "traverse")
+OVERSPEED_FREE_KINDS = ("gaps", "stairs", "slopes", "random")
+"""The obstacle terrains ``TaskConfig.overspeed_free_terrains`` may name."""
 
 
 @dataclass
@@ -59,6 +61,10 @@ class StepInfo:
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
     level on the ground under it, from the terrain's mean slope along the heading."""
+    terrain_section: str | None = None
+    """The kind of terrain under the trunk (:meth:`env.terrain.TerrainInstance.section_at`: a
+    mixed course's section, or the one ahead on a join; a single terrain's name; None on flat);
+    filled only when the task sets ``overspeed_free_terrains``."""
     fell: bool = False
     """This step ended in a fall (:meth:`Task.fallen`); set by the task before the reward."""
 
@@ -77,6 +83,8 @@ def penalty_overspeed(s: StepInfo, c: TaskConfig) -> float:
     """(v − ``progress_clip_m_s``)² for a forward speed over the step above the clip (m²/s²),
     0 below it: ``progress_clipped`` pays nothing for rushing, this makes it cost (a trot that
     runs down a flight of stairs at 1.8 m/s rolls over at its foot)."""
+    if s.terrain_section is not None and s.terrain_section in c.overspeed_free_terrains:
+        return 0.0
     excess = max(reward_forward_progress(s, c) - c.progress_clip_m_s, 0.0)
     return -excess * excess
 
@@ -246,6 +254,12 @@ class TaskConfig:
         without a fall; the traverse task then ends the episode.
     progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
     progress_target_m_s: the forward speed (m/s) the ``progress_tracking`` term peaks at.
+    overspeed_free_terrains: the kinds of terrain (``gaps``, ``stairs``, ``slopes``, ``random``)
+        over which the ``overspeed`` term costs nothing: the trunk's section of a mixed course
+        (the next one while on a join, so the run-up counts) or the single terrain. At the
+        terrain trot's fixed cadence a foot lands 0.12-0.24 m after its last footfall at ~1 m/s;
+        a 30 cm gap needs a 0.34 m step, a ~2 m/s run, which the penalty makes a loss.
+        Empty (default): the term applies everywhere.
     edge_margin_m: the ``foot_edge`` term counts feet in contact this close (m, along x) to an edge.
     command_vx_m_s / command_vy_m_s / command_yaw_rad_s: velocity task: a planar command
         (forward m/s, sideways m/s + = left, yaw rate rad/s + = left), each a number or a
@@ -285,6 +299,7 @@ class TaskConfig:
     finish_margin_m: float = 0.2
     progress_clip_m_s: float = 1.5
     progress_target_m_s: float = 0.8
+    overspeed_free_terrains: tuple = ()
     edge_margin_m: float = 0.04
     extra_weights: dict = field(default_factory=dict)
     command_vx_m_s: float | tuple[float, float] | None = None
@@ -324,6 +339,11 @@ class TaskConfig:
                 and max(abs(lo), abs(hi)) <= self.command_limit_m_s):
             raise ValueError(f"tracking_sigma_m2_s2 and command_limit_m_s must be positive and the command range "
                              f"within ±command_limit_m_s, got {self.tracking_sigma_m2_s2}, {self.command_limit_m_s}")
+        object.__setattr__(self, "overspeed_free_terrains", tuple(self.overspeed_free_terrains))
+        unknown = [k for k in self.overspeed_free_terrains if k not in OVERSPEED_FREE_KINDS]
+        if unknown:
+            raise ValueError(f"overspeed_free_terrains: unknown terrain kinds {unknown}; known: "
+                             f"{', '.join(OVERSPEED_FREE_KINDS)}")
         if not (np.isfinite(self.edge_margin_m) and self.edge_margin_m > 0):
             raise ValueError(f"edge_margin_m must be positive and finite, got {self.edge_margin_m}")
         if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):

@@ -503,3 +503,40 @@ def test_stride_cadence_coupling_slows_the_trot_only_past_the_unit_stride_in_pyb
                                                                   "cpg_cadence_stride_exponent": float("nan")})
     with pytest.raises(ValueError, match="cpg_cadence_min"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={**_trot_channels(False), "cpg_cadence_min": 0.0})
+
+
+def test_overspeed_is_free_only_over_the_named_terrains():
+    from env.tasks import penalty_overspeed
+
+    c = TaskConfig(name="traverse", progress_clip_m_s=0.9, overspeed_free_terrains=["gaps"])
+    assert c.overspeed_free_terrains == ("gaps",)
+    fast = dict(base_position=np.array([0.014, 0.0, 0.3]), previous_base_position=np.zeros(3), dt=0.01)
+    assert penalty_overspeed(_info(**fast, terrain_section="gaps"), c) == 0.0
+    assert penalty_overspeed(_info(**fast, terrain_section="stairs"), c) == pytest.approx(-0.25)
+    assert penalty_overspeed(_info(**fast), c) == pytest.approx(-0.25)  # flat ground, or not filled
+    with pytest.raises(ValueError, match="unknown terrain kinds"):
+        TaskConfig(name="traverse", overspeed_free_terrains=["gap"])
+
+
+def test_the_env_frees_overspeed_on_the_gaps_run_up_and_not_on_the_join_after():
+    """On a fixed-order mixed course the start platform leads to the gaps section (free) and the
+    join after it to the stairs (penalised); the trunk is thrown forward at 2 m/s on each."""
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain="mixed", task="traverse",
+                        terrain_options={"sections": ["gaps", "stairs", "slopes"], "section_order": "fixed",
+                                         "gap_width": 0.2, "join_length_m": 1.5},
+                        task_options={"weights": {"progress_clipped": 1.0, "overspeed": 1.0},
+                                      "progress_clip_m_s": 0.9, "overspeed_free_terrains": ["gaps"]})
+    e.reset(seed=0)
+    spans = e.terrain.instance.section_spans()
+    terms = {}
+    for name, x in (("gaps", spans[0][1] - 0.8), ("stairs", 0.5 * (spans[0][2] + spans[1][1]))):
+        assert e.terrain.instance.section_at(x) == name
+        pos, orn = pb.getBasePositionAndOrientation(e.robot.uid, physicsClientId=e.robot.client_id)
+        pb.resetBasePositionAndOrientation(e.robot.uid, [x, 0.0, pos[2]], orn, physicsClientId=e.robot.client_id)
+        pb.resetBaseVelocity(e.robot.uid, [2.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=e.robot.client_id)
+        e._state = e.robot.read_state()
+        _, _, _, _, info = e.step(np.zeros(e.action_space.shape))
+        terms[name] = info["reward_terms"]["overspeed"]
+    assert terms["gaps"] == 0.0
+    assert terms["stairs"] < -0.1
+    e.close()
