@@ -54,6 +54,10 @@ from cpg.steering import leg_strides, placement_feedback
 from env import a1, kinematics
 
 
+TERRAIN_CADENCE_KINDS = ("gaps", "stairs", "slopes", "random")
+"""The terrain kinds ``ActionConfig.cpg_terrain_cadence`` may name."""
+
+
 class MotorControlMode(str, enum.Enum):
     PD = "PD"
     CARTESIAN_PD = "CARTESIAN_PD"
@@ -137,6 +141,13 @@ class ActionConfig:
         terrain trot), not a faster run: a 20 cm gap needs 1.3-1.6 m/s at the fixed 6.4 Hz
         cadence, and the slower swing is one the PD-driven leg follows. In [0, 2]; 0: off.
     cpg_cadence_min: the lowest cadence factor of that coupling, in (0, 1].
+    cpg_terrain_cadence: ``stride_scale`` only, per kind of terrain under the trunk (``gaps``,
+        ``stairs``, ``slopes``, ``random``: a mixed course's section, the next one on a join, or
+        the single terrain; :meth:`env.terrain.TerrainInstance.section_at`) a factor in (0, 2] on
+        both phase speeds, on top of the other cadence factors. A foot's step is the stance sweep
+        2·d·s over the duty factor whatever the cadence, but the trunk must move that sweep within
+        one stance: at the trot's 6.4 Hz a 0.34 m step (a 30 cm gap) is a 2.7 m/s sweep the robot
+        cannot run, at 0.6 of it 1.6 m/s. Kinds not named (and flat ground) run at 1. Empty: off.
     swing_terrain_lift_max_m: CPG mode, > 0 raises each swing over the ground ahead
         (:mod:`env.swing`): at lift-off, by the rise of the terrain between the foot and its
         predicted touchdown above the terrain under it, at most this (m). 0: off.
@@ -179,6 +190,7 @@ class ActionConfig:
     cpg_frequency_scale_max: float = 0.0
     cpg_cadence_stride_exponent: float = 0.0
     cpg_cadence_min: float = 0.5
+    cpg_terrain_cadence: tuple = ()
     stumble_lift_m: float = 0.0
     swing_terrain_lift_max_m: float = 0.0
     stumble_normal_max_z: float = 0.7
@@ -242,6 +254,17 @@ class ActionConfig:
             raise ValueError(f"cpg_cadence_stride_exponent must lie in [0, 2] (0: off), got {self.cpg_cadence_stride_exponent}")
         if not (np.isfinite(self.cpg_cadence_min) and 0 < self.cpg_cadence_min <= 1):
             raise ValueError(f"cpg_cadence_min must lie in (0, 1], got {self.cpg_cadence_min}")
+        pairs = self.cpg_terrain_cadence
+        pairs = tuple(sorted((str(k), float(v)) for k, v in (pairs.items() if isinstance(pairs, dict) else pairs)))
+        object.__setattr__(self, "cpg_terrain_cadence", pairs)
+        for kind, factor in pairs:
+            if kind not in TERRAIN_CADENCE_KINDS:
+                raise ValueError(f"cpg_terrain_cadence: unknown terrain kind {kind!r}; known: "
+                                 f"{', '.join(TERRAIN_CADENCE_KINDS)}")
+            if not (np.isfinite(factor) and 0 < factor <= 2):
+                raise ValueError(f"cpg_terrain_cadence[{kind!r}] must lie in (0, 2], got {factor}")
+        if pairs and self.cpg_action != "stride_scale":
+            raise ValueError("cpg_terrain_cadence scales the gait's own phase speeds: it needs cpg_action='stride_scale'")
         if self.cpg_cadence_stride_exponent > 0 and self.cpg_action != "stride_scale":
             raise ValueError("cpg_cadence_stride_exponent couples the cadence to the stride scale: it needs "
                              f"cpg_action: stride_scale, got {self.cpg_action!r}")
@@ -359,6 +382,12 @@ class ActionMapper:
         self._stride_centres = stride_centres_m(config.cpg)
         # stride scale, x shift, ω, ψ and frequency scale of the last control step
         self._last_channels = (1.0, 0.0, None, 0.0, 1.0)
+        self._terrain_cadences = dict(config.cpg_terrain_cadence)
+        self._terrain_cadence = 1.0
+
+    def set_terrain(self, kind: str | None) -> None:
+        """The kind of terrain under the trunk now (``cpg_terrain_cadence``; None: flat ground)."""
+        self._terrain_cadence = self._terrain_cadences.get(kind, 1.0) if kind is not None else 1.0
 
     @property
     def network(self):
@@ -456,7 +485,7 @@ class ActionMapper:
             direction = 0.0 if direction is None else direction
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-            frequency = self._frequency_scale(action) * self._cadence(step_scale)
+            frequency = self._frequency_scale(action) * self._cadence(step_scale) * self._terrain_cadence
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing = p.omega_swing_rad_s * np.broadcast_to(frequency, (4,))
@@ -478,9 +507,10 @@ class ActionMapper:
             z_shift = z_shift + np.asarray(extra_z_shift_m, dtype=float)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        frequency = self._frequency_scale(action) * self._cadence(step_scale)
+        frequency = self._frequency_scale(action) * self._cadence(step_scale) * self._terrain_cadence
         self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction, frequency)
-        if self._frequency_slice is not None or self.config.cpg_cadence_stride_exponent > 0:
+        if (self._frequency_slice is not None or self.config.cpg_cadence_stride_exponent > 0
+                or self._terrain_cadences):
             self.planner.network.frequency_scale = frequency  # the gait's own swing and stance speeds, scaled
         if omega is not None and self.config.cpg_duty_factor is not None:
             w_swing, w_stance = self._swing_stance(omega)

@@ -471,6 +471,8 @@ class QuadrupedGymEnv(gym.Env):
         if self._swing_lift is not None:
             raise_m = self._swing_lift.update(self._mapper.network.theta, self._ground_rise_m)
             lift = raise_m if lift is None else lift + raise_m
+        if self.config.action.cpg_terrain_cadence:
+            self._mapper.set_terrain(self._section_under_trunk())
         self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift)
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
@@ -499,8 +501,7 @@ class QuadrupedGymEnv(gym.Env):
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
             lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
-            terrain_section=(self._terrain.instance.section_at(float(state.base_position[0]))
-                             if self._needs_section else None),
+            terrain_section=self._section_under_trunk() if self._needs_section else None,
         ))
         self._previous_action = action
         self._resample_if_due()
@@ -592,6 +593,10 @@ class QuadrupedGymEnv(gym.Env):
         hit = pb.rayTest([position[0], position[1], position[2] + 0.5], [position[0], position[1], -2.0],
                          collisionFilterMask=TERRAIN_COLLISION_GROUP, physicsClientId=self._client)[0]
         return float(hit[3][2]) if hit[0] >= 0 else -2.0
+
+    def _section_under_trunk(self) -> str | None:
+        """The kind of terrain under the trunk (:meth:`TerrainInstance.section_at`)."""
+        return self._terrain.instance.section_at(float(self._state.base_position[0]))
 
     def _level_pitch(self, state: RobotState) -> float:
         """The pitch of a trunk level with the ground's mean slope under it, along its heading."""
