@@ -540,3 +540,52 @@ def test_the_env_frees_overspeed_on_the_gaps_run_up_and_not_on_the_join_after():
     assert terms["gaps"] == 0.0
     assert terms["stairs"] < -0.1
     e.close()
+
+
+def test_terrain_cadence_slows_the_trot_over_the_named_section_only_in_pybullet():
+    """A mixed course in a fixed order with the gaps at 0.6 of the cadence: on the start platform
+    (the run-up to the gaps) the oscillators and PyBullet's foot contacts run at 0.6 times the
+    rate of the same env without the option; on the join after the gaps (the run-up to the
+    stairs) the oscillators run at the plain env's rate again."""
+    terrain = {"sections": ["gaps", "stairs", "slopes"], "section_order": "fixed", "start_length_m": 5.0,
+               "join_length_m": 1.5}
+
+    def make(cadence):
+        env = QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", terrain="mixed", terrain_options=terrain,
+                              action_options={**_trot_channels(False), "cpg_terrain_cadence": cadence})
+        env.reset(seed=3)
+        return env
+
+    plain, slow = make({}), make({"gaps": 0.6})
+    assert slow.config.action.cpg_terrain_cadence == (("gaps", 0.6),)
+    short = np.concatenate([np.full(4, -0.6), np.zeros(4)])
+    periods = [_touchdown_period_s(env, short, seconds=3.0) for env in (plain, slow)]
+    assert periods[1] / periods[0] == pytest.approx(1 / 0.6, rel=0.15)
+    assert slow.cpg_network.frequency_scale == pytest.approx(0.6)
+    spans = slow.terrain.instance.section_spans()
+    x_join = 0.5 * (spans[0][2] + spans[1][1])
+    for env in (plain, slow):
+        pos, orn = pb.getBasePositionAndOrientation(env.robot.uid, physicsClientId=env.robot.client_id)
+        pb.resetBasePositionAndOrientation(env.robot.uid, [x_join, pos[1], pos[2]], orn,
+                                           physicsClientId=env.robot.client_id)
+        env._state = env.robot.read_state()
+    rates = []
+    for env in (plain, slow):
+        advance, before = np.zeros(4), env.cpg_network.theta.copy()
+        for _ in range(157):  # ten cycles of the 6.4 Hz trot
+            env.step(short)
+            now = env.cpg_network.theta.copy()
+            advance += np.mod(now - before, 2 * np.pi)
+            before = now
+        rates.append(advance)
+    assert rates[1].mean() / rates[0].mean() == pytest.approx(1.0, rel=0.03)  # the coupling pulls single legs
+    assert slow.cpg_network.frequency_scale == pytest.approx(1.0)
+    plain.close()
+    slow.close()
+    for bad, match in (({"gap": 0.6}, "unknown terrain kind"), ({"gaps": 0.0}, "must lie in"),
+                       ({"gaps": float("nan")}, "must lie in")):
+        with pytest.raises(ValueError, match=match):
+            QuadrupedGymEnv(motor_control_mode="CPG", action_options={**_trot_channels(False),
+                                                                      "cpg_terrain_cadence": bad})
+    with pytest.raises(ValueError, match="cpg_terrain_cadence"):
+        QuadrupedGymEnv(motor_control_mode="CPG", action_options={"cpg_terrain_cadence": {"gaps": 0.6}})
