@@ -52,10 +52,7 @@ from cpg.hopf import CPGParams, foot_y
 from cpg.planner import CPGPlanner
 from cpg.steering import leg_strides, placement_feedback
 from env import a1, kinematics
-
-
-TERRAIN_CADENCE_KINDS = ("gaps", "stairs", "slopes", "random")
-"""The terrain kinds ``ActionConfig.cpg_terrain_cadence`` may name."""
+from env.terrain import SECTION_NAMES
 
 
 class MotorControlMode(str, enum.Enum):
@@ -258,9 +255,9 @@ class ActionConfig:
         pairs = tuple(sorted((str(k), float(v)) for k, v in (pairs.items() if isinstance(pairs, dict) else pairs)))
         object.__setattr__(self, "cpg_terrain_cadence", pairs)
         for kind, factor in pairs:
-            if kind not in TERRAIN_CADENCE_KINDS:
+            if kind not in SECTION_NAMES:
                 raise ValueError(f"cpg_terrain_cadence: unknown terrain kind {kind!r}; known: "
-                                 f"{', '.join(TERRAIN_CADENCE_KINDS)}")
+                                 f"{', '.join(SECTION_NAMES)}")
             if not (np.isfinite(factor) and 0 < factor <= 2):
                 raise ValueError(f"cpg_terrain_cadence[{kind!r}] must lie in (0, 2], got {factor}")
         if pairs and self.cpg_action != "stride_scale":
@@ -387,7 +384,7 @@ class ActionMapper:
 
     def set_terrain(self, kind: str | None) -> None:
         """The kind of terrain under the trunk now (``cpg_terrain_cadence``; None: flat ground)."""
-        self._terrain_cadence = self._terrain_cadences.get(kind, 1.0) if kind is not None else 1.0
+        self._terrain_cadence = self._terrain_cadences.get(kind, 1.0)
 
     @property
     def network(self):

@@ -26,9 +26,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from env.terrain import SECTION_NAMES
+
 TASK_NAMES = ("forward", "velocity", "traverse")
-OVERSPEED_FREE_KINDS = ("gaps", "stairs", "slopes", "random")
-"""The obstacle terrains ``TaskConfig.overspeed_free_terrains`` may name."""
 
 
 @dataclass
@@ -83,7 +83,7 @@ def penalty_overspeed(s: StepInfo, c: TaskConfig) -> float:
     """(v − ``progress_clip_m_s``)² for a forward speed over the step above the clip (m²/s²),
     0 below it: ``progress_clipped`` pays nothing for rushing, this makes it cost (a trot that
     runs down a flight of stairs at 1.8 m/s rolls over at its foot)."""
-    if s.terrain_section is not None and s.terrain_section in c.overspeed_free_terrains:
+    if s.terrain_section in c.overspeed_free_terrains:
         return 0.0
     excess = max(reward_forward_progress(s, c) - c.progress_clip_m_s, 0.0)
     return -excess * excess
@@ -340,10 +340,10 @@ class TaskConfig:
             raise ValueError(f"tracking_sigma_m2_s2 and command_limit_m_s must be positive and the command range "
                              f"within ±command_limit_m_s, got {self.tracking_sigma_m2_s2}, {self.command_limit_m_s}")
         object.__setattr__(self, "overspeed_free_terrains", tuple(self.overspeed_free_terrains))
-        unknown = [k for k in self.overspeed_free_terrains if k not in OVERSPEED_FREE_KINDS]
+        unknown = [k for k in self.overspeed_free_terrains if k not in SECTION_NAMES]
         if unknown:
             raise ValueError(f"overspeed_free_terrains: unknown terrain kinds {unknown}; known: "
-                             f"{', '.join(OVERSPEED_FREE_KINDS)}")
+                             f"{', '.join(SECTION_NAMES)}")
         if not (np.isfinite(self.edge_margin_m) and self.edge_margin_m > 0):
             raise ValueError(f"edge_margin_m must be positive and finite, got {self.edge_margin_m}")
         if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):
