@@ -148,6 +148,12 @@ def _tiny_stage(**kw):
     ([_tiny_stage(), _tiny_stage(name="b")], ["--from-stage", "c"], "is not a stage"),
     ([_tiny_stage(), _tiny_stage(name="a")], [], "unique"),
     ([_tiny_stage(resume=True)], [], "start: previous"),
+    ([_tiny_stage(start="stage:a")], [], "no earlier stage"),
+    ([_tiny_stage(), _tiny_stage(name="b", start="stage:c"), _tiny_stage(name="c")], [], "not an earlier stage"),
+    ([_tiny_stage(), _tiny_stage(name="b"), _tiny_stage(name="c", start="stage:a")], ["--from-stage", "c"],
+     "which is skipped and has no shipped model"),
+    ([_tiny_stage(), _tiny_stage(name="b"), _tiny_stage(name="c", start="stage:a", resume=True)], [],
+     "start: previous"),
 ])
 def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, capsys):
     """run_sb3.py's own main, in this process (the exit code and message are argparse's)."""
@@ -218,6 +224,32 @@ def test_recipes_run_end_to_end_at_a_tiny_budget_and_replay(tmp_path, name, from
     again = run("run_sb3.py", "--recipe", f"recipes/{name}.yaml", "--out", out, "--budget-scale", 0.0002,
                 "--no-progress", *extra)
     assert again.returncode == 0 and again.stdout.count("done earlier") == len(ran)
+
+
+@pytest.mark.slow
+def test_a_stage_can_start_from_an_earlier_stage_than_the_one_before(tmp_path):
+    """``start: stage:a`` branches from stage a's model, not from the stage just before it: the
+    lineage and the stage's config.yaml say so, and --from-stage takes a's shipped folder."""
+    small = {"overrides": {"env": {"max_episode_steps": 100}, "training": {"n_envs": 2}},
+             "hp": {"n_steps": 128, "batch_size": 128, "n_epochs": 1}, "steps": 256}
+    stages = [_tiny_stage(**small), _tiny_stage(name="b", seed=1, **small),
+              _tiny_stage(name="c", seed=2, start="stage:a", **small)]
+    recipe = _recipe(tmp_path, stages)
+    out = tmp_path / "out"
+    dry = run("run_sb3.py", "--recipe", recipe, "--out", out, "--dry-run")
+    assert dry.returncode == 0, dry.stderr
+    assert "c: configs/ppo.yaml, seed 2, 256 steps, init-from stage:a" in dry.stdout
+    result = run("run_sb3.py", "--recipe", recipe, "--out", out, "--no-progress")
+    assert result.returncode == 0, result.stderr[-3000:]
+    lineage = json.loads((out / "lineage.json").read_text())
+    assert lineage["stages"]["b"]["start"] == str(out / "01-a")
+    assert lineage["stages"]["c"]["start"] == str(out / "01-a")
+    assert load_yaml(out / "03-c" / "config.yaml")["training"]["init_from"]["run"] == str(out / "01-a")
+    stages[0]["shipped"] = str(out / "01-a")
+    write(recipe, {"name": "r", "stages": stages})
+    skipped = run("run_sb3.py", "--recipe", recipe, "--out", tmp_path / "out2", "--from-stage", "c", "--dry-run")
+    assert skipped.returncode == 0, skipped.stderr
+    assert f"init-from {out / '01-a'}" in skipped.stdout
 
 
 @pytest.mark.slow

@@ -16,8 +16,10 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
 - ``name``; ``config`` (a config file, relative to the project root; ``extends`` chains
   and the algorithm's defaults resolved), ``overrides`` (a mapping deep-merged over it),
   ``hp`` (hyperparameter overrides), ``seed``, ``steps`` (env steps of this stage);
-- ``start``: ``scratch``, ``previous`` (the stage before: its selected or final model) or a
-  run folder such as ``models/stairs``; ``resume: true`` continues the previous stage's
+- ``start``: ``scratch``, ``previous`` (the stage before: its selected or final model),
+  ``stage:<name>`` (an earlier stage's selected or final model, or its ``shipped`` folder when
+  the run starts after it, so two stages can branch from one) or a run folder such as
+  ``models/stairs``; ``resume: true`` continues the previous stage's
   training (its optimiser and step count, ``run_sb3.py --resume``) instead of starting a
   new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
 - ``select``: score the stage's checkpoints and continue from the best
@@ -134,6 +136,9 @@ def load_recipe(path: Path, _chain: tuple = ()) -> Recipe:
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         raise RecipeError(f"{path}: stage names must be unique, repeated: {', '.join(duplicates)}")
+    for k, stage in enumerate(stages):
+        if stage.start.startswith("stage:") and stage.start[len("stage:"):] not in names[:k]:
+            raise RecipeError(f"{path}: stage {stage.name!r} starts from {stage.start}, not an earlier stage")
     shipped = data.get("shipped")
     if shipped and stages[-1].shipped is None:
         stages[-1] = dataclasses.replace(stages[-1], shipped=shipped)
@@ -166,7 +171,10 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
     start = str(item.get("start", "scratch" if first else "previous"))
     if start == "previous" and first:
         raise RecipeError(f"{where}: the first stage has no previous stage to start from")
-    if start not in ("scratch", "previous"):
+    if start.startswith("stage:"):
+        if first:
+            raise RecipeError(f"{where}: the first stage has no earlier stage to start from")
+    elif start not in ("scratch", "previous"):
         try:
             check_run_folder(_path(start))
             check_model_files(_path(start) / "model.zip", _path(start) / "vecnormalize.pkl")
@@ -345,6 +353,20 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
             except RunFolderError as err:
                 raise RecipeError(f"--from-stage {from_stage}: {err}") from None
             starts[k] = before.shipped
+        elif stage.start.startswith("stage:"):
+            j = names.index(stage.start[len("stage:"):])
+            if j < first:
+                ref = recipe.stages[j]
+                if not ref.shipped:
+                    raise RecipeError(f"--from-stage {from_stage}: stage {stage.name!r} starts from {stage.start}, "
+                                      "which is skipped and has no shipped model; start at an earlier stage")
+                try:
+                    check_run_folder(_path(ref.shipped))
+                except RunFolderError as err:
+                    raise RecipeError(f"--from-stage {from_stage}: {err}") from None
+                starts[k] = ref.shipped
+            else:
+                starts[k] = stage.start
         else:
             starts[k] = stage.start
         if stage.reset_log_std:
@@ -393,6 +415,9 @@ def _check_spaces(p: Plan) -> None:
             continue
         if start == "previous":
             source, label = p.configs[k - 1], f"stage {p.recipe.stages[k - 1].name!r}"
+        elif start.startswith("stage:"):
+            ref = start[len("stage:"):]
+            source, label = p.configs[[s.name for s in p.recipe.stages].index(ref)], f"stage {ref!r}"
         else:
             source, label = load_yaml(_path(start) / "config.yaml"), start
         if source.get("algo") != p.configs[k]["algo"]:
@@ -475,7 +500,12 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
         stage, config, folder = p.recipe.stages[k], p.configs[k], p.folder(k)
         record = lineage.stage(stage.name)
         start = p.starts[k]
-        source = previous_output if start == "previous" else (None if start == "scratch" else _path(start))
+        if start == "previous":
+            source = previous_output
+        elif start.startswith("stage:"):
+            source = Path(lineage.stage(start[len("stage:"):])["output"])
+        else:
+            source = None if start == "scratch" else _path(start)
         raised = (stage.distill is None and record["status"] == "done"
                   and _trained(folder) - int(record.get("base_steps", 0)) < int(config["training"]["timesteps"]))
         if raised:
