@@ -1,11 +1,8 @@
 # A stairs teacher past models/terrain (issue 25's 15 cm steps): models/terrain's env (its action
 # space, observation, rewards and terrain-aware swing) on the stairs course only, with a curriculum
 # over the step height from 8 to 18 cm, so every sample trains the stairs, where the mixed course's
-# per-section levels gave them a third of the samples and stopped at 12-13 cm. On the stairs the
-# trot runs at 0.75 of its cadence: in the trot's 52 ms swing the PD-driven foot lags its target
-# by 4-8 cm, so a raised swing is not reached (docs/history.md, fourteenth sitting). The same
-# without the slower cadence (seed 116) stayed at 13-14 cm steps for 370 k steps. The cadence acts
-# on the stairs only, so a student that distils this teacher with models/terrain shares their env.
+# per-section levels gave them a third of the samples and stopped at 12-13 cm. Its states label
+# the stairs sections of a later distillation into models/terrain's student.
 extends: terrain_swing.yaml
 env:
   terrain: stairs
@@ -14,8 +11,6 @@ env:
     stair_depth: [0.22, 0.35]
     stair_height: [0.10, 0.15]     # periodic evaluation during training (the curriculum sets training heights)
   max_episode_steps: 1000          # 10 s, as the single courses are measured
-  action_options:
-    cpg_terrain_cadence: {stairs: 0.75}
 curriculum: !replace
   parameter: stair_height
   low: 0.08
