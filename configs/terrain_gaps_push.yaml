@@ -1,10 +1,11 @@
 # A gaps teacher past models/terrain (issue 25's 30 cm gaps): models/terrain's env on the gaps
-# course only, the trot at 0.8 of its cadence over the gaps and no overspeed cost there, with a
-# curriculum over the gap width from 15 to 35 cm. At the 6.4 Hz trot a 0.34 m step (a 30 cm gap)
-# is a 2.7 m/s stance sweep, at 0.8 of it 2.2 m/s. At 0.6 of it (1.6 m/s) the policy lost its gap
-# crossing and stayed at 19-20 cm gaps for 268 k steps (seed 117), so this asks for less of a
-# new gait. Cadence and overspeed act over the gaps only, so a student that distils this teacher
-# with models/terrain shares one env with both.
+# course only, with no overspeed cost over the gaps and a curriculum over the gap width from 15 to
+# 35 cm, so every sample trains the gaps, where the mixed course's per-section levels gave them a
+# third of the samples and stopped at 23-24 cm. The trot keeps its own cadence: at 0.6 of it over
+# the gaps the policy lost its gap crossing (19-20 cm after 268 k steps, seed 117), at 0.8 it
+# reached 25-27 cm in 700 k steps (seed 118) and crossed 30 cm gaps no better than its start;
+# at its own cadence 27 cm in 170 k steps (seed 122; docs/history.md). Its states label the
+# gaps sections of a distillation into models/terrain's student, which shares its env.
 extends: terrain_swing.yaml
 env:
   terrain: gaps
@@ -13,8 +14,6 @@ env:
     gap_width: [0.2, 0.3]          # periodic evaluation during training (the curriculum sets training widths)
     gap_spacing: [0.3, 0.8]
   max_episode_steps: 1000
-  action_options:
-    cpg_terrain_cadence: {gaps: 0.8}
   task_options:
     overspeed_free_terrains: [gaps]
 curriculum: !replace
