@@ -1,6 +1,8 @@
 # models/terrain: one policy for gaps, stairs, slopes and the mixed course. A slopes teacher in
 # models/stairs' action space, then DAgger from the three specialists into one student, then PPO
-# on the mixed course with the difficulty curriculum, then PPO with the terrain-aware swing.
+# on the mixed course with the difficulty curriculum, with the terrain-aware swing and with one
+# level per kind of section; then a stairs and a gaps teacher pushed past it on their own courses
+# and DAgger from them into it.
 name: terrain
 description: One policy for every terrain, distilled from the specialists and fine-tuned on the mixed course.
 shipped: models/terrain
@@ -60,7 +62,50 @@ stages:
     steps: 1200000
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 900000}
+    shipped: wip/terrain_sections    # its selected 1.0 M checkpoint (models/terrain before the push stages)
     note: >-
       run to 1,503,232 steps (97.4 min at 257 env steps/s beside one to three other jobs); scored on the
       selection seeds: 500 k 62/80, 900 k 72, 1.0 M 75 (kept), 1.1 M 73, 1.2 M 73; the 1.3-1.5 M
       checkpoints were not scored (the end of the sitting), so the stage is the run's first 1.2 M steps
+  - name: stairs_push
+    config: configs/terrain_stairs_push.yaml
+    seed: 116
+    steps: 800000
+    start: previous
+    shipped: wip/stairs_teacher      # its final model, so --from-stage distill_push can start without it
+    note: >-
+      a stairs teacher past the sections stage: 802,816 steps in 33.2 min (403 env steps/s beside one
+      other job); its final model is the teacher, scored on 15 cm steps (seeds 46020-46059) against its
+      checkpoints: 500 k 17/40, 600 k 13, 700 k 15, 802 k 21 (kept; 46060-46099 16/40; the sections
+      stage 13/40 on 46020-46059)
+  - name: gaps_push
+    config: configs/terrain_gaps_push.yaml
+    seed: 122
+    steps: 800000
+    start: stage:sections
+    select: {seed: 46000, episodes: 20, metric: success, from_steps: 300000}
+    shipped: wip/gaps_teacher        # its selected 400 k checkpoint
+    note: >-
+      a gaps teacher past the sections stage: 802,816 steps in 30.8 min (435 env steps/s beside one
+      other job); selected on 30 cm gaps: 300 k 6/20, 400 k 8 (kept; 46020-46059 14/40, the sections
+      stage 6/40), 500 k 3, 600 k 5, 700 k 4, 800 k 4, 802 k 6
+  - name: distill_push
+    config: configs/terrain_sections.yaml
+    seed: 120
+    steps: 500000                  # the cap on distillation samples
+    start: stage:sections          # the student's first weights and statistics
+    distill:
+      teachers: {stairs: "stage:stairs_push", gaps: "stage:gaps_push", default: "stage:sections"}
+      teacher_lag_m: 0.3           # a section keeps its teacher until the hind feet are past it
+      courses:
+        - {terrain: mixed, terrain_options: {stair_height: [0.08, 0.16], gap_width: [0.15, 0.3], slope_deg: [15.0, 30.0]}}
+        - {terrain: stairs, terrain_options: !replace {num_stairs: 4, stair_height: [0.10, 0.17], stair_depth: [0.22, 0.35]},
+           max_episode_steps: 1000}
+        - {terrain: gaps, terrain_options: !replace {num_gaps: 4, gap_width: [0.18, 0.32], gap_spacing: [0.3, 0.8]},
+           max_episode_steps: 1000}
+        - {terrain: slopes, terrain_options: !replace {ramp_length_m: 2.0, slope_deg: [15.0, 30.0]},
+           max_episode_steps: 1000}
+      rounds: 8
+      teacher_rounds: 1
+      episodes_per_course: 8
+      epochs: 8
