@@ -109,3 +109,9 @@ stages:
       teacher_rounds: 1
       episodes_per_course: 8
       epochs: 8
+    note: >-
+      163,094 samples in 8.4 min, the same to the sample in two runs on two machines; the final student
+      (no selection): mixed course 77/80 on the selection seeds 45000-45079 (the sections stage 75/80),
+      15 cm steps 18/40 and 30 cm gaps 11/40 on seeds 46020-46059; held out (seeds 50000-50099) mixed
+      96/100, 30 cm gaps 38/100, 15 cm steps 42/100. 14 rounds instead of 8 (seed 123, 283,076 samples,
+      16.1 min): 13/40 and 13/40 on the same probes, not kept

@@ -112,7 +112,7 @@ replay:
       slope_deg: 20.0
       join_length_m: 1.0
 training:
-  timesteps: 1500000
+  timesteps: 500000
   n_envs: 8
   vec: dummy
   torch_threads: 1
@@ -130,10 +130,7 @@ training:
       slope_deg: 20.0
       join_length_m: 1.0
   critic_warmup_steps: 50000
-  seed: 109
-  init_from:
-    run: wip/terrain_swing
-    total_steps: 858424
+  seed: 120
 normalize:
   norm_obs: true
   norm_reward: true
