@@ -94,6 +94,7 @@ stages:
     seed: 120
     steps: 500000                  # the cap on distillation samples
     start: stage:sections          # the student's first weights and statistics
+    shipped: wip/terrain_push        # models/terrain before the second push
     distill:
       teachers: {stairs: "stage:stairs_push", gaps: "stage:gaps_push", default: "stage:sections"}
       teacher_lag_m: 0.3           # a section keeps its teacher until the hind feet are past it
@@ -115,3 +116,45 @@ stages:
       15 cm steps 18/40 and 30 cm gaps 11/40 on seeds 46020-46059; held out (seeds 50000-50099) mixed
       96/100, 30 cm gaps 38/100, 15 cm steps 42/100. 14 rounds instead of 8 (seed 123, 283,076 samples,
       16.1 min): 13/40 and 13/40 on the same probes, not kept
+  - name: stairs_push2
+    config: configs/terrain_stairs_push.yaml
+    seed: 126
+    steps: 800000
+    start: stage:distill_push
+    select: {seed: 46020, episodes: 40, metric: success, from_steps: 400000}
+    shipped: wip/stairs_teacher2     # its selected 700 k checkpoint
+    note: >-
+      the stairs teacher again, from the distilled student: 802,816 steps in 35.1 min (381 env steps/s
+      beside one other job); the level settled at 14-14.5 cm (13.5 cm the first time); 15 cm steps:
+      300 k 12/40, 400 k 18, 500 k 22, 600 k 23, 700 k 28 (kept), 800 k 26, final 22
+  - name: gaps_push2
+    config: configs/terrain_gaps_push.yaml
+    seed: 125
+    steps: 800000
+    start: stage:distill_push
+    select: {seed: 46020, episodes: 40, metric: success, from_steps: 400000}
+    shipped: wip/gaps_teacher2       # its selected 600 k checkpoint
+    note: >-
+      the gaps teacher again, from the distilled student: 802,816 steps in 32.9 min (406 env steps/s
+      beside one other job); the level settled at 28-29 cm (27-28 the first time); 30 cm gaps: 300 k
+      18/40, 400 k 21, 500 k 23, 600 k 29 (kept), 700 k 26, 800 k 29, final 29
+  - name: distill_push2
+    config: configs/terrain_sections.yaml
+    seed: 127
+    steps: 500000
+    start: stage:distill_push
+    distill:
+      teachers: {stairs: "stage:stairs_push2", gaps: "stage:gaps_push2", default: "stage:distill_push"}
+      teacher_lag_m: 0.3
+      courses:
+        - {terrain: mixed, terrain_options: {stair_height: [0.08, 0.16], gap_width: [0.15, 0.3], slope_deg: [15.0, 30.0]}}
+        - {terrain: stairs, terrain_options: !replace {num_stairs: 4, stair_height: [0.10, 0.17], stair_depth: [0.22, 0.35]},
+           max_episode_steps: 1000}
+        - {terrain: gaps, terrain_options: !replace {num_gaps: 4, gap_width: [0.18, 0.32], gap_spacing: [0.3, 0.8]},
+           max_episode_steps: 1000}
+        - {terrain: slopes, terrain_options: !replace {ramp_length_m: 2.0, slope_deg: [15.0, 30.0]},
+           max_episode_steps: 1000}
+      rounds: 8
+      teacher_rounds: 1
+      episodes_per_course: 8
+      epochs: 8
