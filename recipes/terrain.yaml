@@ -2,7 +2,7 @@
 # models/stairs' action space, then DAgger from the three specialists into one student, then PPO
 # on the mixed course with the difficulty curriculum, with the terrain-aware swing and with one
 # level per kind of section; then a stairs and a gaps teacher pushed past it on their own courses
-# and DAgger from them into it.
+# and DAgger from them into it; then that push once more from the distilled student.
 name: terrain
 description: One policy for every terrain, distilled from the specialists and fine-tuned on the mixed course.
 shipped: models/terrain
@@ -158,3 +158,8 @@ stages:
       teacher_rounds: 1
       episodes_per_course: 8
       epochs: 8
+    note: >-
+      163,276 samples in 7.1 min; the final student (no selection): 15 cm steps 22/40, 30 cm gaps 25/40
+      (seeds 46020-46059), mixed course 74/80 (45000-45079); held out (seeds 50000-50099) mixed 93/100,
+      20 cm gaps 91, 10 cm stairs 99, 20 degree ramps 100, 30 cm gaps 58, 15 cm steps 57, 30 degree ramps
+      100. The same stage with seed 128 (167,794 samples, 7.6 min): 23/40, 27/40, 74/80, not kept

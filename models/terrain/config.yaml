@@ -130,7 +130,7 @@ training:
       slope_deg: 20.0
       join_length_m: 1.0
   critic_warmup_steps: 50000
-  seed: 120
+  seed: 127
 normalize:
   norm_obs: true
   norm_reward: true
