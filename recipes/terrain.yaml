@@ -62,7 +62,6 @@ stages:
     steps: 1200000
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 900000}
-    shipped: wip/terrain_sections    # its selected 1.0 M checkpoint (models/terrain before the push stages)
     note: >-
       run to 1,503,232 steps (97.4 min at 257 env steps/s beside one to three other jobs); scored on the
       selection seeds: 500 k 62/80, 900 k 72, 1.0 M 75 (kept), 1.1 M 73, 1.2 M 73; the 1.3-1.5 M
@@ -72,7 +71,6 @@ stages:
     seed: 116
     steps: 800000
     start: previous
-    shipped: wip/stairs_teacher      # its final model, so --from-stage distill_push can start without it
     note: >-
       a stairs teacher past the sections stage: 802,816 steps in 33.2 min (403 env steps/s beside one
       other job); its final model is the teacher, scored on 15 cm steps (seeds 46020-46059) against its
@@ -84,7 +82,6 @@ stages:
     steps: 800000
     start: stage:sections
     select: {seed: 46000, episodes: 20, metric: success, from_steps: 300000}
-    shipped: wip/gaps_teacher        # its selected 400 k checkpoint
     note: >-
       a gaps teacher past the sections stage: 802,816 steps in 30.8 min (435 env steps/s beside one
       other job); selected on 30 cm gaps: 300 k 6/20, 400 k 8 (kept; 46020-46059 14/40, the sections
@@ -94,7 +91,6 @@ stages:
     seed: 120
     steps: 500000                  # the cap on distillation samples
     start: stage:sections          # the student's first weights and statistics
-    shipped: wip/terrain_push        # models/terrain before the second push
     distill:
       teachers: {stairs: "stage:stairs_push", gaps: "stage:gaps_push", default: "stage:sections"}
       teacher_lag_m: 0.3           # a section keeps its teacher until the hind feet are past it
@@ -122,7 +118,6 @@ stages:
     steps: 800000
     start: stage:distill_push
     select: {seed: 46020, episodes: 40, metric: success, from_steps: 400000}
-    shipped: wip/stairs_teacher2     # its selected 700 k checkpoint
     note: >-
       the stairs teacher again, from the distilled student: 802,816 steps in 35.1 min (381 env steps/s
       beside one other job); the level settled at 14-14.5 cm (13.5 cm the first time); 15 cm steps:
@@ -133,7 +128,6 @@ stages:
     steps: 800000
     start: stage:distill_push
     select: {seed: 46020, episodes: 40, metric: success, from_steps: 400000}
-    shipped: wip/gaps_teacher2       # its selected 600 k checkpoint
     note: >-
       the gaps teacher again, from the distilled student: 802,816 steps in 32.9 min (406 env steps/s
       beside one other job); the level settled at 28-29 cm (27-28 the first time); 30 cm gaps: 300 k
