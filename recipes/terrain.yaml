@@ -94,7 +94,7 @@ stages:
     distill:
       teachers: {stairs: "stage:stairs_push", gaps: "stage:gaps_push", default: "stage:sections"}
       teacher_lag_m: 0.3           # a section keeps its teacher until the hind feet are past it
-      courses:
+      courses: &push_courses       # at and past the targets' difficulty
         - {terrain: mixed, terrain_options: {stair_height: [0.08, 0.16], gap_width: [0.15, 0.3], slope_deg: [15.0, 30.0]}}
         - {terrain: stairs, terrain_options: !replace {num_stairs: 4, stair_height: [0.10, 0.17], stair_depth: [0.22, 0.35]},
            max_episode_steps: 1000}
@@ -140,14 +140,7 @@ stages:
     distill:
       teachers: {stairs: "stage:stairs_push2", gaps: "stage:gaps_push2", default: "stage:distill_push"}
       teacher_lag_m: 0.3
-      courses:
-        - {terrain: mixed, terrain_options: {stair_height: [0.08, 0.16], gap_width: [0.15, 0.3], slope_deg: [15.0, 30.0]}}
-        - {terrain: stairs, terrain_options: !replace {num_stairs: 4, stair_height: [0.10, 0.17], stair_depth: [0.22, 0.35]},
-           max_episode_steps: 1000}
-        - {terrain: gaps, terrain_options: !replace {num_gaps: 4, gap_width: [0.18, 0.32], gap_spacing: [0.3, 0.8]},
-           max_episode_steps: 1000}
-        - {terrain: slopes, terrain_options: !replace {ramp_length_m: 2.0, slope_deg: [15.0, 30.0]},
-           max_episode_steps: 1000}
+      courses: *push_courses
       rounds: 8
       teacher_rounds: 1
       episodes_per_course: 8
