@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from env.quadruped_gym_env import RandomizationConfig
+from env.quadruped_gym_env import SIMULATORS, RandomizationConfig
 from utils.evaluation import (LoadedPolicy, evaluate_episodes, jsonable, parse_command, planar_policy, replay_config,
                               summarise)
 from utils.gait_analysis import yaw_from_quaternion
@@ -40,6 +40,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--episodes", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--terrain", help="terrain name (default: the training terrain)")
+    p.add_argument("--simulator", choices=SIMULATORS, default=None,
+                   help="physics engine (default: the training one; mujoco needs the mujoco extra, no window or "
+                        "video)")
     p.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                    help="terrain config field, repeatable, e.g. gap_width=0.2")
     p.add_argument("--command", nargs="+", metavar="V",
@@ -130,6 +133,15 @@ def resolve(args, parser):
     if args.episode_seconds is not None and not args.episode_seconds > 0:
         parser.error("--episode-seconds must be positive")
     config = replay_config(policy.config, args.terrain, options, args.as_trained, args.episode_seconds)
+    if args.simulator is not None:
+        if args.simulator == "mujoco" and (args.gui or args.video or args.snapshot is not None):
+            parser.error("--simulator mujoco has no window and renders no frames (drop --gui / --video / --snapshot)")
+        config["env"]["simulator"] = args.simulator
+    if args.simulator or args.terrain or options:
+        try:
+            make_env_fn(config, 0, 0, None)().close()
+        except (ValueError, TypeError) as err:
+            parser.error(f"invalid replay env: {err}")
     if args.randomization:
         try:
             fixed = RandomizationConfig.nominal(**parse_key_values(args.randomization, "--randomization"))

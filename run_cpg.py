@@ -26,10 +26,10 @@ from cpg.hopf import MODELS
 from cpg.presets import PRESET_NAMES, get_preset
 from cpg.heading import HeadingCorrection
 from env import a1
-from env.terrain import TERRAIN_NAMES, TerrainConfig
+from env.terrain import TERRAIN_NAMES, terrain_config
 from utils import plots
 from utils.training import parse_key_values
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.rollouts import SIMULATORS, RolloutConfig, rollout_metrics, run_cpg_rollout
 
 #: CLI flag -> CPGParams field, for overriding a preset.
 PARAM_FLAGS = {
@@ -72,6 +72,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--terrain", choices=TERRAIN_NAMES, default="flat", help="terrain (default flat)")
     parser.add_argument("--terrain-option", action="append", default=[], metavar="KEY=VALUE",
                         help="terrain config field, repeatable, e.g. gap_width=0.1 (a,b for a range)")
+    parser.add_argument("--simulator", choices=SIMULATORS, default="pybullet",
+                        help="physics engine (default pybullet; mujoco needs the mujoco extra, no window or video)")
     parser.add_argument("--gui", action="store_true",
                         help="open the PyBullet window (camera follows the trunk, real time)")
     parser.add_argument("--video", action="store_true", help="record video.mp4 headless")
@@ -102,16 +104,18 @@ def resolve(args: argparse.Namespace, parser: argparse.ArgumentParser):
         parser.error(str(err))
     heading = preset.heading_correction if args.heading is None else args.heading
     try:
-        terrain = TerrainConfig(name=args.terrain, **parse_key_values(args.terrain_option, "--terrain-option"))
+        terrain = terrain_config(args.terrain, parse_key_values(args.terrain_option, "--terrain-option"))
     except (ValueError, TypeError) as err:
         parser.error(f"invalid terrain: {err}")
+    if args.simulator == "mujoco" and (args.gui or args.video):
+        parser.error("--simulator mujoco has no window and records no video (drop --gui / --video)")
     if min(args.video_size) < 16 or max(args.video_size) > 4096:
         parser.error(f"--video-size must lie in 16 ... 4096 pixels, got {args.video_size}")
     try:
         config = RolloutConfig(
             duration_s=args.duration, seed=args.seed, cartesian_pd=args.cartesian_pd,
             heading=HeadingCorrection(enabled=heading), terrain=terrain,
-            lateral_m_s=args.lateral, turn_rate_rad_s=args.turn_rate,
+            lateral_m_s=args.lateral, turn_rate_rad_s=args.turn_rate, simulator=args.simulator,
             robot=a1.RobotConfig(visual_meshes=(args.video or args.gui) and not args.primitive_visuals),
         )
     except ValueError as err:

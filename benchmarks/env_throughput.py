@@ -25,7 +25,8 @@ import pybullet as pb
 from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.robot import Quadruped
-from env.terrain import TerrainConfig, build_terrain
+from env.pybullet_physics import build_terrain
+from env.terrain import TerrainConfig
 
 
 class BareLoop:

@@ -241,3 +241,18 @@ def within_joint_limits(q, lower, upper) -> np.ndarray:
     """True where every joint of ``q`` lies inside [lower, upper]."""
     q = np.asarray(q, dtype=float)
     return np.all((q >= lower) & (q <= upper), axis=-1)
+
+
+def quaternion_xyzw_to_matrix(q) -> np.ndarray:
+    """The rotation matrix (3, 3) of a unit quaternion (x, y, z, w), PyBullet's order."""
+    x, y, z, w = (float(v) for v in q)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def yaw_quaternion_xyzw(yaw_rad: float) -> np.ndarray:
+    """The quaternion (x, y, z, w) of a turn by ``yaw_rad`` about the vertical."""
+    return np.array([0.0, 0.0, np.sin(yaw_rad / 2), np.cos(yaw_rad / 2)])

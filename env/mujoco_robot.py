@@ -48,8 +48,17 @@ walks 41 % faster than in PyBullet; at 0.005 s the feet sink ~2 mm (measured in
 ``benchmarks/sim2sim.py``'s overlay, see the README)."""
 
 
-def build_model(config: a1.RobotConfig, ground_friction: float = 1.0, solref=None, cone: str = "elliptic"):
-    """The compiled ``mujoco.MjModel`` of the A1 on a ground plane (see the module docstring)."""
+TERRAIN_GEOM_GROUP = 2
+"""MuJoCo geom group of the terrain: ray casts that enable only this group see terrain only."""
+PAYLOAD_HALF_EXTENTS_M = (0.05, 0.05, 0.02)
+"""The payload box on the trunk (collision-free), as in the PyBullet back end."""
+
+
+def build_model(config: a1.RobotConfig, ground_friction: float = 1.0, solref=None, cone: str = "elliptic",
+                world=None):
+    """The compiled ``mujoco.MjModel`` of the A1 on a ground plane, or in ``world`` (an
+    :class:`env.terrain.World`: its boxes as boxes, its heightfields as MuJoCo heightfields, in
+    geom group :data:`TERRAIN_GEOM_GROUP`); a collision-free payload body rides on the trunk."""
     mujoco = _import_mujoco()
     if not a1.URDF_PATH.is_file():
         raise FileNotFoundError(f"A1 model not found at {a1.URDF_PATH}")
@@ -62,26 +71,55 @@ def build_model(config: a1.RobotConfig, ground_friction: float = 1.0, solref=Non
         trunk.pos = [0.0, 0.0, config.rack_height_m]
     else:
         trunk.add_freejoint()
+    payload = trunk.add_body(name="payload", pos=[0.0, 0.0, 0.08], mass=1e-6, inertia=[1e-9, 1e-9, 1e-9])
+    payload.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=list(PAYLOAD_HALF_EXTENTS_M), contype=0, conaffinity=0,
+                     group=3, mass=0.0, rgba=[0.2, 0.2, 0.2, 0.0])
     mu = float(config.foot_lateral_friction) * float(ground_friction)
     solref = list(CONTACT_SOLREF if solref is None else solref)
     spec.option.cone = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}[cone]
-    spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[50.0, 50.0, 0.1],
-                            friction=[mu, 0.005, 0.0001], solref=solref)
+    friction = [mu, 0.005, 0.0001]
+    if world is None:
+        spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[50.0, 50.0, 0.1],
+                                friction=friction, solref=solref, group=TERRAIN_GEOM_GROUP)
+    else:
+        _add_world(mujoco, spec, world, friction, solref)
     for leg in a1.LEG_NAMES:
         for geom in spec.body(f"{leg}_foot").geoms:
-            geom.friction = [mu, 0.005, 0.0001]
+            geom.friction = friction
             geom.solref = solref
     return spec.compile()
+
+
+def _add_world(mujoco, spec, world, friction, solref) -> None:
+    """The world's boxes and heightfields as static geoms of MuJoCo's world body."""
+    for k, box in enumerate(world.boxes):
+        half = box.pitch_rad / 2
+        spec.worldbody.add_geom(name="floor" if k == 0 else f"terrain_box{k}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                                size=list(box.half_extents), pos=list(box.centre),
+                                quat=[np.cos(half), 0.0, np.sin(half), 0.0], rgba=list(box.rgba),
+                                friction=friction, solref=solref, group=TERRAIN_GEOM_GROUP)
+    for k, field in enumerate(world.heightfields):
+        h = field.heights_m
+        low, high = float(h.min()), float(h.max())
+        elevation = max(high - low, 1e-6)
+        sx, sy = field.size_m
+        nx, ny = h.shape
+        spec.add_hfield(name=f"terrain_hfield{k}", size=[sx / 2, sy / 2, elevation, low - field.base_z_m],
+                        nrow=ny, ncol=nx, userdata=((h - low) / elevation).T.ravel().tolist())
+        spec.worldbody.add_geom(name=f"terrain_field{k}", type=mujoco.mjtGeom.mjGEOM_HFIELD,
+                                hfieldname=f"terrain_hfield{k}",
+                                pos=[field.origin_xy[0] + sx / 2, field.origin_xy[1] + sy / 2, low],
+                                rgba=list(field.rgba), friction=friction, solref=solref, group=TERRAIN_GEOM_GROUP)
 
 
 class MujocoQuadruped:
     """The A1 in its own MuJoCo model and data: reset, read_state and the PD loops of :class:`env.robot.Quadruped`."""
 
-    def __init__(self, config: a1.RobotConfig | None = None, ground_friction: float = 1.0):
+    def __init__(self, config: a1.RobotConfig | None = None, ground_friction: float = 1.0, world=None):
         mujoco = _import_mujoco()
         self._mj = mujoco
         self.config = config or a1.RobotConfig()
-        self.model = build_model(self.config, ground_friction)
+        self.model = build_model(self.config, ground_friction, world=world)
         self.data = mujoco.MjData(self.model)
         m = self.model
         joint = [m.joint(name) for name in a1.JOINT_NAMES]
@@ -91,6 +129,12 @@ class MujocoQuadruped:
         self.foot_body_ids = [m.body(f"{leg}_foot").id for leg in a1.LEG_NAMES]
         self.foot_geom_ids = [int(np.flatnonzero(m.geom_bodyid == b)[0]) for b in self.foot_body_ids]
         self.floor_id = m.geom("floor").id
+        self._is_terrain = np.asarray(m.geom_group) == TERRAIN_GEOM_GROUP
+        self.terrain_geom_ids = np.flatnonzero(self._is_terrain)
+        self.payload_id = m.body("payload").id
+        self._ray_groups = np.zeros(6, dtype=np.uint8)
+        self._ray_groups[TERRAIN_GEOM_GROUP] = 1
+        self._ray_geom = np.zeros(1, dtype=np.int32)
         self._foot_slot = {g: i for i, g in enumerate(self.foot_geom_ids)}
         self._trunk_geoms = set(np.flatnonzero(m.geom_bodyid == self.trunk_id).tolist())
         self._base_com_offset = np.array(m.body_ipos[self.trunk_id])
@@ -104,9 +148,10 @@ class MujocoQuadruped:
         return float(self.model.opt.timestep)
 
     def link_masses(self) -> np.ndarray:
-        """Masses (kg) MuJoCo simulates, trunk first, then every other body (feet included)."""
+        """Masses (kg) MuJoCo simulates, trunk first, then every other body (feet included; the
+        payload body, massless unless :meth:`set_payload` gave it a mass, left out)."""
         masses = np.array(self.model.body_mass)
-        order = [self.trunk_id] + [b for b in range(1, self.model.nbody) if b != self.trunk_id]
+        order = [self.trunk_id] + [b for b in range(1, self.model.nbody) if b not in (self.trunk_id, self.payload_id)]
         return masses[order]
 
     @property
@@ -154,9 +199,10 @@ class MujocoQuadruped:
         for i in range(d.ncon):
             c = d.contact[i]
             g1, g2 = int(c.geom1), int(c.geom2)
-            if self.floor_id not in (g1, g2):
-                continue
-            robot_geom = g2 if g1 == self.floor_id else g1
+            t1, t2 = self._is_terrain[g1], self._is_terrain[g2]
+            if t1 == t2:
+                continue  # the robot with itself (or two terrain geoms)
+            robot_geom = g2 if t1 else g1
             slot = self._foot_slot.get(robot_geom)
             if slot is not None:
                 mj.mj_contactForce(m, d, i, self._force)
@@ -178,6 +224,35 @@ class MujocoQuadruped:
         for k, body in enumerate(self.foot_body_ids):
             self._mj.mj_objectVelocity(self.model, self.data, self._mj.mjtObj.mjOBJ_BODY, body, v, 0)
             out[k] = v[3:]
+        return out
+
+    def set_ground_friction(self, friction: float) -> None:
+        """Ground friction coefficient ``friction``: PyBullet's product with the feet's, given to both
+        the terrain and the feet (MuJoCo takes the larger of the two)."""
+        mu = float(self.config.foot_lateral_friction) * float(friction)
+        self.model.geom_friction[self.terrain_geom_ids, 0] = mu
+        self.model.geom_friction[self.foot_geom_ids, 0] = mu
+
+    def set_payload(self, mass_kg: float, offset_xy: np.ndarray) -> None:
+        """A payload of ``mass_kg`` fixed 8 cm above the trunk's origin, offset by ``offset_xy`` (m)."""
+        m = self.model
+        mass = max(float(mass_kg), 1e-6)
+        hx, hy, hz = PAYLOAD_HALF_EXTENTS_M
+        m.body_mass[self.payload_id] = mass
+        m.body_inertia[self.payload_id] = mass / 3 * np.array([hy**2 + hz**2, hx**2 + hz**2, hx**2 + hy**2])
+        m.body_pos[self.payload_id] = [float(offset_xy[0]), float(offset_xy[1]), 0.08]
+
+    def ray_heights(self, xy: np.ndarray, top_z: float, bottom_z: float) -> np.ndarray:
+        """Terrain heights (m) at the points ``xy`` (n, 2): vertical rays from ``top_z`` that see
+        terrain geoms only; ``bottom_z`` where a ray meets nothing above it."""
+        mj, m, d = self._mj, self.model, self.data
+        down = np.array([0.0, 0.0, -1.0])
+        out = np.empty(len(xy))
+        start = np.empty(3)
+        for k, (x, y) in enumerate(xy):
+            start[:] = (x, y, top_z)
+            dist = mj.mj_ray(m, d, start, down, self._ray_groups, 1, -1, self._ray_geom)
+            out[k] = top_z - dist if 0 <= dist <= top_z - bottom_z else bottom_z
         return out
 
     def add_base_velocity(self, delta_m_s: np.ndarray) -> None:

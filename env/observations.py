@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from env import a1
+from env.terrain.edges import edge_distances  # noqa: F401  (re-exported: the edge observations' distances)
 
 OBSERVATION_PRESETS = ("default", "heightmap")
 
@@ -164,17 +165,6 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
             raise ValueError("the landing_edges observation needs motor_control_mode CPG")
         groups.append(_group("landing_edges", 8, config.edge_range_m, 0.01, low=0.0))
     return ObservationLayout(groups)
-
-
-def edge_distances(foot_x: np.ndarray, edges_x: np.ndarray, range_m: float) -> np.ndarray:
-    """Per foot, the distance (m) to the next edge ahead, then from the last edge behind,
-    clipped to ``range_m`` (also the value where there is none): 4 ahead, then 4 behind."""
-    if edges_x.size == 0:
-        return np.full(2 * len(foot_x), range_m)
-    d = edges_x[None, :] - foot_x[:, None]
-    ahead = np.where(d > 0, d, np.inf).min(axis=1)
-    behind = np.where(d <= 0, -d, np.inf).min(axis=1)
-    return np.minimum(np.concatenate([ahead, behind]), range_m)
 
 
 @dataclass(frozen=True)

@@ -22,24 +22,32 @@ from dataclasses import dataclass, field
 
 import gymnasium as gym
 import numpy as np
-import pybullet as pb
 
 from cpg.heading import HeadingCorrection
 from env import a1
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
-from env.camera import LiveView, capture_frame
 from env.footholds import FootholdGuard
-from env.observations import CPGBounds, ObservationConfig, build_layout, edge_distances
+from env.observations import CPGBounds, ObservationConfig, build_layout
+from env.pybullet_physics import PyBulletPhysics
 from env.reflexes import StumbleReflex
-from env.robot import Quadruped, RobotState
+from env.robot import RobotState
 from env.swing import TerrainSwingLift
 from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
-from env.terrain import TERRAIN_COLLISION_GROUP, BuiltTerrain, TerrainConfig, TerrainInstance, build_terrain
+from env.terrain import (GRID_NAME, BuiltTerrain, TerrainConfig, TileTerrainConfig, TileTerrainInstance,
+                         is_terrain_config, next_row, terrain_config)
+
+SIMULATORS = ("pybullet", "mujoco")
+"""The physics back ends ``simulator=`` selects."""
 
 
-ROBOT_COLLISION_GROUP = 2
-"""The robot's collision group bit, outside the terrain's, so terrain ray casts pass through it."""
+def _physics(simulator: str, gui: bool):
+    """The back end of ``simulator`` (MuJoCo is an optional extra, imported only when asked for)."""
+    if simulator == "mujoco":
+        from env.mujoco_physics import MujocoPhysics
+
+        return MujocoPhysics(gui)
+    return PyBulletPhysics(gui)
 
 
 @dataclass(frozen=True)
@@ -107,7 +115,7 @@ class EnvConfig:
     motor_control_mode: MotorControlMode = MotorControlMode.PD
     task: TaskConfig = field(default_factory=TaskConfig)
     observation: ObservationConfig = field(default_factory=ObservationConfig)
-    terrain: TerrainConfig = field(default_factory=TerrainConfig)
+    terrain: TerrainConfig | TileTerrainConfig = field(default_factory=TerrainConfig)
     action: ActionConfig = field(default_factory=ActionConfig)
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
     robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
@@ -145,6 +153,17 @@ class EnvConfig:
     @property
     def control_dt(self) -> float:
         return self.robot.time_step_s * self.action_repeat
+
+
+def _terrain(value, options):
+    """The terrain config of the env's ``terrain`` and ``terrain_options`` arguments."""
+    if isinstance(value, str):
+        return terrain_config(value, options)
+    if value is None:
+        return terrain_config("flat", options)
+    if not is_terrain_config(value):
+        raise ValueError(f"terrain must be a terrain name or a terrain config, got {value!r}")
+    return dataclasses.replace(value, **options) if options else value
 
 
 def _with_options(cls, value, options, what: str):
@@ -190,9 +209,14 @@ class QuadrupedGymEnv(gym.Env):
         initial_joint_noise_rad: float = 0.02,
         mirror_right_commands: bool = False,
         mirror_straight_share: float = 0.0,
+        simulator: str = "pybullet",
     ):
         if render_mode not in (None, "human", "rgb_array"):
             raise ValueError(f"render_mode must be None, 'human' or 'rgb_array', got {render_mode!r}")
+        if simulator not in SIMULATORS:
+            raise ValueError(f"simulator must be one of {', '.join(SIMULATORS)}, got {simulator!r}")
+        if simulator == "mujoco" and render_mode is not None:
+            raise ValueError("the MuJoCo back end renders nothing (render_mode must be None)")
         if isinstance(randomization, bool):
             randomization = RandomizationConfig(enabled=randomization)
         elif isinstance(randomization, dict):
@@ -204,7 +228,7 @@ class QuadrupedGymEnv(gym.Env):
             motor_control_mode=MotorControlMode.parse(motor_control_mode),
             task=_with_options(TaskConfig, task, task_options, "task"),
             observation=_with_options(ObservationConfig, observation, observation_options, "observation"),
-            terrain=_with_options(TerrainConfig, terrain, terrain_options, "terrain"),
+            terrain=_terrain(terrain, terrain_options),
             action=_with_options(ActionConfig, None, action_options, "action"),
             randomization=randomization,
             robot=robot,
@@ -218,9 +242,9 @@ class QuadrupedGymEnv(gym.Env):
         self._exact_reset = bool(exact_reset)
         self.metadata = {**self.metadata, "render_fps": int(round(1.0 / self.config.control_dt))}
         cfg = self.config
-        self._client = pb.connect(pb.GUI if render_mode == "human" else pb.DIRECT)
-        self._live_view = LiveView(self._client) if render_mode == "human" else None
-        self.robot: Quadruped | None = None
+        self.simulator = simulator
+        self._physics = _physics(simulator, render_mode == "human")
+        self.robot = None
         self._mapper = ActionMapper(cfg.motor_control_mode, cfg.action, cfg.action_repeat, cfg.robot.time_step_s)
         self._task = Task(cfg.task)
         self._use_command = cfg.task.name == "velocity"
@@ -240,8 +264,12 @@ class QuadrupedGymEnv(gym.Env):
         self._mirrored = False  # whether the last observation returned was mirrored
         self._straight_mirrored = False  # mirror_straight_share's draw for the current command
         self._terrain: BuiltTerrain | None = None
+        self._spawn: tuple[int, int] | None = None
+        self._row: int | None = None
+        self._start_xy = np.zeros(2)
+        self._commanded_m = 0.0
+        self._steps = 0
         self._layout_seed = 0
-        self._payload = None
         self._motor_strength = 1.0
         self._command = cfg.task.planar_ranges()[:, 0] if self._planar else cfg.task.command_range()[0]
         self._next_resample_s = np.inf
@@ -259,6 +287,9 @@ class QuadrupedGymEnv(gym.Env):
         if cfg.action.foothold_margin_m > 0:
             if cfg.motor_control_mode is not MotorControlMode.CPG:
                 raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
+            if isinstance(cfg.terrain, TileTerrainConfig):
+                raise ValueError("foothold adaptation (foothold_margin_m > 0) plans along a course's x: it needs a "
+                                 "course terrain, not a tile world")
             self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
         self._keep_out = np.zeros((0, 2))
         self._swing_lift = None
@@ -302,9 +333,10 @@ class QuadrupedGymEnv(gym.Env):
         if seed is not None or self._terrain is None:
             self._layout_seed = int(rng.integers(2**31))
         instance = self.config.terrain.sample(rng)
-        redraw_layout = "random" in (instance.name, *instance.sections) and seed is not None
+        redraw_layout = instance.redraws_layout and seed is not None
         if self._terrain is None or self._terrain.instance != instance or redraw_layout or self._exact_reset:
             self._rebuild_world(instance)
+        self._spawn_on_tile(rng)
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
         self._mapper.reset(rng)
@@ -315,11 +347,11 @@ class QuadrupedGymEnv(gym.Env):
         if self._swing_lift is not None:
             self._swing_lift.reset()
         pose = self._mapper.start_pose()
-        if pose is None:
+        if pose is None and self._spawn is None:
             self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
         else:
-            q, lowering = pose
-            start = np.array([0.0, 0.0, self.config.robot.start_height_m - lowering])
+            q, lowering = pose if pose is not None else (a1.NOMINAL_Q_RAD, 0.0)
+            start = self._trunk_start() - np.array([0.0, 0.0, lowering])
             self.robot.reset(joint_position=q + noise, base_position=start)
         task = self.config.task
         if self._planar:
@@ -334,21 +366,72 @@ class QuadrupedGymEnv(gym.Env):
         self._previous_action = np.zeros(self._mapper.size)
         self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
         # Contacts of the new pose, not the stale ones of the previous episode's last step.
-        pb.performCollisionDetection(physicsClientId=self._client)
+        self._physics.refresh_contacts()
         self._state = self.robot.read_state()
         self._start_x = float(self._state.base_position[0])
-        self._task.reset(None if instance.name == "flat" else instance.finish_x)
+        self._start_xy = self._state.base_position[:2].copy()
+        self._commanded_m = 0.0
+        self._task.reset(instance.course_finish_x)
         self._targets = None
         self._steps = 0
         self._feet_step = -1
         obs = self._observation()
         return obs, self._reset_info()
 
-    def set_terrain(self, terrain: TerrainConfig) -> None:
+    def set_terrain(self, terrain: TerrainConfig | TileTerrainConfig) -> None:
         """Use a new terrain config from the next reset on (e.g. from a curriculum)."""
-        if not isinstance(terrain, TerrainConfig):
-            raise ValueError(f"set_terrain needs a TerrainConfig, got {terrain!r}")
+        if not is_terrain_config(terrain):
+            raise ValueError(f"set_terrain needs a terrain config, got {terrain!r}")
         self.config = dataclasses.replace(self.config, terrain=terrain)
+
+    # ------------------------------------------------------------ tile worlds
+    def _spawn_on_tile(self, rng: np.random.Generator) -> None:
+        """On a tile world: the tile this episode starts on (a fill's centre tile; on a grid the
+        env's row, moved by the curriculum after the last episode, and a column drawn by the
+        proportions); None on a course, whose start is the origin."""
+        instance = self._terrain.instance
+        if not isinstance(instance, TileTerrainInstance):
+            self._spawn = None
+            return
+        config = instance.config
+        if config.name != GRID_NAME:
+            row, column = instance.start_tile()
+        else:
+            if self._row is None:
+                top = config.rows // 2 - 1 if config.start_row_max is None else config.start_row_max
+                self._row = int(rng.integers(max(top, 0) + 1)) if config.curriculum else 0
+            elif config.curriculum and self._steps > 0:
+                walked = float(np.linalg.norm(self._state.base_position[:2] - self._start_xy))
+                self._row = next_row(self._row, walked, self._commanded_m, config, rng)
+            row, column = self._row, int(rng.integers(config.shape[1]))
+        self._spawn = (row, column)
+
+    def _trunk_start(self) -> np.ndarray:
+        """Where the trunk starts (m): above the origin on a course, above the spawn tile's centre on tiles."""
+        height = self.config.robot.start_height_m
+        if self._spawn is None:
+            return np.array([0.0, 0.0, height])
+        xy, ground = self._terrain.instance.spawn(*self._spawn)
+        return np.array([xy[0], xy[1], ground + height])
+
+    @property
+    def terrain_level(self) -> int | None:
+        """On a grid: the row (difficulty level) this env's episodes start on; None elsewhere."""
+        return self._row
+
+    def set_terrain_level(self, row: int) -> None:
+        """On a grid: start the next episodes on ``row`` (the curriculum moves it from there)."""
+        config = self.config.terrain
+        if not (isinstance(config, TileTerrainConfig) and config.name == GRID_NAME):
+            raise ValueError("terrain levels are rows of a grid (terrain='grid')")
+        if not (isinstance(row, (int, np.integer)) and 0 <= row < config.rows):
+            raise ValueError(f"the grid's rows are 0 … {config.rows - 1}, got {row!r}")
+        self._row = int(row)
+
+    @property
+    def spawn_tile(self) -> tuple[int, int] | None:
+        """(row, column) of the tile this episode started on; None on a course."""
+        return self._spawn
 
     def set_command(self, command) -> None:
         """Set the velocity task's command from now on: a forward speed (m/s), or with a planar
@@ -376,24 +459,13 @@ class QuadrupedGymEnv(gym.Env):
         or the planar (vx, vy, ω_z)."""
         return self._command.copy() if self._planar else self._command
 
-    def _rebuild_world(self, instance: TerrainInstance) -> None:
-        """A fresh simulation with the robot and the new terrain.
-
-        Resetting the whole simulation (rather than removing and adding bodies) keeps
-        seeded episodes bit-for-bit reproducible; it happens only when the terrain changes.
-        """
-        cid = self._client
-        pb.resetSimulation(physicsClientId=cid)
-        pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=cid)
-        pb.setTimeStep(self.config.robot.time_step_s, physicsClientId=cid)
-        self._terrain = build_terrain(cid, instance, np.random.default_rng(self._layout_seed))
-        self._edges_x = instance.edges_x()
+    def _rebuild_world(self, instance) -> None:
+        """The simulator rebuilt with the robot and the new terrain (only when the terrain changes)."""
+        world = instance.world(np.random.default_rng(self._layout_seed))
+        self.robot = self._physics.rebuild(instance, world, self.config.robot)
+        self._terrain = self._physics.terrain
         if self._footholds is not None:
             self._keep_out = instance.keep_out_x(self.config.action.foothold_margin_m)
-        self.robot = Quadruped(cid, self.config.robot)
-        for link in [-1] + list(range(pb.getNumJoints(self.robot.uid, physicsClientId=cid))):
-            pb.setCollisionFilterGroupMask(self.robot.uid, link, ROBOT_COLLISION_GROUP, -1, physicsClientId=cid)
-        self._payload = None
 
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
@@ -404,13 +476,12 @@ class QuadrupedGymEnv(gym.Env):
         friction = None
         if rand.friction_range is not None:
             friction = float(rng.uniform(*rand.friction_range))
-            for body in self._terrain.body_ids:
-                pb.changeDynamics(body, -1, lateralFriction=friction, physicsClientId=self._client)
+            self._physics.set_ground_friction(friction)
         self._motor_strength = float(rng.uniform(*rand.motor_strength_range))
         mass = float(rng.uniform(*rand.added_mass_kg_range))
         offset = rng.uniform(*rand.payload_offset_m_range, size=2)
         if rand.added_mass_kg_range != (0.0, 0.0):
-            self._set_payload(mass, offset)
+            self._physics.set_payload(mass, offset, self._trunk_start())
         self._randomization = {"friction": self._terrain.instance.friction if friction is None else friction,
                                "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
                                "motor_strength": self._motor_strength}
@@ -427,26 +498,6 @@ class QuadrupedGymEnv(gym.Env):
         push = size * np.array([np.cos(heading), np.sin(heading)])
         self.robot.add_base_velocity(np.array([push[0], push[1], 0.0]))
         return push
-
-    def _set_payload(self, mass: float, offset_xy: np.ndarray) -> None:
-        """A collision-free box fixed on top of the trunk (mass kg, offset m in trunk x, y)."""
-        cid = self._client
-        if self._payload is None:
-            shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.05, 0.05, 0.02], physicsClientId=cid)
-            body = pb.createMultiBody(1.0, shape, -1, [0, 0, 1], physicsClientId=cid)
-            pb.setCollisionFilterGroupMask(body, -1, 0, 0, physicsClientId=cid)
-            self._payload = (body, None)
-        body, constraint = self._payload
-        if constraint is not None:
-            pb.removeConstraint(constraint, physicsClientId=cid)
-        pb.changeDynamics(body, -1, mass=max(mass, 1e-3), physicsClientId=cid)
-        pivot = [float(offset_xy[0]), float(offset_xy[1]), 0.08]
-        start = np.array([0.0, 0.0, self.config.robot.start_height_m]) + pivot
-        pb.resetBasePositionAndOrientation(body, start.tolist(), [0, 0, 0, 1], physicsClientId=cid)
-        constraint = pb.createConstraint(self.robot.uid, -1, body, -1, pb.JOINT_FIXED, [0, 0, 0], pivot, [0, 0, 0],
-                                         physicsClientId=cid)
-        pb.changeConstraint(constraint, maxForce=1e5, physicsClientId=cid)
-        self._payload = (body, constraint)
 
     # -------------------------------------------------------------------- step
     def step(self, action):
@@ -480,6 +531,7 @@ class QuadrupedGymEnv(gym.Env):
         self._state = state = self.robot.read_state()
         self._steps += 1
         command = self._command_now()
+        self._commanded_m += self._commanded_speed(command) * self.config.control_dt
         outcome = self._task.step(StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
@@ -553,6 +605,13 @@ class QuadrupedGymEnv(gym.Env):
             return self.config.task.planar_at(self._command, t)
         return self.config.task.command_at(self._command, t)
 
+    def _commanded_speed(self, command) -> float:
+        """The ground speed (m/s) a command asks for (0 without a command): the grid curriculum's
+        measure of how far an episode should have gone."""
+        if not self._use_command:
+            return 0.0
+        return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
+
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command
 
@@ -590,32 +649,32 @@ class QuadrupedGymEnv(gym.Env):
     def _terrain_height(self, position: np.ndarray) -> float:
         if self.config.terrain.name == "flat":
             return 0.0
-        hit = pb.rayTest([position[0], position[1], position[2] + 0.5], [position[0], position[1], -2.0],
-                         collisionFilterMask=TERRAIN_COLLISION_GROUP, physicsClientId=self._client)[0]
-        return float(hit[3][2]) if hit[0] >= 0 else -2.0
+        return self._physics.terrain_height(position)
 
     def _section_under_trunk(self) -> str | None:
-        """The kind of terrain under the trunk (:meth:`TerrainInstance.section_at`)."""
-        return self._terrain.instance.section_at(float(self._state.base_position[0]))
+        """The kind of terrain under the trunk (a course's section, a tile's kind)."""
+        return self._terrain.instance.section_at_xy(self._state.base_position, self._terrain.world)
 
     def _level_pitch(self, state: RobotState) -> float:
         """The pitch of a trunk level with the ground's mean slope under it, along its heading."""
-        slope = self._terrain.instance.mean_slope_rad(float(state.base_position[0]))
-        if slope == 0.0:
-            return 0.0
-        return -float(np.arctan(np.tan(slope) * np.cos(state.base_rpy[2])))
+        return self._terrain.instance.level_pitch_rad(state.base_position, state.base_rpy[2], self._terrain.world)
 
     def _foot_edge_distance(self) -> np.ndarray:
-        """Per foot, the distance along x (m) to the course's nearest edge (inf: none)."""
-        edges = self._edges_x
-        if edges.size == 0:
+        """Per foot, the distance (m) to the terrain's nearest edge (inf: none; no feet read without edges)."""
+        if not len(self._terrain.world.edges_xy):
             return np.full(4, np.inf)
-        x = self._foot_x()
-        return np.abs(x[:, None] - edges[None, :]).min(axis=1)
+        return self._terrain.instance.foot_edge_distance(self._feet_world(), self._terrain.world)
 
-    def _foot_x(self) -> np.ndarray:
-        """World x (m) of the four feet (the ``foot_edge`` reward and the ``foot_edges`` observation)."""
-        return self._feet_world()[:, 0]
+    def _landing_points(self) -> np.ndarray:
+        """The feet's predicted touchdown points, (4, 2) world m (a course needs their x alone)."""
+        if isinstance(self._terrain.instance, TileTerrainInstance):
+            return self.predicted_touchdown_xy()
+        return np.column_stack([self.predicted_touchdown_x(), np.zeros(4)])
+
+    def _edges_ahead_behind(self, points: np.ndarray) -> np.ndarray:
+        """The ``foot_edges`` / ``landing_edges`` observation of the points (world m, rows)."""
+        return self._terrain.instance.edges_ahead_behind(points, self._state.base_rpy[2],
+                                                         self.config.observation.edge_range_m, self._terrain.world)
 
     def _feet_world(self) -> np.ndarray:
         """World positions (m), (4, 3), of the feet, read from PyBullet once per control step."""
@@ -638,6 +697,16 @@ class QuadrupedGymEnv(gym.Env):
         hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
         return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
 
+    def predicted_touchdown_xy(self) -> np.ndarray:
+        """CPG mode: world (x, y) (m), (4, 2), where each foot is predicted to touch down next, as
+        :meth:`predicted_touchdown_x` in both ground axes."""
+        s = self._state
+        x_leg, t_td = self._mapper.touchdowns()
+        yaw = s.base_rpy[2]
+        c, si = np.cos(yaw), np.sin(yaw)
+        hip = s.base_position[:2] + a1.HIP_OFFSETS_M[:, :2] @ np.array([[c, si], [-si, c]])
+        return hip + s.base_linear_velocity[:2] * np.asarray(t_td)[:, None] + np.outer(x_leg, [c, si])
+
     def _foothold_shift(self, action: np.ndarray, step_factor: np.ndarray | None,
                         direction_offset_rad: np.ndarray | None = None) -> np.ndarray | None:
         """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action`` (with the
@@ -650,9 +719,7 @@ class QuadrupedGymEnv(gym.Env):
         return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
     def _foot_velocity_xy(self) -> np.ndarray:
-        states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
-                                  physicsClientId=self._client)
-        return np.array([s[6][:2] for s in states])
+        return self._physics.foot_velocities_xy()
 
     # ------------------------------------------------------------- observation
     def _observation(self) -> np.ndarray:
@@ -671,10 +738,9 @@ class QuadrupedGymEnv(gym.Env):
         if self._grid is not None:
             values["heightmap"] = self.heightmap()
         if self.config.observation.foot_edges:
-            values["foot_edges"] = edge_distances(self._foot_x(), self._edges_x, self.config.observation.edge_range_m)
+            values["foot_edges"] = self._edges_ahead_behind(self._feet_world())
         if self.config.observation.landing_edges:
-            values["landing_edges"] = edge_distances(self.predicted_touchdown_x(), self._edges_x,
-                                                     self.config.observation.edge_range_m)
+            values["landing_edges"] = self._edges_ahead_behind(self._landing_points())
         obs = self._layout.build(values)
         if self._mirror is not None:
             command = values["command"]  # the command the observation shows
@@ -690,11 +756,7 @@ class QuadrupedGymEnv(gym.Env):
     def _ground_heights(self, xy: np.ndarray, top_z: float) -> np.ndarray:
         """Terrain heights (m) at the world points ``xy`` (n, 2), vertical ray casts from ``top_z``
         down to −2 m (−2 where a ray meets no terrain)."""
-        starts = np.column_stack([xy, np.full(len(xy), top_z)])
-        ends = np.column_stack([xy, np.full(len(xy), -2.0)])
-        hits = pb.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=self._client,
-                               collisionFilterMask=TERRAIN_COLLISION_GROUP)
-        return np.array([h[3][2] if h[0] >= 0 else -2.0 for h in hits])
+        return self._physics.ground_heights(xy, top_z)
 
     def heightmap(self) -> np.ndarray:
         """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
@@ -707,21 +769,19 @@ class QuadrupedGymEnv(gym.Env):
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance
-        return {"terrain": dataclasses.asdict(inst), "finish_x": inst.finish_x, "command": self._command_info()}
+        return {"terrain": inst.as_dict(), "finish_x": inst.finish_x, "command": self._command_info()}
 
     # ------------------------------------------------------------------ render
     def render(self):
         if self.render_mode == "rgb_array":
-            return capture_frame(self._client, self._state.base_position, self.config.render_width,
-                                 self.config.render_height)
+            return self._physics.render_frame(self._state.base_position, self.config.render_width,
+                                              self.config.render_height)
         if self.render_mode == "human":
-            self._live_view.update(self._state.base_position, self._steps * self.config.control_dt)
+            self._physics.update_view(self._state.base_position, self._steps * self.config.control_dt)
         return None
 
     def close(self):
-        if self._client is not None and pb.isConnected(self._client):
-            pb.disconnect(self._client)
-        self._client = None
+        self._physics.close()
 
     # ------------------------------------------------------ public read-only
     @property
@@ -730,7 +790,20 @@ class QuadrupedGymEnv(gym.Env):
 
     @property
     def client_id(self) -> int:
-        return self._client
+        """The PyBullet physics client id (PyBullet back end only; see :meth:`sim_handle`)."""
+        if self.simulator != "pybullet":
+            raise ValueError(f"client_id is PyBullet's; this env simulates with {self.simulator} (use sim_handle())")
+        return self._physics.client_id
+
+    def sim_handle(self):
+        """The engine's own handle, for sensors of your own: the PyBullet client id, or MuJoCo's
+        ``(model, data)`` pair."""
+        return self._physics.handle()
+
+    @property
+    def dt(self) -> float:
+        """The control period (s), as in Gymnasium's MuJoCo envs."""
+        return self.config.control_dt
 
     @property
     def state(self) -> RobotState:
@@ -775,7 +848,7 @@ class QuadrupedGymEnv(gym.Env):
 
     def sync_state(self) -> RobotState:
         """Re-read the robot state after the robot was moved directly (tests, scripted set-ups)."""
-        pb.performCollisionDetection(physicsClientId=self._client)
+        self._physics.refresh_contacts()
         self._state = self.robot.read_state()
         self._feet_step = -1
         return self._state

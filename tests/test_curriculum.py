@@ -358,8 +358,8 @@ def test_real_env_stopped_at_a_section_demotes_that_section_alone():
     assert wrapper.section_levels == {"gaps": 3, "stairs": 2, "slopes": 4}
     base = env.unwrapped
     rim = base._terrain.instance.gaps_x()[0, 0]
-    pos, orn = pb.getBasePositionAndOrientation(base.robot.uid, physicsClientId=base._client)
-    pb.resetBasePositionAndOrientation(base.robot.uid, [rim - 0.25, 0.0, pos[2]], orn, physicsClientId=base._client)
+    pos, orn = pb.getBasePositionAndOrientation(base.robot.uid, physicsClientId=base.client_id)
+    pb.resetBasePositionAndOrientation(base.robot.uid, [rim - 0.25, 0.0, pos[2]], orn, physicsClientId=base.client_id)
     assert stand_out_the_episode()["distance"] > rim - 0.5
     _, info = wrapper.reset()
     assert wrapper.section_levels == {"gaps": 2, "stairs": 2, "slopes": 4}

@@ -15,7 +15,8 @@ ROOT = Path(__file__).resolve().parent.parent
 ROOMS = [
     ("cpg",),
     ("env.a1", "env.kinematics", "env.control", "env.footholds"),
-    ("env.robot", "env.terrain", "env.camera", "env.mujoco_robot"),
+    ("env.terrain",),
+    ("env.robot", "env.camera", "env.mujoco_robot", "env.pybullet_physics", "env.mujoco_physics"),
     ("env.actions", "env.observations", "env.tasks"),
     ("env", "env.quadruped_gym_env", "env.curriculum", "env.mujoco_env"),
     ("utils",),
@@ -23,7 +24,7 @@ ROOMS = [
 ]
 PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks",
                "a1_description"}
-PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds")
+PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds", "env.terrain")
 """Rooms that never import the simulator (they test in milliseconds)."""
 
 
@@ -114,3 +115,19 @@ def test_pure_model_imports_without_pybullet():
            "print('pybullet' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60, check=True)
     assert out.stdout.strip() == "False"
+
+
+PYBULLET_BACK_END = {"env.robot", "env.camera", "env.pybullet_physics", "utils.teleop"}
+"""The modules that may call PyBullet: its back end (robot, camera, world, rays) and the keyboard of
+its window (teleop)."""
+
+
+def test_only_the_pybullet_back_end_calls_pybullet():
+    wrong = []
+    for path in project_sources():
+        me = module_name(path)
+        if not (me.startswith("env") or me.startswith("utils")) or me in PYBULLET_BACK_END:
+            continue
+        wrong += [f"{path.relative_to(ROOT)}:{line}" for target, line in imports_of(path)
+                  if target.split(".")[0] in ("pybullet", "pybullet_data")]
+    assert not wrong, "pybullet imported outside its back end: " + ", ".join(wrong)

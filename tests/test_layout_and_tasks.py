@@ -102,7 +102,7 @@ def test_a_foot_down_a_gap_is_a_fall_only_when_asked_for():
                             terrain_options={"num_gaps": 1, "gap_width": 0.25},
                             task_options={"fall_foot_depth_m": depth})
         _, info = e.reset(seed=0)
-        gap_centre = e._edges_x[0] + 0.125
+        gap_centre = e.terrain.instance.edges_x()[0] + 0.125
         e.robot.reset(base_position=np.array([gap_centre - 0.19, 0.0, 0.305]))
         e.sync_state()
         for k in range(60):
@@ -202,7 +202,7 @@ def test_landing_edges_predict_where_the_feet_touch_down():
         obs, *_ = e.step(action)
         contact.append(e.robot.read_state().foot_contact.copy())
         foot_x.append(e.robot.foot_positions_world()[:, 0])
-    np.testing.assert_allclose(obs[group], np.clip(edge_distances(e.predicted_touchdown_x(), e._edges_x, 1.0), 0, 1),
+    np.testing.assert_allclose(obs[group], np.clip(edge_distances(e.predicted_touchdown_x(), e.terrain.instance.edges_x(), 1.0), 0, 1),
                                atol=1e-5)
     predicted, contact, foot_x = np.array(predicted), np.array(contact), np.array(foot_x)
     errors = []

@@ -19,6 +19,7 @@ from env.robot import Quadruped, make_world
 mujoco = pytest.importorskip("mujoco", reason='the MuJoCo extra is not installed: pip install -e ".[mujoco]"')
 
 from env.mujoco_env import MujocoQuadrupedGymEnv  # noqa: E402
+from env.quadruped_gym_env import QuadrupedGymEnv  # noqa: E402
 from env.mujoco_robot import MujocoQuadruped, quaternion_xyzw_to_rpy  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -129,14 +130,42 @@ def test_two_second_trot_walks_in_mujoco():
 
 
 def test_back_end_refuses_what_it_cannot_simulate():
-    with pytest.raises(ValueError, match="flat ground only"):
-        MujocoQuadrupedGymEnv(motor_control_mode="CPG", terrain="gaps")
-    with pytest.raises(ValueError, match="no randomisation"):
-        MujocoQuadrupedGymEnv(motor_control_mode="CPG", randomization=True)
+    with pytest.raises(ValueError, match="renders nothing"):
+        MujocoQuadrupedGymEnv(motor_control_mode="CPG", render_mode="rgb_array")
+    with pytest.raises(ValueError, match="simulator must be one of"):
+        QuadrupedGymEnv(simulator="isaac")
     with pytest.raises(ValueError, match="unknown simulator"):
         from utils.rollouts import RolloutConfig
 
         RolloutConfig(simulator="isaac")
+
+
+def test_terrain_heightmap_and_randomisation_run_in_mujoco():
+    """The mixed course with the heightmap and every randomisation: the heightmap is MuJoCo's own
+    ray casts of the same world PyBullet builds (the two agree), the payload adds its mass, the
+    friction reaches the terrain, and sim_handle is MuJoCo's (model, data)."""
+    kwargs = dict(motor_control_mode="CPG", task="traverse", terrain="mixed", observation="heightmap",
+                  randomization={"added_mass_kg_range": (3.0, 3.0), "friction_range": (0.6, 0.6), "push_interval_s": 0.5})
+    envs = [QuadrupedGymEnv(**kwargs), MujocoQuadrupedGymEnv(**kwargs)]
+    try:
+        maps = []
+        for e in envs:
+            e.reset(seed=3)
+            for _ in range(60):
+                e.step(np.zeros(e.action_space.shape))
+            e.robot.reset(base_position=np.array([2.0, 0.0, 0.6]))
+            e.sync_state()
+            maps.append(e.heightmap())
+        np.testing.assert_allclose(maps[0], maps[1], atol=0.005)
+        model, data = envs[1].sim_handle()
+        payload = envs[1].robot.payload_id
+        assert model.body_mass[payload] == pytest.approx(3.0)
+        assert model.geom_friction[envs[1].robot.terrain_geom_ids[0], 0] == pytest.approx(
+            0.6 * envs[1].config.robot.foot_lateral_friction)
+        assert envs[1].dt == pytest.approx(0.01)
+    finally:
+        for e in envs:
+            e.close()
 
 
 @pytest.mark.slow

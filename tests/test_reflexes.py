@@ -72,8 +72,8 @@ def _box_run(lift: float, face_x: float, top_z: float, y: float) -> dict:
     """The front-right foot of a trot on the rack swinging into a box whose face is at ``face_x``
     and whose top is ``top_z`` (world m): PyBullet's foot positions and contact normals."""
     e = _on_rack(lift, {"on_rack": True})
-    shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.1, 0.04, top_z / 2], physicsClientId=e._client)
-    pb.createMultiBody(0, shape, basePosition=[face_x + 0.1, y, top_z / 2], physicsClientId=e._client)
+    shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.1, 0.04, top_z / 2], physicsClientId=e.client_id)
+    pb.createMultiBody(0, shape, basePosition=[face_x + 0.1, y, top_z / 2], physicsClientId=e.client_id)
     out = {"face_in_swing": 0, "on_top": 0, "z_max": 0.0}
     for k in range(200):
         e.step(np.zeros(4))

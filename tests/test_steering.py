@@ -649,7 +649,7 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
     e = QuadrupedGymEnv(**kwargs)
     command = (0.3, 0.2, 0.8)
     e.reset(seed=3, options={"command": command})
-    uid, cid = e.robot.uid, e._client
+    uid, cid = e.robot.uid, e.client_id
     centres = stride_centres_m(e._mapper.config.cpg)
     action = np.r_[np.full(4, -0.5), np.full(4, -0.2), np.zeros(4)]
     largest = 0.0

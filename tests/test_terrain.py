@@ -4,7 +4,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from env.terrain import TerrainConfig, build_terrain
+from env.pybullet_physics import build_terrain
+from env.terrain import TerrainConfig
 
 
 @pytest.fixture
@@ -102,7 +103,7 @@ def test_ranges_are_sampled_per_episode():
         ({"name": "stairs", "stair_height": -0.05}, "stair_height"),
         ({"name": "gaps", "gap_width": 0.9, "num_gaps": 20, "gap_spacing": 5.0}, "longer|long"),
         ({"name": "gaps", "gap_width": (0.3, 0.1)}, "low > high"),
-        ({"name": "lava"}, "known terrains"),
+        ({"name": "lava"}, "known courses"),
         ({"name": "gaps", "gap_width": "wide"}, "number"),
     ],
 )

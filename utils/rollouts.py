@@ -13,7 +13,6 @@ import dataclasses
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-import pybullet as pb
 
 from cpg.gaits import gait_phases
 from cpg.heading import HeadingCorrection
@@ -22,7 +21,7 @@ from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1, kinematics
 from env.actions import stride_centres_m
 from env.quadruped_gym_env import QuadrupedGymEnv
-from env.terrain import TerrainConfig
+from env.terrain import TerrainConfig, TileTerrainConfig, is_terrain_config
 from utils.gait_analysis import locomotion_metrics, yaw_from_quaternion
 
 
@@ -44,8 +43,8 @@ class RolloutConfig:
     action_latency_steps: physics steps (1 ms each) the stride input takes effect late.
     initial_yaw_rad: the trunk starts turned by this yaw about the vertical (rad), e.g. to see
         the heading correction steer back.
-    simulator: ``pybullet`` (the default) or ``mujoco`` (:mod:`env.mujoco_env`, flat ground,
-        the optional extra).
+    simulator: ``pybullet`` (the default) or ``mujoco`` (:mod:`env.mujoco_env`, the optional
+        extra; every terrain, no window or video).
     lateral_m_s / turn_rate_rad_s: steer the gait (:mod:`cpg.steering`): the trunk moves
         sideways at this speed (m/s, + = left) and turns at this rate (rad/s, + = left) on
         top of walking ahead at the gait's nominal speed, through the CPG's step-direction
@@ -60,7 +59,7 @@ class RolloutConfig:
     ramp_s: float = 0.5
     phase_noise_rad: float = 0.3
     heading: HeadingCorrection = field(default_factory=HeadingCorrection)
-    terrain: TerrainConfig = field(default_factory=TerrainConfig)
+    terrain: TerrainConfig | TileTerrainConfig = field(default_factory=TerrainConfig)
     task: str = "forward"
     robot: a1.RobotConfig = field(default_factory=a1.RobotConfig)
     randomization: dict | bool = False
@@ -88,8 +87,8 @@ class RolloutConfig:
         lo, hi = self.friction_range
         if not (0 < lo <= hi):
             raise ValueError(f"friction_range must satisfy 0 < low <= high, got {self.friction_range}")
-        if not isinstance(self.terrain, TerrainConfig):
-            raise ValueError(f"terrain must be a TerrainConfig, got {self.terrain!r}")
+        if not is_terrain_config(self.terrain):
+            raise ValueError(f"terrain must be a terrain config, got {self.terrain!r}")
 
 
 SIMULATORS = ("pybullet", "mujoco")
@@ -146,7 +145,7 @@ def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> di
     if config.initial_yaw_rad:
         start = env.state
         env.robot.reset(joint_position=start.joint_position, base_position=start.base_position,
-                        base_orientation=np.array(pb.getQuaternionFromEuler([0.0, 0.0, config.initial_yaw_rad])))
+                        base_orientation=kinematics.yaw_quaternion_xyzw(config.initial_yaw_rad))
         env.sync_state()
     state = env.state
     yaw = yaw0 = state.base_rpy[2]
@@ -194,7 +193,7 @@ def _steering(env: QuadrupedGymEnv, config: RolloutConfig) -> tuple[np.ndarray |
 def _append(log: dict, t: float, env: QuadrupedGymEnv) -> None:
     state, targets, net = env.state, env.targets, env.cpg_network
     q = state.joint_position
-    rot = np.array(pb.getMatrixFromQuaternion(state.base_orientation)).reshape(3, 3)
+    rot = kinematics.quaternion_xyzw_to_matrix(state.base_orientation)
     coms = kinematics.link_centres_of_mass(q, state.base_position, rot)
     log["t"].append(t)
     log["base_position"].append(state.base_position)
@@ -442,7 +441,7 @@ class CommandSchedule:
 
 
 def _append_policy(log: dict, t: float, s, info: dict) -> None:
-    rot = np.array(pb.getMatrixFromQuaternion(s.base_orientation)).reshape(3, 3)
+    rot = kinematics.quaternion_xyzw_to_matrix(s.base_orientation)
     coms = kinematics.link_centres_of_mass(s.joint_position, s.base_position, rot)
     log["t"].append(t)
     log["base_position"].append(s.base_position)

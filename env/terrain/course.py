@@ -1,4 +1,4 @@
-"""Terrains built into a PyBullet client from a seeded config: flat, gaps, stairs, slopes, random, mixed.
+"""The course terrains, a corridor along +x from a seeded config: flat, gaps, stairs, slopes, random, mixed.
 
 The robot starts at x = 0 on flat ground (the start platform, top at z = 0); the
 course begins ``start_length_m`` ahead along +x and ends with a finish platform.
@@ -28,14 +28,15 @@ ramp angle together from one number in [0, 1], between easy and hard ends
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
 from env.footholds import keep_out_intervals
+from env.terrain.edges import edge_distances
+from env.terrain.world import BOX_BOTTOM_Z_M, PIT_DEPTH_M, Box, World
 
-TERRAIN_NAMES = ("flat", "gaps", "stairs", "slopes", "random", "mixed")
+COURSE_NAMES = ("flat", "gaps", "stairs", "slopes", "random", "mixed")
 SECTION_NAMES = ("gaps", "stairs", "slopes", "random")
 """The terrains a ``mixed`` course can hold as sections."""
 SECTION_ORDERS = ("random", "fixed")
@@ -47,10 +48,6 @@ SECTION_FIELDS = {"gaps": ("gap_width", "gap_spacing", "num_gaps"),
                   "slopes": ("slope_deg", "ramp_length_m"),
                   "random": ("box_height_max_m", "box_size_m")}
 """The terrain fields that shape each kind of section (what a per-section curriculum level sets)."""
-TERRAIN_COLLISION_GROUP = 1
-"""Collision group bit of terrain bodies: ray casts with this mask see terrain only."""
-PIT_DEPTH_M = 1.0
-"""Depth of the floor below the gaps (a foot that misses falls)."""
 RUN_OUT_M = 40.0
 """Flat ground after the finish platform, so a 10 s episode never runs off the end."""
 BEHIND_START_M = 5.0
@@ -88,8 +85,8 @@ class TerrainConfig:
     max_course_length_m: float = 40.0
 
     def __post_init__(self) -> None:
-        if self.name not in TERRAIN_NAMES:
-            raise ValueError(f"unknown terrain {self.name!r}; known terrains: {', '.join(TERRAIN_NAMES)}")
+        if self.name not in COURSE_NAMES:
+            raise ValueError(f"unknown course {self.name!r}; known courses: {', '.join(COURSE_NAMES)}")
         sections = self.sections
         if isinstance(sections, str):
             sections = tuple(s.strip() for s in sections.split(","))
@@ -345,23 +342,59 @@ class TerrainInstance:
                 return -angle
         return 0.0
 
+    def as_dict(self) -> dict:
+        """The instance's fields (reset info and eval.json's ``terrain_instance``)."""
+        return dataclasses.asdict(self)
 
-@dataclass
-class BuiltTerrain:
-    """The bodies of a built terrain and the instance they came from."""
+    # What the env asks of every terrain; a course answers from x alone (it is a corridor along +x),
+    # so it needs no world description (``world``, which a tile world answers from).
+    @property
+    def redraws_layout(self) -> bool:
+        """A new seed draws a new layout (the rough boxes of ``random``), not only new sampled fields."""
+        return "random" in (self.name, *self.sections)
 
-    instance: TerrainInstance
-    body_ids: list[int] = field(default_factory=list)
-    ground_id: int = -1
+    @property
+    def course_finish_x(self) -> float | None:
+        """x where the finish platform begins, None on flat ground (no finish)."""
+        return None if self.name == "flat" else self.finish_x
+
+    def section_at_xy(self, xy, world=None) -> str | None:
+        """:meth:`section_at` at the point ``xy``."""
+        return self.section_at(float(xy[0]))
+
+    def level_pitch_rad(self, xy, yaw_rad: float, world=None) -> float:
+        """The pitch (rad) of a trunk at ``xy`` heading ``yaw_rad`` that is level with the ground's
+        mean slope under it (:meth:`mean_slope_rad`; nose down is positive, PyBullet's convention)."""
+        slope = self.mean_slope_rad(float(xy[0]))
+        if slope == 0.0:
+            return 0.0
+        return -float(np.arctan(np.tan(slope) * np.cos(yaw_rad)))
+
+    def foot_edge_distance(self, feet: np.ndarray, world=None) -> np.ndarray:
+        """Per foot (rows of ``feet``, world m), the distance along x to the nearest edge (inf: none)."""
+        edges = self.edges_x()
+        if edges.size == 0:
+            return np.full(len(feet), np.inf)
+        return np.abs(feet[:, 0][:, None] - edges[None, :]).min(axis=1)
+
+    def edges_ahead_behind(self, points: np.ndarray, yaw_rad: float, range_m: float, world=None) -> np.ndarray:
+        """Per point, the distance along the course (x, m) to the next edge ahead, then from the last
+        edge behind, clipped to ``range_m`` (:func:`env.observations.edge_distances`)."""
+        return edge_distances(points[:, 0], self.edges_x(), range_m)
+
+    def world(self, rng: np.random.Generator) -> World:
+        """The boxes of this course (the robot stands on z = 0 at x = 0), drawn with ``rng``."""
+        return build_course_world(self, rng)
 
 
-def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generator) -> BuiltTerrain:
-    """Create the terrain bodies in ``client``; the robot stands on z = 0 at x = 0."""
-    built = BuiltTerrain(instance)
-    builder = _Builder(client, instance, built)
+
+def build_course_world(instance: TerrainInstance, rng: np.random.Generator) -> World:
+    """The world of a course: the pit floor, the start platform, every section's boxes and the
+    joins between them, the finish platform and the run-out; the robot stands on z = 0 at x = 0."""
+    builder = _CourseBuilder(instance)
     if instance.name == "flat":
         builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0, width=FLAT_WIDTH_M)
-        return built
+        return builder.finish()
     spans = instance.section_spans()
     builder.box(-BEHIND_START_M, instance.start_length_m, 0.0)
     for k, (name, x0, x1) in enumerate(spans):
@@ -372,46 +405,41 @@ def build_terrain(client: int, instance: TerrainInstance, rng: np.random.Generat
         builder.kind = "flat"
     end = spans[-1][2]
     builder.box(end, end + instance.finish_length_m + RUN_OUT_M, 0.0)
-    return built
+    return builder.finish()
 
 
-class _Builder:
-    """Static boxes, top surface given, extending down to the pit floor."""
+class _CourseBuilder:
+    """Collects a course's boxes: top surface given, extending down below the pit floor."""
 
-    def __init__(self, client: int, instance: TerrainInstance, built: BuiltTerrain):
-        self.client = client
+    def __init__(self, instance: TerrainInstance):
         self.instance = instance
-        self.built = built
+        self.boxes: list[Box] = []
         self.kind = "flat"  # the section being built: its boxes' colour
         self._count = 0
-        floor = self.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, -PIT_DEPTH_M,
-                         width=instance.course_width_m + 4)
-        built.ground_id = floor
+        self.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, -PIT_DEPTH_M,
+                 width=instance.course_width_m + 4)
 
     def box(self, x0: float, x1: float, top_z: float, width: float | None = None, y_center: float = 0.0,
-            y_width: float | None = None, pitch_rad: float = 0.0, bottom_z: float | None = None) -> int:
+            y_width: float | None = None, bottom_z: float | None = None) -> None:
         width = y_width or width or self.instance.course_width_m
-        bottom = -PIT_DEPTH_M - 0.1 if bottom_z is None else bottom_z
-        half = [(x1 - x0) / 2, width / 2, (top_z - bottom) / 2]
-        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=self.colour(),
-                                      physicsClientId=self.client)
-        centre = [(x0 + x1) / 2, y_center, (top_z + bottom) / 2]
-        orn = pb.getQuaternionFromEuler([0.0, pitch_rad, 0.0])
-        body = pb.createMultiBody(0, shape, visual, centre, orn, physicsClientId=self.client)
-        self.register(body)
-        return body
+        bottom = BOX_BOTTOM_Z_M if bottom_z is None else bottom_z
+        half = ((x1 - x0) / 2, width / 2, (top_z - bottom) / 2)
+        centre = ((x0 + x1) / 2, y_center, (top_z + bottom) / 2)
+        self.add(Box(centre, half, 0.0, self.colour(), self.kind))
 
-    def colour(self) -> list[float]:
+    def add(self, box: Box) -> None:
+        self.boxes.append(box)
+
+    def colour(self) -> tuple[float, ...]:
         """The next box's colour: its section's hue, consecutive boxes alternately lighter and
         darker, so every gap rim, step nosing and ramp edge shows in the window and in videos."""
         self._count += 1
-        return section_colour(self.kind, self._count)
+        return tuple(section_colour(self.kind, self._count))
 
-    def register(self, body: int) -> None:
-        pb.changeDynamics(body, -1, lateralFriction=self.instance.friction, physicsClientId=self.client)
-        pb.setCollisionFilterGroupMask(body, -1, TERRAIN_COLLISION_GROUP, -1, physicsClientId=self.client)
-        self.built.body_ids.append(body)
+    def finish(self) -> World:
+        half_width = self.instance.course_width_m / 2
+        edges = [((x, -half_width), (x, half_width)) for x in self.instance.edges_x()]
+        return World(boxes=self.boxes, edges_xy=np.array(edges, dtype=float).reshape(-1, 2, 2), legacy_multibodies=True)
 
 
 SECTION_COLOURS = {
@@ -431,7 +459,7 @@ def section_colour(kind: str, i: int) -> list[float]:
     return [*np.clip(base * scale, 0.0, 1.0).tolist(), 1.0]
 
 
-def _gaps(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+def _gaps(b: _CourseBuilder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
     """The platforms between the gaps (the gaps are the space between boxes)."""
     x += t.gap_width
     for _ in range(max(t.num_gaps - 1, 0)):
@@ -439,7 +467,7 @@ def _gaps(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -
         x += t.gap_spacing + t.gap_width
 
 
-def _stairs(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+def _stairs(b: _CourseBuilder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
     """``num_stairs`` steps up, a two-tread landing, the same steps down."""
     for k in range(t.num_stairs):
         b.box(x, x + t.stair_depth, (k + 1) * t.stair_height)
@@ -452,7 +480,7 @@ def _stairs(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator)
         x += t.stair_depth
 
 
-def _slopes(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+def _slopes(b: _CourseBuilder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
     """Up ramp, 1 m flat top, down ramp. Ramps are thick boxes rotated about y."""
     angle = np.radians(t.slope_deg)
     rise = t.ramp_length_m * np.tan(angle)
@@ -464,17 +492,13 @@ def _slopes(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator)
         cz = z_start + direction * rise / 2
         normal = np.array([-direction * np.sin(angle), np.cos(angle)])
         centre = np.array([cx, cz]) - normal * thickness / 2
-        half = [length / 2, t.course_width_m / 2, thickness / 2]
-        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=b.client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=b.colour(), physicsClientId=b.client)
-        orn = pb.getQuaternionFromEuler([0.0, -direction * angle, 0.0])
-        body = pb.createMultiBody(0, shape, visual, [centre[0], 0.0, centre[1]], orn, physicsClientId=b.client)
-        b.register(body)
+        half = (length / 2, t.course_width_m / 2, thickness / 2)
+        b.add(Box((centre[0], 0.0, centre[1]), half, -direction * angle, b.colour(), b.kind))
     top_x0 = x + t.ramp_length_m
     b.box(top_x0, top_x0 + 1.0, rise)
 
 
-def _random(b: _Builder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
+def _random(b: _CourseBuilder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:
     """Flat ground of the section's length with rough boxes of random heights on it."""
     end = x + t.section_length_m("random")
     b.box(x, end, 0.0)

@@ -1,0 +1,203 @@
+"""The world description: what every terrain builder makes and every physics back end builds.
+
+A :class:`World` is data, not bodies: static boxes (a top surface, a bottom, an optional pitch
+about y for ramps), heightfields (vertex heights on a square grid of ``cell_m``) and the edges
+a foot should not stand on (2-D segments). PyBullet and MuJoCo build the same world from it,
+and :meth:`World.height_at` gives the height of the ground anywhere without a simulator, so
+both engines' ray casts can be tested against it.
+
+Heightfield triangulation: every cell ``(i, j)`` (x index, y index) is split along the diagonal
+from vertex ``(i, j)`` to vertex ``(i + 1, j + 1)``, as MuJoCo splits its heightfields; the
+PyBullet back end builds the same triangles as a static mesh, so both engines collide with and
+ray-cast the same surface.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+PIT_DEPTH_M = 1.0
+"""Depth of the floor below gaps and pits (a foot that misses falls, and ray casts find it)."""
+BOX_BOTTOM_Z_M = -PIT_DEPTH_M - 0.1
+"""Where a terrain box's solid ends below ground unless told otherwise."""
+
+
+@dataclass(frozen=True)
+class Box:
+    """A static box: centre and half extents (m) in the world frame, turned by ``pitch_rad``
+    about the world y axis (a ramp), coloured ``rgba``; ``kind`` is the terrain kind it belongs to."""
+
+    centre: tuple[float, float, float]
+    half_extents: tuple[float, float, float]
+    pitch_rad: float = 0.0
+    rgba: tuple[float, float, float, float] = (0.62, 0.62, 0.66, 1.0)
+    kind: str = "flat"
+    group: int = -1
+    """Boxes of one group (a tile) may be built as one body (a compound shape); -1: a body of its own."""
+
+    def top_heights(self, xy: np.ndarray) -> np.ndarray:
+        """Height (m) of the box's top face above the points ``xy`` (n, 2); −inf off its top."""
+        cx, cy, cz = self.centre
+        hx, hy, hz = self.half_extents
+        x, y = xy[:, 0], xy[:, 1]
+        if self.pitch_rad == 0.0:
+            inside = (np.abs(x - cx) <= hx) & (np.abs(y - cy) <= hy)
+            return np.where(inside, cz + hz, -np.inf)
+        c, s = np.cos(self.pitch_rad), np.sin(self.pitch_rad)
+        u = (x - cx - hz * s) / c  # the top face's own x coordinate under each point
+        inside = (np.abs(u) <= hx) & (np.abs(y - cy) <= hy)
+        return np.where(inside, cz - u * s + hz * c, -np.inf)
+
+    def footprint(self) -> tuple[float, float, float, float]:
+        """(x_min, x_max, y_min, y_max) of the box seen from above (m)."""
+        cx, cy, _ = self.centre
+        hx, hy, hz = self.half_extents
+        c, s = abs(np.cos(self.pitch_rad)), abs(np.sin(self.pitch_rad))
+        rx = hx * c + hz * s
+        return cx - rx, cx + rx, cy - hy, cy + hy
+
+
+@dataclass(frozen=True, eq=False)
+class HeightField:
+    """Vertex heights ``heights_m`` (nx, ny), x index first, on a grid of ``cell_m`` whose vertex
+    (0, 0) is at ``origin_xy``; a solid from ``base_z_m`` up to the surface (module docstring)."""
+
+    origin_xy: tuple[float, float]
+    cell_m: float
+    heights_m: np.ndarray
+    base_z_m: float = BOX_BOTTOM_Z_M
+    rgba: tuple[float, float, float, float] = (0.62, 0.62, 0.66, 1.0)
+    kind: str = "flat"
+
+    def __post_init__(self) -> None:
+        h = np.asarray(self.heights_m, dtype=float)
+        if h.ndim != 2 or min(h.shape) < 2 or not np.all(np.isfinite(h)):
+            raise ValueError(f"a heightfield needs finite (nx >= 2, ny >= 2) heights, got shape {h.shape}")
+        if not self.cell_m > 0:
+            raise ValueError(f"heightfield cell_m must be positive, got {self.cell_m}")
+        if self.base_z_m >= h.min():
+            raise ValueError(f"heightfield base_z_m={self.base_z_m} must lie below its lowest point {h.min()}")
+        object.__setattr__(self, "heights_m", h)
+
+    @property
+    def size_m(self) -> tuple[float, float]:
+        nx, ny = self.heights_m.shape
+        return (nx - 1) * self.cell_m, (ny - 1) * self.cell_m
+
+    def footprint(self) -> tuple[float, float, float, float]:
+        sx, sy = self.size_m
+        x0, y0 = self.origin_xy
+        return x0, x0 + sx, y0, y0 + sy
+
+    def surface(self, xy: np.ndarray) -> np.ndarray:
+        """Height (m) of the triangulated surface above the points ``xy`` (n, 2); −inf outside."""
+        h = self.heights_m
+        nx, ny = h.shape
+        fx = (xy[:, 0] - self.origin_xy[0]) / self.cell_m
+        fy = (xy[:, 1] - self.origin_xy[1]) / self.cell_m
+        inside = (fx >= 0) & (fx <= nx - 1) & (fy >= 0) & (fy <= ny - 1)
+        i = np.clip(np.floor(fx).astype(int), 0, nx - 2)
+        j = np.clip(np.floor(fy).astype(int), 0, ny - 2)
+        u, w = np.clip(fx - i, 0.0, 1.0), np.clip(fy - j, 0.0, 1.0)
+        z00, z10, z11, z01 = h[i, j], h[i + 1, j], h[i + 1, j + 1], h[i, j + 1]
+        lower = z00 + u * (z10 - z00) + w * (z11 - z10)  # the triangle (i,j), (i+1,j), (i+1,j+1)
+        upper = z00 + w * (z01 - z00) + u * (z11 - z01)  # the triangle (i,j), (i,j+1), (i+1,j+1)
+        return np.where(inside, np.where(u >= w, lower, upper), -np.inf)
+
+    def normals(self) -> np.ndarray:
+        """Unit surface normals (nx·ny, 3) at the vertices, in :meth:`triangles`' vertex order (shading)."""
+        gx, gy = np.gradient(self.heights_m, self.cell_m)
+        n = np.stack([-gx, -gy, np.ones_like(gx)], axis=-1).reshape(-1, 3)
+        return n / np.linalg.norm(n, axis=1, keepdims=True)
+
+    def triangles(self) -> tuple[np.ndarray, np.ndarray]:
+        """(vertices (nx·ny, 3), triangle indices (2 (nx−1)(ny−1), 3)) of the surface, wound upwards."""
+        h = self.heights_m
+        nx, ny = h.shape
+        xs = self.origin_xy[0] + self.cell_m * np.arange(nx)
+        ys = self.origin_xy[1] + self.cell_m * np.arange(ny)
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        vertices = np.column_stack([gx.ravel(), gy.ravel(), h.ravel()])
+        i, j = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1), indexing="ij")
+        a, b, c, d = (i * ny + j).ravel(), ((i + 1) * ny + j).ravel(), ((i + 1) * ny + j + 1).ravel(), \
+            (i * ny + j + 1).ravel()
+        faces = np.concatenate([np.column_stack([a, b, c]), np.column_stack([a, c, d])])
+        return vertices, faces
+
+
+@dataclass(eq=False)
+class World:
+    """Everything a terrain builder makes: boxes, heightfields and edges (module docstring).
+
+    edges_xy: (E, 2, 2) segments (m) on the ground where the height jumps: gap rims, step
+    nosings, stone and platform borders; a foot planted on one is half on nothing.
+    """
+
+    boxes: list[Box] = field(default_factory=list)
+    heightfields: list[HeightField] = field(default_factory=list)
+    edges_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 2)))
+    floor_z_m: float = -PIT_DEPTH_M
+    legacy_multibodies: bool = False
+    """Build the boxes as PyBullet multibodies, as the courses always were (what their shipped
+    policies replay bit for bit on); a tile world's are static rigid bodies."""
+
+    def height_at(self, xy) -> np.ndarray:
+        """Ground height (m) at the points ``xy`` (n, 2): the highest surface above each point,
+        the pit floor where there is none."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        top = np.full(len(xy), -np.inf)
+        for shape in self._near(xy):
+            surface = shape.top_heights(xy) if isinstance(shape, Box) else shape.surface(xy)
+            np.maximum(top, surface, out=top)
+        return np.where(np.isfinite(top), top, self.floor_z_m)
+
+    def _near(self, xy: np.ndarray):
+        """The boxes and heightfields whose footprint overlaps the points' bounding box."""
+        shapes, prints = self._footprints()
+        x0, y0 = xy.min(axis=0)
+        x1, y1 = xy.max(axis=0)
+        hit = (prints[:, 0] <= x1) & (prints[:, 1] >= x0) & (prints[:, 2] <= y1) & (prints[:, 3] >= y0)
+        return [shapes[i] for i in np.flatnonzero(hit)]
+
+    def _footprints(self) -> tuple[list, np.ndarray]:
+        """Every shape and its footprint (N, 4), computed once (the world does not change once built)."""
+        if getattr(self, "_cache", None) is None or self._cache[0] != (len(self.boxes), len(self.heightfields)):
+            shapes = [*self.boxes, *self.heightfields]
+            prints = np.array([s.footprint() for s in shapes]).reshape(-1, 4)
+            self._cache = ((len(self.boxes), len(self.heightfields)), shapes, prints)
+        return self._cache[1], self._cache[2]
+
+    def extent(self) -> tuple[float, float, float, float]:
+        """(x_min, x_max, y_min, y_max) of everything built (m)."""
+        prints = self._footprints()[1]
+        return float(prints[:, 0].min()), float(prints[:, 1].max()), float(prints[:, 2].min()), float(prints[:, 3].max())
+
+    def edge_distance(self, xy: np.ndarray) -> np.ndarray:
+        """Distance (m) in the ground plane from each point ``xy`` (n, 2) to its nearest edge (inf: none)."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        if not len(self.edges_xy):
+            return np.full(len(xy), np.inf)
+        a, b = self.edges_xy[:, 0], self.edges_xy[:, 1]
+        ab = b - a
+        t = np.einsum("pek,ek->pe", xy[:, None, :] - a[None], ab) / np.maximum(np.einsum("ek,ek->e", ab, ab), 1e-12)
+        closest = a[None] + np.clip(t, 0.0, 1.0)[..., None] * ab[None]
+        return np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
+
+
+def rectangle_edges(x0: float, x1: float, y0: float, y1: float) -> np.ndarray:
+    """The four border segments (4, 2, 2) of an axis-aligned rectangle."""
+    corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+    return np.stack([corners, np.roll(corners, -1, axis=0)], axis=1)
+
+
+@dataclass
+class BuiltTerrain:
+    """A world built into a simulator: the instance and description it came from, and the
+    simulator's handles of its bodies (PyBullet body ids; empty in MuJoCo, where it is one model)."""
+
+    instance: object
+    world: World
+    body_ids: list[int] = field(default_factory=list)
+    ground_id: int = -1

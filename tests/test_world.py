@@ -1,0 +1,196 @@
+"""The 2-D world: every tile kind's geometry against its parameters and against both engines' own
+ray casts, the grid's layout, and bad options refused with one clear line."""
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from env.pybullet_physics import build_world
+from env.terrain import TILE_KINDS, TileTerrainConfig, World, terrain_config, tile_config
+from env.terrain.edges import edges_along, segment_crossings
+from env.terrain.grid import next_row
+
+mujoco_robot = pytest.importorskip("env.mujoco_robot", reason="needs the mujoco extra")
+
+TILE = 8.0
+ORIGIN = np.array([-TILE / 2, -TILE / 2])
+
+
+def one_tile(kind: str, seed: int = 0, **options) -> World:
+    """A world of one tile of ``kind`` centred on the origin, on the pit floor."""
+    config = TileTerrainConfig(name=kind, kind_options={kind: options}, tiles_per_side=1, border_m=0.0)
+    return config.sample(None).world(np.random.default_rng(seed))
+
+
+def pybullet_heights(world: World, xy: np.ndarray) -> np.ndarray:
+    cid = pb.connect(pb.DIRECT)
+    try:
+        build_world(cid, terrain_config("flat").sample(np.random.default_rng(0)), world)
+        hits = pb.rayTestBatch([[x, y, 3.0] for x, y in xy], [[x, y, -3.0] for x, y in xy], physicsClientId=cid)
+        return np.array([h[3][2] if h[0] >= 0 else np.nan for h in hits])
+    finally:
+        pb.disconnect(cid)
+
+
+def mujoco_heights(world: World, xy: np.ndarray) -> np.ndarray:
+    robot = mujoco_robot.MujocoQuadruped(world=world)
+    robot.reset(base_position=np.array([0.0, 0.0, 20.0]))  # out of the rays' way
+    return robot.ray_heights(xy, 3.0, -3.0)
+
+
+def random_points(n: int, seed: int = 1, margin: float = 0.02) -> np.ndarray:
+    return np.random.default_rng(seed).uniform(-TILE / 2 + margin, TILE / 2 - margin, (n, 2))
+
+
+@pytest.mark.parametrize("kind", list(TILE_KINDS))
+def test_both_engines_see_the_described_ground(kind):
+    """At 1,000 random points of a tile, PyBullet's and MuJoCo's ray casts agree with the world
+    description's own height and with each other within 5 mm (points within one heightfield cell,
+    10 cm, of an edge excepted, where a ray may meet either side)."""
+    world = one_tile(kind)
+    xy = random_points(1000)
+    away = world.edge_distance(xy) > 0.1
+    described = world.height_at(xy)
+    bullet, mujoco = pybullet_heights(world, xy), mujoco_heights(world, xy)
+    assert away.sum() > 300
+    for name, measured in (("PyBullet", bullet), ("MuJoCo", mujoco)):
+        error = np.abs(measured - described)[away]
+        assert error.max() < 0.005, f"{name}: {error.max():.4f} m off the description"
+    assert np.abs(bullet - mujoco)[away].max() < 0.005
+
+
+@pytest.mark.parametrize("kind, relief", [("rough", 0.01), ("pyramid_slopes", 0.3), ("pyramid_stairs", 0.1),
+                                          ("discrete_obstacles", 0.01), ("wave", 0.02)])
+def test_heights_vary_along_both_axes(kind, relief):
+    """Along x at fixed y and along y at fixed x the ground rises and falls (a 2-D world, not a corridor)."""
+    world = one_tile(kind)
+    line = np.linspace(-3.5, 3.5, 141)
+    for y in (-1.3, 0.7):
+        assert np.ptp(world.height_at(np.column_stack([line, np.full_like(line, y)]))) > relief
+        assert np.ptp(world.height_at(np.column_stack([np.full_like(line, y), line]))) > relief
+
+
+@pytest.mark.parametrize("inverted", [False, True])
+def test_pyramid_stairs_rise_by_their_height_whichever_way_one_walks(inverted):
+    """Ray casts along each of the four directions from the centre meet steps of exactly
+    ``stair_height`` every ``stair_depth``, up (or down, inverted) towards the centre."""
+    world = one_tile("pyramid_stairs", stair_height=0.12, stair_depth=0.3, inverted=inverted)
+    r = np.linspace(0.9, 3.95, 300)
+    for direction in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+        xy = np.outer(r, direction) + 1e-3
+        h = pybullet_heights(world, xy)
+        steps = np.diff(h)[np.abs(np.diff(h)) > 1e-4]
+        expected = 0.12 if inverted else -0.12
+        assert len(steps) == 10  # nine rings' inner sides and the platform's
+        assert np.allclose(steps, expected, atol=1e-4), steps
+
+
+def test_pyramid_slopes_have_their_angle():
+    for slope, inverted in ((20.0, False), (12.0, True)):
+        world = one_tile("pyramid_slopes", slope_deg=slope, inverted=inverted)
+        x = np.linspace(-3.0, -1.0, 50)
+        h = pybullet_heights(world, np.column_stack([x, np.full_like(x, 0.05)]))
+        grade = np.polyfit(x, h, 1)[0]
+        assert np.degrees(np.arctan(abs(grade))) == pytest.approx(slope, abs=0.3)
+        assert (grade > 0) != inverted  # up towards the centre, or down into the pit
+
+
+def test_gap_ring_and_stepping_stones_have_their_sizes():
+    """The gap tile: a ring of ``gap_width`` down to the pit around the platform; stones of
+    ``stone_size_m`` with ``stone_gap_m`` between them, measured by ray casts along x."""
+    deepest = one_tile("pyramid_stairs", difficulty=1.0, inverted=True)
+    assert -2.0 <= deepest.floor_z_m < deepest.height_at(np.zeros((1, 2)))[0]  # the pit's floor is below the pit
+    world = one_tile("gap", gap_width=0.25, platform_m=2.0)
+    x = np.linspace(0.5, 2.0, 1501)
+    h = pybullet_heights(world, np.column_stack([x, np.full_like(x, 0.03)]))
+    pit = x[h < -0.5]
+    assert pit.min() == pytest.approx(1.0, abs=2e-3) and pit.max() == pytest.approx(1.25, abs=2e-3)
+    world = one_tile("stepping_stones", stone_size_m=0.5, stone_gap_m=0.2, platform_m=1.5)
+    x = np.linspace(0.8, 3.9, 3101)
+    h = pybullet_heights(world, np.column_stack([x, np.full_like(x, 0.03)]))
+    up = (h > -0.5).astype(int)
+    rises, falls = x[1:][np.diff(up) > 0], x[1:][np.diff(up) < 0]
+    assert np.allclose(rises[1:] - falls[:len(rises) - 1], 0.2, atol=2e-3)  # the gaps between stones
+    assert len(falls) >= 4 and np.allclose(falls - rises[:len(falls)], 0.5, atol=2e-3)  # the stones
+
+
+def test_wave_amplitude_and_discrete_obstacle_heights():
+    world = one_tile("wave", wave_amplitude_m=0.1)
+    assert world.height_at(random_points(4000)).max() == pytest.approx(0.1, abs=0.005)
+    world = one_tile("discrete_obstacles", obstacle_height_m=0.08)
+    tops = [b.centre[2] + b.half_extents[2] for b in world.boxes[2:]]  # after the floor and the ground
+    assert len(tops) == 40 and 0.04 <= min(tops) and max(tops) <= 0.08
+
+
+def test_difficulty_sets_parameters_between_easy_and_hard_and_explicit_values_win():
+    assert tile_config("pyramid_stairs").resolved()["stair_height"] == pytest.approx(0.085)  # difficulty 0.5
+    assert tile_config("pyramid_stairs", {"difficulty": 1.0}).resolved()["stair_height"] == pytest.approx(0.15)
+    assert tile_config("gap", {"difficulty": 0.0}).resolved()["gap_width"] == pytest.approx(0.05)
+    assert tile_config("rough", {"difficulty": 1.0, "height_range_m": 0.03}).resolved()["height_range_m"] == 0.03
+    stones = tile_config("stepping_stones", {"difficulty": 1.0}).resolved()
+    assert stones["stone_size_m"] < tile_config("stepping_stones", {"difficulty": 0.0}).resolved()["stone_size_m"]
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda: terrain_config("lava"), "unknown terrain 'lava'"),
+    (lambda: terrain_config("grid", {"kinds": ["rough", "lava"]}), "unknown terrain kind 'lava'"),
+    (lambda: terrain_config("grid", {"proportions": [0] * len(TILE_KINDS)}), "positive sum"),
+    (lambda: terrain_config("grid", {"kinds": ["rough"], "proportions": [1, 2]}), "one per kind"),
+    (lambda: terrain_config("grid", {"rows": 40, "columns": 30}), "too large"),
+    (lambda: terrain_config("grid", {"tile_size_m": -8}), "tile_size_m"),
+    (lambda: terrain_config("rough", {"height_range_m": -0.1}), "outside the buildable range"),
+    (lambda: terrain_config("rough", {"heigth_range_m": 0.1}), "unknown options"),
+    (lambda: terrain_config("pyramid_stairs", {"difficulty": 1.5}), "difficulty must lie in"),
+    (lambda: terrain_config("gap", {"gap_width": 1.2, "tile_size_m": 4}), "tiles of at least"),
+    (lambda: terrain_config("wave", {"tiles_per_side": 4}), "odd"),
+])
+def test_impossible_worlds_are_refused_with_one_line(make, message):
+    with pytest.raises(ValueError, match=message) as err:
+        make()
+    assert "\n" not in str(err.value)
+
+
+def test_grid_rows_are_difficulty_and_columns_are_kinds():
+    config = terrain_config("grid", {"kinds": ["flat", "pyramid_stairs", "gap"], "proportions": [1, 2, 1],
+                                     "columns": 4, "rows": 5})
+    assert config.column_kinds() == ("flat", "pyramid_stairs", "pyramid_stairs", "gap")
+    instance = config.sample(None)
+    world = instance.world(np.random.default_rng(0))
+    for row in range(5):
+        centre, ground = instance.spawn(row, 1)
+        assert instance.tile_at(centre) == (row, 1) and instance.section_at_xy(centre) == "pyramid_stairs"
+        stairs = instance.tile_builder(row, 1).resolved()["stair_height"]
+        assert stairs == pytest.approx(0.02 + 0.13 * row / 4)
+        assert ground == pytest.approx(world.height_at(centre[None])[0])
+    # the easiest row's gap is the narrowest
+    gaps = [instance.tile_builder(r, 3).resolved()["gap_width"] for r in range(5)]
+    assert gaps == sorted(gaps) and gaps[0] == pytest.approx(0.05)
+
+
+def test_fill_reaches_a_20_s_walk_at_1_5_m_s_in_every_direction():
+    instance = terrain_config("rough").sample(None)
+    world = instance.world(np.random.default_rng(0))
+    x0, x1, y0, y1 = world.extent()
+    assert min(-x0, x1, -y0, y1) > 30.0
+    assert instance.spawn(*instance.start_tile())[0] == pytest.approx([0.0, 0.0])
+
+
+def test_grid_curriculum_rule():
+    config = terrain_config("grid", {"rows": 4})
+    rng = np.random.default_rng(0)
+    assert next_row(1, 4.5, 6.0, config, rng) == 2  # more than half a tile
+    assert next_row(1, 2.0, 6.0, config, rng) == 0  # less than half the commanded distance
+    assert next_row(1, 3.5, 6.0, config, rng) == 1
+    assert next_row(0, 0.0, 6.0, config, rng) == 0
+    assert 0 <= next_row(3, 5.0, 6.0, config, rng) < 4  # past the top: a random row
+
+
+def test_edges_along_a_heading_match_the_course_distances():
+    """The 2-D edge distances along a heading reduce to the course's 1-D ones along +x."""
+    segments = np.array([[[1.0, -2.0], [1.0, 2.0]], [[1.6, -2.0], [1.6, 2.0]]])
+    feet = np.array([[0.3, 0.1], [1.2, -0.4], [2.0, 0.0], [-1.0, 1.0]])
+    out = edges_along(feet, 0.0, segments, 1.0)
+    assert out[:4] == pytest.approx([0.7, 0.4, 1.0, 1.0])
+    assert out[4:] == pytest.approx([1.0, 0.2, 0.4, 1.0])
+    t = segment_crossings(np.zeros((1, 2)), np.array([np.cos(0.3), np.sin(0.3)]), segments)
+    assert t[0] == pytest.approx([1.0 / np.cos(0.3), 1.6 / np.cos(0.3)])
