@@ -25,6 +25,7 @@ from env.actions import MotorControlMode
 from env.observations import OBSERVATION_PRESETS
 from env.tasks import TASK_NAMES
 from env.terrain import TERRAIN_NAMES
+from utils.seeds import check_training_seed
 from utils.training import (
     ALGOS,
     RunFolderError,
@@ -271,6 +272,10 @@ def _validate(config: dict, parser) -> None:
     t = config["training"]
     if int(t["timesteps"]) <= 0 or int(t["n_envs"]) <= 0:
         parser.error("--timesteps and --n-envs must be positive")
+    try:
+        check_training_seed(t)
+    except ValueError as err:
+        parser.error(str(err))
     from utils.recipes import check_hyperparams
 
     try:

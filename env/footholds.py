@@ -40,7 +40,9 @@ def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m:
                           side: np.ndarray | None = None, x_now: np.ndarray | None = None,
                           min_step_m: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Per foot, the x shift (m) that moves a predicted touchdown ``x_pred`` (4,) out of the
-    keep-out interval it falls in, and the side taken (−1 short of it, +1 past it, 0 none).
+    keep-out interval it falls in, and the side taken (−1 short of it, +1 past it, 0 none);
+    ``keep_out`` is one (K, 2) array for every foot, or a list of one per foot (a tile world,
+    where each foot's intervals lie along its own line).
 
     The nearer border wins unless ``side`` (4,) already fixes it for that foot, or unless
     stopping short would leave the foot, now at ``x_now`` (4,), less than ``min_step_m`` of
@@ -50,14 +52,16 @@ def touchdown_corrections(x_pred: np.ndarray, keep_out: np.ndarray, max_shift_m:
     """
     x_pred = np.asarray(x_pred, dtype=float)
     shift, taken = np.zeros_like(x_pred), np.zeros(x_pred.shape, dtype=int)
-    if keep_out.size == 0:
+    per_foot = isinstance(keep_out, (list, tuple))
+    if (not per_foot and keep_out.size == 0) or (per_foot and not any(k.size for k in keep_out)):
         return shift, taken
     side = np.zeros(x_pred.shape, dtype=int) if side is None else np.asarray(side, dtype=int)
     for i, x in enumerate(x_pred):
-        inside = np.nonzero((keep_out[:, 0] < x) & (x < keep_out[:, 1]))[0]
+        intervals = keep_out[i] if per_foot else keep_out
+        inside = np.nonzero((intervals[:, 0] < x) & (x < intervals[:, 1]))[0]
         if inside.size == 0:
             continue
-        lo, hi = keep_out[inside[0]]
+        lo, hi = intervals[inside[0]]
         back, ahead = lo - x, hi - x
         if side[i] == 0:
             too_short = x_now is not None and lo - x_now[i] < min_step_m

@@ -23,15 +23,12 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
-from cpg.heading import HeadingCorrection
 from env import a1
+from env.action_terms import PlanInputs, action_terms
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
-from env.footholds import FootholdGuard
 from env.observations import CPGBounds, ObservationConfig, build_layout
 from env.pybullet_physics import PyBulletPhysics
-from env.reflexes import StumbleReflex
 from env.robot import RobotState
-from env.swing import TerrainSwingLift
 from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import (GRID_NAME, BuiltTerrain, TerrainConfig, TileTerrainConfig, TileTerrainInstance,
@@ -283,39 +280,8 @@ class QuadrupedGymEnv(gym.Env):
         self._next_push_s = np.inf
         self._feet_step, self._feet_now = -1, np.zeros((4, 3))
         self.raw_observation = np.zeros(self._layout.size)
-        self._footholds = None
-        if cfg.action.foothold_margin_m > 0:
-            if cfg.motor_control_mode is not MotorControlMode.CPG:
-                raise ValueError("foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
-            if isinstance(cfg.terrain, TileTerrainConfig):
-                raise ValueError("foothold adaptation (foothold_margin_m > 0) plans along a course's x: it needs a "
-                                 "course terrain, not a tile world")
-            self._footholds = FootholdGuard(cfg.action.foothold_max_shift_m, cfg.action.foothold_min_step_m)
-        self._keep_out = np.zeros((0, 2))
-        self._swing_lift = None
-        if cfg.action.swing_terrain_lift_max_m > 0:
-            if cfg.motor_control_mode is not MotorControlMode.CPG:
-                raise ValueError("the terrain-aware swing (swing_terrain_lift_max_m > 0) needs motor_control_mode CPG")
-            self._swing_lift = TerrainSwingLift(cfg.action.swing_terrain_lift_max_m)
-        self._stumble = None
-        if cfg.action.stumble_lift_m > 0:
-            if cfg.motor_control_mode is not MotorControlMode.CPG:
-                raise ValueError("the stumble reflex (stumble_lift_m > 0) needs motor_control_mode CPG")
-            self._stumble = StumbleReflex(cfg.action.stumble_lift_m, cfg.action.stumble_normal_max_z)
+        self._action_terms = action_terms(cfg.motor_control_mode, cfg.action, self._planar)
         self._rpy_mask = np.array([1.0, 1.0, 0.0]) if cfg.observation.heading_free else None
-        self._steering_prior = cfg.action.cpg_steering_prior
-        if self._steering_prior and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
-            raise ValueError("the steering prior (cpg_steering_prior) needs motor_control_mode CPG and a planar "
-                             "velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
-        self._placement_feedback = cfg.action.cpg_velocity_feedback_s > 0
-        if self._placement_feedback and not (cfg.motor_control_mode is MotorControlMode.CPG and self._planar):
-            raise ValueError("foot-placement feedback (cpg_velocity_feedback_s > 0) needs motor_control_mode CPG and a "
-                             "planar velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)")
-        self._heading = None
-        if cfg.action.heading_assist_gain_per_rad > 0:
-            if cfg.motor_control_mode is not MotorControlMode.CPG:
-                raise ValueError("the heading assist (heading_assist_gain_per_rad > 0) needs motor_control_mode CPG")
-            self._heading = HeadingCorrection(enabled=True, yaw_gain_per_rad=cfg.action.heading_assist_gain_per_rad)
 
     def _cpg_bounds(self) -> CPGBounds | None:
         cfg = self.config.action
@@ -340,12 +306,8 @@ class QuadrupedGymEnv(gym.Env):
         self._apply_randomization(rng)
         noise = rng.normal(0.0, self.config.initial_joint_noise_rad, 12) if self.config.initial_joint_noise_rad else 0.0
         self._mapper.reset(rng)
-        if self._footholds is not None:
-            self._footholds.reset()
-        if self._stumble is not None:
-            self._stumble.reset()
-        if self._swing_lift is not None:
-            self._swing_lift.reset()
+        for term in self._action_terms:
+            term.reset()
         pose = self._mapper.start_pose()
         if pose is None and self._spawn is None:
             self.robot.reset(joint_position=a1.NOMINAL_Q_RAD + noise)
@@ -464,8 +426,8 @@ class QuadrupedGymEnv(gym.Env):
         world = instance.world(np.random.default_rng(self._layout_seed))
         self.robot = self._physics.rebuild(instance, world, self.config.robot)
         self._terrain = self._physics.terrain
-        if self._footholds is not None:
-            self._keep_out = instance.keep_out_x(self.config.action.foothold_margin_m)
+        for term in self._action_terms:
+            term.on_world(instance)
 
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
@@ -501,38 +463,43 @@ class QuadrupedGymEnv(gym.Env):
 
     # -------------------------------------------------------------------- step
     def step(self, action):
-        action = self._mapper.validate(action)
-        if self._mirrored:  # the policy acted in the mirror world of its last observation
-            action = self._mirror[1](action)
-        applied = self._delayed(action)
-        steer = None if self._heading is None else self._heading.step_scale(self._state.base_position[1],
-                                                                            self._state.base_rpy[2])
-        psi_c = None
-        if self._steering_prior:
-            psi_c, ratio = self._mapper.command_steering(self._command_now())
-            steer = ratio if steer is None else steer * ratio
-        x_shift, y_shift = self._foothold_shift(applied, steer, psi_c), None
-        if self._placement_feedback:
-            feedback = self._mapper.placement_shift(self._state.base_linear_velocity_body[:2],
-                                                    self._state.base_angular_velocity_body[2], self._command_now())
-            x_shift = feedback[:, 0] if x_shift is None else x_shift + feedback[:, 0]
-            y_shift = feedback[:, 1]
-        lift = None if self._stumble is None else self._stumble.update(self._mapper.network.theta,
-                                                                        self._state.foot_contact_normal_z)
-        if self._swing_lift is not None:
-            raise_m = self._swing_lift.update(self._mapper.network.theta, self._ground_rise_m)
-            lift = raise_m if lift is None else lift + raise_m
-        if self.config.action.cpg_terrain_cadence:
-            self._mapper.set_terrain(self._section_under_trunk())
-        self._targets = targets = self._mapper.targets(applied, x_shift, steer, psi_c, y_shift, lift)
+        action = self._accepted(action)
+        self._targets = targets = self._plan(self._delayed(action))
         push = self._push_if_due()
         energy, torque_sq = self._run_controller(targets)
-        previous = self._state
-        self._state = state = self.robot.read_state()
+        previous, self._state = self._state, self.robot.read_state()
         self._steps += 1
+        outcome = self._task.step(self._task_inputs(previous, action, energy, torque_sq))
+        self._previous_action = action
+        self._resample_if_due()
+        obs = self._observation()
+        info = self._step_info(outcome, energy)
+        if push is not None:
+            info["push_velocity_m_s"] = push
+        if self.render_mode == "human":
+            self.render()
+        return obs, float(outcome.reward), bool(outcome.terminated), False, info
+
+    def _accepted(self, action) -> np.ndarray:
+        """The policy's action, checked (shape, finite, in bounds) and mirrored back if it acted in
+        the mirror world of its last observation."""
+        action = self._mapper.validate(action)
+        return self._mirror[1](action) if self._mirrored else action
+
+    def _plan(self, applied: np.ndarray) -> Targets:
+        """The control step's targets: the action terms (:mod:`env.action_terms`) in order, then the planner."""
+        plan = PlanInputs(applied)
+        for term in self._action_terms:
+            term.apply(self, plan)
+        return self._mapper.targets(applied, plan.x_shift_m, plan.step_factor, plan.direction_offset_rad,
+                                    plan.y_shift_m, plan.lift_m)
+
+    def _task_inputs(self, previous: RobotState, action: np.ndarray, energy: float, torque_sq: float) -> StepInfo:
+        """What the task's reward terms and fall test read after the physics step."""
+        state = self._state
         command = self._command_now()
         self._commanded_m += self._commanded_speed(command) * self.config.control_dt
-        outcome = self._task.step(StepInfo(
+        return StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
             previous_base_position=previous.base_position,
@@ -554,16 +521,7 @@ class QuadrupedGymEnv(gym.Env):
             lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
             terrain_section=self._section_under_trunk() if self._needs_section else None,
-        ))
-        self._previous_action = action
-        self._resample_if_due()
-        obs = self._observation()
-        info = self._step_info(outcome, energy)
-        if push is not None:
-            info["push_velocity_m_s"] = push
-        if self.render_mode == "human":
-            self.render()
-        return obs, outcome.reward, outcome.terminated, False, info
+        )
 
     def _delayed(self, action: np.ndarray) -> np.ndarray:
         """The action that takes effect now, ``action_latency_steps`` control steps late."""
@@ -611,6 +569,23 @@ class QuadrupedGymEnv(gym.Env):
         if not self._use_command:
             return 0.0
         return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
+
+    def command_now(self):
+        """The command in effect at this step (after the start ramp): a forward speed (m/s) or the
+        planar (vx, vy, ω_z)."""
+        return self._command_now()
+
+    def feet_world(self) -> np.ndarray:
+        """World positions (m), (4, 3), of the feet at this control step."""
+        return self._feet_world()
+
+    def ground_rise_m(self, legs: np.ndarray) -> np.ndarray:
+        """:meth:`_ground_rise_m` (the terrain-aware swing's ray casts)."""
+        return self._ground_rise_m(legs)
+
+    def section_under_trunk(self) -> str | None:
+        """The kind of terrain under the trunk (a course's section, a tile's kind)."""
+        return self._section_under_trunk()
 
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command
@@ -697,26 +672,16 @@ class QuadrupedGymEnv(gym.Env):
         hip_x = s.base_position[0] + c * a1.HIP_OFFSETS_M[:, 0] - si * a1.HIP_OFFSETS_M[:, 1]
         return hip_x + s.base_linear_velocity[0] * t_td + c * x_leg
 
-    def predicted_touchdown_xy(self) -> np.ndarray:
+    def predicted_touchdown_xy(self, action: np.ndarray | None = None, step_factor: np.ndarray | None = None,
+                               direction_offset_rad: np.ndarray | None = None) -> np.ndarray:
         """CPG mode: world (x, y) (m), (4, 2), where each foot is predicted to touch down next, as
         :meth:`predicted_touchdown_x` in both ground axes."""
         s = self._state
-        x_leg, t_td = self._mapper.touchdowns()
+        x_leg, t_td = self._mapper.touchdowns(action, step_factor, direction_offset_rad)
         yaw = s.base_rpy[2]
         c, si = np.cos(yaw), np.sin(yaw)
         hip = s.base_position[:2] + a1.HIP_OFFSETS_M[:, :2] @ np.array([[c, si], [-si, c]])
         return hip + s.base_linear_velocity[:2] * np.asarray(t_td)[:, None] + np.outer(x_leg, [c, si])
-
-    def _foothold_shift(self, action: np.ndarray, step_factor: np.ndarray | None,
-                        direction_offset_rad: np.ndarray | None = None) -> np.ndarray | None:
-        """Foothold adaptation's per-leg stride shift (m, leg frame) for ``action`` (with the
-        heading assist's and steering prior's ``step_factor`` and the prior's directions), or None when off."""
-        if self._footholds is None:
-            return None
-        predicted = self.predicted_touchdown_x(action, step_factor, direction_offset_rad)
-        world = self._footholds.update(self._mapper.network.theta, predicted,
-                                       self._keep_out, self._feet_world()[:, 0])
-        return world / max(np.cos(self._state.base_rpy[2]), 0.5)
 
     def _foot_velocity_xy(self) -> np.ndarray:
         return self._physics.foot_velocities_xy()
@@ -825,6 +790,18 @@ class QuadrupedGymEnv(gym.Env):
         """With ``mirror_right_commands``: the last observation is of the mirror world (the
         command turns right) and the next action is mirrored back before it acts."""
         return self._mirrored
+
+    def action_term(self, name: str):
+        """The action term ``name`` (:mod:`env.action_terms`) this env runs."""
+        for term in self._action_terms:
+            if term.name == name:
+                return term
+        raise KeyError(f"no action term {name!r} in this env; it runs: {[t.name for t in self._action_terms]}")
+
+    @property
+    def action_term_names(self) -> tuple[str, ...]:
+        """The action terms this env runs, in order."""
+        return tuple(t.name for t in self._action_terms)
 
     @property
     def observation_layout(self) -> dict[str, slice]:

@@ -14,7 +14,7 @@ from env import a1
 from env.actions import MotorControlMode
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import TASK_NAMES
-from env.terrain import TERRAIN_NAMES
+from env.terrain import COURSE_NAMES
 
 MODES = tuple(m.value for m in MotorControlMode)
 
@@ -55,7 +55,7 @@ def test_check_env_findings_keep_the_checkers_warnings_and_drop_dependency_depre
     assert len(found) == 1 and "overflow in exp" in found[0]
 
 
-@pytest.mark.parametrize("terrain", TERRAIN_NAMES)
+@pytest.mark.parametrize("terrain", COURSE_NAMES)  # tile worlds: tests/test_peer_checkers.py
 @pytest.mark.parametrize("mode", MODES)
 def test_check_env_passes_without_warnings(mode, terrain):
     e = QuadrupedGymEnv(motor_control_mode=mode, terrain=terrain)

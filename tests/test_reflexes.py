@@ -112,5 +112,5 @@ def test_a_trot_on_flat_ground_never_stumbles(stride):
         _, _, terminated, _, _ = e.step(np.full(4, stride))
         assert not terminated
         lowest = min(lowest, float(e.state.foot_contact_normal_z.min()))
-    assert e._stumble.stumbles == 0 and lowest > 0.99
+    assert e.action_term("stumble_reflex").reflex.stumbles == 0 and lowest > 0.99
     e.close()

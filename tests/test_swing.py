@@ -37,7 +37,7 @@ def _first_lifts(terrain: str, options: dict | None = None, steps: int = 120) ->
     lifts = []
     for _ in range(steps):
         _, _, terminated, _, _ = env.step(np.zeros(8))
-        lifts.append(env._swing_lift._lift.copy())
+        lifts.append(env.action_term("terrain_swing").lift._lift.copy())
         if terminated:
             break
     env.close()

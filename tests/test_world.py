@@ -194,3 +194,29 @@ def test_edges_along_a_heading_match_the_course_distances():
     assert out[4:] == pytest.approx([1.0, 0.2, 0.4, 1.0])
     t = segment_crossings(np.zeros((1, 2)), np.array([np.cos(0.3), np.sin(0.3)]), segments)
     assert t[0] == pytest.approx([1.0 / np.cos(0.3), 1.6 / np.cos(0.3)])
+
+
+def test_foothold_keep_outs_on_tiles_cover_gaps_and_edges_along_any_heading():
+    """On a gap tile, along a heading from the platform, the keep-out covers the whole pit (where
+    ray casts find the floor) widened by the margin; along a diagonal the ring is crossed at
+    the diagonal's distances. An env with foothold adaptation runs on the tile world."""
+    instance = TileTerrainConfig(name="gap", kind_options={"gap": {"gap_width": 0.3, "platform_m": 2.0}},
+                                 tiles_per_side=1, border_m=0.0).sample(None)
+    world = instance.world(np.random.default_rng(0))
+    keep = instance.keep_out_along(world, np.array([0.2, 0.1]), 0.0, 0.05, reach_m=2.0)
+    assert keep.shape == (1, 2) and keep[0] == pytest.approx([0.75, 1.15])  # rims at x = 1.0, 1.3 seen from 0.2
+    s = np.linspace(-0.2, 1.9, 400)
+    pit = world.height_at(np.column_stack([0.2 + s, np.full_like(s, 0.1)])) < -0.5
+    assert np.all((s[pit] > keep[0, 0]) & (s[pit] < keep[0, 1]))
+    diagonal = instance.keep_out_along(world, np.zeros(2), np.pi / 4, 0.0, reach_m=2.0)
+    assert diagonal.shape == (1, 2) and diagonal[0] == pytest.approx([np.sqrt(2), 1.3 * np.sqrt(2)])
+    from env.quadruped_gym_env import QuadrupedGymEnv
+
+    env = QuadrupedGymEnv(motor_control_mode="CPG", terrain="gap", action_options={"foothold_margin_m": 0.04})
+    try:
+        env.reset(seed=0)
+        for _ in range(30):
+            env.step(np.zeros(env.action_space.shape))
+        assert "footholds" in env.action_term_names
+    finally:
+        env.close()

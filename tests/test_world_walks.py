@@ -23,8 +23,8 @@ def test_trot_walks_off_the_start_tile_without_a_fall(kind, simulator):
     tile (4 m) from where it started, in the world the engine built itself."""
     if simulator == "mujoco":
         pytest.importorskip("mujoco", reason='needs the mujoco extra: pip install -e ".[mujoco]"')
-    config = RolloutConfig(duration_s=6.0, seed=0, terrain=terrain_config(kind, {"difficulty": 0.0}),
-                           simulator=simulator)
+    config = RolloutConfig(duration_s=6.0, seed=0, simulator=simulator,
+                           terrain=terrain_config(kind, {"difficulty": 0.0, "tiles_per_side": 3}))
     log = run_cpg_rollout(get_preset("trot-fast").params, config)
     assert not (log["fell_at"] == log["fell_at"]), f"fell at {log['fell_at']} s"
     start, end = log["base_position"][0], log["base_position"][-1]

@@ -50,6 +50,7 @@ import numpy as np
 import yaml
 
 from utils.selection import SelectionConfig, replayable_copy, select_checkpoint
+from utils.seeds import check_training_seed
 from utils.training import (
     ROOT,
     RunFolderError,
@@ -229,6 +230,10 @@ def stage_config(stage: Stage, budget_scale: float = 1.0) -> dict:
     if budget_scale != 1.0:
         config["training"] = scaled_training(config, budget_scale)
     check_hyperparams(config["algo"], config["hyperparams"])
+    try:
+        check_training_seed(config["training"])
+    except ValueError as err:
+        raise RecipeError(f"stage {stage.name!r}: {err}") from None
     return plain(config)
 
 

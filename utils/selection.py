@@ -18,6 +18,7 @@ from pathlib import Path
 
 import yaml
 
+from utils.seeds import check_selection_seeds
 from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
 METRICS = ("success", "return", "tracking", "tracking_max")
@@ -71,6 +72,7 @@ class SelectionConfig:
         if not isinstance(self.task_options, dict):
             raise ValueError(f"selection task_options must be a mapping, got {self.task_options!r}")
         object.__setattr__(self, "commands", _commands(self.commands))
+        check_selection_seeds(range(int(self.seed), int(self.seed) + int(self.episodes)), "selection")
 
     @classmethod
     def from_dict(cls, section: dict) -> "SelectionConfig":

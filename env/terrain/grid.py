@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from env.terrain.edges import edges_along
+from env.footholds import keep_out_intervals
+from env.terrain.edges import edges_along, segment_crossings
 from env.terrain.tiles import TILE_KINDS, SubTerrain, TileGeometry, tile_colour, tile_config
 from env.terrain.world import BOX_BOTTOM_Z_M, PIT_DEPTH_M, Box, World
 
@@ -273,9 +274,21 @@ class TileTerrainInstance:
         grade = np.polyfit(s[solid], heights[solid], 1)[0]
         return -float(np.arctan(grade))
 
-    def keep_out_x(self, margin_m: float) -> np.ndarray:
-        raise ValueError("foothold adaptation (foothold_margin_m > 0) plans along a course's x: it needs a course "
-                         "terrain, not a tile world")
+    def keep_out_along(self, world: World, point, yaw_rad: float, margin_m: float, reach_m: float = 1.0) -> np.ndarray:
+        """Foothold adaptation on tiles: merged keep-out intervals (K, 2) in metres along the heading
+        ``yaw_rad`` from ``point``, out to ``reach_m`` ahead (and 0.3 m behind): every edge the line
+        crosses ± ``margin_m``, and every stretch between two crossings that is a pit (a gap, the
+        water between stepping stones) widened by ``margin_m``."""
+        heading = np.array([np.cos(yaw_rad), np.sin(yaw_rad)])
+        origin = np.asarray(point[:2], dtype=float)
+        t = segment_crossings(origin[None], heading, world.edges_xy)[0]
+        t = np.unique(t[np.isfinite(t) & (t > -0.3) & (t < reach_m)])
+        if not t.size:
+            return np.zeros((0, 2))
+        middles = origin + ((t[:-1] + t[1:]) / 2)[:, None] * heading
+        pits = world.height_at(middles) < world.floor_z_m + 0.05 if len(middles) else np.zeros(0, bool)
+        gaps = np.stack([t[:-1], t[1:]], axis=1)[pits]
+        return keep_out_intervals(t, gaps, margin_m)
 
     def foot_edge_distance(self, feet: np.ndarray, world: World) -> np.ndarray:
         """Per foot, the distance in the ground plane (m) to the nearest edge (inf: none)."""
