@@ -32,6 +32,19 @@ from utils.training import (CommandArgumentParser, RunFolderError, check_run_fol
                             parse_key_values)
 
 
+MODELS_DIR = Path(__file__).resolve().parent / "models"
+"""The shipped policies: replay reads them and writes elsewhere."""
+
+
+def inside(path: Path, folder: Path) -> bool:
+    return path.resolve() == folder or folder in path.resolve().parents
+
+
+def default_out(run: Path) -> Path:
+    """RUN/eval, or results/eval/NAME for a shipped policy (nothing is written into models/)."""
+    return Path("results") / "eval" / run.resolve().name if inside(run, MODELS_DIR) else run / "eval"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = CommandArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir", nargs="?", type=Path, help="run folder (or --latest)")
@@ -65,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--primitive-visuals", action="store_true",
                    help="draw the robot's collision boxes and cylinders instead of the A1 meshes")
     p.add_argument("--stochastic", action="store_true", help="sample actions instead of the mean")
-    p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/eval)")
+    p.add_argument("--out", type=Path, help="output folder (default RUN_DIR/eval; results/eval/NAME for a "
+                                            "shipped policy: nothing is written into models/)")
     p.add_argument("--video", action="store_true", help="write video.mp4 of the first episode")
     p.add_argument("--gui", action="store_true",
                    help="watch live in the PyBullet window (camera follows the trunk, real time)")
@@ -137,11 +151,6 @@ def resolve(args, parser):
         if args.simulator == "mujoco" and (args.gui or args.video or args.snapshot is not None):
             parser.error("--simulator mujoco has no window and renders no frames (drop --gui / --video / --snapshot)")
         config["env"]["simulator"] = args.simulator
-    if args.simulator or args.terrain or options:
-        try:
-            make_env_fn(config, 0, 0, None)().close()
-        except (ValueError, TypeError) as err:
-            parser.error(f"invalid replay env: {err}")
     if args.randomization:
         try:
             fixed = RandomizationConfig.nominal(**parse_key_values(args.randomization, "--randomization"))
@@ -160,7 +169,10 @@ def resolve(args, parser):
         parser.error(str(err))
     except (ValueError, TypeError) as err:
         parser.error(f"invalid env settings: {err}")
-    out = args.out or run / "eval"
+    out = args.out or default_out(run)
+    if inside(out, MODELS_DIR):
+        parser.error(f"--out {out} is inside {MODELS_DIR}: replay never writes into a shipped policy's folder "
+                     "(write under results/)")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:

@@ -6,7 +6,7 @@ every physics step) is set beside the 1 ms PyBullet reference:
 
 - every CPG preset (``cpg/presets.py``), ``--seeds`` 10 s rollouts of ``run_cpg.py``: forward
   speed, mean duty factor and cost of transport, and each as a ratio to the reference;
-- a shipped flat policy (``--policy``, default ``models/flat``) replayed on the selection seeds
+- a shipped flat policy (``--run``, default ``models/flat``) replayed on the selection seeds
   45000 + k at ``--commands``: falls and the mean |speed − command|.
 
 The PD law runs at every physics step in every setting. Run::
@@ -86,7 +86,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--settings", nargs="+", default=[REFERENCE, "pybullet:2x5", "pybullet:5x2"])
     parser.add_argument("--seeds", type=int, default=3, help="rollouts per preset and episodes per command")
-    parser.add_argument("--policy", type=Path, default=Path("models/flat"))
+    parser.add_argument("--run", type=Path, default=Path("models/flat"), help="the policy replayed at each setting")
     parser.add_argument("--commands", type=float, nargs="+", default=[0.5, 1.0, 1.5])
     parser.add_argument("--out", type=Path, help="write the table as JSON here")
     args = parser.parse_args(argv)
@@ -96,7 +96,7 @@ def main(argv=None) -> int:
     except ValueError as err:
         parser.error(str(err))
     settings = [REFERENCE] + [s for s in args.settings if s != REFERENCE]
-    table = {s: {"presets": preset_rows(s, args.seeds), "policy": policy_row(s, args.policy, args.commands, args.seeds)}
+    table = {s: {"presets": preset_rows(s, args.seeds), "policy": policy_row(s, args.run, args.commands, args.seeds)}
              for s in settings}
     reference = table[REFERENCE]["presets"]
     print(f"{'setting':<15}{'preset':<14}{'speed m/s':>10}{'ratio':>7}{'duty':>7}{'ratio':>7}{'CoT':>7}{'ratio':>7}"
@@ -108,7 +108,7 @@ def main(argv=None) -> int:
             print(f"{setting:<15}{name:<14}{p['speed_m_s']:>10.3f}{p['ratios']['speed_m_s']:>7.2f}"
                   f"{p['duty_factor']:>7.2f}{p['ratios']['duty_factor']:>7.2f}{p['cost_of_transport']:>7.2f}"
                   f"{p['ratios']['cost_of_transport']:>7.2f}{p['falls']:>5}/{p['episodes']}")
-    print(f"\n{args.policy} on selection seeds {SELECTION_SEED}+, commands {args.commands}:")
+    print(f"\n{args.run} on selection seeds {SELECTION_SEED}+, commands {args.commands}:")
     for setting, row in table.items():
         p = row["policy"]
         print(f"{setting:<15}falls {p['falls']}/{p['episodes']}, mean |speed error| {p['mean_speed_error_m_s']:.3f} m/s "

@@ -34,7 +34,7 @@ import numpy as np
 
 from env.footholds import keep_out_intervals
 from env.terrain.edges import edge_distances
-from env.terrain.world import BOX_BOTTOM_Z_M, PIT_DEPTH_M, Box, World
+from env.terrain.world import BOX_BOTTOM_Z_M, PIT_DEPTH_M, Box, World, shade
 
 COURSE_NAMES = ("flat", "gaps", "stairs", "slopes", "random", "mixed")
 SECTION_NAMES = ("gaps", "stairs", "slopes", "random")
@@ -454,9 +454,7 @@ SECTION_COLOURS = {
 
 def section_colour(kind: str, i: int) -> list[float]:
     """RGBA of the ``i``-th box of a section of ``kind``: its hue, alternately ±12 % bright."""
-    base = np.array(SECTION_COLOURS.get(kind, SECTION_COLOURS["flat"]))
-    scale = 1.12 if i % 2 else 0.88
-    return [*np.clip(base * scale, 0.0, 1.0).tolist(), 1.0]
+    return list(shade(SECTION_COLOURS.get(kind, SECTION_COLOURS["flat"]), i))
 
 
 def _gaps(b: _CourseBuilder, t: TerrainInstance, x: float, rng: np.random.Generator) -> None:

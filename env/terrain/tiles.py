@@ -30,7 +30,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from env.terrain.world import BOX_BOTTOM_Z_M, Box, HeightField, rectangle_edges
+from env.terrain.world import BOX_BOTTOM_Z_M, Box, HeightField, rectangle_edges, shade
 
 DEFAULT_DIFFICULTY = 0.5
 TILE_COLOURS = {
@@ -167,9 +167,7 @@ class _Boxes:
 
 def tile_colour(kind: str, i: int) -> tuple[float, float, float, float]:
     """RGBA of the ``i``-th box of a tile of ``kind``: its hue, alternately ±12 % bright."""
-    base = np.array(TILE_COLOURS.get(kind, TILE_COLOURS["flat"]))
-    scale = 1.12 if i % 2 else 0.88
-    return (*np.clip(base * scale, 0.0, 1.0).tolist(), 1.0)
+    return shade(TILE_COLOURS.get(kind, TILE_COLOURS["flat"]), i)
 
 
 def _heightfield(kind: str, origin: np.ndarray, size: float, cell_m: float, heights) -> TileGeometry:
@@ -222,6 +220,7 @@ class RoughTile(SubTerrain):
         coarse = rng.uniform(-0.5, 0.5, (n, n)) * p["height_range_m"]
         coarse[[0, -1], :] = 0.0
         coarse[:, [0, -1]] = 0.0
+
         def heights(gx, gy):
             u, w = (gx - origin[0]) / size * (n - 1), (gy - origin[1]) / size * (n - 1)
             i, j = np.clip(np.floor(u).astype(int), 0, n - 2), np.clip(np.floor(w).astype(int), 0, n - 2)

@@ -186,6 +186,13 @@ class World:
         return np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
 
 
+def shade(rgb, i: int) -> tuple[float, float, float, float]:
+    """RGBA of the ``i``-th box of a kind of colour ``rgb``: alternately ±12 % bright, so every
+    rim, nosing and edge between two boxes shows in the window and in videos."""
+    scale = 1.12 if i % 2 else 0.88
+    return (*np.clip(np.asarray(rgb, dtype=float) * scale, 0.0, 1.0).tolist(), 1.0)
+
+
 def rectangle_edges(x0: float, x1: float, y0: float, y1: float) -> np.ndarray:
     """The four border segments (4, 2, 2) of an axis-aligned rectangle."""
     corners = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])

@@ -1,0 +1,30 @@
+"""Replay never writes into models/: a shipped policy's eval.json cannot be overwritten by accident."""
+
+import hashlib
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from load_sb3 import default_out
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.mark.parametrize("out", ["models/flat", "models/flat/eval", "models"])
+def test_an_out_folder_inside_models_is_refused_and_nothing_changes(out):
+    shipped = ROOT / "models" / "flat" / "eval.json"
+    before = hashlib.sha256(shipped.read_bytes()).hexdigest()
+    result = subprocess.run([sys.executable, "load_sb3.py", "models/flat", "--episodes", "1", "--out", out],
+                            cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2
+    errors = [line for line in result.stderr.splitlines() if "error" in line]
+    assert len(errors) == 1 and "never writes into" in errors[0], result.stderr
+    assert hashlib.sha256(shipped.read_bytes()).hexdigest() == before
+    assert not (ROOT / "models" / "flat" / "eval").exists()
+
+
+def test_a_shipped_policy_replays_into_results_by_default(tmp_path):
+    assert default_out(ROOT / "models" / "terrain") == Path("results/eval/terrain")
+    assert default_out(tmp_path / "run") == tmp_path / "run" / "eval"
