@@ -41,6 +41,7 @@ from env import a1
 from env.terrain.edges import edge_distances  # noqa: F401  (re-exported: the edge observations' distances)
 
 OBSERVATION_PRESETS = ("default", "heightmap")
+HEIGHTMAP_SOURCES = ("rays", "world")
 
 
 @dataclass(frozen=True)
@@ -57,6 +58,9 @@ class ObservationConfig:
     linear_velocity_limit_m_s / angular_velocity_limit_rad_s: bounds of the base velocities.
     heading_free: ``base_rpy`` reports a yaw of 0: a policy steered by a yaw-rate command has
         no use for the heading it happens to face, which also wraps at ±π as it turns.
+    heightmap_source: ``rays``, the engine's own ray casts (PyBullet's, MuJoCo's), or ``world``,
+        the world description's heights (:meth:`env.terrain.World.height_at`, the same surface
+        within 5 mm away from edges, several times cheaper than MuJoCo's ray casts).
     """
 
     preset: str = "default"
@@ -70,8 +74,12 @@ class ObservationConfig:
     landing_edges: bool = False
     edge_range_m: float = 1.0
     heading_free: bool = False
+    heightmap_source: str = "rays"
 
     def __post_init__(self) -> None:
+        if self.heightmap_source not in HEIGHTMAP_SOURCES:
+            raise ValueError(f"heightmap_source must be one of {', '.join(HEIGHTMAP_SOURCES)}, got "
+                             f"{self.heightmap_source!r}")
         if self.preset not in OBSERVATION_PRESETS:
             raise ValueError(f"unknown observation preset {self.preset!r}; known: {', '.join(OBSERVATION_PRESETS)}")
         if not (np.isfinite(self.edge_range_m) and self.edge_range_m > 0):

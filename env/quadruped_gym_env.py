@@ -728,7 +728,10 @@ class QuadrupedGymEnv(gym.Env):
         pos, yaw = self._state.base_position, self._state.base_rpy[2]
         c, s = np.cos(yaw), np.sin(yaw)
         xy = pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
-        heights = self._ground_heights(xy, pos[2] + 1.0)
+        if self.config.observation.heightmap_source == "world":
+            heights = self._terrain.world.height_at(xy)
+        else:
+            heights = self._ground_heights(xy, pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
         return np.clip(heights - pos[2], -clip, clip)
 

@@ -220,3 +220,38 @@ def test_foothold_keep_outs_on_tiles_cover_gaps_and_edges_along_any_heading():
         assert "footholds" in env.action_term_names
     finally:
         env.close()
+
+
+@pytest.mark.parametrize("simulator", ["pybullet", "mujoco"])
+@pytest.mark.parametrize("terrain", ["mixed", "pyramid_stairs", "rough"])
+def test_the_heightmap_from_the_world_description_matches_the_engines_rays(terrain, simulator):
+    """``heightmap_source: world`` and the engine's own rays give the same heightmap within 5 mm
+    at most points (a sample that straddles an edge may see either side), with the trunk put at
+    30 places over the obstacles, turned every way."""
+    from env.quadruped_gym_env import QuadrupedGymEnv
+
+    options = {} if terrain == "mixed" else {"tiles_per_side": 3}
+    envs = [QuadrupedGymEnv(motor_control_mode="CPG", terrain=terrain, observation="heightmap", simulator=simulator,
+                            terrain_options=options, observation_options={"heightmap_source": source})
+            for source in ("rays", "world")]
+    try:
+        close, relief = [], []
+        for e in envs:
+            e.reset(seed=5)
+        rng = np.random.default_rng(0)
+        for _ in range(30):
+            x, y = (rng.uniform(1.5, 12.0), rng.uniform(-1.0, 1.0)) if terrain == "mixed" else rng.uniform(-3.5, 3.5, 2)
+            yaw = rng.uniform(-np.pi, np.pi)
+            maps = []
+            for e in envs:
+                ground = e.terrain.world.height_at(np.array([[x, y]]))[0]
+                e.robot.reset(base_position=np.array([x, y, max(ground, 0.0) + 0.3]),
+                              base_orientation=np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]))
+                e.sync_state()
+                maps.append(e.heightmap())
+            close.append(np.abs(maps[0] - maps[1]) < 0.005)
+            relief.append(np.ptp(maps[0]))
+        assert np.mean(close) > 0.95 and max(relief) > 0.03
+    finally:
+        for e in envs:
+            e.close()

@@ -145,33 +145,43 @@ class World:
 
     def height_at(self, xy) -> np.ndarray:
         """Ground height (m) at the points ``xy`` (n, 2): the highest surface above each point,
-        the pit floor where there is none."""
+        the pit floor where there is none. Level boxes are tested all at once; ramps and
+        heightfields one by one, only those whose footprint overlaps the points."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        index = self._index()
+        x0, y0 = xy.min(axis=0)
+        x1, y1 = xy.max(axis=0)
+        prints = index["prints"]
+        near = (prints[:, 0] <= x1) & (prints[:, 1] >= x0) & (prints[:, 2] <= y1) & (prints[:, 3] >= y0)
         top = np.full(len(xy), -np.inf)
-        for shape in self._near(xy):
+        level = np.flatnonzero(near & index["level"])
+        if level.size:
+            c, h = index["centre"][level], index["half"][level]
+            inside = ((np.abs(xy[:, None, 0] - c[None, :, 0]) <= h[None, :, 0])
+                      & (np.abs(xy[:, None, 1] - c[None, :, 1]) <= h[None, :, 1]))
+            top = np.maximum(top, np.where(inside, (c[:, 2] + h[:, 2])[None, :], -np.inf).max(axis=1))
+        for k in np.flatnonzero(near & ~index["level"]):
+            shape = index["shapes"][k]
             surface = shape.top_heights(xy) if isinstance(shape, Box) else shape.surface(xy)
             np.maximum(top, surface, out=top)
         return np.where(np.isfinite(top), top, self.floor_z_m)
 
-    def _near(self, xy: np.ndarray):
-        """The boxes and heightfields whose footprint overlaps the points' bounding box."""
-        shapes, prints = self._footprints()
-        x0, y0 = xy.min(axis=0)
-        x1, y1 = xy.max(axis=0)
-        hit = (prints[:, 0] <= x1) & (prints[:, 1] >= x0) & (prints[:, 2] <= y1) & (prints[:, 3] >= y0)
-        return [shapes[i] for i in np.flatnonzero(hit)]
-
-    def _footprints(self) -> tuple[list, np.ndarray]:
-        """Every shape and its footprint (N, 4), computed once (the world does not change once built)."""
-        if getattr(self, "_cache", None) is None or self._cache[0] != (len(self.boxes), len(self.heightfields)):
+    def _index(self) -> dict:
+        """Every shape, its footprint, and the level boxes' centres and half extents as arrays,
+        computed once (a built world does not change)."""
+        key = (len(self.boxes), len(self.heightfields))
+        if getattr(self, "_cache", None) is None or self._cache[0] != key:
             shapes = [*self.boxes, *self.heightfields]
-            prints = np.array([s.footprint() for s in shapes]).reshape(-1, 4)
-            self._cache = ((len(self.boxes), len(self.heightfields)), shapes, prints)
-        return self._cache[1], self._cache[2]
+            level = np.array([isinstance(s, Box) and s.pitch_rad == 0.0 for s in shapes], dtype=bool)
+            centre = np.array([s.centre if isinstance(s, Box) else (0.0, 0.0, 0.0) for s in shapes]).reshape(-1, 3)
+            half = np.array([s.half_extents if isinstance(s, Box) else (0.0, 0.0, 0.0) for s in shapes]).reshape(-1, 3)
+            self._cache = (key, {"shapes": shapes, "prints": np.array([s.footprint() for s in shapes]).reshape(-1, 4),
+                                 "level": level, "centre": centre, "half": half})
+        return self._cache[1]
 
     def extent(self) -> tuple[float, float, float, float]:
         """(x_min, x_max, y_min, y_max) of everything built (m)."""
-        prints = self._footprints()[1]
+        prints = self._index()["prints"]
         return float(prints[:, 0].min()), float(prints[:, 1].max()), float(prints[:, 2].min()), float(prints[:, 3].max())
 
     def edge_distance(self, xy: np.ndarray) -> np.ndarray:
