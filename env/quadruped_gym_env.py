@@ -262,6 +262,7 @@ class QuadrupedGymEnv(gym.Env):
         self._straight_mirrored = False  # mirror_straight_share's draw for the current command
         self._terrain: BuiltTerrain | None = None
         self._spawn: tuple[int, int] | None = None
+        self._heading_target: float | None = None
         self._row: int | None = None
         self._start_xy = np.zeros(2)
         self._commanded_m = 0.0
@@ -318,6 +319,7 @@ class QuadrupedGymEnv(gym.Env):
         task = self.config.task
         if self._planar:
             self._command = task.sample_planar(rng)
+            self._draw_heading(rng)
             self._next_resample_s = task.command_resample_s or np.inf
         else:
             lo, hi = task.command_range()
@@ -412,6 +414,7 @@ class QuadrupedGymEnv(gym.Env):
                              f"command_limit_m_s / command_yaw_limit_rad_s), got {command!r}")
         if self._planar:
             self._command = np.concatenate([values, np.zeros(3 - values.size)])
+            self._heading_target = None  # a command set by hand is exactly that command
         else:
             self._command = float(values[0])
 
@@ -560,7 +563,10 @@ class QuadrupedGymEnv(gym.Env):
         forward speed in m/s, or the planar (vx, vy, ω_z))."""
         t = self._steps * self.config.control_dt
         if self._planar:
-            return self.config.task.planar_at(self._command, t)
+            command = self.config.task.planar_at(self._command, t)
+            if self._heading_target is not None:
+                command[2] = self.config.task.heading_yaw_rate(self._heading_target, self._state.base_rpy[2])
+            return command
         return self.config.task.command_at(self._command, t)
 
     def _commanded_speed(self, command) -> float:
@@ -596,7 +602,17 @@ class QuadrupedGymEnv(gym.Env):
             return
         self._next_resample_s += self.config.task.command_resample_s
         self._command = self.config.task.sample_planar(self.np_random)
+        self._draw_heading(self.np_random)
         self._draw_straight_mirror()
+
+    def _draw_heading(self, rng: np.random.Generator) -> None:
+        """Heading mode (``command_heading_rad``): the target heading of the command just drawn."""
+        self._heading_target = self.config.task.sample_heading(rng) if self.config.task.heading_mode else None
+
+    @property
+    def heading_target(self) -> float | None:
+        """Heading mode: the command's target heading (world yaw, rad); None otherwise."""
+        return self._heading_target
 
     def _draw_straight_mirror(self) -> None:
         """``mirror_straight_share``: whether the current command, if straight, is walked mirrored."""

@@ -282,6 +282,12 @@ class TaskConfig:
         an episode (None: one per episode).
     tracking_yaw_sigma_rad2_s2: kernel width σ_ω of the ``yaw_tracking`` term (rad²/s²).
     command_yaw_limit_rad_s: the largest |ω_z| command (rad/s); its observation bound.
+    command_heading_rad: planar command, heading mode (legged_gym's): with every command drawn, a
+        target heading (world yaw, rad, a number or a (low, high) range) is drawn too, and the yaw
+        rate the command holds at every step is ``heading_gain_per_s`` × the heading error (wrapped
+        to ±π), clipped to the largest |ω_z| of ``command_yaw_rad_s``'s range (±1 rad/s without
+        one). A fixed ``command_yaw_rad_s`` (a number) overrides it. None: off.
+    heading_gain_per_s: the heading mode's gain (1/s).
     """
 
     name: str = "forward"
@@ -312,6 +318,8 @@ class TaskConfig:
     command_resample_s: float | None = None
     tracking_yaw_sigma_rad2_s2: float = 0.25
     command_yaw_limit_rad_s: float = 3.0
+    command_heading_rad: float | tuple[float, float] | None = None
+    heading_gain_per_s: float = 0.5
 
     def __post_init__(self) -> None:
         if self.name not in TASK_NAMES:
@@ -358,6 +366,24 @@ class TaskConfig:
         """True when the velocity task tracks a planar command (vx, vy, ω_z)."""
         return any(getattr(self, name) is not None for name in PLANAR_FIELDS)
 
+    @property
+    def heading_mode(self) -> bool:
+        """The yaw rate follows a drawn heading (``command_heading_rad``), unless a fixed yaw rate is given."""
+        return self.command_heading_rad is not None and not isinstance(self.command_yaw_rad_s, (int, float))
+
+    def heading_yaw_rate(self, target_rad: float, yaw_rad: float) -> float:
+        """The heading mode's yaw-rate command (rad/s) for a target heading and the trunk's yaw."""
+        error = float(np.angle(np.exp(1j * (target_rad - yaw_rad))))
+        limit = float(np.abs(self.planar_ranges()[2]).max()) if self.command_yaw_rad_s is not None else 1.0
+        return float(np.clip(self.heading_gain_per_s * error, -limit, limit))
+
+    def sample_heading(self, rng: np.random.Generator) -> float:
+        """A target heading (rad) from ``command_heading_rad``."""
+        value = self.command_heading_rad
+        if isinstance(value, (tuple, list)):
+            return float(rng.uniform(float(value[0]), float(value[1])))
+        return float(value)
+
     def planar_ranges(self) -> np.ndarray:
         """(3, 2): low and high of vx (m/s), vy (m/s) and ω_z (rad/s); an unset axis is (0, 0)."""
         rows = []
@@ -374,26 +400,30 @@ class TaskConfig:
         return np.array([self.command_limit_m_s, self.command_limit_m_s, self.command_yaw_limit_rad_s])
 
     def sample_planar(self, rng: np.random.Generator) -> np.ndarray:
-        """One planar command: zero with probability ``zero_command_share``, one axis alone with
-        probability ``single_axis_share`` of the rest, else uniform per axis (or in the outer
-        quarter of each axis with probability ``edge_share``; then vy = 0 with probability
+        """One planar command. An axis given as a number is exactly that number in every sample;
+        the shares act on the axes given as ranges only: all of them zero with probability
+        ``zero_command_share``, one alone with probability ``single_axis_share`` of the rest (the
+        other ranged axes 0), else uniform per axis (or in the outer quarter of each with
+        probability ``edge_share``; then vy = 0, if vy is a range, with probability
         ``walk_turn_share``)."""
-        if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
-            return np.zeros(3)
         ranges = self.planar_ranges()
+        ranged = ranges[:, 1] > ranges[:, 0]
+        fixed = np.where(ranged, 0.0, ranges[:, 0])
+        if self.zero_command_share > 0 and rng.uniform() < self.zero_command_share:
+            return fixed
         command = rng.uniform(ranges[:, 0], ranges[:, 1])
         if self.single_axis_share > 0 and rng.uniform() < self.single_axis_share:
-            axes = np.flatnonzero(ranges[:, 1] > ranges[:, 0])
+            axes = np.flatnonzero(ranged)
             if axes.size:
                 keep = rng.choice(axes)
-                return np.where(np.arange(3) == keep, command, 0.0)
+                return np.where(np.arange(3) == keep, command, fixed)
         if self.edge_share > 0 and rng.uniform() < self.edge_share:
             outer = rng.uniform(0.75, 1.0, size=3)
             fraction = np.where(rng.uniform(size=3) < 0.5, 1 - outer, outer)
             command = ranges[:, 0] + fraction * np.ptp(ranges, axis=1)
-        if self.walk_turn_share > 0 and rng.uniform() < self.walk_turn_share:
+        if self.walk_turn_share > 0 and rng.uniform() < self.walk_turn_share and ranged[1]:
             command[1] = 0.0
-        return command
+        return np.where(ranged, command, fixed)
 
     def _check_planar(self) -> None:
         if not self.planar:
@@ -419,6 +449,14 @@ class TaskConfig:
             raise ValueError(f"edge_share must lie in [0, 1], got {self.edge_share}")
         if not (np.isfinite(self.walk_turn_share) and 0 <= self.walk_turn_share <= 1):
             raise ValueError(f"walk_turn_share must lie in [0, 1], got {self.walk_turn_share}")
+        heading = self.command_heading_rad
+        if heading is not None:
+            values = list(heading) if isinstance(heading, (tuple, list)) else [heading]
+            if len(values) not in (1, 2) or not all(isinstance(v, (int, float)) and np.isfinite(v) for v in values) \
+                    or (len(values) == 2 and values[0] > values[1]):
+                raise ValueError(f"command_heading_rad must be a heading (rad) or a (low, high) range, got {heading!r}")
+        if not (np.isfinite(self.heading_gain_per_s) and self.heading_gain_per_s > 0):
+            raise ValueError(f"heading_gain_per_s must be positive, got {self.heading_gain_per_s}")
         if self.command_resample_s is not None and not (np.isfinite(self.command_resample_s)
                                                          and self.command_resample_s > 0):
             raise ValueError(f"command_resample_s must be positive (or None), got {self.command_resample_s}")

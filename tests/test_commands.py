@@ -1,0 +1,63 @@
+"""The planar command sampler and the heading mode: a fixed number is exactly the command; the
+shares act on ranges only; the heading mode's yaw rate turns the simulated trunk to the heading."""
+
+import numpy as np
+import pytest
+
+from env.quadruped_gym_env import QuadrupedGymEnv
+from env.tasks import TaskConfig
+
+SHARES = {"zero_command_share": 0.3, "single_axis_share": 0.5, "edge_share": 0.5, "walk_turn_share": 0.5}
+
+
+def test_fixed_numbers_are_exactly_the_command_whatever_the_shares():
+    task = TaskConfig(name="velocity", command_vx_m_s=0.8, command_vy_m_s=0.2, command_yaw_rad_s=-0.4, **SHARES)
+    rng = np.random.default_rng(0)
+    assert all(np.array_equal(task.sample_planar(rng), [0.8, 0.2, -0.4]) for _ in range(200))
+
+
+def test_shares_act_on_the_ranged_axes_only():
+    task = TaskConfig(name="velocity", command_vx_m_s=(-0.5, 1.5), command_vy_m_s=0.3, command_yaw_rad_s=(-1, 1),
+                      **SHARES)
+    rng = np.random.default_rng(1)
+    samples = np.array([task.sample_planar(rng) for _ in range(2000)])
+    assert np.all(samples[:, 1] == 0.3)  # the fixed vy is never zeroed
+    standing = (samples[:, 0] == 0) & (samples[:, 2] == 0)
+    assert 0.2 < standing.mean() < 0.4  # the ranged axes stand still at the zero share
+    one_axis = (samples[:, 0] == 0) ^ (samples[:, 2] == 0)
+    assert one_axis.mean() > 0.2
+    assert samples[:, 0].min() >= -0.5 and samples[:, 0].max() <= 1.5
+
+
+def test_heading_mode_needs_a_heading_and_a_fixed_yaw_overrides_it():
+    assert TaskConfig(name="velocity", command_vx_m_s=0.5, command_yaw_rad_s=(-1, 1), command_heading_rad=(-3, 3)).heading_mode
+    assert not TaskConfig(name="velocity", command_vx_m_s=0.5, command_yaw_rad_s=0.3, command_heading_rad=1.0).heading_mode
+    with pytest.raises(ValueError, match="command_heading_rad"):
+        TaskConfig(name="velocity", command_vx_m_s=0.5, command_heading_rad=(2.0, 1.0))
+    task = TaskConfig(name="velocity", command_vx_m_s=0.5, command_yaw_rad_s=(-1, 1), command_heading_rad=0.0)
+    assert task.heading_yaw_rate(0.5, 0.0) == pytest.approx(0.25)
+    assert task.heading_yaw_rate(3.0, -3.0) == pytest.approx(0.5 * (6.0 - 2 * np.pi))  # the short way round
+    assert task.heading_yaw_rate(3.0, 0.0) == pytest.approx(1.0)  # clipped to the yaw range
+
+
+def test_the_heading_modes_yaw_rate_is_the_gain_times_the_simulated_trunks_heading_error():
+    """A planar-command env in heading mode: the observation's yaw-rate command is the gain times
+    the heading error of the simulated trunk, and the error shrinks as the trunk turns."""
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                          task_options={"command_vx_m_s": 0.0, "command_vy_m_s": 0.0, "command_yaw_rad_s": (-1.0, 1.0),
+                                        "command_heading_rad": 1.2, "heading_gain_per_s": 1.0})
+    try:
+        env.reset(seed=0)
+        assert env.heading_target == 1.2
+        rate = env.command_now()[2]
+        assert rate == pytest.approx(env.config.task.heading_yaw_rate(1.2, env.state.base_rpy[2]))
+        yaw0 = env.state.base_rpy[2]
+        # the trunk turned by hand to 1.0 rad: the commanded rate shrinks with the error
+        env.robot.reset(base_orientation=np.array([0.0, 0.0, np.sin(0.5), np.cos(0.5)]))
+        env.sync_state()
+        assert env.command_now()[2] == pytest.approx(1.0 * (1.2 - env.state.base_rpy[2]), abs=1e-9)
+        assert abs(env.command_now()[2]) < abs(rate) or abs(yaw0 - 1.2) < 0.2
+        env.set_command([0.5, 0.0, 0.0])
+        assert env.heading_target is None and env.command_now()[2] == 0.0
+    finally:
+        env.close()
