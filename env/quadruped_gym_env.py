@@ -556,6 +556,7 @@ class QuadrupedGymEnv(gym.Env):
             "command": self._command_info(),
             "energy_j": energy,
             "foot_contact": state.foot_contact.copy(),
+            **({"terrain_level": self._row} if self._row is not None else {}),
         }
 
     def _command_now(self):

@@ -255,3 +255,44 @@ def test_the_heightmap_from_the_world_description_matches_the_engines_rays(terra
     finally:
         for e in envs:
             e.close()
+
+
+def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_them(tmp_path):
+    """An env on a 4-row grid: a robot that stands still while commanded 1 m/s is demoted, one
+    put 5 m from its spawn (more than half a tile) is promoted; the training's Monitor CSV logs the
+    row of every episode."""
+    from env.quadruped_gym_env import QuadrupedGymEnv
+    from utils.training import make_env_fn
+
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="grid",
+                          task_options={"command_m_s": 1.0}, terrain_options={"rows": 4, "start_row_max": 2})
+    try:
+        env.reset(seed=0)
+        env.set_terrain_level(2)
+        env.reset()
+        assert env.spawn_tile[0] == 2
+        for _ in range(100):
+            env.step(-np.ones(env.action_space.shape))  # the smallest amplitudes: it stays put
+        env.reset()
+        assert env.terrain_level == 1 and env.spawn_tile[0] == 1
+        start = env.state.base_position.copy()
+        env.step(np.zeros(env.action_space.shape))
+        env.robot.reset(base_position=start + np.array([5.0, 0.0, 0.0]))
+        env.sync_state()
+        env.reset()
+        assert env.terrain_level == 2
+        with pytest.raises(ValueError, match="rows are 0"):
+            env.set_terrain_level(7)
+    finally:
+        env.close()
+    config = {"env": {"motor_control_mode": "CPG", "task": "velocity", "terrain": "grid",
+                      "terrain_options": {"rows": 2}, "max_episode_steps": 20}}
+    monitored = make_env_fn(config, 0, 0, tmp_path)()
+    for _ in range(25):
+        *_, terminated, truncated, info = monitored.step(np.zeros(monitored.action_space.shape))
+        if terminated or truncated:
+            assert info["terrain_level"] in (0, 1)
+            monitored.reset()
+    monitored.close()
+    header = (tmp_path / "env0.monitor.csv").read_text().splitlines()[1]
+    assert "terrain_level" in header

@@ -220,6 +220,9 @@ class _EnvFactory:
             Path(self.monitor_dir).mkdir(parents=True, exist_ok=True)
             filename = str(Path(self.monitor_dir) / f"{self.prefix}env{self.rank}")
         keywords = ("is_success",)
+        grid = kwargs.get("terrain") == "grid" and (kwargs.get("terrain_options") or {}).get("curriculum", True)
+        if grid:
+            keywords = ("is_success", "terrain_level")  # the grid's row, the env's own curriculum
         if self.curriculum:
             replay = curriculum_config(self.config).replay_fraction > 0
             keywords = ("is_success", "terrain_level", "course_replay") if replay else ("is_success", "terrain_level")
