@@ -28,3 +28,19 @@ def test_an_out_folder_inside_models_is_refused_and_nothing_changes(out):
 def test_a_shipped_policy_replays_into_results_by_default(tmp_path):
     assert default_out(ROOT / "models" / "terrain") == Path("results/eval/terrain")
     assert default_out(tmp_path / "run") == tmp_path / "run" / "eval"
+
+
+def test_eval_json_records_what_it_was_measured_on(tmp_path):
+    """``seeds`` (integers), ``commands``, ``terrain_options``, ``start_noise``, ``git_commit`` and
+    ``success_rule``, under those names."""
+    import json
+
+    import load_sb3
+
+    assert load_sb3.main([str(ROOT / "models" / "flat"), "--episodes", "2", "--seed", "6000", "--command", "0.5", "1.0",
+                          "--episode-seconds", "1", "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "eval.json").read_text())
+    assert summary["seeds"] == [6000, 6001] and summary["commands"] == [0.5, 1.0]
+    assert summary["start_noise"] == {"initial_joint_noise_rad": 0.02, "initial_phase_noise_rad": 0.1}
+    assert summary["terrain_options"] == {} and "finish" in summary["success_rule"]
+    assert summary["git_commit"] is None or len(summary["git_commit"]) == 40

@@ -11,6 +11,7 @@ terrain sweep (one place, so both report the same numbers).
 
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -272,8 +273,10 @@ def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, d
         "touchdown_phase_offsets_mean": _column_means([e["touchdown_phase_offsets"] for e in episodes]),
         "zmp_margin_mean_m": mean("zmp_margin_mean_m"),
         "com_margin_mean_m": mean("com_margin_mean_m"),
+        **provenance(episodes, config),
         "per_episode": episodes,
     }
+    summary["success_rule"] = summary["success_definition"]
     if np.all(np.isfinite(commands)):
         summary["tracking_error_mean_m_s"] = float(np.mean(np.abs(speeds - commands)))
         summary["tracking_error_max_m_s"] = float(np.max(np.abs(speeds - commands)))
@@ -287,9 +290,46 @@ def _summarise_planar(episodes: list[dict], config: dict, run: Path, model_path:
     summary = summarise(forward, config, run, model_path, deterministic)
     commands = [e["command"] for e in episodes]
     summary["command"] = commands[0] if all(c == commands[0] for c in commands) else commands
+    summary["commands"] = _distinct(commands)
     summary["per_episode"] = episodes
     summary.update(planar_summary(episodes))
     return summary
+
+
+def provenance(episodes: list[dict], config: dict) -> dict:
+    """What an ``eval.json`` was measured on, under the names outside tools read: the ``seeds``
+    (sorted integers), the distinct ``commands``, the ``start_noise`` of the replay env, and the
+    ``git_commit`` of the code (``git_dirty`` when the working tree had changes)."""
+    env = config["env"]
+    action = env.get("action_options") or {}
+    commit, dirty = _git_state()
+    return {"seeds": sorted({int(e["seed"]) for e in episodes}),
+            "commands": _distinct([e["command"] for e in episodes]),
+            "start_noise": {"initial_joint_noise_rad": float(env.get("initial_joint_noise_rad", 0.02)),
+                            "initial_phase_noise_rad": float(action.get("initial_phase_noise_rad", 0.1))},
+            "git_commit": commit, "git_dirty": dirty}
+
+
+def _distinct(commands: list) -> list | None:
+    out = []
+    for c in commands:
+        c = c if isinstance(c, list) else (None if c is None or c != c else float(c))
+        if c is not None and c not in out:
+            out.append(c)
+    return out or None
+
+
+def _git_state() -> tuple[str | None, bool | None]:
+    """(HEAD's commit, whether tracked files differ from it) of this checkout; (None, None) outside git."""
+    root = Path(__file__).resolve().parent.parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        diff = subprocess.run(["git", "diff", "--quiet", "HEAD"], cwd=root, capture_output=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None, None
+    if head.returncode != 0:
+        return None, None
+    return head.stdout.strip(), diff.returncode != 0
 
 
 def _column_means(rows) -> list:
