@@ -296,3 +296,33 @@ def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_
     monitored.close()
     header = (tmp_path / "env0.monitor.csv").read_text().splitlines()[1]
     assert "terrain_level" in header
+
+
+def test_a_resumed_grid_training_starts_each_env_on_the_row_it_ended_on(tmp_path):
+    """``run_sb3.py --resume`` on a grid: every env's first episode of the new start is on the row
+    its last logged episode was on (the rows come back from the Monitor CSVs)."""
+    import csv
+
+    import yaml
+
+    import run_sb3
+
+    cfg = tmp_path / "grid.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "env": {"motor_control_mode": "CPG", "task": "velocity", "terrain": "grid", "max_episode_steps": 20,
+                "terrain_options": {"rows": 8, "kinds": ["flat", "rough"], "start_row_max": 7}},
+        "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 10_000, "eval_episodes": 1},
+        "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}))
+    run = tmp_path / "run"
+    assert run_sb3.main(["--config", str(cfg), "--timesteps", "256", "--out", str(run), "--seed", "3",
+                         "--no-progress"]) == 0
+    assert run_sb3.main(["--resume", str(run), "--timesteps", "128", "--no-progress"]) == 0
+
+    def rows(path):
+        with open(path) as f:
+            next(f)
+            return [int(float(r["terrain_level"])) for r in csv.DictReader(f)]
+
+    for i in range(2):
+        before, after = rows(run / "monitor" / f"start0-env{i}.monitor.csv"), rows(run / "monitor" / f"start1-env{i}.monitor.csv")
+        assert before and after and after[0] == before[-1]

@@ -197,6 +197,25 @@ def load_levels(path: Path, n_envs: int) -> list | None:
     return [int(levels[i % len(levels)]) for i in range(n_envs)] if levels else None
 
 
+def load_grid_rows(monitor_dir: Path, n_envs: int) -> list | None:
+    """Per env, the grid row (``terrain_level``) its last monitored episode ended on, from the newest
+    start's Monitor CSVs (cycled if the env count changed); None without such a log."""
+    rows = []
+    for i in range(n_envs):
+        files = sorted(Path(monitor_dir).glob(f"start*-env{i}.monitor.csv"),
+                       key=lambda f: int(f.name.split("-")[0][len("start"):]))
+        row = None
+        for path in reversed(files):
+            lines = path.read_text().splitlines()
+            header = lines[1].split(",") if len(lines) > 1 else []
+            if "terrain_level" in header and len(lines) > 2:
+                row = int(float(lines[-1].split(",")[header.index("terrain_level")]))
+                break
+        rows.append(row)
+    known = [r for r in rows if r is not None]
+    return [r if r is not None else known[i % len(known)] for i, r in enumerate(rows)] if known else None
+
+
 def save_model_and_statistics(model, model_path: Path, stats_path: Path) -> None:
     """Write the model and its VecNormalize statistics atomically (a temporary file each, then a
     rename; the statistics first, so a complete model file always has its statistics): a

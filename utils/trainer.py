@@ -51,6 +51,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         PeriodicEvaluation,
         ProgressBar,
         StopOnRequest,
+        load_grid_rows,
         load_levels,
         save_model_and_statistics,
     )
@@ -70,6 +71,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     train_seed = seed + 1000 * starts
     curriculum = curriculum_config(config)
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
+    if resuming and not curriculum and config["env"].get("terrain") == "grid":
+        levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
     venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
                                 curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
     # training.eval_env: env settings the periodic evaluation overrides (e.g. one fixed command).

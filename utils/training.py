@@ -210,6 +210,9 @@ class _EnvFactory:
         kwargs = deep_merge(env_kwargs(self.config), self.overrides)
         steps = int(self.config["env"].get("max_episode_steps", 1000))
         e = gym.make(env.ENV_ID, max_episode_steps=steps, **kwargs)
+        grid = kwargs.get("terrain") == "grid" and (kwargs.get("terrain_options") or {}).get("curriculum", True)
+        if grid and self.curriculum_level is not None and curriculum_config(self.config) is None:
+            e.unwrapped.set_terrain_level(int(self.curriculum_level))  # a resumed run's row
         if self.curriculum:
             from env.curriculum import CurriculumWrapper
 
@@ -220,7 +223,6 @@ class _EnvFactory:
             Path(self.monitor_dir).mkdir(parents=True, exist_ok=True)
             filename = str(Path(self.monitor_dir) / f"{self.prefix}env{self.rank}")
         keywords = ("is_success",)
-        grid = kwargs.get("terrain") == "grid" and (kwargs.get("terrain_options") or {}).get("curriculum", True)
         if grid:
             keywords = ("is_success", "terrain_level")  # the grid's row, the env's own curriculum
         if self.curriculum:
