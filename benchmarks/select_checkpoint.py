@@ -82,7 +82,7 @@ def main(argv=None) -> int:
             lo, hi = wilson_interval(r["successes"], r["episodes"])
             writer.writerow([r["steps"], r["successes"], r["episodes"], f"{r['success_rate']:.3f}", f"{lo:.3f}",
                              f"{hi:.3f}", f"{r['return_mean']:.2f}", r["falls"], r["model"]])
-    print(f"| steps | successes | 95 % interval | return | falls |\n|---|---|---|---|---|")
+    print("| steps | successes | 95 % interval | return | falls |\n|---|---|---|---|---|")
     for r in table["candidates"]:
         lo, hi = wilson_interval(r["successes"], r["episodes"])
         mark = " **chosen**" if r["steps"] == table["chosen_steps"] else ""

@@ -21,7 +21,6 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import REWARD_TERMS
 

@@ -387,7 +387,7 @@ def test_command_schedule_parses_rows_and_refuses_bad_files():
     assert [seg[:2] for seg in s.segments()] == [(0.0, 2.0), (2.0, 5.0), (5.0, 8.0)]
     straight = CommandSchedule.from_text("0 0.5 0.1 0\n", end_s=2.0).path(0.01)
     np.testing.assert_allclose(straight[-1], [1.0, 0.2], atol=1e-9)
-    circle = CommandSchedule.from_text(f"0 0.6 0 0.6\n", end_s=2 * np.pi / 0.6).path(0.001)
+    circle = CommandSchedule.from_text("0 0.6 0 0.6\n", end_s=2 * np.pi / 0.6).path(0.001)
     np.testing.assert_allclose(circle[-1], [0.0, 0.0], atol=5e-3)  # one full turn closes the loop
     assert circle[:, 1].max() == pytest.approx(2.0, abs=5e-3)  # radius v / w = 1 m, to the left
     for text, match in [("", "no rows"), ("0 1 0\n", "expected 4"), ("1 1 0 0\n", "start at 0"),

@@ -59,7 +59,6 @@ from utils.training import (
     check_run_folder,
     deep_merge,
     load_yaml,
-    make_env_fn,
     newest_checkpoint,
     plain,
     resolve_config_file,
@@ -429,7 +428,7 @@ def _check_spaces(p: Plan) -> None:
             raise RecipeError(f"stage {stage.name!r} trains {p.configs[k]['algo']}, its start {label} is "
                               f"{source.get('algo')}")
         try:
-            (src_obs, src_act), (obs, act) = spaces_of(source), spaces_of(p.configs[k])
+            (src_obs, _), (obs, act) = spaces_of(source), spaces_of(p.configs[k])
         except (ValueError, TypeError) as err:
             raise RecipeError(f"stage {stage.name!r}: invalid env settings: {err}") from None
         try:

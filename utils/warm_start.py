@@ -151,7 +151,6 @@ def remap_state(source_state: dict, target_state: dict, maps: EntryMaps) -> dict
     """The target's state dict holding the source's tensors, entry by entry through ``maps``:
     carried entries copied; in 2-D tensors new inputs (columns) and new actions (rows) zero;
     new entries of 1-D tensors (biases, PPO's log_std) keep the target's fresh values."""
-    import torch
 
     if source_state.keys() != target_state.keys():
         raise WarmStartError(f"the networks differ: {sorted(set(source_state) ^ set(target_state))}")
