@@ -61,6 +61,8 @@ class ObservationConfig:
     heightmap_source: ``rays``, the engine's own ray casts (PyBullet's, MuJoCo's), or ``world``,
         the world description's heights (:meth:`env.terrain.World.height_at`, the same surface
         within 5 mm away from edges, several times cheaper than MuJoCo's ray casts).
+    heightmap_noise_m: standard deviation (m) of Gaussian noise on every heightmap sample at every
+        step, from the env's seeded generator (a perceived heightmap, not the true one).
     """
 
     preset: str = "default"
@@ -75,8 +77,11 @@ class ObservationConfig:
     edge_range_m: float = 1.0
     heading_free: bool = False
     heightmap_source: str = "rays"
+    heightmap_noise_m: float = 0.0
 
     def __post_init__(self) -> None:
+        if not (np.isfinite(self.heightmap_noise_m) and self.heightmap_noise_m >= 0):
+            raise ValueError(f"heightmap_noise_m must be >= 0 (m), got {self.heightmap_noise_m}")
         if self.heightmap_source not in HEIGHTMAP_SOURCES:
             raise ValueError(f"heightmap_source must be one of {', '.join(HEIGHTMAP_SOURCES)}, got "
                              f"{self.heightmap_source!r}")

@@ -719,6 +719,9 @@ class QuadrupedGymEnv(gym.Env):
             values["command"] = self._command_now()
         if self._grid is not None:
             values["heightmap"] = self.heightmap()
+            noise = self.config.observation.heightmap_noise_m
+            if noise > 0:
+                values["heightmap"] = values["heightmap"] + self.np_random.normal(0.0, noise, len(self._grid))
         if self.config.observation.foot_edges:
             values["foot_edges"] = self._edges_ahead_behind(self._feet_world())
         if self.config.observation.landing_edges:
@@ -817,6 +820,15 @@ class QuadrupedGymEnv(gym.Env):
             if term.name == name:
                 return term
         raise KeyError(f"no action term {name!r} in this env; it runs: {[t.name for t in self._action_terms]}")
+
+    @property
+    def geometry_helpers(self) -> tuple[str, ...]:
+        """What in this env's control path reads the true geometry, helpers no robot has: action terms
+        (heading assist, footholds, terrain swing, terrain cadence) and the observation's exact edge
+        distances (``foot_edges``, ``landing_edges``). Empty for a policy meant for a robot."""
+        terms = tuple(t.name for t in self._action_terms if t.reads_true_geometry)
+        obs = self.config.observation
+        return terms + tuple(name for name in ("foot_edges", "landing_edges") if getattr(obs, name))
 
     @property
     def action_term_names(self) -> tuple[str, ...]:

@@ -61,3 +61,37 @@ def test_the_heading_modes_yaw_rate_is_the_gain_times_the_simulated_trunks_headi
         assert env.heading_target is None and env.command_now()[2] == 0.0
     finally:
         env.close()
+
+
+def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
+    """configs/a1_grid.yaml's env has no geometry helper (no heading assist, edge distances,
+    terrain-aware swing); models/terrain's has them; a noisy heightmap differs from the true one by
+    its configured noise."""
+    import yaml
+
+    from utils.training import make_env_fn
+
+    root = __import__("pathlib").Path(__file__).resolve().parent.parent
+    a1 = yaml.safe_load((root / "configs" / "a1_grid.yaml").read_text())
+    a1["env"]["terrain_options"] = {"rows": 2, "kinds": ["flat", "pyramid_stairs"]}
+    terrain = yaml.safe_load((root / "models" / "terrain" / "config.yaml").read_text())
+    envs = [make_env_fn(c, 0, 0, None)() for c in (a1, terrain)]
+    try:
+        assert envs[0].unwrapped.geometry_helpers == ()
+        assert {"heading_assist", "terrain_swing", "foot_edges", "landing_edges"} <= set(
+            envs[1].unwrapped.geometry_helpers)
+    finally:
+        for e in envs:
+            e.close()
+    noisy = QuadrupedGymEnv(motor_control_mode="CPG", terrain="pyramid_stairs", observation="heightmap",
+                            terrain_options={"tiles_per_side": 1},
+                            observation_options={"heightmap_noise_m": 0.02})
+    try:
+        obs, _ = noisy.reset(seed=0)
+        group = noisy.observation_layout["heightmap"]
+        error = obs[group] - noisy.heightmap()
+        assert 0.01 < error.std() < 0.03
+    finally:
+        noisy.close()
+    with pytest.raises(ValueError, match="heightmap_noise_m"):
+        QuadrupedGymEnv(observation_options={"heightmap_noise_m": -1.0})
