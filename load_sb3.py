@@ -53,6 +53,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--episodes", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--terrain", help="terrain name (default: the training terrain)")
+    p.add_argument("--success-rule", choices=["trunk", "rear_foot"],
+                   help="on a course: trunk (the trunk 0.2 m onto the finish platform, the default so far) or "
+                        "rear_foot (the rear-most foot 5 cm past the last obstacle, then 0.5 s on the platform "
+                        "without a fall)")
     p.add_argument("--simulator", choices=SIMULATORS, default=None,
                    help="physics engine (default: the training one; mujoco needs the mujoco extra, no window or "
                         "video)")
@@ -147,6 +151,8 @@ def resolve(args, parser):
     if args.episode_seconds is not None and not args.episode_seconds > 0:
         parser.error("--episode-seconds must be positive")
     config = replay_config(policy.config, args.terrain, options, args.as_trained, args.episode_seconds)
+    if args.success_rule is not None:
+        config["env"]["task_options"] = {**(config["env"].get("task_options") or {}), "success_rule": args.success_rule}
     if args.simulator is not None:
         if args.simulator == "mujoco" and (args.gui or args.video or args.snapshot is not None):
             parser.error("--simulator mujoco has no window and renders no frames (drop --gui / --video / --snapshot)")

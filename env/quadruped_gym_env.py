@@ -522,6 +522,7 @@ class QuadrupedGymEnv(gym.Env):
             trunk_contact=state.trunk_contact,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
             lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
+            rear_foot_x_m=float(self._feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
             terrain_section=self._section_under_trunk() if self._needs_section else None,
         )

@@ -17,7 +17,9 @@ what counts as success.
 
 Success, for every task: on non-flat terrain the trunk origin passes ``finish_margin_m``
 beyond the start of the finish platform and the robot has not fallen in the episode; on
-flat ground (no finish) the robot has not fallen.
+flat ground (no finish) the robot has not fallen. ``success_rule: rear_foot`` is stricter: the
+rear-most foot must get ``rear_foot_margin_m`` past the last obstacle (the finish platform's
+start), and the robot must then stand ``finish_hold_s`` on the platform without a fall.
 """
 
 from __future__ import annotations
@@ -57,6 +59,8 @@ class StepInfo:
     """Per foot, its distance along x (m) to the nearest edge of the course
     (:meth:`env.terrain.TerrainInstance.edges_x`); filled only when a task weighs ``foot_edge``."""
     lowest_foot_z_m: float = 0.0
+    rear_foot_x_m: float = 0.0
+    """The rear-most foot's world x (m); filled only with ``success_rule: rear_foot``."""
     """The lowest foot's world z (m); filled only when the task sets ``fall_foot_depth_m``."""
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
@@ -225,6 +229,7 @@ DEFAULT_WEIGHTS = {
 """Default weights per task; ``velocity_planar``: the velocity task with a planar command."""
 
 PLANAR_FIELDS = ("command_vx_m_s", "command_vy_m_s", "command_yaw_rad_s")
+SUCCESS_RULES = ("trunk", "rear_foot")
 
 
 @dataclass(frozen=True)
@@ -252,6 +257,11 @@ class TaskConfig:
     finish_margin_m: on non-flat terrain an episode succeeds when the trunk origin is this
         far past the finish platform's start (m; 0.2 m puts the hind feet across too)
         without a fall; the traverse task then ends the episode.
+    success_rule: ``trunk`` (the trunk ``finish_margin_m`` past the finish platform's start) or
+        ``rear_foot`` (the rear-most foot ``rear_foot_margin_m`` past it, then ``finish_hold_s``
+        on the platform without a fall); the traverse task ends the episode when it is met.
+    rear_foot_margin_m: the ``rear_foot`` rule's margin past the last obstacle (m).
+    finish_hold_s: the ``rear_foot`` rule's time on the finish platform without a fall (s).
     progress_clip_m_s: the ``progress_clipped`` term's ceiling on the forward speed (m/s).
     progress_target_m_s: the forward speed (m/s) the ``progress_tracking`` term peaks at.
     overspeed_free_terrains: the kinds of terrain (``gaps``, ``stairs``, ``slopes``, ``random``)
@@ -303,6 +313,9 @@ class TaskConfig:
     fall_foot_depth_m: float | None = None
     success_bonus: float = 10.0
     finish_margin_m: float = 0.2
+    success_rule: str = "trunk"
+    rear_foot_margin_m: float = 0.05
+    finish_hold_s: float = 0.5
     progress_clip_m_s: float = 1.5
     progress_target_m_s: float = 0.8
     overspeed_free_terrains: tuple = ()
@@ -357,6 +370,12 @@ class TaskConfig:
         if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):
             raise ValueError(f"progress_target_m_s must be finite and within ±command_limit_m_s, got "
                              f"{self.progress_target_m_s}")
+        if self.success_rule not in SUCCESS_RULES:
+            raise ValueError(f"success_rule must be one of {', '.join(SUCCESS_RULES)}, got {self.success_rule!r}")
+        if not (np.isfinite(self.rear_foot_margin_m) and self.rear_foot_margin_m >= 0
+                and np.isfinite(self.finish_hold_s) and self.finish_hold_s >= 0):
+            raise ValueError(f"rear_foot_margin_m and finish_hold_s must be >= 0, got {self.rear_foot_margin_m}, "
+                             f"{self.finish_hold_s}")
         if not (np.isfinite(self.finish_margin_m) and self.finish_margin_m >= 0 and self.progress_clip_m_s > 0):
             raise ValueError(f"finish_margin_m must be finite and >= 0 and progress_clip_m_s positive, got "
                              f"{self.finish_margin_m}, {self.progress_clip_m_s}")
@@ -516,11 +535,29 @@ class Task:
         self.weights = config.resolved_weights()
         self._finish_x = None
         self._reached = self._fell = False
+        self._elapsed_s, self._crossed_at_s = 0.0, None
 
     def reset(self, finish_x: float | None) -> None:
         """A new episode on a course whose finish platform starts at ``finish_x`` (None: flat, no finish)."""
-        self._finish_x = None if finish_x is None else finish_x + self.config.finish_margin_m
+        margin = self.config.rear_foot_margin_m if self.rear_foot else self.config.finish_margin_m
+        self._finish_x = None if finish_x is None else finish_x + margin
         self._reached = self._fell = False
+        self._elapsed_s, self._crossed_at_s = 0.0, None
+
+    @property
+    def rear_foot(self) -> bool:
+        """The strict ``rear_foot`` success rule is in force."""
+        return self.config.success_rule == "rear_foot"
+
+    def _reached_now(self, s: StepInfo, fell: bool) -> bool:
+        """Whether the finish counts as reached at this step (before the fall of this step is kept)."""
+        if self._finish_x is None or fell:
+            return False
+        if not self.rear_foot:
+            return s.base_position[0] >= self._finish_x
+        if self._crossed_at_s is None and s.rear_foot_x_m >= self._finish_x:
+            self._crossed_at_s = self._elapsed_s
+        return self._crossed_at_s is not None and self._elapsed_s - self._crossed_at_s >= self.config.finish_hold_s - 1e-9
 
     def fallen(self, s: StepInfo) -> bool:
         """The one fall test: trunk too close to the terrain under it (or far below the start
@@ -543,7 +580,8 @@ class Task:
         s.fell = fell
         reward, terms = compute_reward(self.weights, s, self.config)
         self._fell = self._fell or fell
-        reached = self._finish_x is not None and not fell and s.base_position[0] >= self._finish_x
+        self._elapsed_s += s.dt
+        reached = self._reached_now(s, fell)
         first_arrival = reached and not self._reached
         self._reached = self._reached or reached
         traverse = self.config.name == "traverse"

@@ -276,6 +276,12 @@ def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, d
         **provenance(episodes, config),
         "per_episode": episodes,
     }
+    task = config["env"].get("task_options") or {}
+    if task.get("success_rule") == "rear_foot":
+        summary["success_definition"] = (
+            f"non-flat terrain: the rear-most foot {task.get('rear_foot_margin_m', 0.05)} m past the last obstacle "
+            f"(the finish platform's start), then {task.get('finish_hold_s', 0.5)} s on the platform, without a fall "
+            "in the episode; flat: no fall")
     summary["success_rule"] = summary["success_definition"]
     if np.all(np.isfinite(commands)):
         summary["tracking_error_mean_m_s"] = float(np.mean(np.abs(speeds - commands)))
