@@ -4,3 +4,9 @@
   total_steps: 805744
   wall_minutes: 44.56
   steps_per_s: 301.4
+- start: 1
+  status: interrupted
+  steps: 632464
+  total_steps: 1438208
+  wall_minutes: 21.54
+  steps_per_s: 489.4
