@@ -63,7 +63,8 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     from utils.evaluation import LoadedPolicy, replay_config
     from utils.export import export
     from utils.gait_analysis import locomotion_metrics
-    from utils.rollouts import env_class, policy_episode
+    from env.quadruped_gym_env import QuadrupedGymEnv
+    from utils.rollouts import policy_episode
     from utils.training import env_kwargs
 
     policy = LoadedPolicy(run)
@@ -76,13 +77,13 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     config = replay_config(policy.config)
     kwargs = env_kwargs(config)
     if config["env"].get("terrain", "flat") != "flat":
-        raise ValueError(f"{run} was trained on {config['env']['terrain']}: the MuJoCo back end is flat ground only")
+        raise ValueError(f"{run} was trained on {config['env']['terrain']}: this table compares flat-ground policies")
     kwargs["randomization"] = False
     rows, firsts = [], {}
     for simulator in SIMULATORS:
         steps = config["env"]["max_episode_steps"] if duration_s is None else int(round(
             duration_s / (kwargs.get("time_step", 0.001) * kwargs.get("action_repeat", 10))))
-        env = gym.wrappers.TimeLimit(env_class(simulator)(**kwargs), steps)
+        env = gym.wrappers.TimeLimit(QuadrupedGymEnv(simulator=simulator, **kwargs), steps)
         try:
             for command in commands:
                 metrics, slips, falls = [], [], 0

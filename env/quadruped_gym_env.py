@@ -500,7 +500,7 @@ class QuadrupedGymEnv(gym.Env):
     def _task_inputs(self, previous: RobotState, action: np.ndarray, energy: float, torque_sq: float) -> StepInfo:
         """What the task's reward terms and fall test read after the physics step."""
         state = self._state
-        command = self._command_now()
+        command = self.command_now()
         self._commanded_m += self._commanded_speed(command) * self.config.control_dt
         return StepInfo(
             dt=self.config.control_dt,
@@ -521,10 +521,10 @@ class QuadrupedGymEnv(gym.Env):
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
-            lowest_foot_z_m=float(self._feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
-            rear_foot_x_m=float(self._feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,
+            lowest_foot_z_m=float(self.feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
+            rear_foot_x_m=float(self.feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
-            terrain_section=self._section_under_trunk() if self._needs_section else None,
+            terrain_section=self.section_under_trunk() if self._needs_section else None,
         )
 
     def _delayed(self, action: np.ndarray) -> np.ndarray:
@@ -560,7 +560,7 @@ class QuadrupedGymEnv(gym.Env):
             **({"terrain_level": self._row} if self._row is not None else {}),
         }
 
-    def _command_now(self):
+    def command_now(self):
         """The command at this step: the episode's command after the optional start ramp (a
         forward speed in m/s, or the planar (vx, vy, ω_z))."""
         t = self._steps * self.config.control_dt
@@ -578,22 +578,12 @@ class QuadrupedGymEnv(gym.Env):
             return 0.0
         return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
 
-    def command_now(self):
-        """The command in effect at this step (after the start ramp): a forward speed (m/s) or the
-        planar (vx, vy, ω_z)."""
-        return self._command_now()
-
-    def feet_world(self) -> np.ndarray:
-        """World positions (m), (4, 3), of the feet at this control step."""
-        return self._feet_world()
-
-    def ground_rise_m(self, legs: np.ndarray) -> np.ndarray:
-        """:meth:`_ground_rise_m` (the terrain-aware swing's ray casts)."""
-        return self._ground_rise_m(legs)
-
-    def section_under_trunk(self) -> str | None:
-        """The kind of terrain under the trunk (a course's section, a tile's kind)."""
-        return self._section_under_trunk()
+    def _commanded_speed(self, command) -> float:
+        """The ground speed (m/s) a command asks for (0 without a command): the grid curriculum's
+        measure of how far an episode should have gone."""
+        if not self._use_command:
+            return 0.0
+        return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
 
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command
@@ -621,7 +611,7 @@ class QuadrupedGymEnv(gym.Env):
         if self.config.mirror_straight_share > 0:
             self._straight_mirrored = bool(self.np_random.random() < self.config.mirror_straight_share)
 
-    def _ground_rise_m(self, legs: np.ndarray, samples: int = 8, margin_m: float = 0.04) -> np.ndarray:
+    def ground_rise_m(self, legs: np.ndarray, samples: int = 8, margin_m: float = 0.04) -> np.ndarray:
         """For the legs ``legs``: the highest terrain between the foot and its predicted touchdown
         (plus ``margin_m``) above the terrain under the foot (m), by ray casts along the heading."""
         feet = self.robot.foot_positions_world()[legs]
@@ -644,7 +634,7 @@ class QuadrupedGymEnv(gym.Env):
             return 0.0
         return self._physics.terrain_height(position)
 
-    def _section_under_trunk(self) -> str | None:
+    def section_under_trunk(self) -> str | None:
         """The kind of terrain under the trunk (a course's section, a tile's kind)."""
         return self._terrain.instance.section_at_xy(self._state.base_position, self._terrain.world)
 
@@ -656,7 +646,7 @@ class QuadrupedGymEnv(gym.Env):
         """Per foot, the distance (m) to the terrain's nearest edge (inf: none; no feet read without edges)."""
         if not len(self._terrain.world.edges_xy):
             return np.full(4, np.inf)
-        return self._terrain.instance.foot_edge_distance(self._feet_world(), self._terrain.world)
+        return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world)
 
     def _landing_points(self) -> np.ndarray:
         """The feet's predicted touchdown points, (4, 2) world m (a course needs their x alone)."""
@@ -669,7 +659,7 @@ class QuadrupedGymEnv(gym.Env):
         return self._terrain.instance.edges_ahead_behind(points, self._state.base_rpy[2],
                                                          self.config.observation.edge_range_m, self._terrain.world)
 
-    def _feet_world(self) -> np.ndarray:
+    def feet_world(self) -> np.ndarray:
         """World positions (m), (4, 3), of the feet, read from PyBullet once per control step."""
         if self._feet_step != self._steps:
             self._feet_now = self.robot.foot_positions_world()
@@ -717,14 +707,14 @@ class QuadrupedGymEnv(gym.Env):
         if net is not None:
             values.update(cpg_r=net.r, cpg_theta=net.theta, cpg_dr=net.dr, cpg_dtheta=net.dtheta)
         if self._use_command:
-            values["command"] = self._command_now()
+            values["command"] = self.command_now()
         if self._grid is not None:
             values["heightmap"] = self.heightmap()
             noise = self.config.observation.heightmap_noise_m
             if noise > 0:
                 values["heightmap"] = values["heightmap"] + self.np_random.normal(0.0, noise, len(self._grid))
         if self.config.observation.foot_edges:
-            values["foot_edges"] = self._edges_ahead_behind(self._feet_world())
+            values["foot_edges"] = self._edges_ahead_behind(self.feet_world())
         if self.config.observation.landing_edges:
             values["landing_edges"] = self._edges_ahead_behind(self._landing_points())
         obs = self._layout.build(values)

@@ -77,7 +77,7 @@ def _box_run(lift: float, face_x: float, top_z: float, y: float) -> dict:
     out = {"face_in_swing": 0, "on_top": 0, "z_max": 0.0}
     for k in range(200):
         e.step(np.zeros(4))
-        foot, nz = e._feet_world()[0], e.state.foot_contact_normal_z[0]
+        foot, nz = e.feet_world()[0], e.state.foot_contact_normal_z[0]
         swing = np.mod(e._mapper.network.theta[0], 2 * np.pi) < np.pi
         out["face_in_swing"] += int(swing and nz < 0.3)
         out["on_top"] += int(e.state.foot_contact[0] and nz > 0.9 and foot[0] > face_x + 0.02 and foot[2] > top_z)
@@ -93,7 +93,7 @@ def test_on_the_rack_a_foot_swinging_into_a_box_is_stopped_by_its_face_and_the_r
     path = []
     for _ in range(150):
         e.step(np.zeros(4))
-        path.append(e._feet_world()[0].copy())
+        path.append(e.feet_world()[0].copy())
     e.close()
     path = np.array(path[50:])
     face_x, top_z, y = path[:, 0].max() - 0.05, path[:, 2].max() + 0.025, float(path[:, 1].mean())

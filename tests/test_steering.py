@@ -662,7 +662,7 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
         error = np.column_stack([v_body[0] - command[0] - dw * centres[:, 1], v_body[1] - command[1] + dw * centres[:, 0]])
         expected = np.clip(0.1 * error, -0.08, 0.08)
         reference = copy.deepcopy(e._mapper)
-        psi, ratio = reference.command_steering(e._command_now())
+        psi, ratio = reference.command_steering(e.command_now())
         without = reference.targets(action, None, ratio, psi)
         e.step(action)
         got = e._targets

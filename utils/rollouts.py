@@ -20,7 +20,7 @@ from cpg.hopf import CPGParams
 from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1, kinematics
 from env.actions import stride_centres_m
-from env.quadruped_gym_env import QuadrupedGymEnv
+from env.quadruped_gym_env import SIMULATORS, QuadrupedGymEnv
 from env.terrain import TerrainConfig, TileTerrainConfig, is_terrain_config
 from utils.gait_analysis import locomotion_metrics, yaw_from_quaternion
 
@@ -91,20 +91,6 @@ class RolloutConfig:
             raise ValueError(f"terrain must be a terrain config, got {self.terrain!r}")
 
 
-SIMULATORS = ("pybullet", "mujoco")
-
-
-def env_class(simulator: str):
-    """The env class of a simulator name: QuadrupedGymEnv (PyBullet) or its MuJoCo back end."""
-    if simulator == "pybullet":
-        return QuadrupedGymEnv
-    if simulator == "mujoco":
-        from env.mujoco_env import MujocoQuadrupedGymEnv
-
-        return MujocoQuadrupedGymEnv
-    raise ValueError(f"unknown simulator {simulator!r}; known: {', '.join(SIMULATORS)}")
-
-
 LOG_KEYS = (
     "t", "base_position", "base_orientation", "base_velocity", "base_angular_velocity",
     "joint_position", "joint_position_desired", "joint_velocity", "joint_torque",
@@ -117,8 +103,8 @@ def cpg_gait_env(params: CPGParams, config: RolloutConfig, gui: bool = False) ->
     """The env a hand-tuned gait runs in: CPG mode, stride-scale actions, 1 ms steps."""
     friction = np.random.default_rng(config.seed).uniform(*config.friction_range)
     robot = {f.name: getattr(config.robot, f.name) for f in dataclasses.fields(config.robot) if f.name != "time_step_s"}
-    return env_class(config.simulator)(
-        motor_control_mode="CPG", task=config.task, terrain=dataclasses.replace(config.terrain, friction=friction),
+    return QuadrupedGymEnv(
+        simulator=config.simulator, motor_control_mode="CPG", task=config.task, terrain=dataclasses.replace(config.terrain, friction=friction),
         render_mode="human" if gui else None, time_step=config.robot.time_step_s, action_repeat=1,
         action_options={"cpg": params, "cpg_action": "stride_scale", "initial_phase_noise_rad": config.phase_noise_rad,
                         "cpg_cartesian_pd": config.cartesian_pd, "cpg_steering": config.steered},
