@@ -62,7 +62,6 @@ def build_world(client: int, instance, world: World) -> BuiltTerrain:
         body = pb.createMultiBody(0, shape, visual, [0.0, 0.0, 0.0], useMaximalCoordinates=maximal,
                                   physicsClientId=client)
         _register(client, built, body, instance.friction, maximal)
-    built.ground_id = built.body_ids[0] if built.body_ids else -1
     if maximal:
         pb.performCollisionDetection(physicsClientId=client)  # static rigid bodies enter the broadphase (ray casts)
     return built

@@ -217,4 +217,3 @@ class BuiltTerrain:
     instance: object
     world: World
     body_ids: list[int] = field(default_factory=list)
-    ground_id: int = -1
