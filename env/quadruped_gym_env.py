@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
-from env import a1
+from env import a1, kinematics
 from env.action_terms import PlanInputs, action_terms
 from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
 from env.observations import CPGBounds, ObservationConfig, build_layout
@@ -59,6 +59,10 @@ class RandomizationConfig:
         horizontal velocity change (0: no pushes), as legged_gym pushes its robots.
     push_velocity_m_s: the size of that change (m/s), drawn uniformly, in a uniformly
         drawn horizontal direction.
+    latency_s_range: motor command latency (s), drawn per episode and rounded to whole physics
+        steps: the motors track each physics step's targets that many steps late (holding the
+        start pose at first), as a robot's joint commands arrive after its computer sent them.
+        At most 0.1 s.
     """
 
     enabled: bool = False
@@ -68,10 +72,11 @@ class RandomizationConfig:
     motor_strength_range: tuple[float, float] = (0.85, 1.1)
     push_interval_s: float = 0.0
     push_velocity_m_s: tuple[float, float] = (0.0, 1.0)
+    latency_s_range: tuple[float, float] = (0.0, 0.0)
 
     def __post_init__(self) -> None:
         for name in ("friction_range", "added_mass_kg_range", "payload_offset_m_range", "motor_strength_range",
-                     "push_velocity_m_s"):
+                     "push_velocity_m_s", "latency_s_range"):
             value = getattr(self, name)
             if value is None and name == "friction_range":
                 continue
@@ -85,6 +90,8 @@ class RandomizationConfig:
         if (self.friction_range is not None and self.friction_range[0] <= 0) or self.motor_strength_range[0] <= 0 \
                 or self.added_mass_kg_range[0] < 0 or self.push_velocity_m_s[0] < 0:
             raise ValueError("friction and motor strength must be positive, added mass and push size non-negative")
+        if not (0 <= self.latency_s_range[0] and self.latency_s_range[1] <= 0.1):
+            raise ValueError(f"latency_s_range must lie in [0, 0.1] s, got {self.latency_s_range}")
         if not (np.isfinite(self.push_interval_s) and self.push_interval_s >= 0):
             raise ValueError(f"push_interval_s must be >= 0 (0: no pushes), got {self.push_interval_s}")
 
@@ -93,7 +100,8 @@ class RandomizationConfig:
         """Enabled, with every field nominal (terrain friction, no payload, motor strength 1,
         no pushes) except those given; a single number fixes a range field to that value."""
         base = {"enabled": True, "friction_range": None, "added_mass_kg_range": (0.0, 0.0),
-                "payload_offset_m_range": (0.0, 0.0), "motor_strength_range": (1.0, 1.0), "push_interval_s": 0.0}
+                "payload_offset_m_range": (0.0, 0.0), "motor_strength_range": (1.0, 1.0), "push_interval_s": 0.0,
+                "latency_s_range": (0.0, 0.0)}
         names = {f.name for f in dataclasses.fields(cls)} - {"enabled"}
         unknown = set(fixed) - names
         if unknown:
@@ -265,7 +273,8 @@ class QuadrupedGymEnv(gym.Env):
         self._heading_target: float | None = None
         self._row: int | None = None
         self._start_xy = np.zeros(2)
-        self._commanded_m = 0.0
+        self._commanded_xy = np.zeros(2)
+        self._fell = False
         self._steps = 0
         self._layout_seed = 0
         self._motor_strength = 1.0
@@ -278,6 +287,8 @@ class QuadrupedGymEnv(gym.Env):
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
+        self._latency_physics_steps = 0
+        self._late_queue: deque = deque()
         self._next_push_s = np.inf
         self._feet_step, self._feet_now = -1, np.zeros((4, 3))
         self.raw_observation = np.zeros(self._layout.size)
@@ -329,12 +340,14 @@ class QuadrupedGymEnv(gym.Env):
         self._draw_straight_mirror()
         self._previous_action = np.zeros(self._mapper.size)
         self._latency = deque([np.zeros(self._mapper.size)] * self.config.action_latency_steps)
+        self._late_queue = deque()
         # Contacts of the new pose, not the stale ones of the previous episode's last step.
         self._physics.refresh_contacts()
         self._state = self.robot.read_state()
         self._start_x = float(self._state.base_position[0])
         self._start_xy = self._state.base_position[:2].copy()
-        self._commanded_m = 0.0
+        self._commanded_xy = np.zeros(2)
+        self._fell = False
         self._task.reset(instance.course_finish_x)
         self._targets = None
         self._steps = 0
@@ -366,7 +379,8 @@ class QuadrupedGymEnv(gym.Env):
                 self._row = int(rng.integers(max(top, 0) + 1)) if config.curriculum else 0
             elif config.curriculum and self._steps > 0:
                 walked = float(np.linalg.norm(self._state.base_position[:2] - self._start_xy))
-                self._row = next_row(self._row, walked, self._commanded_m, config, rng)
+                commanded = float(np.linalg.norm(self._commanded_xy))
+                self._row = next_row(self._row, walked, commanded, self._fell, config, rng)
             row, column = self._row, int(rng.integers(config.shape[1]))
         self._spawn = (row, column)
 
@@ -435,6 +449,7 @@ class QuadrupedGymEnv(gym.Env):
     def _apply_randomization(self, rng: np.random.Generator) -> None:
         rand = self.config.randomization
         self._next_push_s = rand.push_interval_s if rand.enabled and rand.push_interval_s > 0 else np.inf
+        self._latency_physics_steps = 0
         if not rand.enabled:
             self._randomization = {}
             return
@@ -450,6 +465,10 @@ class QuadrupedGymEnv(gym.Env):
         self._randomization = {"friction": self._terrain.instance.friction if friction is None else friction,
                                "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
                                "motor_strength": self._motor_strength}
+        if rand.latency_s_range != (0.0, 0.0):
+            latency = float(rng.uniform(*rand.latency_s_range))
+            self._latency_physics_steps = int(round(latency / self.config.robot.time_step_s))
+            self._randomization["latency_s"] = self._latency_physics_steps * self.config.robot.time_step_s
 
     def _push_if_due(self) -> np.ndarray | None:
         """At every ``push_interval_s`` of the episode: a random horizontal velocity change of
@@ -473,6 +492,7 @@ class QuadrupedGymEnv(gym.Env):
         previous, self._state = self._state, self.robot.read_state()
         self._steps += 1
         outcome = self._task.step(self._task_inputs(previous, action, energy, torque_sq))
+        self._fell = bool(outcome.fell)
         self._previous_action = action
         self._resample_if_due()
         obs = self._observation()
@@ -501,7 +521,7 @@ class QuadrupedGymEnv(gym.Env):
         """What the task's reward terms and fall test read after the physics step."""
         state = self._state
         command = self.command_now()
-        self._commanded_m += self._commanded_speed(command) * self.config.control_dt
+        self._commanded_xy += self._commanded_step_xy(command)
         return StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
@@ -537,11 +557,31 @@ class QuadrupedGymEnv(gym.Env):
     def _run_controller(self, targets: Targets) -> tuple[float, float]:
         """Joint PD (plus Cartesian PD on the foot targets) over the control step's substeps."""
         gains = self.config.robot.joint_gains
+        rows = list(targets.joint_rows)
+        feet = targets.feet.tolist() if targets.cartesian_pd else None
+        if self._latency_physics_steps:
+            rows, feet = self._late_rows(rows, feet)
         if targets.cartesian_pd:
-            return self.robot.run_cartesian_pd(targets.joint_rows, targets.feet.tolist(), gains,
-                                               self.config.robot.cartesian_gains, self._motor_strength)
-        return self.robot.run_joint_pd(targets.joint_rows, gains.kp_nm_per_rad, gains.kd_nm_s_per_rad,
-                                       self._motor_strength)
+            return self.robot.run_cartesian_pd(rows, feet, gains, self.config.robot.cartesian_gains,
+                                               self._motor_strength)
+        return self.robot.run_joint_pd(rows, gains.kp_nm_per_rad, gains.kd_nm_s_per_rad, self._motor_strength)
+
+    def _late_rows(self, rows: list, feet: list | None) -> tuple[list, list | None]:
+        """The substep targets the motors track with ``latency_s_range``'s latency: this step's
+        rows queued behind the last ``_latency_physics_steps`` ones (the start pose, held by the
+        joint PD alone, before the first)."""
+        queue = self._late_queue
+        if not queue:
+            hold = self._state.joint_position.tolist()
+            queue.extend([(hold, None)] * self._latency_physics_steps)
+        queue.extend(zip(rows, feet if feet is not None else [None] * len(rows)))
+        due = [queue.popleft() for _ in rows]
+        late_rows = [row for row, _ in due]
+        if feet is None:
+            return late_rows, None
+        # Foot targets from before the first control step: none sent yet, so the leg's own position.
+        current = kinematics.forward_kinematics(self._state.joint_position.reshape(4, 3), np.arange(4)).tolist()
+        return late_rows, [foot if foot is not None else current for _, foot in due]
 
     def _step_info(self, outcome: StepOutcome, energy: float) -> dict:
         state = self._state
@@ -571,19 +611,18 @@ class QuadrupedGymEnv(gym.Env):
             return command
         return self.config.task.command_at(self._command, t)
 
-    def _commanded_speed(self, command) -> float:
-        """The ground speed (m/s) a command asks for (0 without a command): the grid curriculum's
-        measure of how far an episode should have gone."""
+    def _commanded_step_xy(self, command) -> np.ndarray:
+        """Where the command asks the trunk to go this control step (m, world frame): its planar
+        velocity (or forward speed) turned by the trunk's own heading, times the control step.
+        Summed over an episode it is the grid curriculum's measure of how far the episode should
+        have gone: a circle commanded by a turn asks for little displacement, a straight walk for
+        its whole length."""
         if not self._use_command:
-            return 0.0
-        return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
-
-    def _commanded_speed(self, command) -> float:
-        """The ground speed (m/s) a command asks for (0 without a command): the grid curriculum's
-        measure of how far an episode should have gone."""
-        if not self._use_command:
-            return 0.0
-        return float(np.hypot(command[0], command[1])) if self._planar else abs(float(command))
+            return np.zeros(2)
+        yaw = float(self._state.base_rpy[2])
+        vx, vy = (float(command[0]), float(command[1])) if self._planar else (float(command), 0.0)
+        c, s = np.cos(yaw), np.sin(yaw)
+        return np.array([c * vx - s * vy, s * vx + c * vy]) * self.config.control_dt
 
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command

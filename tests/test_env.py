@@ -356,6 +356,37 @@ def test_action_latency_delays_actions():
     e.close()
 
 
+@pytest.mark.parametrize("mode", ["PD", "CARTESIAN_PD"])
+def test_motor_latency_of_one_control_step_shifts_the_joint_trajectory_by_one_step(mode):
+    """With ``latency_s_range`` of a whole control step (5 physics steps of 2 ms), the simulated
+    joints under actions a1, a2, a3 follow the no-latency joints under 0 (the start pose), a1, a2;
+    a latency of 3 physics steps lands in between."""
+    rand = {"friction_range": None, "added_mass_kg_range": (0.0, 0.0), "motor_strength_range": (1.0, 1.0),
+            "payload_offset_m_range": (0.0, 0.0)}
+    actions = np.random.default_rng(3).uniform(-0.6, 0.6, (3, 12))
+
+    def joints(latency_s, sequence):
+        e = QuadrupedGymEnv(motor_control_mode=mode, time_step=0.002, action_repeat=5, initial_joint_noise_rad=0.0,
+                            randomization={**rand, "latency_s_range": (latency_s, latency_s)})
+        e.reset(seed=0)
+        out = []
+        for a in sequence:
+            e.step(a)
+            out.append(e.robot.joint_states()[0].copy())
+        assert e.applied_randomization.get("latency_s", 0.0) == pytest.approx(latency_s)
+        e.close()
+        return np.array(out)
+
+    late = joints(0.01, actions)
+    shifted = joints(0.0, np.vstack([np.zeros(12), actions[:-1]]))
+    np.testing.assert_allclose(late, shifted, atol=1e-6)
+    partly = joints(0.006, actions)
+    prompt = joints(0.0, actions)
+    assert 1e-3 < np.abs(partly - prompt).max() and 1e-3 < np.abs(partly - late).max()
+    with pytest.raises(ValueError, match="latency_s_range"):
+        QuadrupedGymEnv(randomization={"latency_s_range": (0.0, 0.5)})
+
+
 def test_rgb_render():
     e = QuadrupedGymEnv(render_mode="rgb_array")
     e.reset(seed=0)

@@ -176,13 +176,16 @@ def test_fill_reaches_a_20_s_walk_at_1_5_m_s_in_every_direction():
 
 
 def test_grid_curriculum_rule():
-    config = terrain_config("grid", {"rows": 4})
+    config = terrain_config("grid", {"rows": 4})  # 8 m tiles
     rng = np.random.default_rng(0)
-    assert next_row(1, 4.5, 6.0, config, rng) == 2  # more than half a tile
-    assert next_row(1, 2.0, 6.0, config, rng) == 0  # less than half the commanded distance
-    assert next_row(1, 3.5, 6.0, config, rng) == 1
-    assert next_row(0, 0.0, 6.0, config, rng) == 0
-    assert 0 <= next_row(3, 5.0, 6.0, config, rng) < 4  # past the top: a random row
+    assert next_row(1, 4.5, 6.0, False, config, rng) == 2  # more than half a tile
+    assert next_row(1, 2.0, 6.0, False, config, rng) == 0  # less than half the commanded displacement
+    assert next_row(1, 3.5, 6.0, False, config, rng) == 1
+    assert next_row(0, 0.0, 6.0, False, config, rng) == 0
+    assert next_row(1, 2.5, 3.0, False, config, rng) == 2  # a turn's short displacement, tracked
+    assert next_row(1, 1.5, 1.8, False, config, rng) == 1  # tracked, but under a quarter tile
+    assert next_row(2, 4.5, 6.0, True, config, rng) == 1  # a fall demotes
+    assert 0 <= next_row(3, 5.0, 6.0, False, config, rng) < 4  # past the top: a random row
 
 
 def test_edges_along_a_heading_match_the_course_distances():

@@ -299,12 +299,21 @@ class TileTerrainInstance:
         return edges_along(points, yaw_rad, world.edges_xy, range_m)
 
 
-def next_row(row: int, walked_m: float, commanded_m: float, config: TileTerrainConfig,
+def next_row(row: int, walked_m: float, commanded_m: float, fell: bool, config: TileTerrainConfig,
              rng: np.random.Generator) -> int:
-    """legged_gym's rule: one row up when the robot walked more than half a tile from its spawn,
-    one down when it walked less than half the distance its command asked; promoted past the
-    top row, a random row (so the top stays in the mix without forgetting the rest)."""
-    if walked_m > config.tile_size_m / 2:
+    """The row of the next episode after one that started on ``row``.
+
+    legged_gym's rule, with the command's own displacement as the measure: ``walked_m`` is the
+    trunk's distance from its spawn, ``commanded_m`` the length of the displacement the command
+    asked for (its velocity summed along the trunk's heading), so a turn that asks for a circle is
+    not taken for a failure to walk. One row down after a fall, or when it walked less than half
+    the commanded displacement; one row up when it walked more than half a tile, or at least 80 %
+    of a commanded displacement of a quarter tile or more; promoted past the top row, a random row
+    (so the top stays in the mix without forgetting the rest)."""
+    if fell:
+        return max(row - 1, 0)
+    tracked = commanded_m >= config.tile_size_m / 4 and walked_m >= 0.8 * commanded_m
+    if walked_m > config.tile_size_m / 2 or tracked:
         return int(rng.integers(config.rows)) if row + 1 >= config.rows else row + 1
     if walked_m < 0.5 * commanded_m:
         return max(row - 1, 0)
