@@ -53,10 +53,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--episodes", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--terrain", help="terrain name (default: the training terrain)")
-    p.add_argument("--success-rule", choices=["trunk", "rear_foot"],
-                   help="on a course: trunk (the trunk 0.2 m onto the finish platform, the default so far) or "
-                        "rear_foot (the rear-most foot 5 cm past the last obstacle, then 0.5 s on the platform "
-                        "without a fall)")
+    p.add_argument("--success-rule", choices=["rear_foot", "trunk"], default="rear_foot",
+                   help="on a course: rear_foot (default: the rear-most foot 5 cm past the last obstacle, then "
+                        "0.5 s on the platform without a fall) or trunk (the lenient rule of the older tables: the "
+                        "trunk 0.2 m onto the finish platform)")
+    p.add_argument("--start-noise", choices=["training", "mild"], default="training",
+                   help="start states: training (default: as noisy as the policy's training) or mild (the env's "
+                        "standard 0.02 rad joint / 0.1 rad phase noise, as the older tables were measured)")
     p.add_argument("--simulator", choices=SIMULATORS, default=None,
                    help="physics engine (default: the training one; mujoco needs the mujoco extra, no window or "
                         "video)")
@@ -89,7 +92,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="watch live in the PyBullet window (camera follows the trunk, real time)")
     p.add_argument("--as-trained", action="store_true",
                    help="replay in the training env settings, ignoring the config's replay section "
-                        "(e.g. its wider start-state randomisation)")
+                        "(e.g. randomisation switched off for replay, or a replay course)")
     p.add_argument("--randomization", action="append", default=[], metavar="KEY=VALUE",
                    help="RandomizationConfig field, repeatable; a number fixes it (added_mass_kg_range=6 is "
                         "exactly 6 kg), a,b is a range; every field not named stays nominal (terrain friction, "
@@ -150,9 +153,8 @@ def resolve(args, parser):
     # e.g. the env's standard start-state noise where training randomised it more widely.
     if args.episode_seconds is not None and not args.episode_seconds > 0:
         parser.error("--episode-seconds must be positive")
-    config = replay_config(policy.config, args.terrain, options, args.as_trained, args.episode_seconds)
-    if args.success_rule is not None:
-        config["env"]["task_options"] = {**(config["env"].get("task_options") or {}), "success_rule": args.success_rule}
+    config = replay_config(policy.config, args.terrain, options, args.as_trained, args.episode_seconds,
+                           start_noise=args.start_noise, success_rule=args.success_rule)
     if args.simulator is not None:
         if args.simulator == "mujoco" and (args.gui or args.video or args.snapshot is not None):
             parser.error("--simulator mujoco has no window and renders no frames (drop --gui / --video / --snapshot)")

@@ -74,7 +74,7 @@ def preset_rows(setting: str, seeds: int) -> dict:
 def policy_row(setting: str, run: Path, commands: list[float], seeds: int) -> dict:
     engine, step_s, repeat = parse_setting(setting)
     policy = LoadedPolicy(run)
-    config = replay_config(policy.config)
+    config = replay_config(policy.config, start_noise="mild", success_rule=None)
     config["env"].update(time_step=step_s, action_repeat=repeat, simulator=engine)
     rows, _ = evaluate_episodes(policy, config, [SELECTION_SEED + k for k in range(seeds)], commands)
     errors = [abs(r["forward_speed_m_s"] - r["command"]) for r in rows]

@@ -68,7 +68,7 @@ def policy_rows(run: str, factors, commands, seeds, values=None, duration_s: flo
     for factor in factors:
         for value in values or FACTORS[factor][1]:
             fixed, latency_ms = env_settings(factor, value)
-            config = replay_config(policy.config)
+            config = replay_config(policy.config, start_noise="mild", success_rule=None)
             config["env"]["randomization"] = _randomization(fixed)
             dt_ms = 1000 * config["env"].get("time_step", 0.001) * config["env"].get("action_repeat", 10)
             config["env"]["action_latency_steps"] = int(round(latency_ms / dt_ms))

@@ -74,7 +74,7 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     def act(obs):
         return session.run(["action"], {"observation": np.asarray(obs, dtype=np.float32)[None]})[0][0]
 
-    config = replay_config(policy.config)
+    config = replay_config(policy.config, start_noise="mild", success_rule=None)
     kwargs = env_kwargs(config)
     if config["env"].get("terrain", "flat") != "flat":
         raise ValueError(f"{run} was trained on {config['env']['terrain']}: this table compares flat-ground policies")

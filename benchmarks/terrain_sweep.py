@@ -41,13 +41,14 @@ COLUMNS = ("policy", "terrain", "parameter", "value", "episodes", "successes", "
 
 
 def policy_rows(run: str, terrain: str, parameter: str, values, options: dict, seeds, command: float,
-                episode_seconds: float | None = None) -> list[dict]:
+                episode_seconds: float | None = None, start_noise: str = "training",
+                success_rule: str = "rear_foot") -> list[dict]:
     policy = LoadedPolicy(Path(run))
     commands = [command] if policy.config["env"].get("task") == "velocity" else None
     rows = []
     for value in values:
         config = replay_config(policy.config, terrain, sweep_options(options, parameter, value),
-                               episode_seconds=episode_seconds)
+                               episode_seconds=episode_seconds, start_noise=start_noise, success_rule=success_rule)
         episodes, _ = evaluate_episodes(policy, config, seeds, commands)
         rows.append(_row(run, terrain, parameter, value, [(e["success"], e["fell"], e["distance_m"],
                                                            e["forward_speed_m_s"]) for e in episodes]))
@@ -114,6 +115,11 @@ def main(argv=None) -> int:
                         help="time limit per episode (default: each policy's own; presets 10 s); a mixed course "
                              "needs longer, e.g. 23")
     parser.add_argument("--workers", type=int, default=2, help="processes for the preset rollouts (1: this one)")
+    parser.add_argument("--start-noise", choices=["training", "mild"], default="training",
+                        help="policies' start states: as noisy as their training (default) or the env's standard ones")
+    parser.add_argument("--success-rule", choices=["rear_foot", "trunk"], default="rear_foot",
+                        help="policies' course success: the rear-most foot past the last obstacle (default) or the trunk "
+                             "past the finish line")
     parser.add_argument("--out", type=Path, default=None, help="default results/terrain_sweep/<terrain>")
     args = parser.parse_args(argv)
     if len(args.values) < 2 or args.episodes < 1 or not (args.policy or args.preset):
@@ -138,7 +144,7 @@ def main(argv=None) -> int:
     try:
         for run in args.policy:
             rows += policy_rows(run, args.terrain, args.parameter, args.values, options, seeds, args.command,
-                                args.episode_seconds)
+                                args.episode_seconds, args.start_noise, args.success_rule)
     except RunFolderError as err:
         parser.error(str(err))
     if args.preset:
@@ -152,6 +158,7 @@ def main(argv=None) -> int:
         writer.writerows(rows)
     (out / "sweep.json").write_text(json.dumps({"terrain": args.terrain, "parameter": args.parameter,
                                                 "terrain_options": options, "seeds": seeds, "command": args.command,
+                                                "start_noise": args.start_noise, "success_rule": args.success_rule,
                                                 "rows": rows}, indent=2))
     plots.success_curves(rows, out / "success.png", args.parameter, args.terrain)
     print(markdown(rows))

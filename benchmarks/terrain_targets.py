@@ -7,9 +7,11 @@ notch past every specialist, and flat ground, on held-out seeds.
 Courses (:data:`COURSES`): the target mixed course (4 × 20 cm gaps on 0.6 m platforms, 4 × 10 cm
 steps up and down on 0.30 m treads, a 20° ramp up and down, 1 m joins, random order, 23 s);
 20 cm gaps, 10 cm stairs and 20° ramps on their own courses (10 s, as the specialists were
-measured); 30 cm gaps, 15 cm steps and 30° ramps; flat ground (10 s). Every episode starts from
-the env's standard start states in a freshly built world (``load_sb3.py``'s evaluation) and
-succeeds when the trunk passes the finish line without a fall (flat ground: no fall). Writes
+measured); 30 cm gaps, 15 cm steps and 30° ramps; flat ground (10 s). Every episode starts as
+noisy as the policy's training did (``--start-noise mild``: the env's standard start states) in a
+freshly built world (``load_sb3.py``'s evaluation) and succeeds under ``--success-rule``: by
+default the rear-most foot past the last obstacle, then 0.5 s on the finish platform, without a
+fall (``trunk``: the trunk past the finish line; flat ground: no fall). Writes
 ``targets.csv`` and ``targets.json`` (successes, falls, speed, 95 % Wilson interval per policy
 and course) to ``--out`` and prints the table.
 """
@@ -53,10 +55,11 @@ def course_row(job) -> dict:
 
     from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
 
-    run, course, seeds = job
+    run, course, seeds, start_noise, success_rule = job
     terrain, options, seconds = COURSES[course]
     policy = LoadedPolicy(Path(run))
-    config = replay_config(policy.config, terrain, dict(options), episode_seconds=seconds)
+    config = replay_config(policy.config, terrain, dict(options), episode_seconds=seconds, start_noise=start_noise,
+                           success_rule=success_rule)
     commands = [1.0] if policy.config["env"].get("task") == "velocity" else None
     episodes, _ = evaluate_episodes(policy, config, seeds, commands)
     successes = int(sum(e["success"] for e in episodes))
@@ -65,7 +68,7 @@ def course_row(job) -> dict:
     return {"policy": run, "course": course, "episodes": len(episodes), "successes": successes,
             "success_rate": successes / len(episodes), "ci95_low": lo, "ci95_high": hi,
             "falls": int(sum(e["fell"] for e in episodes)), "speed_mean_m_s": float(np.nanmean(speeds)),
-            "seeds": [seeds[0], seeds[-1]]}
+            "seeds": [seeds[0], seeds[-1]], "start_noise": start_noise, "success_rule": success_rule}
 
 
 def main(argv=None) -> int:
@@ -76,6 +79,8 @@ def main(argv=None) -> int:
     p.add_argument("--flat-episodes", type=int, default=20, help="episodes on flat ground")
     p.add_argument("--seed", type=int, default=50_000, help="first held-out seed")
     p.add_argument("--workers", type=int, default=2, help="processes (one policy and course each)")
+    p.add_argument("--start-noise", choices=["training", "mild"], default="training")
+    p.add_argument("--success-rule", choices=["rear_foot", "trunk"], default="rear_foot")
     p.add_argument("--out", type=Path, default=Path("results/terrain_targets"))
     args = p.parse_args(argv)
     if args.episodes < 1 or args.flat_episodes < 1 or args.workers < 1:
@@ -85,8 +90,8 @@ def main(argv=None) -> int:
     except RunFolderError as err:
         p.error(f"--policy: {err}")
     args.out.mkdir(parents=True, exist_ok=True)
-    jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))))
-            for run in args.policy for course in args.courses]
+    jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))),
+             args.start_noise, args.success_rule) for run in args.policy for course in args.courses]
     with worker_map(args.workers, "spawn") as map_jobs:
         rows = map_jobs(course_row, jobs)
     with open(args.out / "targets.csv", "w", newline="") as f:

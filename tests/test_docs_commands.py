@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "models").glob("*/README.md"))]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "docs" / "history").glob("*.md")),
+         *sorted((ROOT / "models").glob("*/README.md"))]
 PLACEHOLDER = re.compile(r"<[^>]+>|\bRUN\b|\bCKPT_DIR\b|\.\.\.|…|\bW\b|\bN\b|\bH\b|\bSEED\b")
 
 
@@ -51,7 +52,7 @@ def test_the_pages_show_commands():
     assert any("--recipe" in c for _, c in ALL)
 
 
-HISTORY = "docs/history.md"
+HISTORY = "docs/history/runs.md"
 """Names files as they were (deleted configs and wip/ folders): its commands are only parsed."""
 
 

@@ -41,6 +41,14 @@ def test_eval_json_records_what_it_was_measured_on(tmp_path):
                           "--episode-seconds", "1", "--out", str(tmp_path)]) == 0
     summary = json.loads((tmp_path / "eval.json").read_text())
     assert summary["seeds"] == [6000, 6001] and summary["commands"] == [0.5, 1.0]
-    assert summary["start_noise"] == {"initial_joint_noise_rad": 0.02, "initial_phase_noise_rad": 0.1}
-    assert summary["terrain_options"] == {} and "finish" in summary["success_rule"]
+    # models/flat trained at 0.05 rad joint and 0.3 rad phase noise: replay starts as noisy by default.
+    assert summary["start_noise"] == {"initial_joint_noise_rad": 0.05, "initial_phase_noise_rad": 0.3,
+                                      "setting": "training"}
+    assert summary["terrain_options"] == {} and summary["success_rule"] == "rear_foot"
+    assert "rear-most foot" in summary["success_definition"]
+    assert load_sb3.main([str(ROOT / "models" / "flat"), "--episodes", "1", "--seed", "6000", "--start-noise", "mild",
+                          "--success-rule", "trunk", "--episode-seconds", "1", "--out", str(tmp_path / "mild")]) == 0
+    mild = json.loads((tmp_path / "mild" / "eval.json").read_text())
+    assert mild["start_noise"] == {"initial_joint_noise_rad": 0.02, "initial_phase_noise_rad": 0.1, "setting": "mild"}
+    assert mild["success_rule"] == "trunk"
     assert summary["git_commit"] is None or len(summary["git_commit"]) == 40

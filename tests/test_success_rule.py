@@ -31,7 +31,8 @@ def test_the_strict_rule_ends_an_episode_later_and_with_every_foot_across(tmp_pa
                               "gap_width=0.1", "--success-rule", rule, "--out", str(out)]) == 0
         summary = json.loads((out / "eval.json").read_text())
         lengths[rule] = [(e["length"], e["success"]) for e in summary["per_episode"]]
-        assert ("rear-most foot" in summary["success_rule"]) == (rule == "rear_foot")
+        assert summary["success_rule"] == rule
+        assert ("rear-most foot" in summary["success_definition"]) == (rule == "rear_foot")
     for (trunk, ok_trunk), (strict, ok_strict) in zip(lengths["trunk"], lengths["rear_foot"]):
         if ok_trunk and ok_strict:
             assert strict >= trunk + 25  # the hind feet across, then 0.5 s on the platform

@@ -95,6 +95,27 @@ def test_pyramid_slopes_have_their_angle():
         assert (grade > 0) != inverted  # up towards the centre, or down into the pit
 
 
+def test_level_pitch_on_tiles_is_the_slope_pybullet_rays_find_along_the_heading():
+    """The fall test's ground pitch on a pyramid-slopes tile, at 20 random places and headings on
+    its faces: the least-squares slope of PyBullet ray-cast heights over ±0.3 m along the heading."""
+    config = TileTerrainConfig(name="pyramid_slopes", kind_options={"pyramid_slopes": {"slope_deg": 18.0}},
+                               tiles_per_side=1, border_m=0.0)
+    instance = config.sample(None)
+    world = instance.world(np.random.default_rng(0))
+    rng = np.random.default_rng(4)
+    s = np.linspace(-0.3, 0.3, 7)
+    checked = 0
+    while checked < 20:
+        xy, yaw = rng.uniform(-3.3, 3.3, 2), float(rng.uniform(-np.pi, np.pi))
+        if max(abs(xy)) < 1.5:  # the level platform at the centre
+            continue
+        line = xy + s[:, None] * np.array([np.cos(yaw), np.sin(yaw)])
+        heights = pybullet_heights(world, line)
+        expected = -np.arctan(np.polyfit(s, heights, 1)[0])
+        assert instance.level_pitch_rad(xy, yaw, world) == pytest.approx(expected, abs=0.01)
+        checked += 1
+
+
 def test_gap_ring_and_stepping_stones_have_their_sizes():
     """The gap tile: a ring of ``gap_width`` down to the pit around the platform; stones of
     ``stone_size_m`` with ``stone_gap_m`` between them, measured by ray casts along x."""

@@ -27,11 +27,34 @@ from utils.training import (
 )
 
 
+START_NOISES = ("training", "mild")
+MILD_START_NOISE = {"initial_joint_noise_rad": 0.02, "initial_phase_noise_rad": 0.1}
+"""The env's standard start states: milder than every shipped policy's training."""
+SUCCESS_RULE_DEFAULT = "rear_foot"
+
+
 def replay_config(config: dict, terrain: str | None = None, terrain_options: dict | None = None,
-                  as_trained: bool = False, episode_seconds: float | None = None) -> dict:
+                  as_trained: bool = False, episode_seconds: float | None = None, start_noise: str = "training",
+                  success_rule: str | None = SUCCESS_RULE_DEFAULT) -> dict:
     """The env settings replay uses (see the module docstring); ``terrain`` resets the options;
-    ``episode_seconds`` replaces the time limit (e.g. a 10 s policy on a longer mixed course)."""
+    ``episode_seconds`` replaces the time limit (e.g. a 10 s policy on a longer mixed course).
+
+    ``start_noise``: ``training`` (default) starts every episode as noisy as training did (the
+    replay section's start noise dropped); ``mild`` from the env's standard start states
+    (:data:`MILD_START_NOISE`), as the tables before the strict protocol were measured.
+    ``success_rule``: the course success rule (``rear_foot``, the strict default: the rear-most
+    foot past the last obstacle, then time on the platform without a fall; ``trunk``: the trunk
+    past the finish line); None keeps the training config's."""
+    if start_noise not in START_NOISES:
+        raise ValueError(f"start_noise must be one of {', '.join(START_NOISES)}, got {start_noise!r}")
     overrides = {} if as_trained else deep_merge({}, config.get("replay", {}).get("env", {}))
+    overrides.pop("initial_joint_noise_rad", None)
+    (overrides.get("action_options") or {}).pop("initial_phase_noise_rad", None)
+    if start_noise == "mild":
+        overrides["initial_joint_noise_rad"] = MILD_START_NOISE["initial_joint_noise_rad"]
+        overrides.setdefault("action_options", {})["initial_phase_noise_rad"] = MILD_START_NOISE["initial_phase_noise_rad"]
+    if success_rule is not None:
+        overrides.setdefault("task_options", {})["success_rule"] = success_rule
     if terrain:
         overrides["terrain"] = terrain
         overrides["terrain_options"] = {}
@@ -39,6 +62,7 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
         overrides.setdefault("terrain_options", {}).update(terrain_options)
     overrides["exact_reset"] = True
     out = deep_merge(config, {"env": overrides})
+    out["evaluation"] = {"start_noise": start_noise, "as_trained": bool(as_trained)}
     if terrain:
         out["env"]["terrain_options"] = overrides.get("terrain_options", {})
     if episode_seconds is not None:
@@ -282,7 +306,7 @@ def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, d
             f"non-flat terrain: the rear-most foot {task.get('rear_foot_margin_m', 0.05)} m past the last obstacle "
             f"(the finish platform's start), then {task.get('finish_hold_s', 0.5)} s on the platform, without a fall "
             "in the episode; flat: no fall")
-    summary["success_rule"] = summary["success_definition"]
+    summary["success_rule"] = task.get("success_rule", "trunk")
     if np.all(np.isfinite(commands)):
         summary["tracking_error_mean_m_s"] = float(np.mean(np.abs(speeds - commands)))
         summary["tracking_error_max_m_s"] = float(np.max(np.abs(speeds - commands)))
@@ -309,10 +333,11 @@ def provenance(episodes: list[dict], config: dict) -> dict:
     env = config["env"]
     action = env.get("action_options") or {}
     commit, dirty = _git_state()
+    noise = {"initial_joint_noise_rad": float(env.get("initial_joint_noise_rad", 0.02)),
+             "initial_phase_noise_rad": float(action.get("initial_phase_noise_rad", 0.1))}
     return {"seeds": sorted({int(e["seed"]) for e in episodes}),
             "commands": _distinct([e["command"] for e in episodes]),
-            "start_noise": {"initial_joint_noise_rad": float(env.get("initial_joint_noise_rad", 0.02)),
-                            "initial_phase_noise_rad": float(action.get("initial_phase_noise_rad", 0.1))},
+            "start_noise": {**noise, "setting": config.get("evaluation", {}).get("start_noise", "training")},
             "git_commit": commit, "git_dirty": dirty}
 
 

@@ -14,7 +14,7 @@ puts it on the scale of PPO's own policy-gradient term and the anchor does not s
 exploration noise. A
 fine-tuning of a distilled student keeps what the distillation taught while PPO improves it:
 unanchored, PPO fine-tunings of the student here drifted 10-20 points down the success rate in
-a million steps (``docs/history.md``).
+a million steps (``docs/history/runs.md``).
 
 ``training.kickstart`` in a config switches it on (PPO with ``vec: dummy`` only: the labels
 need the envs' terrain and trunk position)::

@@ -271,7 +271,9 @@ class TileTerrainInstance:
         solid = heights > world.floor_z_m + 0.05
         if solid.sum() < 2 or np.ptp(s[solid]) < LEVEL_PITCH_PROBE_M:
             return 0.0
-        grade = np.polyfit(s[solid], heights[solid], 1)[0]
+        s, h = s[solid], heights[solid]
+        s_centred = s - s.mean()
+        grade = float(s_centred @ (h - h.mean())) / float(s_centred @ s_centred)  # the least-squares line's slope
         return -float(np.arctan(grade))
 
     def keep_out_along(self, world: World, point, yaw_rad: float, margin_m: float, reach_m: float = 1.0) -> np.ndarray:
