@@ -165,13 +165,37 @@ def test_bad_configuration_raises(kwargs, message):
 
 @pytest.mark.parametrize("task", TASK_NAMES)
 @pytest.mark.parametrize("mode", MODES)
-def test_reward_is_the_weighted_sum_of_its_terms(task, mode):
+def test_reward_terms_read_what_pybullet_reports_and_sum_to_the_reward(task, mode):
+    """Over 20 random steps: the progress, orientation, yaw-rate, lateral-velocity and tracking
+    terms equal what PyBullet's own base pose and velocity give for them, and the reward is
+    their weighted sum."""
     terrain = "gaps" if task == "traverse" else "flat"
     e = QuadrupedGymEnv(motor_control_mode=mode, task=task, terrain=terrain)
     e.reset(seed=1)
+    uid, cid, dt = e.robot.uid, e.client_id, e.dt
+    sigma = e.config.task.tracking_sigma_m2_s2
+    com_offset = np.array(pb.getDynamicsInfo(uid, -1, physicsClientId=cid)[3])  # the trunk origin to its COM
+
+    def trunk_origin():
+        com, orientation = pb.getBasePositionAndOrientation(uid, physicsClientId=cid)
+        rot = np.array(pb.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+        return np.array(com) - rot @ com_offset, orientation, rot
+
     for _ in range(20):
+        before = trunk_origin()[0]
         _, reward, terminated, _, info = e.step(e.action_space.sample())
+        position, orientation, rot = trunk_origin()
+        linear, angular = pb.getBaseVelocity(uid, physicsClientId=cid)
+        v_body, w_body = np.array(linear) @ rot, np.array(angular) @ rot
+        roll, pitch, _ = pb.getEulerFromQuaternion(orientation)
+        expected = {"forward_progress": (position[0] - before[0]) / dt, "orientation": -(roll ** 2 + pitch ** 2),
+                    "yaw_rate": -w_body[2] ** 2, "lateral_velocity": -v_body[1] ** 2, "alive": 1.0}
+        if task == "velocity":
+            expected["velocity_tracking"] = np.exp(-((v_body[0] - info["command"]) ** 2 + v_body[1] ** 2) / sigma)
         terms, weights = info["reward_terms"], info["reward_weights"]
+        for name, value in expected.items():
+            if name in terms:
+                assert terms[name] == pytest.approx(value, rel=1e-6, abs=1e-9), name
         assert set(terms) == set(weights)
         assert reward == pytest.approx(sum(weights[k] * terms[k] for k in terms))
         if terminated:

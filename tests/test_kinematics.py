@@ -112,15 +112,29 @@ def test_unreachable_targets_raise_or_clamp():
     assert np.linalg.norm(p - [0, -0.0838, 0]) == pytest.approx(0.4, abs=1e-9)
 
 
-def test_velocity_and_force_maps_use_the_jacobian():
+def test_foot_velocity_and_force_map_match_pybullets_link_velocities(rack_robot, empty_world):
+    """At random joint angles and rates on the rack: each foot's velocity in the leg frame is the one
+    PyBullet reports for the foot link (turned into the trunk frame), and the torques of a foot
+    force do its power, F·v = τ·q̇, with that simulated velocity."""
     rng = np.random.default_rng(RNG_SEED)
-    q, dq, force = rng.normal(size=(3, 3))
-    q = np.clip(q, a1.JOINT_LOWER_RAD, a1.JOINT_UPPER_RAD)
-    jac = kinematics.jacobian(q, 2)
-    np.testing.assert_allclose(kinematics.foot_velocity(q, dq, 2), jac @ dq)
-    np.testing.assert_allclose(kinematics.joint_torques_from_force(q, force, 2), jac.T @ force)
-    # Power balance: F·v = τ·q̇.
-    assert force @ kinematics.foot_velocity(q, dq, 2) == pytest.approx(kinematics.joint_torques_from_force(q, force, 2) @ dq)
+    worst_v = worst_power = 0.0
+    for q in random_joint_angles(rng, 50):
+        dq = rng.normal(0.0, 3.0, (4, 3))
+        rack_robot.reset(joint_position=q.reshape(12))
+        for j, rate in zip(rack_robot.joint_ids, dq.reshape(12)):
+            angle = pb.getJointState(rack_robot.uid, j, physicsClientId=empty_world)[0]
+            pb.resetJointState(rack_robot.uid, j, angle, rate, physicsClientId=empty_world)
+        _, base_orn = rack_robot.base_pose()
+        rot = np.array(pb.getMatrixFromQuaternion(base_orn)).reshape(3, 3)
+        for leg in range(4):
+            state = pb.getLinkState(rack_robot.uid, rack_robot.foot_ids[leg], computeLinkVelocity=1,
+                                    physicsClientId=empty_world)
+            simulated = np.array(state[6]) @ rot
+            worst_v = max(worst_v, np.abs(kinematics.foot_velocity(q[leg], dq[leg], leg) - simulated).max())
+            force = rng.normal(size=3)
+            tau = kinematics.joint_torques_from_force(q[leg], force, leg)
+            worst_power = max(worst_power, abs(force @ simulated - tau @ dq[leg]))
+    assert worst_v < 1e-6 and worst_power < 1e-6
 
 
 @pytest.mark.parametrize("bad_leg", [-1, 4, 1.5, "FR"])

@@ -71,24 +71,28 @@ def test_train_resume_replay(tmp_path, algo):
 
 @pytest.mark.slow
 def test_replay_section_sets_the_replay_env_unless_as_trained(tmp_path):
+    """The replay section's settings apply unless --as-trained, but not its start noise: replay
+    starts as noisy as training unless --start-noise mild asks for the env's standard states."""
     out = tmp_path / "run"
     cfg = tiny_config(tmp_path, "ppo")
     data = yaml.safe_load(cfg.read_text())
-    data["replay"] = {"env": {"initial_joint_noise_rad": 0.0}}
+    data["replay"] = {"env": {"initial_joint_noise_rad": 0.0, "max_episode_steps": 7}}
     cfg.write_text(yaml.safe_dump(data))
     assert run("run_sb3.py", "--config", cfg, "--timesteps", 128, "--out", out, "--no-progress").returncode == 0
     saved = yaml.safe_load((out / "config.yaml").read_text())["replay"]["env"]
     assert saved["initial_joint_noise_rad"] == 0.0
     results = {}
-    for flag in ([], ["--as-trained"]):
-        target = tmp_path / ("trained" if flag else "replay")
+    for name, flag in (("replay", []), ("trained", ["--as-trained"]), ("mild", ["--start-noise", "mild"])):
+        target = tmp_path / name
         result = run("load_sb3.py", out, "--episodes", 1, "--out", target, *flag)
         assert result.returncode == 0, result.stderr
-        results[bool(flag)] = json.loads((target / "eval.json").read_text())
-    assert results[False]["replay_env"] == saved
-    assert results[True]["replay_env"] == {}
-    # Different start states, so different episodes.
-    assert results[False]["per_episode"][0]["return"] != results[True]["per_episode"][0]["return"]
+        results[name] = json.loads((target / "eval.json").read_text())
+    assert results["replay"]["replay_env"] == saved and results["trained"]["replay_env"] == {}
+    assert results["replay"]["episode_length_mean"] == 7 and results["trained"]["episode_length_mean"] > 7
+    training_noise = yaml.safe_load((out / "config.yaml").read_text())["env"].get("initial_joint_noise_rad", 0.02)
+    assert results["replay"]["start_noise"]["initial_joint_noise_rad"] == training_noise
+    assert results["mild"]["start_noise"]["initial_joint_noise_rad"] == 0.02
+    assert results["mild"]["start_noise"]["setting"] == "mild"
 
 
 def test_reloaded_policy_acts_the_same(tmp_path):

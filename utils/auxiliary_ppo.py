@@ -2,8 +2,7 @@
 
 :class:`AuxiliaryPPO` is SB3's PPO update (clipped surrogate, value loss, entropy bonus, KL
 early stop) with named extra terms added to every minibatch's loss, each with its weight
-(:meth:`AuxiliaryPPO.auxiliary_losses`); subclasses add their own (the kickstarting anchor of
-:mod:`utils.kickstart`). A saved model is a plain PPO zip.
+(:meth:`AuxiliaryPPO.auxiliary_losses`). A saved model is a plain PPO zip.
 
 The one term it has itself is **mirror symmetry** (``training.symmetry: {weight: w}``): the
 squared distance between the actor's action mean on the mirrored state and the mirror of its

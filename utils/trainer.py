@@ -1,10 +1,12 @@
 """One training of a run folder: the loop behind ``run_sb3.py`` and every trial of ``tune_sb3.py``.
 
-:func:`train` builds the vectorised, normalised envs (with the curriculum if the config has
-one), creates or loads the model (from ``model.zip`` or the newest checkpoint), trains with
-checkpoints, periodic evaluation and the curriculum log, stops cleanly on SIGINT/SIGTERM or
-when a callback asks to (a pruned trial), always saves the model and its statistics, and
-appends the start to ``training_log.yaml``.
+:func:`train` reads as its stages: record the start in the run folder, build the vectorised
+envs (with the curriculum if the config has one, or the grid's rows where a resumed run left
+them), choose the algorithm (PPO with the mirror-symmetry term if asked), create or load the
+model (from ``model.zip``, the newest checkpoint, or another run's weights and statistics),
+assemble the callbacks (checkpoints, periodic evaluation, curriculum log, critic warm-up), then
+learn until done, SIGINT/SIGTERM, or a callback's stop (a pruned trial), always saving the
+model and its statistics and appending the start to ``training_log.yaml``.
 """
 
 from __future__ import annotations
@@ -14,9 +16,26 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import torch
 import yaml
+from stable_baselines3.common.callbacks import CallbackList
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-from utils.training import ROOT, algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
+from env.curriculum import level_histogram
+from env.symmetry import env_mirrors
+from utils.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
+from utils.callbacks import (
+    AtomicCheckpoint,
+    CriticWarmup,
+    CurriculumLog,
+    PeriodicEvaluation,
+    ProgressBar,
+    StopOnRequest,
+    load_grid_rows,
+    load_levels,
+    save_model_and_statistics,
+)
+from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
 from utils.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
 
 
@@ -37,173 +56,40 @@ class TrainingResult:
         return self.steps / max(self.minutes * 60, 1e-9)
 
 
+@dataclass
+class _Symmetry:
+    """The mirror-symmetry term's settings for :meth:`AuxiliaryPPO.set_symmetry`."""
+
+    config: SymmetryConfig
+    mirrors: tuple
+    straight_index: tuple | None
+
+
 def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_checkpoint: bool = False,
           progress: bool = True, extra_callbacks=()) -> TrainingResult:
     """Train ``config`` into the run folder ``run`` (see the module docstring)."""
-    import torch
-    from stable_baselines3.common.callbacks import CallbackList
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
-
-    from utils.callbacks import (
-        AtomicCheckpoint,
-        CriticWarmup,
-        CurriculumLog,
-        PeriodicEvaluation,
-        ProgressBar,
-        StopOnRequest,
-        load_grid_rows,
-        load_levels,
-        save_model_and_statistics,
-    )
-
     run = Path(run)
     t = config["training"]
     torch.set_num_threads(int(t.get("torch_threads", 1)))
-    seed = int(t["seed"])
-    run.mkdir(parents=True, exist_ok=True)
-    starts = len((run / "command.txt").read_text().splitlines()) if (run / "command.txt").exists() else 0
-    with open(run / "command.txt", "a") as f:
-        f.write(command_line + "\n")
-    (run / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
-
-    n_envs = int(t["n_envs"])
-    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
-    train_seed = seed + 1000 * starts
+    starts = _record_start(run, config, command_line)
     curriculum = curriculum_config(config)
-    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
-    if resuming and not curriculum and config["env"].get("terrain") == "grid":
-        levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
-    venv = vec_cls([make_env_fn(config, i, train_seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
-                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
-    # training.eval_env: env settings the periodic evaluation overrides (e.g. one fixed command).
-    eval_config = deep_merge(config, {"env": t.get("eval_env") or {}})
-    eval_env = make_env_fn(eval_config, 0, seed + 10_000, None)()
-    algo_cls = algorithm_class(config["algo"])
-    kickstart = None
-    if t.get("kickstart"):  # PPO anchored to teachers (utils/kickstart.py), checked before anything trains
-        from utils.kickstart import KickstartConfig, KickstartPPO, TeacherLabels
-        from utils.training import RunFolderError
-
-        try:
-            kickstart = KickstartConfig.from_dict(t["kickstart"])
-        except (TypeError, ValueError) as err:
-            venv.close()
-            eval_env.close()
-            raise ValueError(f"training.kickstart: {err}") from None
-        if config["algo"] != "ppo" or vec_cls is not DummyVecEnv:
-            venv.close()
-            eval_env.close()
-            raise ValueError(f"training.kickstart is for PPO with vec: dummy, not {config['algo']} with "
-                             f"vec: {t.get('vec', 'dummy')}")
-        algo_cls = KickstartPPO
-        teacher_labels = TeacherLabels(kickstart, ROOT)
-        try:
-            teacher_labels.load_teachers(eval_env)
-        except RunFolderError as err:
-            venv.close()
-            eval_env.close()
-            raise RunFolderError(f"training.kickstart: {err}") from None
-    symmetry = mirrors = None
-    if t.get("symmetry"):  # PPO with the mirror-symmetry term (utils/auxiliary_ppo.py), checked before anything trains
-        from env.symmetry import env_mirrors
-        from utils.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
-
-        try:
-            symmetry = SymmetryConfig.from_dict(t["symmetry"])
-            if config["algo"] != "ppo":
-                raise ValueError(f"it is for PPO, not {config['algo']}")
-            mirrors = env_mirrors(eval_env)
-            straight_index = None
-            if symmetry.states == "straight":
-                if not eval_env.unwrapped.config.task.planar:
-                    raise ValueError("states: straight needs a planar velocity command")
-                command = eval_env.unwrapped.observation_layout["command"]
-                straight_index = (command.start + 1, command.start + 2)
-        except (TypeError, ValueError) as err:
-            venv.close()
-            eval_env.close()
-            raise ValueError(f"training.symmetry: {err}") from None
-        if kickstart is None:
-            algo_cls = AuxiliaryPPO
-    norm = config.get("normalize", {})
-    checkpoint_steps = None
-
-    def refuse(message: str):
-        """Close both envs and refuse a model or statistics file that does not fit the config."""
+    venv = _training_envs(config, run, resuming, starts, curriculum)
+    eval_env = make_env_fn(deep_merge(config, {"env": t.get("eval_env") or {}}), 0, int(t["seed"]) + 10_000, None)()
+    try:
+        algo_cls, symmetry = _algorithm(config, eval_env)
+        model, checkpoint_steps = _model(config, run, venv, algo_cls, resuming, from_checkpoint)
+    except Exception:
         venv.close()
         eval_env.close()
-        raise SpaceMismatch(message)
-
-    if resuming:
-        model_path, stats_path = run / "model.zip", run / "vecnormalize.pkl"
-        if from_checkpoint:
-            model_path, stats_path, checkpoint_steps = newest_checkpoint(run)
-            print(f"continuing {run} from its checkpoint at {checkpoint_steps} steps ({model_path})")
-        venv = VecNormalize.load(str(stats_path), venv)
-        venv.training = True
-        model = algo_cls.load(str(model_path), env=venv, device=t.get("device", "cpu"),
-                              tensorboard_log=str(run / "tb"))
-        if model.observation_space.shape != venv.observation_space.shape or \
-                model.action_space.shape != venv.action_space.shape:
-            refuse(f"{model_path} does not match its config's spaces")
-    else:
-        init = t.get("init_from")
-        maps = None
-        if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
-            try:
-                maps = warm_start_maps(Path(init["run"]), config)
-                venv = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv,
-                                       config["hyperparams"].get("gamma", 0.99), maps)
-            except (AssertionError, ValueError) as err:
-                refuse(f"--init-from {init['run']}: its statistics do not match this config: {err}")
-            venv.training = True
-            if not maps.identity:
-                print(f"--init-from {init['run']}: {maps.added_inputs} observation entries and {maps.added_actions} "
-                      "actions are new, their weights start at 0")
-        else:
-            venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
-                                clip_obs=norm.get("clip_obs", 10.0), gamma=config["hyperparams"].get("gamma", 0.99))
-        hp = dict(config["hyperparams"])
-        policy = hp.pop("policy", "MlpPolicy")
-        model = algo_cls(policy, venv, seed=seed, device=t.get("device", "cpu"), verbose=0,
-                         tensorboard_log=str(run / "tb"), **hp)
-        if init:
-            try:
-                load_weights(model, Path(init["run"]) / "model.zip", algo_cls, t.get("device", "cpu"), maps)
-            except (RuntimeError, ValueError) as err:
-                refuse(f"--init-from {init['run']}: its model does not match this config: {err}")
-            if "log_std_init" in init:
-                try:
-                    reset_log_std(model, init["log_std_init"])
-                except ValueError as err:
-                    refuse(f"--reset-log-std: {err}")
-
+        raise
+    venv = model.get_env()
     if symmetry is not None:
-        model.set_symmetry(*mirrors, symmetry.weight, straight_index)
-    every = max(1, int(t["checkpoint_freq"]) // n_envs)
-    # The same evaluation seeds at every evaluation and every start, so the curve compares like with like.
-    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
-                                    seed + 10_000, metric=t.get("eval_metric", "return"))
-    if resuming:
-        evaluation.restore(up_to_steps=checkpoint_steps)
-    callbacks = [AtomicCheckpoint(run / "checkpoints", every), evaluation]
-    curriculum_log = None
-    if curriculum is not None:
-        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section)
-        callbacks.append(curriculum_log)
-    warmup = int(t.get("critic_warmup_steps", 0) or 0)
-    if warmup:
-        if config["algo"] != "ppo":
-            refuse(f"training.critic_warmup_steps is for PPO, not {config['algo']}")
-        callbacks.append(CriticWarmup(warmup))
-    if kickstart is not None:
-        callbacks.append(teacher_labels)
+        model.set_symmetry(*symmetry.mirrors, symmetry.config.weight, symmetry.straight_index)
+    evaluation, curriculum_log, callbacks = _callbacks(config, run, eval_env, resuming, checkpoint_steps, curriculum)
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
         callbacks.append(ProgressBar(int(t["timesteps"])))
-
-    stop = StopOnRequest()
-    callbacks.insert(0, stop)
+    stop = callbacks[0]
 
     def on_signal(signum, frame):
         stop.requested = True
@@ -211,45 +97,176 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     # Both installed explicitly: a job started in the background (``nohup ... &``) inherits
     # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
     previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
-    started = time.time()
-    steps_before = model.num_timesteps
-    target = int(t["timesteps"]) + (steps_before if resuming else 0)
-    status = "finished"
     try:
-        try:
-            model.learn(total_timesteps=int(t["timesteps"]), callback=CallbackList(callbacks),
-                        reset_num_timesteps=not resuming, tb_log_name="run")
-            if stop.requested:
-                status = "interrupted"
-            elif model.num_timesteps < target:
-                status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
-        except KeyboardInterrupt:
-            status = "interrupted"
-        finally:
-            # A second Ctrl-C (or kill) while the model, statistics and log are written must
-            # not cut them short: ignored until the function returns.
-            for sig in previous:
-                signal.signal(sig, signal.SIG_IGN)
-            save_model_and_statistics(model, run / "model.zip", run / "vecnormalize.pkl")
-            venv.close()
-            eval_env.close()
-        elapsed = time.time() - started
-        trained = model.num_timesteps - steps_before
-        log_path = run / "training_log.yaml"
-        history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
-        entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(model.num_timesteps),
-                 "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
-        if curriculum_log is not None and curriculum_log.levels:
-            from env.curriculum import level_histogram
-
-            entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
-            if curriculum_log.section_levels:
-                entry["curriculum_section_levels"] = {
-                    kind: level_histogram([v[kind] for v in curriculum_log.section_levels], curriculum.num_levels)
-                    for kind in curriculum.sections}
-        history.append(entry)
-        log_path.write_text(yaml.safe_dump(history, sort_keys=False))
+        status, trained, elapsed = _learn(model, callbacks, int(t["timesteps"]), resuming, run, (venv, eval_env))
+        _log_start(run, starts, status, trained, model.num_timesteps, elapsed, curriculum, curriculum_log)
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
     return TrainingResult(status, int(trained), int(model.num_timesteps), elapsed / 60, evaluation)
+
+
+def _record_start(run: Path, config: dict, command_line: str) -> int:
+    """Append the command to ``command.txt`` and write ``config.yaml``; the number of earlier starts."""
+    run.mkdir(parents=True, exist_ok=True)
+    starts = len((run / "command.txt").read_text().splitlines()) if (run / "command.txt").exists() else 0
+    with open(run / "command.txt", "a") as f:
+        f.write(command_line + "\n")
+    (run / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return starts
+
+
+def _training_envs(config: dict, run: Path, resuming: bool, starts: int, curriculum):
+    """The ``n_envs`` monitored training envs under ``training.vec``, each resumed on the
+    curriculum level (or grid row) it ended on, seeded apart per start."""
+    t = config["training"]
+    n_envs = int(t["n_envs"])
+    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
+    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
+    if resuming and not curriculum and config["env"].get("terrain") == "grid":
+        levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
+    seed = int(t["seed"]) + 1000 * starts
+    return vec_cls([make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
+                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
+
+
+def _algorithm(config: dict, eval_env) -> tuple[type, _Symmetry | None]:
+    """The algorithm class and, with ``training.symmetry``, PPO's mirror term (ValueError if it or
+    the critic warm-up cannot apply)."""
+    if int(config["training"].get("critic_warmup_steps", 0) or 0) and config["algo"] != "ppo":
+        raise SpaceMismatch(f"training.critic_warmup_steps is for PPO, not {config['algo']}")
+    section = config["training"].get("symmetry")
+    if not section:
+        return algorithm_class(config["algo"]), None
+    try:
+        symmetry = SymmetryConfig.from_dict(section)
+        if config["algo"] != "ppo":
+            raise ValueError(f"it is for PPO, not {config['algo']}")
+        mirrors = env_mirrors(eval_env)
+        straight_index = None
+        if symmetry.states == "straight":
+            if not eval_env.unwrapped.config.task.planar:
+                raise ValueError("states: straight needs a planar velocity command")
+            command = eval_env.unwrapped.observation_layout["command"]
+            straight_index = (command.start + 1, command.start + 2)
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"training.symmetry: {err}") from None
+    return AuxiliaryPPO, _Symmetry(symmetry, mirrors, straight_index)
+
+
+def _model(config: dict, run: Path, venv, algo_cls: type, resuming: bool, from_checkpoint: bool):
+    """(model on the normalised ``venv``, checkpoint steps or None): resumed from the run folder
+    (its model or newest checkpoint), warm-started from ``training.init_from``, or new."""
+    t = config["training"]
+    device = t.get("device", "cpu")
+    if resuming:
+        model_path, stats_path, checkpoint_steps = run / "model.zip", run / "vecnormalize.pkl", None
+        if from_checkpoint:
+            model_path, stats_path, checkpoint_steps = newest_checkpoint(run)
+            print(f"continuing {run} from its checkpoint at {checkpoint_steps} steps ({model_path})")
+        venv = VecNormalize.load(str(stats_path), venv)
+        venv.training = True
+        model = algo_cls.load(str(model_path), env=venv, device=device, tensorboard_log=str(run / "tb"))
+        if model.observation_space.shape != venv.observation_space.shape or \
+                model.action_space.shape != venv.action_space.shape:
+            raise SpaceMismatch(f"{model_path} does not match its config's spaces")
+        return model, checkpoint_steps
+    gamma = config["hyperparams"].get("gamma", 0.99)
+    init = t.get("init_from")
+    maps = None
+    if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
+        try:
+            maps = warm_start_maps(Path(init["run"]), config)
+            venv = load_statistics(Path(init["run"]) / "vecnormalize.pkl", venv, gamma, maps)
+        except (AssertionError, ValueError) as err:
+            raise SpaceMismatch(f"--init-from {init['run']}: its statistics do not match this config: {err}") from None
+        venv.training = True
+        if not maps.identity:
+            print(f"--init-from {init['run']}: {maps.added_inputs} observation entries and {maps.added_actions} "
+                  "actions are new, their weights start at 0")
+    else:
+        norm = config.get("normalize", {})
+        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
+                            clip_obs=norm.get("clip_obs", 10.0), gamma=gamma)
+    hp = dict(config["hyperparams"])
+    policy = hp.pop("policy", "MlpPolicy")
+    model = algo_cls(policy, venv, seed=int(t["seed"]), device=device, verbose=0, tensorboard_log=str(run / "tb"),
+                     **hp)
+    if init:
+        try:
+            load_weights(model, Path(init["run"]) / "model.zip", algo_cls, device, maps)
+        except (RuntimeError, ValueError) as err:
+            raise SpaceMismatch(f"--init-from {init['run']}: its model does not match this config: {err}") from None
+        if "log_std_init" in init:
+            try:
+                reset_log_std(model, init["log_std_init"])
+            except ValueError as err:
+                raise SpaceMismatch(f"--reset-log-std: {err}") from None
+    return model, None
+
+
+def _callbacks(config: dict, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum):
+    """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
+    then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
+    log and the critic warm-up."""
+    t = config["training"]
+    n_envs = int(t["n_envs"])
+    seed = int(t["seed"])
+    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
+                                    seed + 10_000, metric=t.get("eval_metric", "return"))
+    if resuming:
+        evaluation.restore(up_to_steps=checkpoint_steps)
+    callbacks = [StopOnRequest(), AtomicCheckpoint(run / "checkpoints", max(1, int(t["checkpoint_freq"]) // n_envs)),
+                 evaluation]
+    curriculum_log = None
+    if curriculum is not None:
+        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section)
+        callbacks.append(curriculum_log)
+    warmup = int(t.get("critic_warmup_steps", 0) or 0)
+    if warmup:
+        callbacks.append(CriticWarmup(warmup))
+    return evaluation, curriculum_log, callbacks
+
+
+def _learn(model, callbacks: list, timesteps: int, resuming: bool, run: Path, envs) -> tuple[str, int, float]:
+    """(status, env steps trained, seconds): ``model.learn`` until done, stopped by the first
+    callback (SIGINT/SIGTERM) or by another (a pruned trial); the model and statistics are saved
+    whatever happens, with further signals ignored from then on (the caller restores them)."""
+    started = time.time()
+    steps_before = model.num_timesteps
+    target = timesteps + (steps_before if resuming else 0)
+    status = "finished"
+    try:
+        model.learn(total_timesteps=timesteps, callback=CallbackList(callbacks), reset_num_timesteps=not resuming,
+                    tb_log_name="run")
+        if callbacks[0].requested:
+            status = "interrupted"
+        elif model.num_timesteps < target:
+            status = "stopped"  # a callback asked to stop (e.g. a pruned trial)
+    except KeyboardInterrupt:
+        status = "interrupted"
+    finally:
+        # A second Ctrl-C (or kill) while the model, statistics and log are written must not cut them short.
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+        save_model_and_statistics(model, run / "model.zip", run / "vecnormalize.pkl")
+        for env in envs:
+            env.close()
+    return status, model.num_timesteps - steps_before, time.time() - started
+
+
+def _log_start(run: Path, starts: int, status: str, trained: int, total: int, elapsed: float, curriculum,
+               curriculum_log) -> None:
+    """Append this start to ``training_log.yaml``, with the curriculum levels it ended on."""
+    log_path = run / "training_log.yaml"
+    history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
+    entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(total),
+             "wall_minutes": round(elapsed / 60, 2), "steps_per_s": round(trained / max(elapsed, 1e-9), 1)}
+    if curriculum_log is not None and curriculum_log.levels:
+        entry["curriculum_levels"] = level_histogram(curriculum_log.levels, curriculum.num_levels)
+        if curriculum_log.section_levels:
+            entry["curriculum_section_levels"] = {
+                kind: level_histogram([v[kind] for v in curriculum_log.section_levels], curriculum.num_levels)
+                for kind in curriculum.sections}
+    history.append(entry)
+    log_path.write_text(yaml.safe_dump(history, sort_keys=False))
