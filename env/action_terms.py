@@ -2,7 +2,7 @@
 
 Each control step the env hands a :class:`PlanInputs` (the action that takes effect now) to its
 action terms in order; each term fills in what it owns (a per-leg step factor, step-direction
-offsets, stride shifts, swing lifts, the cadence's terrain) and the planner
+offsets, stride shifts, swing lifts) and the planner
 (:meth:`env.actions.ActionMapper.targets`) turns the result into targets. A term is built from
 its options of :class:`env.actions.ActionConfig` (:func:`action_terms`), owns its checks (a CPG
 term in PD mode is refused there, with one line), and resets with the episode. The order is the
@@ -14,12 +14,10 @@ one the env always used, so an episode replays bit for bit:
 | ``steering_prior`` | ``cpg_steering_prior`` | step directions and factors of the planar command |
 | ``footholds`` | ``foothold_margin_m`` | stride shifts that keep touchdowns off edges and out of gaps |
 | ``placement_feedback`` | ``cpg_velocity_feedback_s`` | x and y shifts from the velocity error |
-| ``stumble_reflex`` | ``stumble_lift_m`` | swing lift after a foot met a riser |
 | ``terrain_swing`` | ``swing_terrain_lift_max_m`` | swing lift over the ground ahead (ray casts) |
-| ``terrain_cadence`` | ``cpg_terrain_cadence`` | the cadence factor of the terrain under the trunk |
 
-The heading assist, foothold adaptation, terrain swing and terrain cadence read the true
-geometry (the course line, its edges, ray casts, the section under the trunk): they are helpers
+The heading assist, foothold adaptation and terrain swing read the true geometry (the course
+line, its edges, ray casts): they are helpers
 no robot has, and a policy meant for a robot trains without them.
 """
 
@@ -32,7 +30,6 @@ import numpy as np
 from cpg.heading import HeadingCorrection
 from env.actions import ActionConfig, MotorControlMode
 from env.footholds import FootholdGuard
-from env.reflexes import StumbleReflex
 from env.swing import TerrainSwingLift
 from env.terrain import TileTerrainInstance
 
@@ -134,19 +131,6 @@ class PlacementFeedback(ActionTerm):
         plan.y_shift_m = feedback[:, 1]
 
 
-class Stumble(ActionTerm):
-    name = "stumble_reflex"
-
-    def __init__(self, lift_m: float, normal_max_z: float):
-        self.reflex = StumbleReflex(lift_m, normal_max_z)
-
-    def reset(self) -> None:
-        self.reflex.reset()
-
-    def apply(self, env, plan: PlanInputs) -> None:
-        plan.add_lift(self.reflex.update(env.cpg_network.theta, env.state.foot_contact_normal_z))
-
-
 class TerrainSwing(ActionTerm):
     name, reads_true_geometry = "terrain_swing", True
 
@@ -158,13 +142,6 @@ class TerrainSwing(ActionTerm):
 
     def apply(self, env, plan: PlanInputs) -> None:
         plan.add_lift(self.lift.update(env.cpg_network.theta, env.ground_rise_m))
-
-
-class TerrainCadence(ActionTerm):
-    name, reads_true_geometry = "terrain_cadence", True
-
-    def apply(self, env, plan: PlanInputs) -> None:
-        env.action_mapper.set_terrain(env.section_under_trunk())
 
 
 def action_terms(mode: MotorControlMode, config: ActionConfig, planar: bool) -> list[ActionTerm]:
@@ -191,12 +168,7 @@ def action_terms(mode: MotorControlMode, config: ActionConfig, planar: bool) -> 
         need(cpg and planar, f"foot-placement feedback (cpg_velocity_feedback_s > 0) needs motor_control_mode CPG "
                              f"and {planar_hint}")
         terms.append(PlacementFeedback())
-    if config.stumble_lift_m > 0:
-        need(cpg, "the stumble reflex (stumble_lift_m > 0) needs motor_control_mode CPG")
-        terms.append(Stumble(config.stumble_lift_m, config.stumble_normal_max_z))
     if config.swing_terrain_lift_max_m > 0:
         need(cpg, "the terrain-aware swing (swing_terrain_lift_max_m > 0) needs motor_control_mode CPG")
         terms.append(TerrainSwing(config.swing_terrain_lift_max_m))
-    if config.cpg_terrain_cadence:
-        terms.append(TerrainCadence())
     return terms

@@ -35,8 +35,6 @@
   ``cpg_cadence_stride_exponent`` > 0 slows the cadence as the mean stride scale grows past 1
   (no action channel), so longer strides are longer steps rather than a faster trot.
   ``cpg_cartesian_pd`` adds Cartesian PD on the CPG's foot targets to the joint PD on their IK.
-  ``stumble_lift_m`` > 0 adds the stumbling corrective reflex (:mod:`env.reflexes`): a swing
-  foot pushing on a riser or a gap wall is lifted over it; no action channel.
 
 Actions outside [−1, 1] are rejected with ``ValueError`` (never silently clipped).
 """
@@ -52,7 +50,6 @@ from cpg.hopf import CPGParams, foot_y
 from cpg.planner import CPGPlanner
 from cpg.steering import leg_strides, placement_feedback
 from env import a1, kinematics
-from env.terrain import SECTION_NAMES
 
 
 class MotorControlMode(str, enum.Enum):
@@ -138,23 +135,9 @@ class ActionConfig:
         terrain trot), not a faster run: a 20 cm gap needs 1.3-1.6 m/s at the fixed 6.4 Hz
         cadence, and the slower swing is one the PD-driven leg follows. In [0, 2]; 0: off.
     cpg_cadence_min: the lowest cadence factor of that coupling, in (0, 1].
-    cpg_terrain_cadence: ``stride_scale`` only, per kind of terrain under the trunk (``gaps``,
-        ``stairs``, ``slopes``, ``random``: a mixed course's section, the next one on a join, or
-        the single terrain; :meth:`env.terrain.TerrainInstance.section_at`) a factor in (0, 2] on
-        both phase speeds, on top of the other cadence factors. A foot's step is the stance sweep
-        2·d·s over the duty factor whatever the cadence, but the trunk must move that sweep within
-        one stance: at the trot's 6.4 Hz a 0.34 m step (a 30 cm gap) is a 2.7 m/s sweep the robot
-        cannot run, at 0.6 of it 1.6 m/s. Kinds not named (and flat ground) run at 1. Empty: off.
     swing_terrain_lift_max_m: CPG mode, > 0 raises each swing over the ground ahead
         (:mod:`env.swing`): at lift-off, by the rise of the terrain between the foot and its
         predicted touchdown above the terrain under it, at most this (m). 0: off.
-    stumble_lift_m: CPG mode, > 0 turns on the stumbling corrective reflex (:mod:`env.reflexes`):
-        a swinging foot that meets a riser or a gap wall (a contact normal with |n_z| below
-        ``stumble_normal_max_z``) has its foot path raised by this (m) for the rest of the swing,
-        and its next swing raised as much (from the ground over its first half), each raise fading
-        out over the stance that follows. 0: off.
-    stumble_normal_max_z: the reflex's test for a face rather than a tread, in (0, 1) (0.7: more
-        than 45° from vertical; a 30° ramp is 0.87).
     heading_assist_gain_per_rad: CPG mode, > 0 turns on the hand-tuned gaits' closed-loop
         straightening (:class:`cpg.heading.HeadingCorrection` with this yaw gain): the env
         multiplies the stride scales of the left legs by 1 + k and of the right legs by
@@ -187,10 +170,7 @@ class ActionConfig:
     cpg_frequency_scale_max: float = 0.0
     cpg_cadence_stride_exponent: float = 0.0
     cpg_cadence_min: float = 0.5
-    cpg_terrain_cadence: tuple = ()
-    stumble_lift_m: float = 0.0
     swing_terrain_lift_max_m: float = 0.0
-    stumble_normal_max_z: float = 0.7
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -251,17 +231,6 @@ class ActionConfig:
             raise ValueError(f"cpg_cadence_stride_exponent must lie in [0, 2] (0: off), got {self.cpg_cadence_stride_exponent}")
         if not (np.isfinite(self.cpg_cadence_min) and 0 < self.cpg_cadence_min <= 1):
             raise ValueError(f"cpg_cadence_min must lie in (0, 1], got {self.cpg_cadence_min}")
-        pairs = self.cpg_terrain_cadence
-        pairs = tuple(sorted((str(k), float(v)) for k, v in (pairs.items() if isinstance(pairs, dict) else pairs)))
-        object.__setattr__(self, "cpg_terrain_cadence", pairs)
-        for kind, factor in pairs:
-            if kind not in SECTION_NAMES:
-                raise ValueError(f"cpg_terrain_cadence: unknown terrain kind {kind!r}; known: "
-                                 f"{', '.join(SECTION_NAMES)}")
-            if not (np.isfinite(factor) and 0 < factor <= 2):
-                raise ValueError(f"cpg_terrain_cadence[{kind!r}] must lie in (0, 2], got {factor}")
-        if pairs and self.cpg_action != "stride_scale":
-            raise ValueError("cpg_terrain_cadence scales the gait's own phase speeds: it needs cpg_action='stride_scale'")
         if self.cpg_cadence_stride_exponent > 0 and self.cpg_action != "stride_scale":
             raise ValueError("cpg_cadence_stride_exponent couples the cadence to the stride scale: it needs "
                              f"cpg_action: stride_scale, got {self.cpg_action!r}")
@@ -270,10 +239,6 @@ class ActionConfig:
                              "(modulate sets omega itself)")
         if not (np.isfinite(self.swing_terrain_lift_max_m) and 0 <= self.swing_terrain_lift_max_m <= 0.2):
             raise ValueError(f"swing_terrain_lift_max_m must lie in [0, 0.2] m (0: off), got {self.swing_terrain_lift_max_m}")
-        if not (np.isfinite(self.stumble_lift_m) and 0 <= self.stumble_lift_m <= 0.15):
-            raise ValueError(f"stumble_lift_m must lie in [0, 0.15] m (0: off), got {self.stumble_lift_m}")
-        if not (np.isfinite(self.stumble_normal_max_z) and 0 < self.stumble_normal_max_z < 1):
-            raise ValueError(f"stumble_normal_max_z must lie in (0, 1), got {self.stumble_normal_max_z}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -379,12 +344,6 @@ class ActionMapper:
         self._stride_centres = stride_centres_m(config.cpg)
         # stride scale, x shift, ω, ψ and frequency scale of the last control step
         self._last_channels = (1.0, 0.0, None, 0.0, 1.0)
-        self._terrain_cadences = dict(config.cpg_terrain_cadence)
-        self._terrain_cadence = 1.0
-
-    def set_terrain(self, kind: str | None) -> None:
-        """The kind of terrain under the trunk now (``cpg_terrain_cadence``; None: flat ground)."""
-        self._terrain_cadence = self._terrain_cadences.get(kind, 1.0)
 
     @property
     def network(self):
@@ -447,7 +406,7 @@ class ActionMapper:
         """The targets of one control step for a validated action; CPG mode adds
         ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation,
         foot-placement feedback), ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
-        needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height (the stumble reflex),
+        needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height (the terrain swing),
         multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
         prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
         (the steering prior's ψ_c)."""
@@ -482,7 +441,7 @@ class ActionMapper:
             direction = 0.0 if direction is None else direction
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-            frequency = self._frequency_scale(action) * self._cadence(step_scale) * self._terrain_cadence
+            frequency = self._frequency_scale(action) * self._cadence(step_scale)
         x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
         if omega is None:
             w_swing = p.omega_swing_rad_s * np.broadcast_to(frequency, (4,))
@@ -504,10 +463,9 @@ class ActionMapper:
             z_shift = z_shift + np.asarray(extra_z_shift_m, dtype=float)
         if step_factor is not None:
             step_scale = np.asarray(step_scale) * np.asarray(step_factor)
-        frequency = self._frequency_scale(action) * self._cadence(step_scale) * self._terrain_cadence
+        frequency = self._frequency_scale(action) * self._cadence(step_scale)
         self._last_channels = (step_scale, x_shift, omega, 0.0 if direction is None else direction, frequency)
-        if (self._frequency_slice is not None or self.config.cpg_cadence_stride_exponent > 0
-                or self._terrain_cadences):
+        if self._frequency_slice is not None or self.config.cpg_cadence_stride_exponent > 0:
             self.planner.network.frequency_scale = frequency  # the gait's own swing and stance speeds, scaled
         if omega is not None and self.config.cpg_duty_factor is not None:
             w_swing, w_stance = self._swing_stance(omega)

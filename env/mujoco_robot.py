@@ -188,13 +188,12 @@ class MujocoQuadruped:
     def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
         return np.array(self.data.qpos[self._qadr]), np.array(self.data.qvel[self._dadr])
 
-    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool, np.ndarray]:
-        """Per-foot contact and normal force (N), trunk contact, any non-foot contact (self-contacts
-        ignored), and per foot the least |vertical component| of its contact normals (1 without contact)."""
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool]:
+        """Per-foot contact and normal force (N), trunk contact and any non-foot contact (self-contacts
+        ignored)."""
         mj, m, d = self._mj, self.model, self.data
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
         force = np.zeros(a1.NUM_LEGS)
-        normal_z = np.ones(a1.NUM_LEGS)
         trunk = other = False
         for i in range(d.ncon):
             c = d.contact[i]
@@ -208,11 +207,10 @@ class MujocoQuadruped:
                 mj.mj_contactForce(m, d, i, self._force)
                 contact[slot] = True
                 force[slot] += abs(self._force[0])
-                normal_z[slot] = min(normal_z[slot], abs(float(c.frame[2])))  # the frame's first axis is the normal
             else:
                 other = True
                 trunk = trunk or robot_geom in self._trunk_geoms
-        return contact, force, trunk, other, normal_z
+        return contact, force, trunk, other
 
     def foot_positions_world(self) -> np.ndarray:
         return np.array(self.data.xpos[self.foot_body_ids])
@@ -272,7 +270,7 @@ class MujocoQuadruped:
         else:
             ang = np.zeros(3)
             lin = np.zeros(3)
-        contact, force, trunk, other, normal_z = self.contacts()
+        contact, force, trunk, other = self.contacts()
         q, dq = self.joint_states()
         return RobotState(
             base_position=pos, base_orientation=orn, base_rpy=quaternion_xyzw_to_rpy(orn),
@@ -280,7 +278,6 @@ class MujocoQuadruped:
             base_linear_velocity_body=lin @ rot, base_angular_velocity_body=ang @ rot,
             joint_position=q, joint_velocity=dq, joint_torque=self._last_torque.copy(),
             foot_contact=contact, foot_normal_force=force, trunk_contact=trunk, non_foot_contact=other,
-            foot_contact_normal_z=normal_z,
         )
 
     def _run(self, n_rows: int, laws, limit: float) -> tuple[float, float]:

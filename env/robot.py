@@ -12,7 +12,7 @@ centre of mass (they differ from the frame origin's by ω × 13 mm).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from pathlib import Path
 
@@ -34,8 +34,6 @@ class RobotState:
     base_linear_velocity_body / base_angular_velocity_body: trunk frame, (3,).
     joint_position (rad), joint_velocity (rad/s), joint_torque (N·m, last applied): (12,).
     foot_contact: bool (4,); foot_normal_force: N (4,).
-    foot_contact_normal_z: per foot, the least |vertical component| of its contact normals (4,);
-        1 for a foot without contact, near 0 for a foot pressing on a riser or a gap wall.
     trunk_contact: the trunk touches another body (a fall).
     non_foot_contact: any link but the feet (trunk, hips, thighs, calves) touches another body.
     """
@@ -54,7 +52,6 @@ class RobotState:
     foot_normal_force: np.ndarray
     trunk_contact: bool = False
     non_foot_contact: bool = False
-    foot_contact_normal_z: np.ndarray = field(default_factory=lambda: np.ones(a1.NUM_LEGS))
 
 
 def _mesh_urdf(path: Path) -> Path:
@@ -272,16 +269,14 @@ class Quadruped:
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         return np.array(com) - rot @ self._base_com_offset, np.array(orn)
 
-    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool, np.ndarray]:
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool]:
         """Per-foot contact flag, summed foot normal force (N), whether the trunk touches
-        anything, whether any non-foot link (trunk included) does, and per foot the least
-        |vertical component| of its contact normals (1 without contact).
+        anything, and whether any non-foot link (trunk included) does.
 
         One PyBullet contact query; self-contacts are ignored.
         """
         force = np.zeros(a1.NUM_LEGS)
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
-        normal_z = np.ones(a1.NUM_LEGS)
         trunk = other = False
         for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id):
             if point[2] == self.uid:
@@ -290,11 +285,10 @@ class Quadruped:
             if slot is not None:
                 contact[slot] = True
                 force[slot] += point[9]
-                normal_z[slot] = min(normal_z[slot], abs(point[7][2]))
             else:
                 other = True
                 trunk = trunk or point[3] == -1
-        return contact, force, trunk, other, normal_z
+        return contact, force, trunk, other
 
     def foot_positions_world(self) -> np.ndarray:
         """World positions (m) of the four foot centres, (4, 3), from PyBullet's link states."""
@@ -316,7 +310,7 @@ class Quadruped:
         states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=cid)
         self._carried_states = states
         lin, ang = np.array(lin), np.array(ang)
-        contact, force, trunk, other, normal_z = self.contacts()
+        contact, force, trunk, other = self.contacts()
         return RobotState(
             base_position=np.array(com) - rot @ self._base_com_offset,
             base_orientation=np.array(orn),
@@ -332,7 +326,6 @@ class Quadruped:
             foot_normal_force=force,
             trunk_contact=trunk,
             non_foot_contact=other,
-            foot_contact_normal_z=normal_z,
         )
 
 

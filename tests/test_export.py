@@ -52,7 +52,7 @@ def test_export_matches_sb3_on_recorded_observations(tmp_path, name):
         # The env-side features a deployment must reproduce are named with their settings.
         action = policy.config["env"].get("action_options", {})
         assert d["cpg"]["env_side"] == {k: action[k] for k in ("heading_assist_gain_per_rad", "foothold_margin_m",
-                                                                "stumble_lift_m", "swing_terrain_lift_max_m",
+                                                                "swing_terrain_lift_max_m",
                                                                 "cpg_cadence_stride_exponent") if action.get(k)}
 
 

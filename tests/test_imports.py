@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 #: Rooms from the bottom up; a module may import its own room and the ones below it.
 ROOMS = [
     ("cpg",),
-    ("env.a1", "env.kinematics", "env.control", "env.footholds", "env.reflexes", "env.swing"),
+    ("env.a1", "env.kinematics", "env.control", "env.footholds", "env.swing"),
     ("env.terrain",),
     ("env.robot", "env.camera", "env.mujoco_robot", "env.pybullet_physics", "env.mujoco_physics"),
     ("env.actions", "env.observations", "env.tasks", "env.action_terms"),
@@ -24,7 +24,7 @@ ROOMS = [
 ]
 PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks",
                "a1_description"}
-PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds", "env.reflexes", "env.swing", "env.terrain")
+PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds", "env.swing", "env.terrain")
 """Rooms that never import the simulator (they test in milliseconds)."""
 
 

@@ -103,7 +103,6 @@ def test_standing_feet_carry_the_weight():
         if k >= 100:
             forces.append(e.state.foot_normal_force.sum())
     assert e.state.foot_contact.all()
-    assert np.all(e.state.foot_contact_normal_z > 0.99)  # the stumble reflex's input: a floor is a tread
     assert np.mean(forces) == pytest.approx(a1.TOTAL_MASS_KG * a1.GRAVITY_M_S2, rel=0.02)
     assert 0.28 < e.state.base_position[2] < 0.31
     e.close()

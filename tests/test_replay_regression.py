@@ -1,6 +1,7 @@
 """Every shipped policy replays one seeded episode exactly as before the terrain and physics
 refactors: ``tests/data/replay_baseline.json`` holds what the code before them produced (same
-seed, same settings), recorded on an AVX2 machine with ``utils/reproducibility.py``'s cap."""
+seed, same settings), recorded on an AVX2 machine with ``utils/reproducibility.py``'s cap, under
+the replay protocol of the time (mild start noise, the trunk success rule)."""
 
 import json
 from pathlib import Path
@@ -21,7 +22,8 @@ def test_every_shipped_policy_has_a_baseline():
 @pytest.mark.parametrize("name", sorted(BASELINE))
 def test_shipped_policy_replays_its_baseline_episode(tmp_path, name):
     recorded = BASELINE[name]
-    assert load_sb3.main([str(ROOT / "models" / name), *recorded["args"], "--out", str(tmp_path)]) == 0
+    assert load_sb3.main([str(ROOT / "models" / name), *recorded["args"], "--start-noise", "mild",
+                          "--success-rule", "trunk", "--out", str(tmp_path)]) == 0
     replay = json.loads((tmp_path / "eval.json").read_text())["per_episode"][0]
     assert (replay["length"], replay["fell"], replay["success"]) == (recorded["length"], recorded["fell"],
                                                                      recorded["success"])

@@ -205,7 +205,7 @@ def describe(run: Path, config: dict, model, vecnorm, env) -> dict:
     return out
 
 
-ENV_SIDE_CPG_FEATURES = ("heading_assist_gain_per_rad", "foothold_margin_m", "stumble_lift_m", "swing_terrain_lift_max_m",
+ENV_SIDE_CPG_FEATURES = ("heading_assist_gain_per_rad", "foothold_margin_m", "swing_terrain_lift_max_m",
                          "cpg_cadence_stride_exponent")
 """ActionConfig fields (0: off) of env-side CPG features with no action channel (docs/environment.md)."""
 
