@@ -13,14 +13,6 @@ Levels map one terrain parameter to values of rising difficulty (for example gap
 - a robot promoted past the top level restarts at a random level, so the top stays in
   the mix without forgetting the rest.
 
-With ``replay_fraction`` > 0 the wrapper also replays failed courses (prioritised level
-replay, Jiang et al. ICML 2021): every episode starts from a seed the wrapper draws, an
-episode that ends without success puts its (seed, level) into a small buffer, and a reset
-replays one of them with that probability (the same course and start state; the actions
-differ), until it succeeds or has been tried ``replay_max_tries`` times. Replays do not move
-the env's level. A curriculum that samples fresh courses sees each hard one once; this one
-keeps training on the courses the policy fails.
-
 With ``parameter: difficulty`` one level sets several fields together (legged_gym's
 ``difficulty = level / num_levels``): each field of ``ranges`` (default
 :data:`env.terrain.DIFFICULTY_RANGES`: gap width, step height, ramp angle) goes from its easy
@@ -43,7 +35,6 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
-from collections import deque
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -69,10 +60,6 @@ class CurriculumConfig:
     demote_fraction: fraction of the commanded distance below which the level drops.
     demote_speed_m_s: the speed (m/s) that distance is computed with when the task has no
         command (e.g. ``traverse``).
-    replay_fraction: probability in [0, 1) that a reset replays a failed course (0: off, and
-        resets keep the env's own seed stream as before).
-    replay_buffer_size: how many failed courses an env keeps (the oldest go first).
-    replay_max_tries: replays of one failed course before it is dropped.
     per_section: with ``difficulty``, one level per kind of section (module docstring) instead
         of one for the whole course; every field of ``ranges`` must shape a section.
     section_clear_m: how far past a section's end (m) the trunk must get for it to count as
@@ -89,9 +76,6 @@ class CurriculumConfig:
     demote_fraction: float = 0.5
     demote_speed_m_s: float = 0.5
     ranges: dict | None = None
-    replay_fraction: float = 0.0
-    replay_buffer_size: int = 32
-    replay_max_tries: int = 3
     per_section: bool = False
     section_clear_m: float = 0.5
 
@@ -129,8 +113,6 @@ class CurriculumConfig:
                 difficulty_options(v, self.ranges)  # ValueError outside [0, 1] or on an unknown field
         if not (0 < self.promote_fraction <= 1 and 0 <= self.demote_fraction <= 1 and self.demote_speed_m_s >= 0):
             raise ValueError("promote_fraction must lie in (0, 1], demote_fraction in [0, 1], demote_speed_m_s >= 0")
-        if not (np.isfinite(self.replay_fraction) and 0 <= self.replay_fraction < 1):
-            raise ValueError(f"replay_fraction must lie in [0, 1), got {self.replay_fraction}")
         if self.per_section:
             if self.parameter != "difficulty":
                 raise ValueError("per_section levels go with parameter: difficulty")
@@ -140,9 +122,6 @@ class CurriculumConfig:
                                  f"(section fields: {SECTION_FIELDS})")
         if not (np.isfinite(self.section_clear_m) and self.section_clear_m >= 0):
             raise ValueError(f"section_clear_m must be >= 0 (m), got {self.section_clear_m}")
-        if int(self.replay_buffer_size) < 1 or int(self.replay_max_tries) < 1:
-            raise ValueError(f"replay_buffer_size and replay_max_tries must be >= 1, got {self.replay_buffer_size}, "
-                             f"{self.replay_max_tries}")
 
     @classmethod
     def from_dict(cls, section: dict) -> "CurriculumConfig":
@@ -236,8 +215,7 @@ class CurriculumWrapper(gym.Wrapper):
     """Applies the per-env level rule: after each episode, the next level's terrain is set.
 
     ``info["terrain_level"]`` reports the level of the running episode at every step (with
-    ``per_section``, the mean of its section levels, rounded down) and ``info["course_replay"]``
-    whether it replays a failed course.
+    ``per_section``, the mean of its section levels, rounded down).
     """
 
     def __init__(self, env: gym.Env, config: CurriculumConfig, episode_time_s: float, seed: int = 0,
@@ -258,8 +236,6 @@ class CurriculumWrapper(gym.Wrapper):
         self._course = (0.0, 0.0)
         self._spans: list = []
         self._uses_command = env.unwrapped.config.task.name == "velocity"
-        self._failed: deque = deque(maxlen=int(config.replay_buffer_size))  # (seed, level, tries)
-        self._episode = None  # (seed, level, tries) of the running episode, with replay on
 
     @property
     def level(self) -> int:
@@ -292,63 +268,28 @@ class CurriculumWrapper(gym.Wrapper):
             raise ValueError(f"level must lie in [0, {top}], got {level}")
         return int(level)
 
-    @property
-    def failed_courses(self) -> int:
-        """How many failed courses wait to be replayed."""
-        return len(self._failed)
-
     def reset(self, **kwargs):
-        replayed = self._replaying
         if self._outcome is not None:
             success, distance, command = self._outcome
-            if not replayed and self.curriculum.per_section:
+            if self.curriculum.per_section:
                 self._level = next_section_levels(self.curriculum, self._level, success, distance, self._spans,
                                                   self._rng)
-            elif not replayed:
+            else:
                 self._level = next_level(self.curriculum, self._level, success, distance, self._course, command,
                                          self.episode_time_s, self._rng)
-            if self._episode is not None and not success and self._episode[2] < self.curriculum.replay_max_tries:
-                self._failed.append(self._episode)
             self._outcome = None
-        level = self._level
-        if self.curriculum.replay_fraction > 0:
-            kwargs = self._seeded(kwargs)
-            level = self._episode[1]
-        self.env.unwrapped.set_terrain(self.curriculum.terrain_at(self._base_terrain, level))
+        self.env.unwrapped.set_terrain(self.curriculum.terrain_at(self._base_terrain, self._level))
         obs, info = self.env.reset(**kwargs)
         base = self.env.unwrapped
         self._course = (info["terrain"]["start_length_m"], info["finish_x"] + base.config.task.finish_margin_m)
         if self.curriculum.per_section:
             self._spans = TerrainInstance(**info["terrain"]).section_spans()
-        info["terrain_level"] = _summary(level)
-        info["course_replay"] = self._replaying
+        info["terrain_level"] = _summary(self._level)
         return obs, info
-
-    def _seeded(self, kwargs: dict) -> dict:
-        """The reset's keywords with the seed of a fresh course, or of a failed one to replay."""
-        if self._failed and kwargs.get("seed") is None and self._rng.random() < self.curriculum.replay_fraction:
-            seed, level, tries = self._take_random()
-            self._episode = (seed, level, tries + 1)
-        else:
-            seed = int(self._rng.integers(2**31)) if kwargs.get("seed") is None else int(kwargs["seed"])
-            self._episode = (seed, self._level, 0)
-        return {**kwargs, "seed": self._episode[0]}
-
-    def _take_random(self) -> tuple:
-        index = int(self._rng.integers(len(self._failed)))
-        item = self._failed[index]
-        del self._failed[index]
-        return item
-
-    @property
-    def _replaying(self) -> bool:
-        """The running episode replays a failed course."""
-        return self._episode is not None and self._episode[2] > 0
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
-        info["terrain_level"] = _summary(self._level if self._episode is None else self._episode[1])
-        info["course_replay"] = self._replaying
+        info["terrain_level"] = _summary(self._level)
         if terminated or truncated:
             command = float(info["command"]) if self._uses_command else None
             self._outcome = (bool(info["is_success"]), float(info["distance"]), command)

@@ -189,105 +189,10 @@ def test_difficulty_curriculum_sets_every_section_field_from_one_level():
         CurriculumConfig.from_dict({"parameter": "gap_width", "low": 0.1, "high": 0.2, "ranges": {}})
 
 
-REPLAY = CurriculumConfig(parameter="gap_width", low=0.05, high=0.40, num_levels=8, replay_fraction=0.5,
-                          replay_buffer_size=4, replay_max_tries=2)
-
-
-def test_failed_courses_are_replayed_at_their_level_until_the_tries_run_out():
-    course = ScriptedCourse()
-    wrapper = CurriculumWrapper(course, REPLAY, 10.0, seed=1, level=6)
-    replays, levels = [], []
-    wrapper.reset(seed=123)
-    for _ in range(300):
-        _, _, _, _, info = wrapper.step(0)  # every episode fails
-        levels.append(info["terrain_level"])
-        assert info["course_replay"] == (len(replays) > 0 and replays[-1])
-        _, reset_info = wrapper.reset()
-        replays.append(reset_info["course_replay"])
-    seeds = course.seeds
-    assert seeds[0] == 123 and all(s is not None for s in seeds)
-    assert 0.3 < np.mean(replays) < 0.6
-    first = {}
-    for i, s in enumerate(seeds[:-1]):
-        first.setdefault(s, i)
-    tries = np.bincount([list(first).index(s) for s in seeds[:-1]])
-    assert tries.max() == 1 + REPLAY.replay_max_tries  # a course is run once and replayed at most twice
-    widths = {}
-    for s, t in zip(seeds, course.terrains):
-        widths.setdefault(s, set()).add(t.gap_width)
-    assert all(len(w) == 1 for w in widths.values())  # a replay runs at the level the course failed at
-    # The fresh courses still walk the level down one step per failure, replays in between.
-    fresh = [lv for lv, r in zip(levels[1:], replays) if not r]
-    assert fresh[:7] == [5, 4, 3, 2, 1, 0, 0]
-
-
-def test_a_policy_that_never_fails_never_replays():
-    course = ScriptedCourse()
-    wrapper = CurriculumWrapper(course, REPLAY, 10.0, seed=2, level=0)
-    wrapper.reset(seed=0)
-    for _ in range(50):
-        wrapper.step(1)
-        _, info = wrapper.reset()
-        assert not info["course_replay"]
-    assert len(set(course.seeds)) == 51 and wrapper.failed_courses == 0
-
-
-def test_replay_off_keeps_the_envs_own_seed_stream():
+def test_the_wrapper_keeps_the_envs_own_seed_stream():
     course = ScriptedCourse()
     run_episodes(CurriculumWrapper(course, GAPS, 10.0, seed=0, level=5), 0, 5)
     assert course.seeds == [0, None, None, None, None, None]
-
-
-@pytest.mark.parametrize("field, value", [("replay_fraction", 1.0), ("replay_fraction", -0.1),
-                                          ("replay_fraction", float("nan")), ("replay_buffer_size", 0),
-                                          ("replay_max_tries", 0)])
-def test_bad_replay_settings(field, value):
-    with pytest.raises(ValueError, match=field):
-        CurriculumConfig(parameter="gap_width", low=0.1, high=0.3, **{field: value})
-
-
-def test_real_env_replays_the_same_course_and_start_state():
-    """A failed mixed course comes back with its section order, layout and start pose."""
-    env = gym.wrappers.TimeLimit(QuadrupedGymEnv(motor_control_mode="CPG", task="traverse", terrain="mixed",
-                                                 terrain_options={"section_order": "random"}), 20)
-    cfg = CurriculumConfig(parameter="difficulty", num_levels=5, replay_fraction=0.9)
-    wrapper = CurriculumWrapper(env, cfg, 0.2, seed=0, level=2)
-    obs, info = wrapper.reset(seed=5)
-    runs = [(obs, info["terrain"], False)]
-    stand = np.array([-1.0] * 4 + [-1.0] * 4)
-    for _ in range(6):
-        done = False
-        while not done:
-            _, _, terminated, truncated, _ = wrapper.step(stand)
-            done = terminated or truncated
-        obs, info = wrapper.reset()
-        runs.append((obs, info["terrain"], info["course_replay"]))
-    replayed = [r for r in runs if r[2]]
-    assert replayed
-    for obs, terrain, _ in replayed:
-        match = [o for o, t, rep in runs if not rep and t == terrain]
-        assert match and np.array_equal(match[0], obs)
-    wrapper.close()
-
-
-def test_training_envs_log_course_replays_in_their_monitor_files(tmp_path):
-    from utils.training import make_env_fn
-
-    cfg = {"env": {"motor_control_mode": "CPG", "task": "traverse", "terrain": "gaps", "max_episode_steps": 5},
-           "curriculum": {"parameter": "gap_width", "low": 0.05, "high": 0.30, "num_levels": 6,
-                          "replay_fraction": 0.5}}
-    env = make_env_fn(cfg, 0, 3, tmp_path, curriculum=True)()
-    for _ in range(8):
-        done = False
-        while not done:
-            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
-            done = terminated or truncated
-        env.reset()
-    env.close()
-    rows = (tmp_path / "env0.monitor.csv").read_text().splitlines()
-    header = rows[1].split(",")
-    replays = [rows[i].split(",")[header.index("course_replay")] for i in range(2, len(rows))]
-    assert len(replays) == 8 and "True" in replays and "False" in replays
 
 
 SECTIONS = CurriculumConfig.from_dict({"parameter": "difficulty", "num_levels": 6, "per_section": True})

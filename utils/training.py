@@ -226,8 +226,7 @@ class _EnvFactory:
         if grid:
             keywords = ("is_success", "terrain_level")  # the grid's row, the env's own curriculum
         if self.curriculum:
-            replay = curriculum_config(self.config).replay_fraction > 0
-            keywords = ("is_success", "terrain_level", "course_replay") if replay else ("is_success", "terrain_level")
+            keywords = ("is_success", "terrain_level")
         e = Monitor(e, filename, info_keywords=keywords)
         e.reset(seed=self.seed + self.rank)
         e.action_space.seed(self.seed + self.rank)
