@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 import yaml
 
+from utils.training import checkpoints
+
 ROOT = Path(__file__).resolve().parent.parent
 EVAL_KEYS = ("episodes", "return_mean", "return_std", "episode_length_mean", "forward_speed_mean", "distance_mean",
              "falls", "success_rate", "cost_of_transport_mean", "command", "duty_factor_mean",
@@ -106,7 +108,7 @@ def test_reloaded_policy_acts_the_same(tmp_path):
 
     from utils.callbacks import save_model_and_statistics
     from utils.evaluation import LoadedPolicy
-    from utils.training import default_config, deep_merge, make_env_fn
+    from utils.training import deep_merge, default_config, make_env_fn
 
     torch.set_num_threads(1)
     config = deep_merge(default_config("ppo"), {"env": {"max_episode_steps": 50}})
@@ -265,9 +267,8 @@ def test_a_killed_training_continues_from_its_newest_checkpoint(tmp_path):
     proc = subprocess.Popen([sys.executable, "run_sb3.py", "--config", str(cfg), "--timesteps", "100000", "--out",
                              str(out), "--no-progress"], cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 240
-    while time.time() < deadline and not list((out / "checkpoints").glob("model_vecnormalize_*_steps.pkl")):
+    while time.time() < deadline and not checkpoints(out):  # a complete one: its statistics, then its model
         time.sleep(0.5)
-    time.sleep(1.0)
     proc.kill()
     proc.wait()
     assert not (out / "model.zip").exists()
@@ -306,7 +307,12 @@ def test_checkpoints_are_written_atomically(tmp_path):
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     from utils.callbacks import save_model_and_statistics
-    from utils.training import check_model_files, default_config, make_env_fn, newest_checkpoint
+    from utils.training import (
+        check_model_files,
+        default_config,
+        make_env_fn,
+        newest_checkpoint,
+    )
 
     config = default_config("ppo")
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, 0, 0, None)]))
@@ -511,10 +517,10 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     """A source without the ``foot_edges`` group starts a run that has it: the new inputs'
     weights are zero, so the policy acts as the source's; their normalisation starts at their bounds."""
     import torch
+    from conftest import warm_started_pair
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from conftest import warm_started_pair
     from utils.training import make_env_fn
     from utils.warm_start import load_statistics, warm_start_maps
 

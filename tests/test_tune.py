@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
 from conftest import run_main
+
 from utils import tuning
+from utils.training import checkpoints as complete_checkpoints
 
 ROOT = Path(__file__).resolve().parent.parent
 TINY = {"env": {"max_episode_steps": 60},
@@ -98,9 +99,8 @@ def test_a_dead_workers_trial_is_retried_and_continues_from_its_checkpoint(tmp_p
     worker = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     checkpoints = out / "k" / "trial-0" / "checkpoints"
     deadline = time.time() + 240
-    while time.time() < deadline and not list(checkpoints.glob("model_vecnormalize_*_steps.pkl")):
+    while time.time() < deadline and not complete_checkpoints(checkpoints.parent):  # statistics, then model
         time.sleep(0.5)
-    time.sleep(1.0)
     worker.send_signal(signal.SIGKILL)
     worker.wait()
     time.sleep(3.0)  # past the grace period: the heartbeat has gone stale
