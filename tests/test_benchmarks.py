@@ -21,6 +21,9 @@ def test_gait_table(tmp_path, run_script):
               "--workers", 1, "--out", tmp_path)
     rows = json.loads((tmp_path / "rows.json").read_text())
     assert [r["preset"] for r in rows] == ["trot", "pace"]
+    for r in rows:  # what the simulated robot did: walked forward on its commanded duty factor, upright
+        assert r["falls"] == 0 and r["speed_mean_m_s"] > 0.1 and r["cost_of_transport"] > 0
+        assert abs(r["duty_front"] - r["duty_commanded"]) < 0.2 and abs(r["duty_hind"] - r["duty_commanded"]) < 0.2
     table = (tmp_path / "table.md").read_text()
     assert "| trot |" in table and "| pace |" in table and "| trot |" in out
 
@@ -30,11 +33,25 @@ def test_policy_inference(run_script):
     assert "| models/flat |" in out and "| yes |" in out
 
 
+def _number_after(text: str, label: str) -> float:
+    """The first number after ``label`` in ``text``."""
+    import re
+
+    match = re.search(re.escape(label) + r"[^0-9\-]*(-?[0-9.]+(?:e-?[0-9]+)?)", text)
+    assert match, f"{label!r} not in the output"
+    return float(match.group(1))
+
+
 def test_robot_core(run_script):
+    """The kinematics agree with PyBullet to float noise, and both PD laws stand the robot level at its height."""
     out = run_script("benchmarks/robot_core.py")
-    for line in ("FK vs PyBullet", "Jacobian vs pybullet.calculateJacobian", "IK round trip", "standing 5 s, joint PD",
-                 "standing 5 s, Cartesian PD", "RMS error"):
-        assert line in out
+    assert _number_after(out, "FK vs PyBullet foot links (500 configs): max") < 1e-6
+    assert _number_after(out, "Jacobian vs pybullet.calculateJacobian:") < 1e-6
+    assert _number_after(out, "IK round trip over") > 1000
+    assert _number_after(out, "workspace points: max") < 1e-9
+    assert 0.26 < _number_after(out, "standing 5 s, joint PD: height") < 0.31
+    assert 0.25 < _number_after(out, "standing 5 s, Cartesian PD: height") < 0.31
+    assert _number_after(out, "RMS error") < 10.0  # mm, tracking a 3 cm circle
 
 
 def test_env_throughput(run_script):
