@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from utils.actor import actor_module
 from utils.training import (
     RunFolderError,
     algorithm_class,
@@ -25,7 +26,6 @@ from utils.training import (
     load_yaml,
     make_env_fn,
 )
-
 
 START_NOISES = ("training", "mild")
 MILD_START_NOISE = {"initial_joint_noise_rad": 0.02, "initial_phase_noise_rad": 0.1}
@@ -129,8 +129,6 @@ class LoadedPolicy:
         self.vecnorm.norm_reward = False
         self._mean, self._squashed = None, False
         if deterministic:
-            from utils.export import actor_module
-
             try:
                 self._mean, self._squashed = actor_module(self.model)
             except ValueError:  # e.g. state-dependent exploration: SB3's predict handles it
