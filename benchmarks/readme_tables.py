@@ -148,7 +148,7 @@ def shipped_table() -> str:
         else:
             error = f"max error {data['tracking_error_max_m_s']:.3f} m/s"
         lo, hi = wilson_interval(falls, n)
-        lines.append(f"| `models/{model}` | {falls} falls in {n} episodes ({commands} commands), {error} | "
+        lines.append(f"| `models/{model}` | {falls} fall{'' if falls == 1 else 's'} in {n} episodes ({commands} commands), {error} | "
                      f"falls {pct(lo)}–{pct(hi)} | flat ground, {data['start_noise']['setting']} start noise |")
     for model in COURSE_MODELS:
         data = load(f"models/{model}/targets.json")
