@@ -24,6 +24,7 @@ from pathlib import Path
 
 import yaml
 
+from utils.seeds import check_training_seed
 from utils.training import default_config, deep_merge, load_config
 
 
@@ -73,6 +74,8 @@ def main(argv=None) -> int:
         from utils.recipes import check_hyperparams
 
         check_hyperparams(config["algo"], config["hyperparams"])
+        for seed in args.seeds or [config["training"]["seed"]]:  # a trial's evaluations select: never on held-out seeds
+            check_training_seed({**config["training"], "seed": seed})
     except ValueError as err:
         parser.error(str(err))
     eval_freq = int(config["training"]["eval_freq"])

@@ -45,7 +45,9 @@ def test_a_recipe_stage_whose_training_evaluation_plays_held_out_seeds_is_refuse
 @pytest.mark.parametrize("args", [["benchmarks/select_checkpoint.py", "models/flat", "--seeds", "50000"],
                                   ["benchmarks/select_checkpoint.py", "models/flat", "--seeds", "7000",
                                    "--episodes", "10"],
-                                  ["run_sb3.py", "--seed", "40000", "--timesteps", "1000", "--out", "{tmp}/run"]])
+                                  ["run_sb3.py", "--seed", "40000", "--timesteps", "1000", "--out", "{tmp}/run"],
+                                  ["tune_sb3.py", "--seeds", "0", "40000", "--study", "s", "--timesteps", "100000",
+                                   "--out", "{tmp}/tune"]])
 def test_the_command_lines_exit_2_on_held_out_seeds(tmp_path, args):
     args = [a.replace("{tmp}", str(tmp_path)) for a in args]
     result = subprocess.run([sys.executable, *args], cwd=ROOT, capture_output=True, text=True, timeout=120)
