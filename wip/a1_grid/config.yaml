@@ -79,7 +79,7 @@ replay:
     action_options:
       initial_phase_noise_rad: 0.1
 training:
-  timesteps: 2200000
+  timesteps: 3000000
   n_envs: 8
   vec: subproc
   torch_threads: 1
