@@ -68,11 +68,12 @@ def test_shipped_terrain_policy_replays_its_recorded_held_out_episodes_to_the_la
     the same return and length as recorded, to the last printed digit (an uncapped AVX-512
     machine replayed none of the first 40 so)."""
     out = tmp_path / "eval"
-    subprocess.run([sys.executable, "load_sb3.py", "models/terrain", "--episodes", "2", "--seed", "50000",
+    shipped = json.loads((ROOT / "models/terrain/eval.json").read_text())
+    subprocess.run([sys.executable, "load_sb3.py", "models/terrain", "--episodes", "2", "--seed", str(shipped["seeds"][0]),
                     "--out", str(out)], cwd=ROOT, check=True, capture_output=True,
                    env={k: v for k, v in os.environ.items() if k != "NPY_DISABLE_CPU_FEATURES"} | {"MPLBACKEND": "Agg"})
     replay = json.loads((out / "eval.json").read_text())["per_episode"]
-    recorded = {e["seed"]: e for e in json.loads((ROOT / "models/terrain/eval.json").read_text())["per_episode"]}
+    recorded = {e["seed"]: e for e in shipped["per_episode"]}
     for episode in replay:
         assert episode["length"] == recorded[episode["seed"]]["length"]
         assert episode["return"] == pytest.approx(recorded[episode["seed"]]["return"], rel=1e-9, abs=1e-9)

@@ -70,12 +70,13 @@ that both had to succeed failed on another machine when one of them sat near a p
 
 @pytest.mark.slow
 def test_shipped_sac_policy_replays_its_eval(tmp_path):
-    """models/flat_sac, two seeds of its held-out evaluation at 0.75, 1.0 and 1.5 m/s: no fall, the
-    speeds eval.json recorded for those seeds (to 0.01 m/s: the replay needs only the folder), each
-    within 0.15 m/s of its command (max errors 0.048, 0.025 and 0.009 over 10 seeds there)."""
+    """models/flat_sac, two seeds of its held-out evaluation at 0.75, 1.0 and 1.5 m/s (its own
+    protocol: the training start noise): no fall, the speeds eval.json recorded for those seeds
+    (to 0.01 m/s: the replay needs only the folder), each within 0.15 m/s of its command (max
+    errors 0.080, 0.025 and 0.016 over 10 seeds there)."""
     commands = [0.75, 1.0, 1.5]
-    replay = _replay(tmp_path, "flat_sac", "--episodes", 2, "--seed", 7000, "--command", *commands)
     shipped = json.loads((ROOT / "models" / "flat_sac" / "eval.json").read_text())
+    replay = _replay(tmp_path, "flat_sac", "--episodes", 2, "--seed", shipped["seeds"][0], "--command", *commands)
     recorded = {(e["seed"], e["command"]): e["forward_speed_m_s"] for e in shipped["per_episode"]}
     assert replay["falls"] == 0
     for episode in replay["per_episode"]:
@@ -85,14 +86,14 @@ def test_shipped_sac_policy_replays_its_eval(tmp_path):
 
 @pytest.mark.slow
 def test_shipped_sac_slopes_policy_replays_its_eval(tmp_path):
-    """models/slopes_sac, the first ten seeds of its held-out evaluation on 20 degree ramps (98/100
-    there): at least 8 successes, and at least 8 episodes replay the speed eval.json recorded for
+    """models/slopes_sac, the first ten seeds of its held-out evaluation on 20 degree ramps (99/100
+    there, strict rule, training start noise): at least 8 successes, and at least 8 episodes replay the speed eval.json recorded for
     their seed to 0.01 m/s (replay needs only the folder). Not all ten: where numpy's kernels round
     differently from those the eval was recorded with (an ARM machine, or an AVX-512 one without
-    utils/reproducibility.py's cap), one ramp episode is chaotic enough to fall (seed 50021 on an
-    AVX-512 machine, with the nine others identical to the recorded ones)."""
-    replay = _replay(tmp_path, "slopes_sac", "--episodes", REPLAY_EPISODES, "--seed", 50020)
+    utils/reproducibility.py's cap), one ramp episode can be chaotic enough to fall (seed 50021 of the
+    older table on an AVX-512 machine, with the nine others identical to the recorded ones)."""
     shipped = json.loads((ROOT / "models" / "slopes_sac" / "eval.json").read_text())
+    replay = _replay(tmp_path, "slopes_sac", "--episodes", REPLAY_EPISODES, "--seed", shipped["seeds"][0])
     recorded = {e["seed"]: e for e in shipped["per_episode"]}
     episodes = replay["per_episode"]
     assert len(episodes) == REPLAY_EPISODES
