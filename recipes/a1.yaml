@@ -1,0 +1,25 @@
+# models/a1 (in progress): one CPG-mode policy driven by planar commands across the terrain grid,
+# with what a robot could have in its observation (proprioception, the command, the CPG state, a
+# noisy 11 x 7 heightmap in its yaw frame) and no helper reading the true geometry in the control
+# path. The first stage puts models/omni's planar-command policy on the grid; the second trains it
+# under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
+# latency) in 20 s episodes. Stages still to come: distilling models/terrain's gaps and stairs in,
+# then the grid's hardest rows.
+name: a1
+description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
+stages:
+  - name: a1_grid
+    config: configs/a1_grid.yaml
+    seed: 301
+    steps: 1541016
+    start: models/omni
+    note: >-
+      1,541,016 steps in 70.0 min in three starts (301, 489 and 437 env steps/s beside other jobs);
+      the run is wip/a1_grid
+  - name: a1_grid_robust
+    config: configs/a1_grid_robust.yaml
+    seed: 302
+    steps: 6000000
+    start: previous
+    note: >-
+      running: continue its wip/ folder with run_sb3.py --resume (its command.txt)
