@@ -160,7 +160,9 @@ def main(argv=None) -> int:
                                                 "terrain_options": options, "seeds": seeds, "command": args.command,
                                                 "start_noise": args.start_noise, "success_rule": args.success_rule,
                                                 "rows": rows}, indent=2))
-    plots.success_curves(rows, out / "success.png", args.parameter, args.terrain)
+    success = ("policies: rear-most foot past the last obstacle, no fall" if args.success_rule == "rear_foot"
+               else "finish reached without a fall")
+    plots.success_curves(rows, out / "success.png", args.parameter, args.terrain, success)
     print(markdown(rows))
     print(f"wrote {out}/sweep.csv, sweep.json, success.png")
     return 0

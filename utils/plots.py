@@ -173,7 +173,8 @@ def foot_trajectories(log: dict, path, seconds: float = 1.0, start_s: float = 1.
     return _save(fig, path)
 
 
-def success_curves(rows: list[dict], path, parameter: str, terrain: str) -> Path:
+def success_curves(rows: list[dict], path, parameter: str, terrain: str,
+                   success: str = "finish reached without a fall") -> Path:
     """Success rate against a terrain parameter, one line per policy (rows of the terrain sweep),
     with 95 % Wilson intervals as error bars (10 episodes cannot separate 80 % from 50 %)."""
     from utils.selection import wilson_interval
@@ -191,5 +192,5 @@ def success_curves(rows: list[dict], path, parameter: str, terrain: str) -> Path
     ax.set_ylim(-0.03, 1.03)
     ax.grid(alpha=0.3)
     ax.legend()
-    ax.set_title(f"{terrain}: success (finish reached without a fall), 95 % intervals", fontsize=10)
+    ax.set_title(f"{terrain}: success ({success}), 95 % intervals", fontsize=10)
     return _save(fig, path)
