@@ -25,8 +25,8 @@ import numpy as np
 
 def recorded_observations(policy, n: int, seed: int) -> np.ndarray:
     """``n`` raw observations from the policy's own replay env, driven by the policy itself."""
-    from utils.evaluation import replay_config
-    from utils.training import make_env_fn
+    from evaluation.replay import replay_config
+    from utils.config import make_env_fn
 
     env = make_env_fn(replay_config(policy.config), 0, seed, None)()
     rows = []
@@ -67,9 +67,9 @@ def main(argv=None) -> int:
         import onnxruntime  # noqa: F401
     except ImportError:
         parser.error('export needs onnx and onnxruntime: pip install -e ".[deploy]"')
-    from utils.evaluation import LoadedPolicy
-    from utils.export import export
-    from utils.training import RunFolderError
+    from evaluation.replay import LoadedPolicy
+    from evaluation.export import export
+    from utils.config import RunFolderError
 
     try:
         policy = LoadedPolicy(args.run_dir, best=args.best)

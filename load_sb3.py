@@ -24,11 +24,11 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import SIMULATORS, RandomizationConfig
-from utils.evaluation import (LoadedPolicy, evaluate_episodes, jsonable, parse_command, planar_policy, replay_config,
+from evaluation.replay import (LoadedPolicy, evaluate_episodes, jsonable, parse_command, planar_policy, replay_config,
                               summarise)
-from utils.gait_analysis import yaw_from_quaternion
-from utils.rollouts import CommandSchedule
-from utils.training import (CommandArgumentParser, RunFolderError, check_run_folder, latest_run, make_env_fn,
+from analysis.gait_analysis import yaw_from_quaternion
+from evaluation.rollouts import CommandSchedule
+from utils.config import (CommandArgumentParser, RunFolderError, check_run_folder, latest_run, make_env_fn,
                             parse_key_values)
 
 
@@ -193,8 +193,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     policy, config, out = resolve(args, parser)
 
-    from utils import plots
-    from utils.training import read_monitor_curves
+    from analysis import plots
+    from utils.config import read_monitor_curves
 
     run = policy.run
     planar = planar_policy(policy.config)

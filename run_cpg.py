@@ -27,9 +27,9 @@ from cpg.presets import PRESET_NAMES, get_preset
 from cpg.heading import HeadingCorrection
 from env import a1
 from env.terrain import TERRAIN_NAMES, terrain_config
-from utils import plots
-from utils.training import parse_key_values
-from utils.rollouts import SIMULATORS, RolloutConfig, rollout_metrics, run_cpg_rollout
+from analysis import plots
+from utils.config import parse_key_values
+from evaluation.rollouts import SIMULATORS, RolloutConfig, rollout_metrics, run_cpg_rollout
 
 #: CLI flag -> CPGParams field, for overriding a preset.
 PARAM_FLAGS = {

@@ -26,7 +26,7 @@ from env.observations import OBSERVATION_PRESETS
 from env.tasks import TASK_NAMES
 from env.terrain import TERRAIN_NAMES
 from utils.seeds import check_training_seed
-from utils.training import (
+from utils.config import (
     ALGOS,
     RunFolderError,
     check_model_files,
@@ -92,7 +92,7 @@ RECIPE_EXCLUSIVE = ("algo", "mode", "task", "terrain", "observation", "command",
 
 def run_recipe(args, parser) -> int:
     """``--recipe``: resolve and check every stage (exit 2 on bad input), then train them."""
-    from utils import recipes
+    from training import recipes
 
     given = [f"--{k.replace('_', '-')}" for k in RECIPE_EXCLUSIVE if getattr(args, k) not in (None, False)]
     given += [f"--{k.replace('_', '-')}" for k in ("terrain_option", "task_option", "hp") if getattr(args, k)]
@@ -202,7 +202,7 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
                                     "hyperparams": overrides.get("hyperparams", {})})
         if "timesteps" not in overrides["training"]:
             parser.error("--resume needs --timesteps (how many more env steps to train)")
-        from utils.recipes import check_hyperparams
+        from training.recipes import check_hyperparams
 
         try:
             check_hyperparams(config["algo"], config["hyperparams"])
@@ -276,7 +276,7 @@ def _validate(config: dict, parser) -> None:
         check_training_seed(t)
     except ValueError as err:
         parser.error(str(err))
-    from utils.recipes import check_hyperparams
+    from training.recipes import check_hyperparams
 
     try:
         check_hyperparams(config["algo"], config["hyperparams"])
@@ -292,7 +292,7 @@ def main(argv=None) -> int:
     if args.dry_run or args.from_stage or args.budget_scale != 1.0:
         parser.error("--dry-run, --from-stage and --budget-scale go with --recipe")
     config, run, resuming = resolve(args, parser)
-    from utils.trainer import SpaceMismatch, train
+    from training.trainer import SpaceMismatch, train
 
     try:
         result = train(config, run, resuming, command_line=shlex.join([sys.executable, *sys.argv]),

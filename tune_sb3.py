@@ -25,14 +25,14 @@ from pathlib import Path
 import yaml
 
 from utils.seeds import check_training_seed
-from utils.training import default_config, deep_merge, load_config
+from utils.config import default_config, deep_merge, load_config
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--config", type=Path, help="base training config (as run_sb3.py --config takes it)")
     p.add_argument("--algo", choices=("ppo", "sac"), default="ppo", help="defaults the config merges over")
-    p.add_argument("--space", type=Path, help="YAML search space (see utils/tuning.py)")
+    p.add_argument("--space", type=Path, help="YAML search space (see training/tuning.py)")
     p.add_argument("--seeds", type=int, nargs="+", help="instead of a search: the same config over these seeds")
     p.add_argument("--study", required=True, help="study name")
     p.add_argument("--storage", help="Optuna storage URL (default sqlite:///<out>/optuna.db)")
@@ -53,7 +53,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     import optuna
 
-    from utils import tuning
+    from training import tuning
 
     storage_url = args.storage or f"sqlite:///{(args.out / 'optuna.db').resolve()}"
     if args.report:
@@ -71,7 +71,7 @@ def main(argv=None) -> int:
         space = tuning.load_space(args.space) if args.space else None
         if space:
             tuning.check_space(config, space)
-        from utils.recipes import check_hyperparams
+        from training.recipes import check_hyperparams
 
         check_hyperparams(config["algo"], config["hyperparams"])
         for seed in args.seeds or [config["training"]["seed"]]:  # a trial's evaluations select: never on held-out seeds
@@ -127,7 +127,7 @@ def main(argv=None) -> int:
 def report(args, storage_url: str, parser) -> int:
     import optuna
 
-    from utils import tuning
+    from training import tuning
 
     try:
         study = optuna.load_study(study_name=args.study, storage=tuning.make_storage(storage_url, args.heartbeat))

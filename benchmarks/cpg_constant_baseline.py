@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import QuadrupedGymEnv
-from utils.training import env_kwargs, resolve_config_file
+from utils.config import env_kwargs, resolve_config_file
 
 
 def episode(env: QuadrupedGymEnv, action: np.ndarray, seed: int, steps: int = 1000) -> tuple[float, bool]:

@@ -20,7 +20,7 @@ import numpy as np
 
 from cpg.presets import PRESET_NAMES, get_preset
 from cpg.heading import HeadingCorrection
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils.workers import worker_map
 
 

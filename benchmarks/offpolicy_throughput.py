@@ -25,7 +25,7 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.training import algorithm_class, deep_merge, default_config, make_env_fn
+from utils.config import algorithm_class, deep_merge, default_config, make_env_fn
 
 # name -> (algo, n_envs, hyperparameters over configs/<algo>.yaml, torch threads)
 VARIANTS = {

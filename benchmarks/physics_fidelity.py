@@ -28,8 +28,8 @@ import numpy as np
 from cpg.heading import HeadingCorrection
 from cpg.presets import PRESET_NAMES, get_preset
 from env import a1
-from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
+from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
 REFERENCE = "pybullet:1x10"
 SELECTION_SEED = 45000

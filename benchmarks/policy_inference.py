@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from utils.evaluation import LoadedPolicy
-from utils.training import RunFolderError, check_run_folders
+from evaluation.replay import LoadedPolicy
+from utils.config import RunFolderError, check_run_folders
 
 
 def _rate(function, observations: np.ndarray) -> tuple[float, np.ndarray]:

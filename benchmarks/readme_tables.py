@@ -22,7 +22,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from utils.selection import wilson_interval  # noqa: E402
+from analysis.stats import wilson_interval  # noqa: E402
 
 BLOCK = re.compile(r"(<!-- table: (?P<name>[\w/.-]+) -->\n)(?P<body>.*?)(<!-- /table -->)", re.S)
 COURSE_MODELS = ("slopes", "slopes_sac", "stairs", "gaps", "terrain")

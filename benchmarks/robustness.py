@@ -27,9 +27,9 @@ from matplotlib.figure import Figure
 from cpg.heading import HeadingCorrection
 from cpg.presets import PRESET_NAMES, get_preset
 from env.quadruped_gym_env import RandomizationConfig
-from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils.training import RunFolderError, check_run_folders
+from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
+from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.config import RunFolderError, check_run_folders
 from utils.workers import worker_map
 
 #: factor -> (the RandomizationConfig field or "latency_ms", its values)

@@ -23,9 +23,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from utils.evaluation import parse_command, planar_policy  # noqa: E402
-from utils.selection import METRICS, SelectionConfig, select_checkpoint, wilson_interval  # noqa: E402
-from utils.training import (CommandArgumentParser, RunFolderError, check_run_folder, load_yaml,  # noqa: E402
+from evaluation.replay import parse_command, planar_policy  # noqa: E402
+from analysis.stats import wilson_interval
+from training.selection import METRICS, SelectionConfig, select_checkpoint  # noqa: E402
+from utils.config import (CommandArgumentParser, RunFolderError, check_run_folder, load_yaml,  # noqa: E402
                             parse_key_values)
 
 

@@ -60,12 +60,12 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     import gymnasium as gym
     import onnxruntime as ort
 
-    from utils.evaluation import LoadedPolicy, replay_config
-    from utils.export import export
-    from utils.gait_analysis import locomotion_metrics
+    from evaluation.replay import LoadedPolicy, replay_config
+    from evaluation.export import export
+    from analysis.gait_analysis import locomotion_metrics
     from env.quadruped_gym_env import QuadrupedGymEnv
-    from utils.rollouts import policy_episode
-    from utils.training import env_kwargs
+    from evaluation.rollouts import policy_episode
+    from utils.config import env_kwargs
 
     policy = LoadedPolicy(run)
     export(run, out / "onnx", policy)
@@ -106,7 +106,7 @@ def preset_rows(names: list[str], episodes: int, duration_s: float, seed: int):
     """Rows and first-episode logs of hand-tuned presets in both simulators."""
     from cpg.heading import HeadingCorrection
     from cpg.presets import get_preset
-    from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+    from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
     rows, firsts = [], {}
     for name in names:
@@ -201,7 +201,7 @@ def main(argv=None) -> int:
         if unknown:
             parser.error(f"unknown presets {unknown}; known: {', '.join(PRESETS)}")
     args.out.mkdir(parents=True, exist_ok=True)
-    from utils.training import RunFolderError
+    from utils.config import RunFolderError
 
     try:
         if args.run_dir is not None:

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import QuadrupedGymEnv
-from utils.training import env_kwargs, resolve_config_file
+from utils.config import env_kwargs, resolve_config_file
 
 COMMANDS = {"back": (-0.5, 0.0, 0.0), "left": (0.0, 0.5, 0.0), "right": (0.0, -0.5, 0.0),
             "turn_left": (0.0, 0.0, 1.0), "turn_right": (0.0, 0.0, -1.0), "back_left_turn": (-0.3, 0.2, -0.5),

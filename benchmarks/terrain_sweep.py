@@ -6,8 +6,8 @@
 
 For each policy and value, ``--episodes`` seeded 10 s episodes from the env's standard
 start states: run folders through the evaluation code of ``load_sb3.py``
-(:mod:`utils.evaluation`, the run's replay settings with the swept parameter set),
-hand-tuned presets through the CPG path of ``run_cpg.py`` (:mod:`utils.rollouts`, same
+(:mod:`evaluation.replay`, the run's replay settings with the swept parameter set),
+hand-tuned presets through the CPG path of ``run_cpg.py`` (:mod:`evaluation.rollouts`, same
 world, controller and fall test). Success is the env's one definition: the trunk passes
 the finish line without a fall. Evaluation seeds start at ``--seed`` (default 50000),
 disjoint from training seeds (``run_sb3.py`` trains on seeds below 10000 + 1000 per
@@ -30,10 +30,10 @@ import numpy as np
 from cpg.heading import HeadingCorrection
 from cpg.presets import PRESET_NAMES, get_preset
 from env.terrain import TERRAIN_NAMES, TerrainConfig, difficulty_options
-from utils import plots
-from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils.training import RunFolderError, check_run_folders, parse_key_values
+from analysis import plots
+from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
+from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.config import RunFolderError, check_run_folders, parse_key_values
 from utils.workers import worker_map
 
 COLUMNS = ("policy", "terrain", "parameter", "value", "episodes", "successes", "falls", "success_rate",

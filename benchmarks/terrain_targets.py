@@ -28,8 +28,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from utils.selection import wilson_interval  # noqa: E402
-from utils.training import RunFolderError, check_run_folders  # noqa: E402
+from analysis.stats import wilson_interval  # noqa: E402
+from utils.config import RunFolderError, check_run_folders  # noqa: E402
 from utils.workers import worker_map  # noqa: E402
 
 MIXED = {"sections": ["gaps", "stairs", "slopes"], "section_order": "random", "num_gaps": 4, "gap_width": 0.2,
@@ -53,7 +53,7 @@ def course_row(job) -> dict:
     """One policy on one course: the episodes' outcomes summarised."""
     import numpy as np
 
-    from utils.evaluation import LoadedPolicy, evaluate_episodes, replay_config
+    from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
 
     run, course, seeds, start_noise, success_rule = job
     terrain, options, seconds = COURSES[course]

@@ -27,7 +27,7 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.training import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, load_config, make_env_fn
+from utils.config import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, load_config, make_env_fn
 
 GOAL_SPEED_M_S = 0.8
 COMMAND_M_S = 1.0

@@ -34,7 +34,7 @@ from env.mujoco_robot import MujocoQuadruped
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.robot import Quadruped
 from env.tasks import Task
-from utils.training import load_config, make_env_fn
+from utils.config import load_config, make_env_fn
 
 try:
     import mujoco

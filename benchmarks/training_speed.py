@@ -28,7 +28,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-from utils.training import load_config, make_env_fn, parse_key_values
+from utils.config import load_config, make_env_fn, parse_key_values
 
 
 def load(path: Path) -> dict:

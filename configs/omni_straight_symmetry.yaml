@@ -1,5 +1,5 @@
 # An eighth stage for models/omni, in training (wip/README.md): configs/omni_track.yaml with the
-# mirror-symmetry term (utils/auxiliary_ppo.py) on the straight-command states alone. Under
+# mirror-symmetry term (training/auxiliary_ppo.py) on the straight-command states alone. Under
 # mirror_right_commands the policy acts on the left half of the command space and the right half
 # is its mirror; the straight commands (vy = omega = 0) are the seam, their own mirror images, and
 # there the seventh stage's policy turns at ~0.35 rad/s to its own right at 0.3-0.7 m/s (walking

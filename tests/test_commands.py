@@ -69,7 +69,7 @@ def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
     its configured noise."""
     import yaml
 
-    from utils.training import make_env_fn
+    from utils.config import make_env_fn
 
     root = __import__("pathlib").Path(__file__).resolve().parent.parent
     a1 = yaml.safe_load((root / "configs" / "a1_grid.yaml").read_text())

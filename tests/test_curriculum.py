@@ -132,7 +132,7 @@ def test_real_env_gets_the_level_terrain():
 
 
 def test_curriculum_yaml_round_trip(tmp_path):
-    from utils.callbacks import load_levels, save_levels
+    from training.callbacks import load_levels, save_levels
 
     save_levels(tmp_path / "curriculum.yaml", [1, 2, 3], 4096)
     assert yaml.safe_load((tmp_path / "curriculum.yaml").read_text()) == {"steps": 4096, "levels": [1, 2, 3]}
@@ -273,7 +273,7 @@ def test_real_env_stopped_at_a_section_demotes_that_section_alone():
 
 
 def test_curriculum_yaml_round_trip_with_section_levels(tmp_path):
-    from utils.callbacks import load_levels, save_levels
+    from training.callbacks import load_levels, save_levels
 
     sections = [{"gaps": 1, "stairs": 4, "slopes": 2}, {"gaps": 0, "stairs": 0, "slopes": 5}]
     save_levels(tmp_path / "curriculum.yaml", [2, 1], 4096, sections)
@@ -298,8 +298,8 @@ def test_training_with_per_section_levels_logs_and_resumes_them(tmp_path):
     log = yaml.safe_load((out / "training_log.yaml").read_text())[0]["curriculum_section_levels"]
     assert {k: sum(v) for k, v in log.items()} == {"gaps": 2, "stairs": 2, "slopes": 2}
     assert log["stairs"] == level_histogram([v["stairs"] for v in saved], 6)
-    from utils.callbacks import load_levels
-    from utils.training import make_env_fn
+    from training.callbacks import load_levels
+    from utils.config import make_env_fn
 
     # A resumed env starts from the saved section levels.
     env = make_env_fn(cfg, 1, 0, None, curriculum=True, curriculum_level=load_levels(out / "curriculum.yaml", 2)[1])()

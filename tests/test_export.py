@@ -24,7 +24,7 @@ def test_export_matches_sb3_on_recorded_observations(tmp_path, name):
     import torch
 
     import export_policy
-    from utils.evaluation import LoadedPolicy
+    from evaluation.replay import LoadedPolicy
 
     policy = LoadedPolicy(ROOT / "models" / name)
     assert export_policy.main([str(ROOT / "models" / name), "--out", str(tmp_path)]) == 0

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from utils import gait_analysis as ga
+from analysis import gait_analysis as ga
 
 DT = 0.001
 

@@ -20,10 +20,13 @@ ROOMS = [
     ("env.actions", "env.observations", "env.tasks", "env.action_terms"),
     ("env", "env.quadruped_gym_env", "env.curriculum", "env.mujoco_env"),
     ("utils",),
+    ("analysis",),
+    ("evaluation",),
+    ("training",),
     ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks", "a1_description"),
 ]
-PROJECT_TOP = {"cpg", "env", "utils", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "export_policy", "benchmarks",
-               "a1_description"}
+PROJECT_TOP = {"cpg", "env", "utils", "analysis", "evaluation", "training", "run_cpg", "run_sb3", "load_sb3", "tune_sb3",
+               "export_policy", "benchmarks", "a1_description"}
 PURE = ("cpg", "env.a1", "env.kinematics", "env.control", "env.footholds", "env.swing", "env.terrain")
 """Rooms that never import the simulator (they test in milliseconds)."""
 
@@ -48,7 +51,7 @@ def module_name(path: Path) -> str:
 
 
 def project_sources():
-    for top in ("cpg", "env", "utils", "benchmarks", "a1_description"):
+    for top in ("cpg", "env", "utils", "analysis", "evaluation", "training", "benchmarks", "a1_description"):
         yield from sorted((ROOT / top).rglob("*.py"))
     for script in ("run_cpg.py", "run_sb3.py", "load_sb3.py", "tune_sb3.py", "export_policy.py"):
         yield ROOT / script
@@ -101,7 +104,10 @@ LOADED = "import importlib, pkgutil, sys, {pkg}\n" \
 @pytest.mark.parametrize("package, forbidden", [
     ("cpg", ("env", "utils", "pybullet", "gymnasium", "run_cpg", "run_sb3", "load_sb3")),
     ("env", ("utils", "run_cpg", "run_sb3", "load_sb3", "benchmarks", "stable_baselines3", "mujoco", "onnxruntime")),
-    ("utils", ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
+    ("utils", ("analysis", "evaluation", "training", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
+    ("analysis", ("evaluation", "training", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
+    ("evaluation", ("training", "run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
+    ("training", ("run_cpg", "run_sb3", "load_sb3", "tune_sb3", "benchmarks")),
 ])
 def test_importing_a_package_in_a_fresh_interpreter_loads_no_higher_room(package, forbidden):
     out = subprocess.run([sys.executable, "-c", LOADED.format(pkg=package)], cwd=ROOT, capture_output=True,
@@ -126,7 +132,7 @@ def test_only_the_pybullet_back_end_calls_pybullet():
     wrong = []
     for path in project_sources():
         me = module_name(path)
-        if not (me.startswith("env") or me.startswith("utils")) or me in PYBULLET_BACK_END:
+        if not me.startswith(("env", "utils", "analysis", "evaluation", "training")) or me in PYBULLET_BACK_END:
             continue
         wrong += [f"{path.relative_to(ROOT)}:{line}" for target, line in imports_of(path)
                   if target.split(".")[0] in ("pybullet", "pybullet_data")]

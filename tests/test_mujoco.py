@@ -113,7 +113,7 @@ def test_two_second_trot_walks_in_mujoco():
     no fall, forward, diagonal pairs in phase."""
     from cpg.heading import HeadingCorrection
     from cpg.presets import get_preset
-    from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+    from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
     preset = get_preset("trot")
     config = RolloutConfig(duration_s=2.0, seed=0, simulator="mujoco",
@@ -134,7 +134,7 @@ def test_back_end_refuses_what_it_cannot_simulate():
     with pytest.raises(ValueError, match="simulator must be one of"):
         QuadrupedGymEnv(simulator="isaac")
     with pytest.raises(ValueError, match="unknown simulator"):
-        from utils.rollouts import RolloutConfig
+        from evaluation.rollouts import RolloutConfig
 
         RolloutConfig(simulator="isaac")
 

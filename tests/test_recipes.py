@@ -11,8 +11,8 @@ import pytest
 import yaml
 
 from conftest import run_main
-from utils import recipes
-from utils.training import checkpoints, load_config, load_yaml, newest_checkpoint, resolve_config_file
+from training import recipes
+from utils.config import checkpoints, load_config, load_yaml, newest_checkpoint, resolve_config_file
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
@@ -73,7 +73,7 @@ def test_extends_refuses_cycles_and_missing_parents(tmp_path):
 
 @pytest.mark.parametrize("path", sorted(p.name for p in (ROOT / "configs").glob("*.yaml") if p.name != "space_flat.yaml"))
 def test_every_config_resolves_and_builds_its_env(path):
-    from utils.training import make_env_fn
+    from utils.config import make_env_fn
 
     config = resolve_config_file(ROOT / "configs" / path)
     make_env_fn(config, 0, 0, None, curriculum=True)().close()
@@ -300,7 +300,7 @@ def test_a_recipe_killed_mid_stage_resumes_that_stage_with_the_same_command(tmp_
 
 @pytest.mark.slow
 def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_folder(tmp_path):
-    from utils.selection import SelectionConfig, candidates, select_checkpoint
+    from training.selection import SelectionConfig, candidates, select_checkpoint
 
     cfg = write(tmp_path / "c.yaml", {"env": {"max_episode_steps": 60},
                                       "training": {"n_envs": 2, "checkpoint_freq": 256, "eval_freq": 100000},
@@ -340,7 +340,7 @@ def test_select_checkpoint_scores_each_candidate_and_writes_the_best_as_a_run_fo
 def test_tracking_rank_puts_a_candidate_that_never_tracked_last():
     """A candidate whose every episode fell within the settle has no tracking error: it ranks
     below every candidate that tracked, at the same success rate, instead of stopping the recipe."""
-    from utils.selection import rank_key
+    from training.selection import rank_key
 
     rows = [{"steps": 100, "success_rate": 0.0, "tracking_error_mean_m_s": None},
             {"steps": 50, "success_rate": 0.0, "tracking_error_mean_m_s": 0.9},
@@ -349,7 +349,7 @@ def test_tracking_rank_puts_a_candidate_that_never_tracked_last():
 
 
 def test_tracking_max_ranks_by_the_worst_episode_then_the_mean():
-    from utils.selection import rank_key
+    from training.selection import rank_key
 
     rows = [{"steps": 1, "success_rate": 1.0, "tracking_error_mean_m_s": 0.03, "tracking_error_max_m_s": 0.21},
             {"steps": 2, "success_rate": 1.0, "tracking_error_mean_m_s": 0.06, "tracking_error_max_m_s": 0.12},
@@ -362,8 +362,8 @@ def test_tracking_max_ranks_by_the_worst_episode_then_the_mean():
 def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_keys(monkeypatch):
     """Scoring with task_options runs the episodes on those task settings over the replay ones;
     without them the cache key is the one written before the field existed."""
-    import utils.evaluation as evaluation
-    from utils.selection import SelectionConfig, score
+    import evaluation.replay as evaluation
+    from training.selection import SelectionConfig, score
 
     seen = {}
 
@@ -389,8 +389,8 @@ def test_selection_commands_cycle_over_the_episodes_and_join_the_cache_key(monke
     """``commands``: episode k plays seed + k at command k mod N; the key names them only when
     set (older caches keep theirs); speeds and planar triples parse, anything else is refused
     before a candidate is scored; a run without a velocity task refuses them."""
-    import utils.evaluation as evaluation
-    from utils.selection import SelectionConfig, score
+    import evaluation.replay as evaluation
+    from training.selection import SelectionConfig, score
 
     seen = {}
 
@@ -426,7 +426,7 @@ def test_select_checkpoint_reads_commands_as_the_run_tracks_them():
 def test_episode_outcomes_play_the_given_commands_in_pybullet():
     """Two 10 s episodes of models/flat_sac at fixed commands: each row carries its command and
     the error of the settled speed PyBullet measured against it."""
-    from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
+    from evaluation.replay import LoadedPolicy, episode_outcomes, replay_config
 
     policy = LoadedPolicy(ROOT / "models" / "flat_sac")
     rows = episode_outcomes(policy, replay_config(policy.config), [6000, 6001], [0.6, 1.6])
@@ -436,7 +436,7 @@ def test_episode_outcomes_play_the_given_commands_in_pybullet():
 
 
 def test_wilson_interval_brackets_the_rate():
-    from utils.selection import wilson_interval
+    from analysis.stats import wilson_interval
 
     lo, hi = wilson_interval(8, 10)
     assert lo < 0.8 < hi and round(lo, 2) == 0.49 and round(hi, 2) == 0.94
@@ -478,7 +478,7 @@ stages:
     assert lineage["stages"]["student"]["distillation_samples"] == samples[-1]
     assert lineage["stages"]["student"]["how"] == "distill"
     _replays(out / "final", tmp_path)
-    from utils.distillation import DistillConfig
+    from training.distillation import DistillConfig
 
     d = DistillConfig(teachers={"gaps": "models/gaps", "stairs": "models/stairs"}, courses=[{}])
     assert d.teacher_for("gaps") == "gaps" and d.teacher_for("stairs") == "stairs"
@@ -538,7 +538,7 @@ def test_distill_teacher_lag_keeps_a_section_s_teacher_until_the_hind_feet_are_p
     import numpy as np
 
     from env.terrain import TerrainConfig
-    from utils.distillation import DistillConfig
+    from training.distillation import DistillConfig
 
     inst = TerrainConfig(name="mixed", sections=("gaps", "stairs"), section_order="fixed", gap_width=0.2,
                          num_gaps=2, join_length_m=1.0).sample(np.random.default_rng(0))

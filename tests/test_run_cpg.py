@@ -12,8 +12,8 @@ import run_cpg
 from cpg.gaits import gait_phases
 from cpg.presets import get_preset
 from cpg.heading import HeadingCorrection
-from utils.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-from utils import gait_analysis as ga
+from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
+from analysis import gait_analysis as ga
 
 ROOT = Path(__file__).resolve().parent.parent
 REQUIRED_LOG_KEYS = (

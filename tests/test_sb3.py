@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import yaml
 
-from utils.training import checkpoints
+from utils.config import checkpoints
 
 ROOT = Path(__file__).resolve().parent.parent
 EVAL_KEYS = ("episodes", "return_mean", "return_std", "episode_length_mean", "forward_speed_mean", "distance_mean",
@@ -98,17 +98,17 @@ def test_replay_section_sets_the_replay_env_unless_as_trained(tmp_path):
 
 
 def test_reloaded_policy_acts_the_same(tmp_path):
-    """A run folder saved the way training saves it (utils.callbacks.save_model_and_statistics),
-    loaded by the loader load_sb3.py uses (utils.evaluation.LoadedPolicy): the same deterministic
+    """A run folder saved the way training saves it (training.callbacks.save_model_and_statistics),
+    loaded by the loader load_sb3.py uses (evaluation.replay.LoadedPolicy): the same deterministic
     actions on raw observations as the model in memory with its live statistics, and the
     statistics are frozen (acting does not update them)."""
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from utils.callbacks import save_model_and_statistics
-    from utils.evaluation import LoadedPolicy
-    from utils.training import deep_merge, default_config, make_env_fn
+    from training.callbacks import save_model_and_statistics
+    from evaluation.replay import LoadedPolicy
+    from utils.config import deep_merge, default_config, make_env_fn
 
     torch.set_num_threads(1)
     config = deep_merge(default_config("ppo"), {"env": {"max_episode_steps": 50}})
@@ -306,8 +306,8 @@ def test_checkpoints_are_written_atomically(tmp_path):
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from utils.callbacks import save_model_and_statistics
-    from utils.training import (
+    from training.callbacks import save_model_and_statistics
+    from utils.config import (
         check_model_files,
         default_config,
         make_env_fn,
@@ -389,7 +389,7 @@ def test_reset_log_std_restarts_the_action_noise_and_keeps_the_weights(tmp_path)
 @pytest.mark.slow
 def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
     """training.eval_env sets the evaluation env alone: a fixed command there, a range in training."""
-    from utils.callbacks import PeriodicEvaluation
+    from training.callbacks import PeriodicEvaluation
 
     cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
     cfg["env"]["task_options"] = {"command_m_s": [0.3, 2.3]}
@@ -401,8 +401,8 @@ def test_eval_env_overrides_the_periodic_evaluation_settings(tmp_path):
         seen.append(self.env.unwrapped.config.task.command_range())
         return original(self)
 
-    from utils.trainer import train
-    from utils.training import deep_merge, default_config
+    from training.trainer import train
+    from utils.config import deep_merge, default_config
 
     config = deep_merge(default_config("ppo"), cfg)
     config["training"].update(timesteps=128, seed=0)
@@ -422,8 +422,8 @@ def test_a_signal_stops_training_at_the_next_step_and_never_inside_a_callback(tm
 
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from utils.trainer import train
-    from utils.training import deep_merge, default_config
+    from training.trainer import train
+    from utils.config import deep_merge, default_config
 
     class SignalMidCallback(BaseCallback):
         def __init__(self, evaluation):
@@ -453,7 +453,7 @@ def test_a_signal_stops_training_at_the_next_step_and_never_inside_a_callback(tm
 
 
 def _layout(groups, channels, bounds=None):
-    from utils.warm_start import SpaceLayout
+    from training.warm_start import SpaceLayout
 
     n = sum(size for _, size in groups)
     high = np.ones(n) if bounds is None else np.asarray(bounds, dtype=float)
@@ -463,7 +463,7 @@ def _layout(groups, channels, bounds=None):
 def test_entry_maps_follow_groups_and_cpg_channels():
     """A forward-speed policy (μ, ω) grows into a planar-command one with a step direction:
     previous_action gains the new channel's 4 entries, the command keeps its forward entry."""
-    from utils.warm_start import WarmStartError, entry_maps
+    from training.warm_start import WarmStartError, entry_maps
 
     src = _layout([("joint", 2), ("previous_action", 8), ("command", 1)], ("mu", "omega"))
     dst = _layout([("joint", 2), ("previous_action", 12), ("command", 3), ("heightmap", 2)],
@@ -490,7 +490,7 @@ def test_entry_maps_follow_groups_and_cpg_channels():
 def test_remap_state_copies_carried_entries_and_zeroes_new_ones():
     import torch
 
-    from utils.warm_start import EntryMaps, WarmStartError, remap_state
+    from training.warm_start import EntryMaps, WarmStartError, remap_state
 
     # 3 source inputs, 2 source actions; the target adds input 1' (between) and one action.
     maps = EntryMaps(obs=np.array([0, -1, 1, 2]), act=np.array([0, 1, -1]), n_source_obs=3, n_source_act=2)
@@ -521,8 +521,8 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from utils.training import make_env_fn
-    from utils.warm_start import load_statistics, warm_start_maps
+    from utils.config import make_env_fn
+    from training.warm_start import load_statistics, warm_start_maps
 
     cfg = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
     cfg["env"].update(terrain="gaps", observation="heightmap", observation_options={"grid_x_m": [0.0, 0.3], "grid_y_m": [0.0]})
@@ -555,7 +555,7 @@ def test_init_from_a_run_whose_observation_lacks_appended_groups(tmp_path):
 def test_key_values_read_exponent_numbers_as_numbers():
     """``--hp learning_rate=2e-4`` is the number 0.0002 (YAML 1.1 alone reads the string "2e-4",
     which reached SB3 as a learning-rate schedule and failed an assert inside it)."""
-    from utils.training import parse_key_values
+    from utils.config import parse_key_values
 
     out = parse_key_values(["learning_rate=2e-4", "n=1E3", "gap=0.1,3e-1", "name=e5", "flag=true", "x=1.5"], "--hp")
     assert out == {"learning_rate": 2e-4, "n": 1000.0, "gap": (0.1, 0.3), "name": "e5", "flag": True, "x": 1.5}

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from utils.recipes import RecipeError, Stage, stage_config
+from training.recipes import RecipeError, Stage, stage_config
 from utils.seeds import HELD_OUT, SELECTION, check_selection_seeds, check_training_seed, held_out
-from utils.selection import SelectionConfig
+from training.selection import SelectionConfig
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -32,7 +32,7 @@ def test_configs_that_start_from_models_stairs_match_its_spaces(config):
     build envs whose observation and action spaces are the shipped policy's."""
     import yaml
 
-    from utils.training import make_env_fn, resolve_config_file
+    from utils.config import make_env_fn, resolve_config_file
 
     shipped = yaml.safe_load((ROOT / "models" / "stairs" / "config.yaml").read_text())
     fresh = resolve_config_file(ROOT / "configs" / config)

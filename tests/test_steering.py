@@ -16,7 +16,7 @@ from cpg.steering import leg_strides, nominal_speed_m_s
 from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import TaskConfig
-from utils.rollouts import CommandSchedule, RolloutConfig, rollout_metrics, run_cpg_rollout
+from evaluation.rollouts import CommandSchedule, RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils.teleop import KEY_TRIGGERED, KeyboardTeleop, TeleopDriver, stick_command
 
 
@@ -401,7 +401,7 @@ def test_policy_episode_reports_per_segment_errors_against_pybullet():
     velocity is PyBullet's body-frame base velocity averaged over the segment after its settle."""
     import gymnasium as gym
 
-    from utils.rollouts import policy_episode
+    from evaluation.rollouts import policy_episode
 
     e = _trot_env(task="velocity", task_options=PLANAR)
     env = gym.wrappers.TimeLimit(e, max_episode_steps=300)
@@ -441,7 +441,7 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
     from conftest import warm_started_pair
     from stable_baselines3 import PPO
 
-    from utils.warm_start import warm_start_maps
+    from training.warm_start import warm_start_maps
 
     base = {"env": {"max_episode_steps": 60},
             "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 128, "eval_episodes": 1},
@@ -566,7 +566,7 @@ def _constant_action_walks(config_name: str, commands, seed: int = 1):
     fell, mean body-frame (vx, vy, ω) after the first second, or None if it fell)."""
     from pathlib import Path
 
-    from utils.training import env_kwargs, load_config
+    from utils.config import env_kwargs, load_config
 
     kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / f"{config_name}.yaml"))
     kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
@@ -642,7 +642,7 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
     from pathlib import Path
 
     from env.actions import stride_centres_m
-    from utils.training import env_kwargs, load_config
+    from utils.config import env_kwargs, load_config
 
     kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / "omni_feedback.yaml"))
     kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None, command_ramp_s=0.0)
@@ -777,7 +777,7 @@ def test_models_omni_walks_turns_steps_and_backs_up():
     and track within the issue's 0.15 m/s and 0.2 rad/s."""
     from pathlib import Path
 
-    from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
+    from evaluation.replay import LoadedPolicy, episode_outcomes, replay_config
 
     policy = LoadedPolicy(Path(__file__).resolve().parent.parent / "models" / "omni")
     config = replay_config(policy.config)

@@ -1,4 +1,4 @@
-"""Mirror symmetry (env/symmetry.py, utils/auxiliary_ppo.py): the maps are checked against what
+"""Mirror symmetry (env/symmetry.py, training/auxiliary_ppo.py): the maps are checked against what
 PyBullet does with mirrored states and actions, the PPO term against its definition and by
 what a few updates do with it."""
 
@@ -11,7 +11,7 @@ from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.symmetry import (JOINT_SIGNS, MIRROR_LEG, SignedPermutation, action_mirror, env_mirrors, gait_is_symmetric,
                           heightmap_mirror, per_channel, per_leg)
-from utils.training import ROOT, deep_merge, env_kwargs, load_config, make_env_fn
+from utils.config import ROOT, deep_merge, env_kwargs, load_config, make_env_fn
 
 CONFIGS = ROOT / "configs"
 
@@ -165,7 +165,7 @@ def _model(config: dict, weight: float, seed: int = 0):
     import torch
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from utils.auxiliary_ppo import AuxiliaryPPO
+    from training.auxiliary_ppo import AuxiliaryPPO
 
     torch.set_num_threads(1)
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(2)]), norm_reward=False)
@@ -176,7 +176,7 @@ def _model(config: dict, weight: float, seed: int = 0):
 
 
 def _omni_config() -> dict:
-    from utils.training import resolve_config_file
+    from utils.config import resolve_config_file
 
     return deep_merge(resolve_config_file(CONFIGS / "omni_slow.yaml"), {"env": {"max_episode_steps": 40}})
 
@@ -252,7 +252,7 @@ def _train_config(**symmetry) -> dict:
 def test_a_symmetric_run_saves_a_plain_ppo_model_and_resumes_with_its_term(tmp_path):
     from stable_baselines3 import PPO
 
-    from utils.trainer import train
+    from training.trainer import train
 
     run = tmp_path / "run"
     assert train(_train_config(), run, resuming=False, progress=False).total_steps == 64
@@ -270,7 +270,7 @@ def test_a_symmetric_run_saves_a_plain_ppo_model_and_resumes_with_its_term(tmp_p
     ({"env": {"action_options": {"cpg": {"gait": "gallop"}}}}, "gallop"),
 ])
 def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, match):
-    from utils.trainer import train
+    from training.trainer import train
 
     with pytest.raises(ValueError, match=match):
         train(deep_merge(_train_config(), change), tmp_path / "run", resuming=False, progress=False)
@@ -340,8 +340,8 @@ def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
     controller outside the repo can do what the env does."""
     import json
 
-    from utils.export import describe
-    from utils.training import resolve_config_file
+    from evaluation.export import describe
+    from utils.config import resolve_config_file
 
     config = resolve_config_file(CONFIGS / "omni_mirror.yaml")
     model = _model(deep_merge(config, {"env": {"max_episode_steps": 40}}), 0.0)

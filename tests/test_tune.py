@@ -12,8 +12,8 @@ import pytest
 import yaml
 from conftest import run_main
 
-from utils import tuning
-from utils.training import checkpoints as complete_checkpoints
+from training import tuning
+from utils.config import checkpoints as complete_checkpoints
 
 ROOT = Path(__file__).resolve().parent.parent
 TINY = {"env": {"max_episode_steps": 60},

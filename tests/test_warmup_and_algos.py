@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from utils.training import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, make_env_fn
+from utils.config import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, make_env_fn
 
 
 def _tiny_ppo(net_arch):
@@ -34,7 +34,7 @@ def _changed(before, after):
 
 def test_critic_warmup_holds_the_actor_then_releases_it():
     """During the warm-up PPO's updates move the critic only; after it, both."""
-    from utils.callbacks import CriticWarmup
+    from training.callbacks import CriticWarmup
 
     model = _tiny_ppo({"pi": [16], "vf": [16]})
     warmup = CriticWarmup(128)
@@ -50,7 +50,7 @@ def test_critic_warmup_holds_the_actor_then_releases_it():
 
 
 def test_trainer_refuses_critic_warmup_for_sac(tmp_path):
-    from utils.trainer import train
+    from training.trainer import train
 
     config = deep_merge(default_config("sac"), {"env": {"max_episode_steps": 40},
                                                 "training": {"seed": 0, "timesteps": 64, "n_envs": 1,

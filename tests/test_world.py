@@ -286,7 +286,7 @@ def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_
     put 5 m from its spawn (more than half a tile) is promoted; the training's Monitor CSV logs the
     row of every episode."""
     from env.quadruped_gym_env import QuadrupedGymEnv
-    from utils.training import make_env_fn
+    from utils.config import make_env_fn
 
     env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="grid",
                           task_options={"command_m_s": 1.0}, terrain_options={"rows": 4, "start_row_max": 2})

@@ -9,7 +9,7 @@ import pytest
 
 from cpg.presets import get_preset
 from env.terrain import TILE_KINDS, terrain_config
-from utils.rollouts import RolloutConfig, run_cpg_rollout
+from evaluation.rollouts import RolloutConfig, run_cpg_rollout
 
 ROOT = Path(__file__).resolve().parent.parent
 KINDS = [k for k in TILE_KINDS if k != "flat"]

@@ -97,7 +97,7 @@ def stick_command(axes, ranges: np.ndarray, dead_zone: float = 0.1) -> np.ndarra
 
 
 class TeleopDriver:
-    """``step_callback`` for :func:`utils.rollouts.policy_episode`: polls ``source`` (a
+    """``step_callback`` for :func:`evaluation.rollouts.policy_episode`: polls ``source`` (a
     :class:`KeyboardTeleop` or :class:`GamepadTeleop`) at most every ``poll_s``, sets the
     env's command, shows it and the measured body velocity as on-screen text, and keeps a
     log of (t, command) changes."""

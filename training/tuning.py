@@ -1,7 +1,7 @@
 """Optuna studies of ordinary run folders: the machinery behind ``tune_sb3.py``.
 
 Every trial is a run folder ``<out>/<study>/trial-<number>/`` trained by
-:func:`utils.trainer.train` (the loop of ``run_sb3.py``), so ``load_sb3.py`` replays it as
+:func:`training.trainer.train` (the loop of ``run_sb3.py``), so ``load_sb3.py`` replays it as
 it is. The objective is reported to Optuna at every periodic evaluation (a median pruner
 stops weak trials early); the trial's value is its last evaluation. With a relational
 storage (SQLite by default, PostgreSQL for several machines) Optuna's heartbeat marks a
@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from utils.training import deep_merge, newest_checkpoint
+from utils.config import deep_merge, newest_checkpoint
 
 OBJECTIVES = ("return", "success")
 SEED_PARAM = "seed"
@@ -61,7 +61,7 @@ def check_space(config: dict, space: dict) -> None:
     an env option the env rejects (tried at the range's ends)."""
     import inspect
 
-    from utils.training import algorithm_class, make_env_fn
+    from utils.config import algorithm_class, make_env_fn
 
     accepted = set(inspect.signature(algorithm_class(config["algo"]).__init__).parameters) - {"self", "env"}
     for name, spec in space.items():
@@ -191,7 +191,7 @@ def run_trial(trial, base_config: dict, space: dict | None, out: Path, study: st
     """Train one trial's run folder (or continue a dead one's from its newest checkpoint)."""
     import optuna
 
-    from utils.trainer import train
+    from training.trainer import train
 
     params = suggest(trial, space) if space else {}
     if SEED_PARAM in trial.params:

@@ -23,10 +23,10 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
   training (its optimiser and step count, ``run_sb3.py --resume``) instead of starting a
   new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
 - ``select``: score the stage's checkpoints and continue from the best
-  (:class:`utils.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``, ``task_options``,
+  (:class:`training.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``, ``task_options``,
   ``from_steps``, ``terrain_options``, ``commands``);
 - ``distill``: instead of PPO, DAgger from teachers into a student that starts from
-  ``start`` (:class:`utils.distillation.DistillConfig`; ``steps`` caps the samples; a
+  ``start`` (:class:`training.distillation.DistillConfig`; ``steps`` caps the samples; a
   teacher may be ``stage:<name>``, that stage's output, or its ``shipped`` folder when the
   run starts after it);
 - ``shipped``: the folder this stage's output was shipped as (``--from-stage`` takes it as
@@ -49,9 +49,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from utils.selection import SelectionConfig, replayable_copy, select_checkpoint
+from training.selection import SelectionConfig, replayable_copy, select_checkpoint
 from utils.seeds import check_training_seed
-from utils.training import (
+from utils.config import (
     ROOT,
     RunFolderError,
     algorithm_class,
@@ -196,7 +196,7 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
             raise RecipeError(f"{where}: {err}") from None
     distill = None
     if item.get("distill") is not None:
-        from utils.distillation import DistillConfig
+        from training.distillation import DistillConfig
 
         if not isinstance(item["distill"], dict):
             raise RecipeError(f"{where}: distill must be a mapping")
@@ -399,7 +399,7 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
 
 
 def _check_spaces(p: Plan) -> None:
-    from utils.warm_start import SpaceLayout, WarmStartError, entry_maps
+    from training.warm_start import SpaceLayout, WarmStartError, entry_maps
 
     cache: dict[str, tuple] = {}
 
@@ -495,7 +495,7 @@ class Lineage:
 
 def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> Path:
     """Train every stage of the plan in order (see the module docstring); returns ``<out>/final``."""
-    from utils.trainer import train
+    from training.trainer import train
 
     p.out.mkdir(parents=True, exist_ok=True)
     lineage = Lineage(p.out / "lineage.json", p.recipe, p.budget_scale)
@@ -561,7 +561,7 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
 
 def _distill_stage(p: Plan, k: int, config, folder, source, record, lineage, command_line, log) -> None:
     """Distil the stage's teachers into a student from ``source`` (continuing a saved round)."""
-    from utils.distillation import distill
+    from training.distillation import distill
 
     stage = p.recipe.stages[k]
     if (folder / "model.zip").is_file() and (folder / "distill_log.yaml").is_file() and \

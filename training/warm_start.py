@@ -47,7 +47,7 @@ class SpaceLayout:
 
     @classmethod
     def of_config(cls, config: dict) -> "SpaceLayout":
-        from utils.training import make_env_fn
+        from utils.config import make_env_fn
 
         env = make_env_fn(config, 0, 0, None)()
         try:
@@ -203,7 +203,7 @@ def appended_inputs(source_space, target_space) -> int:
 
 def warm_start_maps(source_run: Path, config: dict) -> EntryMaps:
     """The entry maps from the run folder ``source_run`` (its ``config.yaml``) to ``config``."""
-    from utils.training import load_yaml
+    from utils.config import load_yaml
 
     path = Path(source_run) / "config.yaml"
     try:

@@ -1,5 +1,5 @@
 """The deterministic actor of an SB3 model as a torch module: what replay acts with and what the
-ONNX export traces (:mod:`utils.export`)."""
+ONNX export traces (:mod:`evaluation.export`)."""
 
 from __future__ import annotations
 

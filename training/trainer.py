@@ -23,8 +23,8 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNorm
 
 from env.curriculum import level_histogram
 from env.symmetry import env_mirrors
-from utils.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
-from utils.callbacks import (
+from training.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
+from training.callbacks import (
     AtomicCheckpoint,
     CriticWarmup,
     CurriculumLog,
@@ -35,8 +35,8 @@ from utils.callbacks import (
     load_levels,
     save_model_and_statistics,
 )
-from utils.training import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
-from utils.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
+from utils.config import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
+from training.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
 
 
 class SpaceMismatch(ValueError):

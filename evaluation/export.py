@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
-from utils.actor import actor_module
-from utils.training import env_kwargs, make_env_fn
+from evaluation.actor import actor_module
+from utils.config import env_kwargs, make_env_fn
 
 FORMAT = "quadruped-cpg-rl policy export 1"
 OPSET = 17
@@ -176,7 +176,7 @@ def export(run: Path, out: Path, policy=None) -> dict:
     ``out``; returns the description."""
     import torch
 
-    from utils.evaluation import LoadedPolicy
+    from evaluation.replay import LoadedPolicy
 
     policy = policy or LoadedPolicy(run)
     config = policy.config

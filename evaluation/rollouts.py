@@ -22,7 +22,7 @@ from env import a1, kinematics
 from env.actions import stride_centres_m
 from env.quadruped_gym_env import SIMULATORS, QuadrupedGymEnv
 from env.terrain import TerrainConfig, TileTerrainConfig, is_terrain_config
-from utils.gait_analysis import locomotion_metrics, yaw_from_quaternion
+from analysis.gait_analysis import locomotion_metrics, yaw_from_quaternion
 
 
 @dataclass(frozen=True)
@@ -203,7 +203,7 @@ def _append(log: dict, t: float, env: QuadrupedGymEnv) -> None:
 
 
 def rollout_metrics(params: CPGParams, config: RolloutConfig, log: dict, settle_s: float = 1.0) -> dict:
-    """The metrics of a CPG rollout (see :func:`utils.gait_analysis.locomotion_metrics`) and what was commanded."""
+    """The metrics of a CPG rollout (see :func:`analysis.gait_analysis.locomotion_metrics`) and what was commanded."""
     metrics = locomotion_metrics(log, config.robot.time_step_s, settle_s=settle_s, table_phases=gait_phases(params.gait))
     metrics["distance_after_settle_m"] = metrics.pop("distance_m")
     fell_at = float(log["fell_at"])
@@ -269,7 +269,7 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
     kinematic chain, not from extra PyBullet queries, so the episode is the env's own dynamics.
     Always: ``dt`` (control step, s), ``return``, ``length``, ``fell``, ``is_success``, ``reached_finish``, ``command``,
     ``distance_m``, ``settled_speed_m_s`` (forward base displacement / time after the first
-    ``settle_s``, as :func:`utils.gait_analysis.locomotion_metrics` measures it; NaN for an
+    ``settle_s``, as :func:`analysis.gait_analysis.locomotion_metrics` measures it; NaN for an
     episode that ends sooner), the episode's ``terrain`` instance, the ``randomization`` drawn
     at its reset and its ``pushes`` (time s, Δv_x, Δv_y m/s).
 

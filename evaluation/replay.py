@@ -4,7 +4,7 @@ terrain sweep (one place, so both report the same numbers).
 - :func:`replay_config`: the run's config with its ``replay`` section (unless as trained),
   an optional terrain, and exact resets, so every episode depends only on its seed.
 - :class:`LoadedPolicy`: model + VecNormalize statistics (``training=False``), deterministic by default.
-- :func:`evaluate_episodes`: seeded episodes through :func:`utils.rollouts.policy_episode`,
+- :func:`evaluate_episodes`: seeded episodes through :func:`evaluation.rollouts.policy_episode`,
   one row each with the gait metrics, the outcome and the terrain instance.
 - :func:`summarise`: the ``eval.json`` summary of such rows.
 """
@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from utils.actor import actor_module
-from utils.training import (
+from evaluation.actor import actor_module
+from utils.config import (
     RunFolderError,
     algorithm_class,
     check_model_files,
@@ -163,11 +163,11 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
                       step_callback=None) -> tuple[list[dict], dict]:
     """Seeded episodes (every seed at every command) in ``config``'s env; the rows and the first
     episode's log. A command is a forward speed or, for a planar-command policy, (vx, vy, ω_z);
-    ``schedule`` (:class:`utils.rollouts.CommandSchedule`) drives every episode instead;
-    ``step_callback`` goes to :func:`utils.rollouts.policy_episode` (teleop)."""
+    ``schedule`` (:class:`evaluation.rollouts.CommandSchedule`) drives every episode instead;
+    ``step_callback`` goes to :func:`evaluation.rollouts.policy_episode` (teleop)."""
     from cpg.gaits import gait_phases
-    from utils.gait_analysis import locomotion_metrics
-    from utils.rollouts import policy_episode
+    from analysis.gait_analysis import locomotion_metrics
+    from evaluation.rollouts import policy_episode
 
     env = make_env_fn(config, 0, seeds[0], None, overrides={"render_mode": "human"} if gui else None)()
     try:
@@ -200,7 +200,7 @@ def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], comma
     velocity command; a planar command: :func:`planar_score` of its per-axis errors) per seed, in
     ``config``'s env with exact resets; ``commands`` (one per seed) fixes each episode's command
     instead of the env's draw."""
-    from utils.rollouts import policy_episode
+    from evaluation.rollouts import policy_episode
 
     env = make_env_fn(config, 0, seeds[0], None)()
     try:

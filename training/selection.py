@@ -19,7 +19,7 @@ from pathlib import Path
 import yaml
 
 from utils.seeds import check_selection_seeds
-from utils.training import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
+from utils.config import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
 METRICS = ("success", "return", "tracking", "tracking_max")
 RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml", "distill_log.yaml")
@@ -133,7 +133,7 @@ def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
 
 def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> dict:
     """One candidate on the selection seeds: successes, success rate, mean return, falls."""
-    from utils.evaluation import LoadedPolicy, episode_outcomes, replay_config
+    from evaluation.replay import LoadedPolicy, episode_outcomes, replay_config
 
     policy = LoadedPolicy(run, files=(model, stats))
     config = replay_config(policy.config, None, dict(selection.terrain_options))
@@ -171,16 +171,6 @@ def rank_key(row: dict, metric: str) -> tuple:
         return (row["success_rate"], -math.inf if worst is None else -worst,
                 -math.inf if error is None else -error, row["steps"])
     return row["return_mean"], row["steps"]
-
-
-def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """95 % Wilson score interval of a success rate (what 10 episodes can and cannot separate)."""
-    if n <= 0:
-        return 0.0, 1.0
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def select_checkpoint(run: Path, selection: SelectionConfig, dest: Path | None = None, log=print) -> dict:

@@ -31,7 +31,7 @@ import numpy as np
 import yaml
 
 from env.terrain import SECTION_NAMES
-from utils.training import RunFolderError, check_run_folder, deep_merge, make_env_fn, total_steps
+from utils.config import RunFolderError, check_run_folder, deep_merge, make_env_fn, total_steps
 
 TEACHER_KEYS = (*SECTION_NAMES, "flat", "default")
 
@@ -157,7 +157,7 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
     write the run folder ``run`` (see the module docstring). Returns the training-log entry."""
     import torch
 
-    from utils.evaluation import LoadedPolicy
+    from evaluation.replay import LoadedPolicy
 
     run = Path(run)
     run.mkdir(parents=True, exist_ok=True)
@@ -315,7 +315,7 @@ def _save_state(state_dir: Path, state: _State, model, vecnorm) -> None:
 
 
 def _save_run(run: Path, model, vecnorm, state: _State) -> None:
-    from utils.callbacks import save_model_and_statistics
+    from training.callbacks import save_model_and_statistics
 
     class _Holder:
         """What :func:`save_model_and_statistics` asks of a model: itself and its statistics."""

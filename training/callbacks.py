@@ -47,7 +47,7 @@ class ProgressBar(BaseCallback):
 
 class PeriodicEvaluation(BaseCallback):
     """Every ``every_calls`` training steps: ``episodes`` deterministic episodes on a separate env
-    (the same seeds each time) through :func:`utils.rollouts.policy_episode`, observations
+    (the same seeds each time) through :func:`evaluation.rollouts.policy_episode`, observations
     normalised with the training statistics.
 
     Writes ``<run>/eval/evaluations.npz`` (timesteps, results, ep_lengths, successes, the
@@ -104,7 +104,7 @@ class PeriodicEvaluation(BaseCallback):
         return True
 
     def evaluate(self) -> None:
-        from utils.rollouts import policy_episode
+        from evaluation.rollouts import policy_episode
 
         vecnorm = self.model.get_vec_normalize_env()
 

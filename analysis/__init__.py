@@ -1,0 +1,1 @@
+"""Analysis: gait metrics, statistics and plots of what the simulated robot did."""
