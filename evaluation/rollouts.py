@@ -291,7 +291,7 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
     dt = base.config.control_dt
     settle_steps = int(round(settle_s / dt)) + 1
     settled_x = None
-    body = []
+    body, commanded, drawn = [], [], []
     while True:
         t = steps * dt
         if schedule is not None:
@@ -305,6 +305,8 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
             s = base.state
             body.append([s.base_linear_velocity_body[0], s.base_linear_velocity_body[1],
                          s.base_angular_velocity_body[2]])
+            commanded.append(np.asarray(base.command_now(), dtype=float))
+            drawn.append(np.asarray(base.command, dtype=float))
         total += reward
         steps += 1
         if steps == settle_steps:
@@ -331,7 +333,31 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
                 "pushes": pushes})
     if planar:
         out.update(_planar_tracking(np.array(body), settle_steps - 1, schedule, dt))
+        if schedule is None and len(drawn) > 1 and not all(np.array_equal(d, drawn[0]) for d in drawn):
+            out["segments"] = _resampled_segments(np.array(body), np.array(commanded), np.array(drawn),
+                                                  settle_steps - 1, dt)
     return out
+
+
+def _resampled_segments(body: np.ndarray, commanded: np.ndarray, drawn: np.ndarray, settle: int, dt: float) -> list:
+    """Per run of one drawn command (``command_resample_s``): its mean body-frame (vx, vy, ω_z)
+    after ``settle`` steps against the mean command in force over the same steps (the heading
+    mode's yaw rate changes within a run), as a schedule's segments are measured."""
+    nan3 = [float("nan")] * 3
+    changes = [0, *[k for k in range(1, len(drawn)) if not np.array_equal(drawn[k], drawn[k - 1])], len(drawn)]
+    segments = []
+    for start, stop in zip(changes[:-1], changes[1:]):
+        lo = start + settle
+        if stop - lo < 2:
+            continue  # drawn too late to settle (the episode ended first): nothing to measure
+        velocity, command = body[lo:stop].mean(axis=0).tolist(), commanded[lo:stop].mean(axis=0).tolist()
+        segments.append({"segment": len(segments), "t_start_s": start * dt, "t_stop_s": stop * dt, "command": command,
+                         "velocity": velocity, "error": [abs(v - c) for v, c in zip(velocity, command)],
+                         "steps_measured": stop - lo})
+    if not segments:
+        segments.append({"segment": 0, "t_start_s": 0.0, "t_stop_s": len(drawn) * dt, "command": drawn[0].tolist(),
+                         "velocity": nan3, "error": nan3, "steps_measured": 0})
+    return segments
 
 
 def _episode_command(base, info: dict):

@@ -95,3 +95,34 @@ def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
         noisy.close()
     with pytest.raises(ValueError, match="heightmap_noise_m"):
         QuadrupedGymEnv(observation_options={"heightmap_noise_m": -1.0})
+
+
+@pytest.mark.slow
+def test_a_resampled_episodes_tracking_error_is_measured_against_each_command_in_force():
+    """models/omni over 9 s with a new command every 3 s: the episode's error is the mean of its
+    segments', each segment's mean simulated velocity against the command drawn for it, not
+    against the first command alone."""
+    from pathlib import Path
+
+    from evaluation.replay import LoadedPolicy, planar_errors, replay_config
+    from evaluation.rollouts import policy_episode
+    from utils.config import deep_merge, make_env_fn
+
+    root = Path(__file__).resolve().parent.parent
+    policy = LoadedPolicy(root / "models" / "omni")
+    config = deep_merge(replay_config(policy.config, start_noise="mild"),
+                        {"env": {"max_episode_steps": 900, "task_options": {"command_resample_s": 3.0}}})
+    env = make_env_fn(config, 0, 6000, None)()
+    try:
+        log = policy_episode(env, policy.act, 6001, record=False)
+    finally:
+        env.close()
+    segments = log["segments"]
+    assert len(segments) == 3 and len({tuple(np.round(s["command"], 3)) for s in segments}) == 3
+    for seg in segments:
+        assert seg["steps_measured"] >= 150
+        assert np.allclose(seg["error"], np.abs(np.array(seg["velocity"]) - seg["command"]))
+    error = planar_errors(log)["planar_error"]
+    assert error == pytest.approx(np.mean([s["error"] for s in segments], axis=0).tolist())
+    against_first = np.abs(np.array(log["settled_velocity"]) - segments[0]["command"])
+    assert max(error) < 0.3 and max(against_first) > max(error)
