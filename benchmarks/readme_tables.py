@@ -146,7 +146,8 @@ def shipped_table() -> str:
                      f"{max(c['tracking_error_max_vy_m_s'] for c in data['per_command'].values()):.2f} m/s (vx / vy), "
                      f"{max(c['tracking_error_max_yaw_rate_rad_s'] for c in data['per_command'].values()):.2f} rad/s")
         else:
-            error = f"max error {data['tracking_error_max_m_s']:.3f} m/s"
+            standing = [abs(e["forward_speed_m_s"] - e["command"]) for e in data["per_episode"] if not e["fell"]]
+            error = f"max error {max(standing):.3f} m/s" + (" (episodes without a fall)" if falls else "")
         lo, hi = wilson_interval(falls, n)
         lines.append(f"| `models/{model}` | {falls} fall{'' if falls == 1 else 's'} in {n} episodes ({commands} commands), {error} | "
                      f"falls {pct(lo)}–{pct(hi)} | flat ground, {data['start_noise']['setting']} start noise |")
