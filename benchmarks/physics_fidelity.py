@@ -60,7 +60,7 @@ def preset_rows(setting: str, seeds: int) -> dict:
         for seed in range(seeds):
             config = RolloutConfig(duration_s=10.0, seed=seed, simulator=engine,
                                    heading=HeadingCorrection(enabled=preset.heading_correction),
-                                   robot=a1.RobotConfig(time_step_s=step_s))
+                                   robot=a1.RobotConfig(time_step_s=step_s, allow_unvalidated_time_step=True))
             metrics = rollout_metrics(params, config, run_cpg_rollout(params, config))
             speeds.append(metrics["forward_speed_m_s"])
             duties.append(float(np.mean(metrics["duty_factor"])))
@@ -76,6 +76,7 @@ def policy_row(setting: str, run: Path, commands: list[float], seeds: int) -> di
     policy = LoadedPolicy(run)
     config = replay_config(policy.config, start_noise="mild", success_rule=None)
     config["env"].update(time_step=step_s, action_repeat=repeat, simulator=engine)
+    config["env"].setdefault("robot_options", {})["allow_unvalidated_time_step"] = True  # the table shows 5 ms breaking
     rows, _ = evaluate_episodes(policy, config, [SELECTION_SEED + k for k in range(seeds)], commands)
     errors = [abs(r["forward_speed_m_s"] - r["command"]) for r in rows]
     return {"falls": int(sum(r["fell"] for r in rows)), "episodes": len(rows),

@@ -143,11 +143,18 @@ class CartesianPDGains:
             _positive_finite(name, value)
 
 
+VALIDATED_TIME_STEP_S = 0.002
+"""The coarsest physics step the fidelity table validated (``benchmarks/physics_fidelity.py``)."""
+
+
 @dataclass(frozen=True)
 class RobotConfig:
     """How the A1 is put into a PyBullet world.
 
-    time_step_s: physics step (s); 1 ms as in the course.
+    time_step_s: physics step (s); 1 ms as in the course. Up to :data:`VALIDATED_TIME_STEP_S`
+        (2 ms: every CPG preset and the flat policy within 2 % of 1 ms, ``docs/performance.md``);
+        a coarser step (5 ms breaks the joint PD at these gains) only with
+        ``allow_unvalidated_time_step``, as the fidelity benchmark runs it to show it breaks.
     start_height_m: base height (m) at reset; feet touch the ground at the nominal pose.
     on_rack: fix the base in the air (for controller tuning).
     rack_height_m: base height (m) when on the rack.
@@ -167,9 +174,14 @@ class RobotConfig:
     joint_gains: JointPDGains = field(default_factory=JointPDGains)
     cartesian_gains: CartesianPDGains = field(default_factory=CartesianPDGains)
     visual_meshes: bool = False
+    allow_unvalidated_time_step: bool = False
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.time_step_s) and 0 < self.time_step_s <= 0.01):
             raise ValueError(f"time_step_s must be in (0, 0.01] s, got {self.time_step_s}")
+        if self.time_step_s > VALIDATED_TIME_STEP_S + 1e-12 and not self.allow_unvalidated_time_step:
+            raise ValueError(f"time_step_s {self.time_step_s} s is coarser than the validated {VALIDATED_TIME_STEP_S} s "
+                             "(docs/performance.md: 5 ms breaks the joint PD); robot_options "
+                             "allow_unvalidated_time_step: true runs it anyway")
         if not (np.isfinite(self.torque_limit_nm) and self.torque_limit_nm > 0):
             raise ValueError(f"torque_limit_nm must be positive, got {self.torque_limit_nm}")

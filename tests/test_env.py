@@ -678,3 +678,21 @@ def test_mixed_course_sections_reorder_with_the_seed():
     _, first = QuadrupedGymEnv(terrain="mixed", terrain_options={"gap_width": 0.1, "stair_height": 0.05}).reset(seed=3)
     assert again["terrain"] == first["terrain"]
     e.close()
+
+
+@pytest.mark.parametrize("simulator", ["pybullet", "mujoco"])
+def test_the_2_ms_physics_step_walks_and_a_coarser_one_is_refused(simulator):
+    """At 2 ms × 5 (the validated setting) the CPG's trot walks 3 s forward without a fall in both
+    engines; 5 ms is refused with one line unless asked for explicitly."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", time_step=0.002, action_repeat=5, simulator=simulator)
+    e.reset(seed=0)
+    start = e.state.base_position.copy()
+    for _ in range(300):
+        _, _, terminated, _, _ = e.step(np.zeros(e.action_space.shape))
+        assert not terminated
+    assert e.state.base_position[0] - start[0] > 0.3
+    e.close()
+    with pytest.raises(ValueError, match="coarser than the validated"):
+        QuadrupedGymEnv(time_step=0.005, action_repeat=2, simulator=simulator)
+    QuadrupedGymEnv(time_step=0.005, action_repeat=2, simulator=simulator,
+                    robot_options={"allow_unvalidated_time_step": True}).close()
