@@ -5,7 +5,7 @@ The A1 is symmetric about its sagittal (x-z) plane, and so are its gaits, its re
 reflected action, and the robot moves as the reflection of the original. A policy should do
 the same, and a policy trained by RL need not: ours learned to turn left while walking but
 over-turns to the right, with a symmetric gait under it (``docs/steering.md``). The symmetry
-loss of :mod:`utils.auxiliary_ppo` (Yu, Turk & Liu, "Learning Symmetric and Low-Energy
+loss of :mod:`training.auxiliary_ppo` (Yu, Turk & Liu, "Learning Symmetric and Low-Energy
 Locomotion", SIGGRAPH 2018; Mittal et al., ICRA 2024, for legged robots) asks π(M_o s) = M_a π(s).
 
 The reflection swaps every right leg with its left twin (FR <-> FL, RR <-> RL) and negates
