@@ -521,7 +521,8 @@ class QuadrupedGymEnv(gym.Env):
         """What the task's reward terms and fall test read after the physics step."""
         state = self._state
         command = self.command_now()
-        self._commanded_xy += self._commanded_step_xy(command)
+        if self._row is not None:  # only the grid curriculum reads it
+            self._commanded_xy += self._commanded_step_xy(command)
         return StepInfo(
             dt=self.config.control_dt,
             base_position=state.base_position,
@@ -557,7 +558,7 @@ class QuadrupedGymEnv(gym.Env):
     def _run_controller(self, targets: Targets) -> tuple[float, float]:
         """Joint PD (plus Cartesian PD on the foot targets) over the control step's substeps."""
         gains = self.config.robot.joint_gains
-        rows = list(targets.joint_rows)
+        rows = targets.joint_rows
         feet = targets.feet.tolist() if targets.cartesian_pd else None
         if self._latency_physics_steps:
             rows, feet = self._late_rows(rows, feet)

@@ -328,6 +328,15 @@ class Plan:
         return "\n".join(lines)
 
 
+def _checked_shipped(stage, from_stage: str) -> str:
+    """The shipped folder a skipped ``stage`` hands to ``--from-stage``, checked to be a run folder."""
+    try:
+        check_run_folder(_path(stage.shipped))
+    except RunFolderError as err:
+        raise RecipeError(f"--from-stage {from_stage}: {err}") from None
+    return stage.shipped
+
+
 def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str | None = None,
          check_spaces: bool = True) -> Plan:
     """Resolve every stage's config and start, and check that each stage's spaces fit its start
@@ -352,11 +361,7 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
             if stage.resume:
                 raise RecipeError(f"--from-stage {from_stage}: this stage resumes {before.name}'s training, which "
                                   "a shipped folder cannot continue; start at an earlier stage")
-            try:
-                check_run_folder(_path(before.shipped))
-            except RunFolderError as err:
-                raise RecipeError(f"--from-stage {from_stage}: {err}") from None
-            starts[k] = before.shipped
+            starts[k] = _checked_shipped(before, from_stage)
         elif stage.start.startswith("stage:"):
             j = names.index(stage.start[len("stage:"):])
             if j < first:
@@ -364,11 +369,7 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
                 if not ref.shipped:
                     raise RecipeError(f"--from-stage {from_stage}: stage {stage.name!r} starts from {stage.start}, "
                                       "which is skipped and has no shipped model; start at an earlier stage")
-                try:
-                    check_run_folder(_path(ref.shipped))
-                except RunFolderError as err:
-                    raise RecipeError(f"--from-stage {from_stage}: {err}") from None
-                starts[k] = ref.shipped
+                starts[k] = _checked_shipped(ref, from_stage)
             else:
                 starts[k] = stage.start
         else:
