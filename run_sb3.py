@@ -78,6 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     r = p.add_argument_group("recipes (every stage of a shipped policy, resumable: the same command continues)")
     r.add_argument("--recipe", type=Path, help="recipes/<name>.yaml: train its stages in order into --out")
     r.add_argument("--dry-run", action="store_true", help="with --recipe: print the resolved stages and exit")
+    r.add_argument("--resolved", nargs="?", const="all", metavar="STAGE",
+                   help="with --recipe: print the full config every stage (or STAGE) trains with, as YAML, and exit")
     r.add_argument("--budget-scale", type=float, default=1.0, metavar="F",
                    help="with --recipe: multiply every stage's steps (and its selection episodes) by F, e.g. "
                         "0.001 for a smoke test")
@@ -99,13 +101,21 @@ def run_recipe(args, parser) -> int:
     if given or args.from_checkpoint or args.reset_log_std:
         parser.error(f"--recipe sets every stage itself; {', '.join(given) or '--from-checkpoint/--reset-log-std'} "
                      "cannot be combined with it (edit the recipe, or run the stage's config directly)")
-    if args.out is None and not args.dry_run:
+    if args.out is None and not args.dry_run and args.resolved is None:
         parser.error("--recipe needs --out DIR (the same DIR continues an interrupted recipe)")
     try:
         plan = recipes.plan(recipes.load_recipe(args.recipe), args.out or Path("runs") / args.recipe.stem,
                             args.budget_scale, args.from_stage)
     except (recipes.RecipeError, ValueError, TypeError) as err:
         parser.error(str(err))
+    if args.resolved is not None:
+        stages = plan.resolved()
+        if args.resolved != "all":
+            if args.resolved not in stages:
+                parser.error(f"--resolved {args.resolved!r} is not a planned stage; stages: {', '.join(stages)}")
+            stages = {args.resolved: stages[args.resolved]}
+        print(yaml.safe_dump(stages, sort_keys=True, default_flow_style=False), end="")
+        return 0
     print(plan.describe())
     if args.dry_run:
         return 0
@@ -289,8 +299,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.recipe is not None:
         return run_recipe(args, parser)
-    if args.dry_run or args.from_stage or args.budget_scale != 1.0:
-        parser.error("--dry-run, --from-stage and --budget-scale go with --recipe")
+    if args.dry_run or args.resolved or args.from_stage or args.budget_scale != 1.0:
+        parser.error("--dry-run, --resolved, --from-stage and --budget-scale go with --recipe")
     config, run, resuming = resolve(args, parser)
     from training.trainer import SpaceMismatch, train
 

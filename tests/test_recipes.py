@@ -121,6 +121,31 @@ def test_every_recipe_plans_with_its_spaces_checked(name, tmp_path):
     assert "final:" in text and all(stage.name in text for stage in plan.recipe.stages)
 
 
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "recipes").glob("*.yaml")))
+def test_every_recipe_resolves_to_its_committed_stages(name, tmp_path):
+    """Each recipe's stages, fully resolved, are what ``tests/data/recipe_stages/`` holds: a change
+    to a config or a recipe that moves any stage's training shows up here and is made on purpose
+    (regenerate one with ``python run_sb3.py --recipe recipes/NAME.yaml --resolved >
+    tests/data/recipe_stages/NAME.yaml``)."""
+    plan = recipes.plan(recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml"), tmp_path / name, check_spaces=False)
+    reference = yaml.safe_load((ROOT / "tests" / "data" / "recipe_stages" / f"{name}.yaml").read_text())
+    now = yaml.safe_load(yaml.safe_dump(plan.resolved(), sort_keys=True))
+    assert list(now) == list(reference), "the recipe's stages differ from the reference's"
+    for stage in now:
+        assert flat(now[stage]) == flat(reference[stage]), f"stage {stage} resolves differently"
+
+
+def test_the_resolved_stages_print_from_the_command_line():
+    result = run("run_sb3.py", "--recipe", "recipes/a1.yaml", "--resolved", "a1_grid_robust")
+    assert result.returncode == 0, result.stderr
+    printed = yaml.safe_load(result.stdout)
+    assert list(printed) == ["a1_grid_robust"]
+    assert printed["a1_grid_robust"]["config"]["env"]["randomization"]["latency_s_range"] == [0.0, 0.01]
+    assert printed["a1_grid_robust"]["config"]["training"]["seed"] == 302
+    bad = run("run_sb3.py", "--recipe", "recipes/a1.yaml", "--resolved", "no_such_stage")
+    assert bad.returncode == 2 and "not a planned stage" in bad.stderr
+
+
 def test_recipe_dry_run_from_the_command_line():
     result = run("run_sb3.py", "--recipe", "recipes/terrain.yaml", "--dry-run")
     assert result.returncode == 0, result.stderr
