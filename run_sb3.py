@@ -111,9 +111,10 @@ def run_recipe(args, parser) -> int:
     if args.resolved is not None:
         stages = plan.resolved()
         if args.resolved != "all":
-            if args.resolved not in stages:
-                parser.error(f"--resolved {args.resolved!r} is not a planned stage; stages: {', '.join(stages)}")
-            stages = {args.resolved: stages[args.resolved]}
+            names = [stage["name"] for stage in stages]
+            if args.resolved not in names:
+                parser.error(f"--resolved {args.resolved!r} is not a planned stage; stages: {', '.join(names)}")
+            stages = [stages[names.index(args.resolved)]]
         print(yaml.safe_dump(stages, sort_keys=True, default_flow_style=False), end="")
         return 0
     print(plan.describe())

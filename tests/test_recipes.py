@@ -130,18 +130,18 @@ def test_every_recipe_resolves_to_its_committed_stages(name, tmp_path):
     plan = recipes.plan(recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml"), tmp_path / name, check_spaces=False)
     reference = yaml.safe_load((ROOT / "tests" / "data" / "recipe_stages" / f"{name}.yaml").read_text())
     now = yaml.safe_load(yaml.safe_dump(plan.resolved(), sort_keys=True))
-    assert list(now) == list(reference), "the recipe's stages differ from the reference's"
-    for stage in now:
-        assert flat(now[stage]) == flat(reference[stage]), f"stage {stage} resolves differently"
+    assert [s["name"] for s in now] == [s["name"] for s in reference], "the recipe's stages differ from the reference's"
+    for stage, expected in zip(now, reference):
+        assert flat(stage) == flat(expected), f"stage {stage['name']} resolves differently"
 
 
 def test_the_resolved_stages_print_from_the_command_line():
     result = run("run_sb3.py", "--recipe", "recipes/a1.yaml", "--resolved", "a1_grid_robust")
     assert result.returncode == 0, result.stderr
     printed = yaml.safe_load(result.stdout)
-    assert list(printed) == ["a1_grid_robust"]
-    assert printed["a1_grid_robust"]["config"]["env"]["randomization"]["latency_s_range"] == [0.0, 0.01]
-    assert printed["a1_grid_robust"]["config"]["training"]["seed"] == 302
+    assert [stage["name"] for stage in printed] == ["a1_grid_robust"]
+    assert printed[0]["config"]["env"]["randomization"]["latency_s_range"] == [0.0, 0.01]
+    assert printed[0]["config"]["training"]["seed"] == 302
     bad = run("run_sb3.py", "--recipe", "recipes/a1.yaml", "--resolved", "no_such_stage")
     assert bad.returncode == 2 and "not a planned stage" in bad.stderr
 

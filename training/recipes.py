@@ -328,20 +328,20 @@ class Plan:
         return "\n".join(lines)
 
 
-    def resolved(self) -> dict:
-        """Every planned stage as it trains, in one canonical mapping (``--dry-run --resolved``):
+    def resolved(self) -> list[dict]:
+        """Every planned stage as it trains, in order, in one canonical form (``--resolved``):
         its full config, seed and steps inside it, where it starts, and its selection or distillation.
         ``tests/test_recipes.py`` compares this with a committed reference, so a change to configs or
         recipes that moves a stage is a change on purpose."""
-        out = {}
+        out = []
         for k in range(self.first, len(self.recipe.stages)):
             stage = self.recipe.stages[k]
-            out[stage.name] = plain({
-                "start": self.starts[k], "resume": stage.resume, "reset_log_std": stage.reset_log_std,
+            out.append(plain({
+                "name": stage.name, "start": self.starts[k], "resume": stage.resume, "reset_log_std": stage.reset_log_std,
                 "shipped": stage.shipped,
                 "select": None if stage.select is None else dataclasses.asdict(stage.select),
                 "distill": None if stage.distill is None else dataclasses.asdict(stage.distill),
-                "config": self.configs[k]})
+                "config": self.configs[k]}))
         return out
 
 

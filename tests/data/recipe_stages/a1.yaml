@@ -1,5 +1,4 @@
-a1_grid:
-  config:
+- config:
     algo: ppo
     env:
       action_options:
@@ -121,13 +120,13 @@ a1_grid:
       torch_threads: 1
       vec: subproc
   distill: null
+  name: a1_grid
   reset_log_std: false
   resume: false
   select: null
   shipped: null
   start: models/omni
-a1_grid_robust:
-  config:
+- config:
     algo: ppo
     env:
       action_options:
@@ -273,6 +272,7 @@ a1_grid_robust:
       torch_threads: 1
       vec: subproc
   distill: null
+  name: a1_grid_robust
   reset_log_std: false
   resume: false
   select: null

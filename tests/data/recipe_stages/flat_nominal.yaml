@@ -1,5 +1,4 @@
-flat:
-  config:
+- config:
     algo: ppo
     env:
       action_options:
@@ -61,13 +60,13 @@ flat:
       torch_threads: 1
       vec: dummy
   distill: null
+  name: flat
   reset_log_std: false
   resume: false
   select: null
   shipped: null
   start: scratch
-flat_ramp:
-  config:
+- config:
     algo: ppo
     env:
       action_options:
@@ -129,6 +128,7 @@ flat_ramp:
       torch_threads: 1
       vec: dummy
   distill: null
+  name: flat_ramp
   reset_log_std: false
   resume: true
   select:

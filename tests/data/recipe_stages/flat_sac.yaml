@@ -1,5 +1,4 @@
-flat_sac:
-  config:
+- config:
     algo: sac
     env:
       action_options:
@@ -53,6 +52,7 @@ flat_sac:
       torch_threads: 1
       vec: dummy
   distill: null
+  name: flat_sac
   reset_log_std: false
   resume: false
   select:

@@ -1,5 +1,4 @@
-slopes_sac:
-  config:
+- config:
     algo: sac
     curriculum:
       demote_speed_m_s: 0.5
@@ -100,6 +99,7 @@ slopes_sac:
       torch_threads: 1
       vec: dummy
   distill: null
+  name: slopes_sac
   reset_log_std: false
   resume: false
   select:
