@@ -91,7 +91,7 @@ def test_each_shipped_policy_is_what_its_recipe_resolves_to_today(name):
     # A last stage whose selection kept the model it started from ships the stage before it.
     selection = folder / "selection.json"
     kept_start = selection.is_file() and json.loads(selection.read_text())["chosen_steps"] == 0
-    now = flat(recipes.stage_config(recipe.stages[-2 if kept_start else -1]))
+    now = flat(recipes.stage_configs(recipe.stages)[-2 if kept_start else -1])
     for d in (saved, now):
         for key in [k for k in d if k.startswith("training.init_from") or k == "training.timesteps"]:
             del d[key]
@@ -108,7 +108,7 @@ def test_prefix_recipes_are_the_first_stages_of_the_ones_after_them():
     for before, after in (("stairs", "gaps"), ("flat_nominal", "flat")):
         a = recipes.load_recipe(ROOT / "recipes" / f"{before}.yaml")
         b = recipes.load_recipe(ROOT / "recipes" / f"{after}.yaml")
-        assert [recipes.stage_config(s) for s in a.stages] == [recipes.stage_config(s) for s in b.stages[:len(a.stages)]]
+        assert recipes.stage_configs(a.stages) == recipes.stage_configs(b.stages)[:len(a.stages)]
         assert b.stages[len(a.stages) - 1].shipped == a.shipped
 
 
@@ -179,6 +179,10 @@ def _tiny_stage(**kw):
      "which is skipped and has no shipped model"),
     ([_tiny_stage(), _tiny_stage(name="b"), _tiny_stage(name="c", start="stage:a", resume=True)], [],
      "start: previous"),
+    ([{k: v for k, v in _tiny_stage().items() if k != "config"}], [], "names its config"),
+    ([_tiny_stage(), _tiny_stage(name="b", config="stage:c")], [], "not an earlier stage"),
+    ([_tiny_stage(config=["stage:a", "configs/ppo.yaml"])], [], "stands alone"),
+    ([_tiny_stage(config=["configs/ppo.yaml", "configs/sac.yaml"])], [], "different algorithms"),
 ])
 def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, capsys):
     """run_sb3.py's own main, in this process (the exit code and message are argparse's)."""
@@ -190,6 +194,26 @@ def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, ca
     assert exit_info.value.code == 2, err
     assert message in err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_stage_writes_only_what_it_changes(tmp_path):
+    """A stage without a config continues the config of the stage it starts from (its overrides and
+    hp too, but not how that stage started: critic_warmup_steps); ``stage:<name>`` takes an earlier
+    stage's; a list of files composes them in order."""
+    task = tmp_path / "task.yaml"
+    write(task, {"env": {"task_options": {"command_m_s": 1.0}, "max_episode_steps": 100}})
+    stages = [_tiny_stage(hp={"learning_rate": 1.0e-4},
+                          overrides={"env": {"max_episode_steps": 200}, "training": {"critic_warmup_steps": 5000}}),
+              {"name": "b", "seed": 1, "steps": 1024, "overrides": {"env": {"initial_joint_noise_rad": 0.1}}},
+              {"name": "c", "seed": 2, "steps": 1024, "config": "stage:a"},
+              {"name": "d", "seed": 3, "steps": 1024, "start": "scratch", "config": ["configs/ppo.yaml", str(task)]}]
+    a, b, c, d = recipes.stage_configs(recipes.load_recipe(_recipe(tmp_path, stages)).stages)
+    assert a["training"]["critic_warmup_steps"] == 5000 and "critic_warmup_steps" not in b["training"]
+    assert b["hyperparams"]["learning_rate"] == 1.0e-4 and b["env"]["max_episode_steps"] == 200
+    assert b["env"]["initial_joint_noise_rad"] == 0.1 and b["training"]["seed"] == 1
+    assert c["env"] == a["env"] and c["hyperparams"] == a["hyperparams"] and c["training"]["seed"] == 2
+    assert d["env"]["task_options"] == {"command_m_s": 1.0, "command_ramp_s": 1.0} and d["env"]["max_episode_steps"] == 100
+    assert d["hyperparams"]["learning_rate"] == 3.0e-4
 
 
 def test_recipe_flags_that_conflict_exit_2(tmp_path):

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from training.recipes import RecipeError, Stage, stage_config
+from training.recipes import RecipeError, Stage, stage_configs
 from utils.seeds import HELD_OUT, SELECTION, check_selection_seeds, check_training_seed, held_out
 from training.selection import SelectionConfig
 
@@ -37,9 +37,9 @@ def test_a_training_seed_whose_evaluation_plays_held_out_seeds_is_refused():
 
 
 def test_a_recipe_stage_whose_training_evaluation_plays_held_out_seeds_is_refused():
-    stage = Stage("s", "configs/ppo.yaml", 41000, 1000)
+    stage = Stage("s", ("configs/ppo.yaml",), 41000, 1000, "scratch")
     with pytest.raises(RecipeError, match="held out"):
-        stage_config(stage)
+        stage_configs((stage,))
 
 
 @pytest.mark.parametrize("args", [["benchmarks/select_checkpoint.py", "models/flat", "--seeds", "50000"],

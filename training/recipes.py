@@ -13,9 +13,17 @@ Recipe keys: ``name``, ``description``, ``shipped`` (the folder the recipe's fin
 was shipped as), ``after`` (another recipe whose stages come first, e.g. gaps after
 stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
 
-- ``name``; ``config`` (a config file, relative to the project root; ``extends`` chains
-  and the algorithm's defaults resolved), ``overrides`` (a mapping deep-merged over it),
-  ``hp`` (hyperparameter overrides), ``seed``, ``steps`` (env steps of this stage);
+- ``name``; ``config``: what the stage trains with before its own changes, one of
+  - a config file, relative to the project root, or a list of them composed in order (each
+    deep-merged over the ones before it, over the algorithm's defaults);
+  - ``stage:<name>``, an earlier stage's config with its overrides and hp;
+  - nothing, in a stage that starts from an earlier stage (``previous``, ``stage:<name>``): the
+    config of the stage it starts from, so a stage writes only what it changes;
+  a config taken from a stage leaves out that stage's ``training.critic_warmup_steps`` (how that
+  stage started, not what it trained);
+- ``overrides`` (the stage's own changes, a mapping deep-merged over its config; ``!replace``
+  replaces an inherited mapping), ``hp`` (hyperparameter changes), ``seed``, ``steps`` (env steps
+  of this stage);
 - ``start``: ``scratch``, ``previous`` (the stage before: its selected or final model),
   ``stage:<name>`` (an earlier stage's selected or final model, or its ``shipped`` folder when
   the run starts after it, so two stages can branch from one) or a run folder such as
@@ -36,6 +44,7 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import hashlib
 import inspect
@@ -58,10 +67,11 @@ from utils.config import (
     check_model_files,
     check_run_folder,
     deep_merge,
+    default_config,
+    load_config,
     load_yaml,
     newest_checkpoint,
     plain,
-    resolve_config_file,
     total_steps,
 )
 
@@ -81,7 +91,7 @@ class Stage:
     """One training stage (see the module docstring for the keys)."""
 
     name: str
-    config: str
+    config: tuple[str, ...]
     seed: int
     steps: int
     start: str = "previous"
@@ -153,15 +163,14 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
     unknown = set(item) - set(STAGE_KEYS)
     if unknown:
         raise RecipeError(f"{where}: unknown stage keys {sorted(unknown)}; known: {', '.join(STAGE_KEYS)}")
-    for key in ("name", "config", "seed", "steps"):
+    for key in ("name", "seed", "steps"):
         if key not in item:
             raise RecipeError(f"{where}: missing stage key {key!r}")
     name = str(item["name"])
     where = f"{path}: stage {name!r}"
     if not name or "/" in name:
         raise RecipeError(f"{where}: a stage name must be non-empty without '/'")
-    if not _path(item["config"]).is_file():
-        raise RecipeError(f"{where}: config {item['config']} does not exist")
+    config = _stage_config_files(where, item.get("config"))
     try:
         seed, steps = int(item["seed"]), int(item["steps"])
     except (TypeError, ValueError):
@@ -180,6 +189,9 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
             check_model_files(_path(start) / "model.zip", _path(start) / "vecnormalize.pkl")
         except RunFolderError as err:
             raise RecipeError(f"{where}: start {start}: {err}") from None
+    if not config and not (start == "previous" or start.startswith("stage:")):
+        raise RecipeError(f"{where}: a stage that starts from {start} names its config (a file, a list of files "
+                          "or stage:<name>)")
     resume = bool(item.get("resume", False))
     if resume and start != "previous":
         raise RecipeError(f"{where}: resume continues the previous stage's training: it needs start: previous")
@@ -213,27 +225,78 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
                     check_run_folder(_path(teacher))
                 except RunFolderError as err:
                     raise RecipeError(f"{where}: distill teacher {teacher}: {err}") from None
-    return Stage(name, str(item["config"]), seed, steps, start, dict(item.get("overrides") or {}),
+    return Stage(name, config, seed, steps, start, dict(item.get("overrides") or {}),
                  dict(item.get("hp") or {}), resume, bool(item.get("reset_log_std", False)), select, distill,
                  item.get("shipped"), str(item.get("note") or ""))
 
 
-def stage_config(stage: Stage, budget_scale: float = 1.0) -> dict:
-    """The full config a stage trains with (without ``init_from``, which the runner fills in)."""
+def _stage_config_files(where: str, value) -> tuple[str, ...]:
+    """A stage's ``config`` as a tuple: files (checked to exist), one ``stage:<name>``, or empty."""
+    if value is None:
+        return ()
+    files = [value] if isinstance(value, str) else value
+    if not isinstance(files, list) or not files or not all(isinstance(f, str) and f for f in files):
+        raise RecipeError(f"{where}: config must be a file, a non-empty list of files or stage:<name>, got {value!r}")
+    if any(f.startswith("stage:") for f in files):
+        if len(files) > 1:
+            raise RecipeError(f"{where}: config stage:<name> stands alone, not in a list of files")
+        return tuple(files)
+    for f in files:
+        if not _path(f).is_file():
+            raise RecipeError(f"{where}: config {f} does not exist")
+    return tuple(files)
+
+
+def _config_of_files(stage: Stage) -> dict:
+    """The stage's config files composed over the algorithm's defaults."""
     try:
-        config = resolve_config_file(_path(stage.config))
+        parts = [load_config(_path(f)) for f in stage.config]
     except ValueError as err:
         raise RecipeError(f"stage {stage.name!r}: {err}") from None
-    config = deep_merge(config, stage.overrides)
-    config = deep_merge(config, {"hyperparams": stage.hp, "training": {"seed": stage.seed, "timesteps": stage.steps}})
-    if budget_scale != 1.0:
-        config["training"] = scaled_training(config, budget_scale)
-    check_hyperparams(config["algo"], config["hyperparams"])
-    try:
-        check_training_seed(config["training"])
-    except ValueError as err:
-        raise RecipeError(f"stage {stage.name!r}: {err}") from None
-    return plain(config)
+    algos = {part["algo"] for part in parts if part.get("algo")}
+    if len(algos) > 1:
+        raise RecipeError(f"stage {stage.name!r}: its config files name different algorithms: {', '.join(sorted(algos))}")
+    algo = algos.pop() if algos else "ppo"
+    config = default_config(algo)
+    for part in parts:
+        config = deep_merge(config, part)
+    return plain({**config, "algo": algo})
+
+
+def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[dict]:
+    """The full config each stage trains with (without ``init_from``, which the runner fills in),
+    in order: a stage's config is composed from its files, or taken from the stage it names or
+    starts from (the module docstring), then its overrides, hp, seed and steps go over it."""
+    names = [s.name for s in stages]
+    unscaled: list[dict] = []
+    for k, stage in enumerate(stages):
+        source = stage.config[0] if stage.config and stage.config[0].startswith("stage:") else None
+        if source is None and not stage.config:
+            source = f"stage:{names[k - 1]}" if stage.start == "previous" else stage.start
+        if source is None:
+            base = _config_of_files(stage)
+        else:
+            ref = source[len("stage:"):]
+            if ref not in names[:k]:
+                raise RecipeError(f"stage {stage.name!r}: its config names {source}, not an earlier stage")
+            base = copy.deepcopy(unscaled[names.index(ref)])
+            base["training"].pop("critic_warmup_steps", None)
+        config = deep_merge(base, stage.overrides)
+        config = deep_merge(config, {"hyperparams": stage.hp,
+                                     "training": {"seed": stage.seed, "timesteps": stage.steps}})
+        unscaled.append(plain(config))
+    out = []
+    for stage, config in zip(stages, unscaled):
+        config = copy.deepcopy(config)
+        if budget_scale != 1.0:
+            config["training"] = scaled_training(config, budget_scale)
+        try:
+            check_hyperparams(config["algo"], config["hyperparams"])
+            check_training_seed(config["training"])
+        except ValueError as err:
+            raise RecipeError(f"stage {stage.name!r}: {err}") from None
+        out.append(config)
+    return out
 
 
 def scaled_training(config: dict, factor: float) -> dict:
@@ -299,7 +362,7 @@ class Plan:
             how = "resume" if stage.resume else ("new run" if self.starts[k] == "scratch" else "init-from")
             if stage.distill is not None:
                 how = "distill a student from"
-            lines.append(f"  {k + 1:2d}. {stage.name}: {stage.config}, seed {stage.seed}, "
+            lines.append(f"  {k + 1:2d}. {stage.name}: {_config_label(stage)}, seed {stage.seed}, "
                          f"{c['training']['timesteps']:,} steps, {how} {self.starts[k]}, config {config_hash(c)}")
             for label, value in (("overrides", stage.overrides), ("hp", stage.hp)):
                 if value:
@@ -345,6 +408,13 @@ class Plan:
         return out
 
 
+def _config_label(stage: Stage) -> str:
+    """Where a stage's config comes from, in words for the plan and the lineage."""
+    if not stage.config:
+        return f"the config of {stage.start if stage.start != 'previous' else 'the previous stage'}"
+    return " + ".join(stage.config)
+
+
 def _checked_shipped(stage, from_stage: str) -> str:
     """The shipped folder a skipped ``stage`` hands to ``--from-stage``, checked to be a run folder."""
     try:
@@ -366,10 +436,9 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
         if from_stage not in names:
             raise RecipeError(f"--from-stage {from_stage!r} is not a stage of {recipe.path}; stages: {', '.join(names)}")
         first = names.index(from_stage)
-    configs, starts = [None] * len(names), [None] * len(names)
+    configs, starts = stage_configs(recipe.stages, budget_scale), [None] * len(names)
     for k in range(first, len(names)):
         stage = recipe.stages[k]
-        configs[k] = stage_config(stage, budget_scale)
         if stage.start == "previous" and k == first and k > 0:
             before = recipe.stages[k - 1]
             if not before.shipped:
@@ -536,7 +605,7 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
             log(f"stage {stage.name}: done earlier ({record['output']})")
             previous_output = Path(record["output"])
             continue
-        record.update({"folder": str(folder), "config_file": stage.config, "config_hash": config_hash(config),
+        record.update({"folder": str(folder), "config_file": _config_label(stage), "config_hash": config_hash(config),
                        "seed": stage.seed, "steps_planned": int(config["training"]["timesteps"]),
                        "start": str(source) if source else "scratch", "how": _how(stage, source)})
         record["git_commit"] = git_commit()
