@@ -70,7 +70,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--reset-log-std", action="store_true",
                    help="with --init-from (PPO): the action noise restarts at this config's "
                         "policy_kwargs.log_std_init instead of the source's learnt one, to explore again")
-    p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams")
+    p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams; or "
+                                               "RECIPE:STAGE (recipes/omni.yaml:omni_wide), the config that stage trains with")
     p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
     p.add_argument("--device", help="torch device (default cpu)")
     p.add_argument("--torch-threads", type=int, help="torch threads (default 1: fastest here)")
@@ -227,8 +228,12 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     algo = args.algo or "ppo"
     config = default_config(algo)
     if args.config:
+        from training import recipes
+
         try:
-            config = deep_merge(config, load_config(args.config))
+            given = (recipes.stage_config_of(args.config) if recipes.is_stage_spec(args.config)
+                     else load_config(args.config))
+            config = deep_merge(config, given)
         except ValueError as err:
             parser.error(str(err))
         if config.get("algo", algo) != algo:

@@ -7,8 +7,8 @@ cells that stood on every seed, with the mean body-frame velocity (vx, vy, ω) o
 did. A policy trained on a gait starts from what this shows: a command no constant action
 survives is one PPO has to find a gait for, not only a speed. ::
 
-    python benchmarks/steering_probe.py --config configs/omni_wide.yaml configs/omni_feedback.yaml
-    python benchmarks/steering_probe.py --config configs/omni_feedback.yaml --seeds 3 4 --out results/probe
+    python benchmarks/steering_probe.py --config recipes/omni.yaml:omni_wide recipes/omni.yaml:omni_feedback
+    python benchmarks/steering_probe.py --config recipes/omni.yaml:omni_feedback --seeds 3 4 --out results/probe
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from env.quadruped_gym_env import QuadrupedGymEnv
-from utils.config import env_kwargs, resolve_config_file
+from training.recipes import resolved_config
+from utils.config import env_kwargs
 
 COMMANDS = {"back": (-0.5, 0.0, 0.0), "left": (0.0, 0.5, 0.0), "right": (0.0, -0.5, 0.0),
             "turn_left": (0.0, 0.0, 1.0), "turn_right": (0.0, 0.0, -1.0), "back_left_turn": (-0.3, 0.2, -0.5),
@@ -81,7 +82,7 @@ def probe(config: dict, seeds: list[int], mus: list[float], rates_hz: list[float
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--config", nargs="+", required=True, help="planar-command configs (or run folders' config.yaml)")
+    parser.add_argument("--config", nargs="+", required=True, help="planar-command configs, run folders' config.yaml or RECIPE:STAGE")
     parser.add_argument("--seeds", type=int, nargs="+", default=[3, 4])
     parser.add_argument("--mu", type=float, nargs="+", default=[1.0, 1.5, 2.0])
     parser.add_argument("--rate-hz", type=float, nargs="+", default=[2.0, 3.0, 4.0])
@@ -91,7 +92,7 @@ def main() -> None:
     args = parser.parse_args()
     results = {}
     for name in args.config:
-        table = probe(resolve_config_file(Path(name)), args.seeds, args.mu, args.rate_hz, args.duration, args.settle)
+        table = probe(resolved_config(name), args.seeds, args.mu, args.rate_hz, args.duration, args.settle)
         results[str(name)] = table
         total = sum(row["stood"] for row in table.values())
         cells = sum(row["cells"] for row in table.values())

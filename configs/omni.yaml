@@ -3,7 +3,6 @@
 # and the velocity task's planar command in legged_gym's form. Starts from models/flat_nominal
 # (recipes/omni.yaml): its forward-speed input becomes the command's vx entry, the new inputs
 # and the step-direction outputs start at zero weight.
-extends: ppo.yaml
 env:
   task_options:
     command_vx_m_s: [-0.6, 1.6]        # a little wider than the [-0.5, 1.5] m/s to track

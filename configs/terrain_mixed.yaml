@@ -1,13 +1,15 @@
-# One policy for every terrain (recipes/terrain.yaml): models/stairs' action space, observation
-# and rewards on a mixed course of a gaps section, a flight of stairs up and down and a ramp up
-# and down in a seeded order, joined by flat ground, with the gaps fall test and one difficulty
-# curriculum over all three (5-30 cm gaps, 2-15 cm steps, 5-30 degree ramps).
-extends: stairs_calm.yaml
+# The mixed course (recipes/terrain.yaml, models/terrain): the trot base's action space, observation
+# and rewards with models/stairs' last settings, on a gaps section, a flight of stairs up and down
+# and a ramp up and down in a seeded order, joined by flat ground, with the gaps fall test and one
+# difficulty curriculum over all three (5-30 cm gaps, 2-15 cm steps, 5-30 degree ramps).
+extends: terrain_trot.yaml
 env:
   task_options:
+    weights: {overspeed: 2.0}      # models/stairs' brake
     fall_foot_depth_m: 0.12        # a foot 12 cm down a gap ends the episode
+  action_options: {heading_assist_gain_per_rad: 1.0}
   terrain: mixed
-  terrain_options: !replace
+  terrain_options:
     sections: [gaps, stairs, slopes]
     section_order: random
     num_gaps: 4
@@ -22,13 +24,13 @@ env:
   # 14.1 m to the finish line of the target course (1.5 m start, 2.6 m of gaps, 3.0 m of stairs,
   # 5.0 m of ramps, two 1 m joins) plus the 0.2 m margin: 15.9 s at 0.9 m/s, 30 % of 23 s to spare.
   max_episode_steps: 2300
-curriculum: !replace
+curriculum:
   parameter: difficulty
   num_levels: 11                   # 0, 0.1, ..., 1.0: 5-30 cm gaps, 2-15 cm steps, 5-30 degree ramps
   demote_speed_m_s: 0.4
 replay:
   env:
-    terrain_options: !replace      # the target course: 20 cm gaps, 10 cm stairs on 0.30 m treads, 20 degree ramps
+    terrain_options:               # the target course: 20 cm gaps, 10 cm stairs on 0.30 m treads, 20 degree ramps
       sections: [gaps, stairs, slopes]
       section_order: random
       num_gaps: 4
@@ -44,3 +46,6 @@ training:
   eval_env:
     terrain_options: {gap_width: 0.2, gap_spacing: 0.6, stair_height: 0.1, stair_depth: 0.3, slope_deg: 20.0,
                       join_length_m: 1.0}
+hyperparams:
+  ent_coef: 0.002
+  policy_kwargs: {log_std_init: -1.9}

@@ -12,7 +12,7 @@ stages:
     start: scratch
     note: stopped by hand at 2,924,544 steps (75.9 min); then resumed with the command ramp
   - name: flat_ramp
-    config: configs/ppo.yaml
+    overrides: {env: {task_options: {command_ramp_s: 1.0}}}
     seed: 1
     steps: 1101824
     start: previous

@@ -11,7 +11,6 @@ stages:
     start: previous
     note: ran in two starts (35.1 + 20.5 min), so it does not reproduce bit for bit
   - name: gaps_polish
-    config: configs/gaps_from_stairs.yaml
     hp: {learning_rate: 1.0e-4}
     seed: 75
     steps: 800000

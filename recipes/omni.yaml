@@ -2,12 +2,12 @@
 # fine-tuned from models/flat_nominal: its forward-speed tracking carries over, the steering prior
 # (configs/omni.yaml) turns the strides the way the command asks and the policy learns the rest.
 # The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
-# second widens the stance and lengthens the stance phase (configs/omni_wide.yaml) and trains on;
-# the third adds Raibert's foot placement to the gait (configs/omni_feedback.yaml), which makes
+# second widens the stance and lengthens the stance phase (omni_wide) and trains on;
+# the third adds Raibert's foot placement to the gait (omni_feedback), which makes
 # side-steps and turns on the spot stand with constant actions; the fourth lets the steering prior
-# shorten the strides of slow commands (configs/omni_slow.yaml), so turning on the spot at 1 rad/s
+# shorten the strides of slow commands (omni_slow), so turning on the spot at 1 rad/s
 # is not the gait's 2 rad/s; the fifth acts in the mirror world whenever the command turns right
-# (configs/omni_mirror.yaml), so its right turns are its left turns mirrored; the sixth narrows the
+# (omni_mirror), so its right turns are its left turns mirrored; the sixth narrows the
 # tracking kernels; the seventh trains on (its mirrored straight commands changed nothing, its
 # steps mended the side-steps); the eighth puts the mirror-symmetry term on the straight commands,
 # which stops the straight walk turning; the ninth lets the prior shorten the strides of every
@@ -30,33 +30,39 @@ stages:
       planned at 1.5 M steps, raised to 2 M after its first start; 2,003,560 steps in 101.6 min in two
       starts (299 and 343 env steps/s beside another job)
   - name: omni_wide
-    config: configs/omni_wide.yaml
+    # the critic meets the wider, slower gait first
+    overrides:
+      env:
+        action_options:
+          cpg: {y_offset_m: 0.06}
+          cpg_duty_factor: 0.7
+      training: {critic_warmup_steps: 50000}
     seed: 23
     steps: 2877760
     start: previous
-    hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the wider, slower gait first
     note: >-
       planned at 1.75 M steps, raised to 3 M and stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
       starts, 390 and 423 env steps/s beside other jobs); not at its targets (13 of 24 held-out falls)
   - name: omni_feedback
-    config: configs/omni_feedback.yaml
+    # the critic meets the feedback gait first
+    overrides:
+      env:
+        action_options: {cpg_velocity_feedback_max_m: 0.08, cpg_velocity_feedback_s: 0.1}
+        task_options: {single_axis_share: 0.3}
+      training: {critic_warmup_steps: 50000}
     seed: 25
     steps: 1175400
     start: previous
-    hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the feedback gait first
     note: >-
       planned at 2.5 M steps and stopped with Ctrl-C at 1,175,400 (45.1 min in three starts, 304, 436 and
       473 env steps/s beside other jobs): 0 falls in 24 diagnostic episodes, but it turned on the spot at
       ~2 rad/s for commands of 0.5 and 1 alike, which its gait could not do otherwise (the next stage)
   - name: omni_slow
-    config: configs/omni_slow.yaml
+    # the critic meets the slower strides first
+    overrides: {env: {action_options: {cpg_steering_slow_m_s: 0.5}}, training: {critic_warmup_steps: 50000}}
     seed: 26
     steps: 3000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the slower strides first
     # Selected on the corners of the command box, where drawn commands rarely go and where the policy
     # falls if it falls (side-steps, turns on the spot, back-ups); none of them is a held-out command.
     select:
@@ -72,11 +78,10 @@ stages:
       held-out episodes fall (side-steps) and it over-turns walking right (docs/steering.md); its selected
       checkpoint was kept in wip/omni_slow until models/omni shipped
   - name: omni_mirror
-    config: configs/omni_mirror.yaml
+    overrides: {env: {mirror_right_commands: true}}
     seed: 27
     steps: 1064160
     start: previous
-    hp: {learning_rate: 2.0e-4}
     # The fourth stage's corner grid plus a turn each way while walking, where it was lopsided.
     select:
       seed: 6000
@@ -90,12 +95,14 @@ stages:
       planned at 1.5 M steps and stopped with Ctrl-C at 1,064,160 (40.5 min, 438 env steps/s beside one or
       two other jobs): its side-steps were ~0.26 m/s slow, which its reward barely asked to fix (the next stage)
   - name: omni_track
-    config: configs/omni_track.yaml
+    # the critic meets the narrower kernels first
+    overrides:
+      env:
+        task_options: {tracking_sigma_m2_s2: 0.1, tracking_yaw_sigma_rad2_s2: 0.1}
+      training: {critic_warmup_steps: 50000}
     seed: 29
     steps: 1000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 50000}}    # the critic meets the narrower kernels first
     select:
       seed: 6000
       episodes: 80
@@ -109,11 +116,10 @@ stages:
       turned right at 0.36-0.83 rad/s (docs/steering.md)
   # The sixth stage's grid plus walking straight at 0.45 and 0.7 m/s, where it turned.
   - name: omni_straight
-    config: configs/omni_straight.yaml
+    overrides: {env: {mirror_straight_share: 0.5}}
     seed: 31
     steps: 1095008
     start: previous
-    hp: {learning_rate: 2.0e-4}
     select:
       seed: 6000
       episodes: 80
@@ -126,21 +132,20 @@ stages:
       beside a CI run), resumed for 303,104 more (12.6 min, 401 steps/s); the selection chose the final model
       (worst episode 0.244, the sixth stage's 0.393 on the same grid)
   - name: omni_straight_symmetry
-    config: configs/omni_straight_symmetry.yaml
+    config: stage:omni_track
+    overrides: {training: {symmetry: {states: straight, weight: 0.02}}}
     seed: 33
     steps: 500000
     start: previous
-    hp: {learning_rate: 2.0e-4}
     note: >-
       ran 961,056 steps in two starts (753,664 in 27.6 min, 207,392 in 7.9 min, stopped with Ctrl-C); the next
       stage started from its 500,000-step checkpoint, where a run of this stage's 500,000 steps ends one PPO
       update later (503,808 steps). It walked straight, 0.25-0.3 m/s too fast at 0.5-0.7 m/s
   - name: omni_slow_symmetry
-    config: configs/omni_slow_symmetry.yaml
+    overrides: {env: {action_options: {cpg_steering_slow_m_s: 0.8}}}
     seed: 34
     steps: 1000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
     select:
       seed: 6000
       episodes: 80
@@ -153,11 +158,10 @@ stages:
       episode 0.208). The same stage with seed 35 (784,752 steps in 26.6 min, stopped) scored 0.214-0.240
   # The ninth stage's grid plus two walking turns near 0.8 m/s, where the ninth stage overshot.
   - name: omni_narrow
-    config: configs/omni_narrow.yaml
+    overrides: {env: {task_options: {tracking_sigma_m2_s2: 0.05}}}
     seed: 37
     steps: 1000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
     select:
       seed: 6000
       episodes: 84
@@ -172,11 +176,10 @@ stages:
       steps (14.9 min) as a probe: its checkpoints at 1.25 M and 1.5 M scored 0.140 and 0.128, no better
   # The grid above plus a back-diagonal corner and a fast turning side-step.
   - name: omni_narrow_cover
-    config: configs/omni_narrow_cover.yaml
+    overrides: {env: {task_options: {edge_share: 0.2, walk_turn_share: 0.4}}}
     seed: 40
     steps: 1000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
     select:
       seed: 6000
       episodes: 96
@@ -191,11 +194,10 @@ stages:
       steps, all of whose checkpoints from 750 k scored 0.127-0.140, was the other candidate)
   # The same grid as the eleventh stage.
   - name: omni_yaw
-    config: configs/omni_yaw.yaml
+    overrides: {env: {task_options: {extra_weights: {yaw_tracking: 1.0}}}}
     seed: 41
     steps: 1000000
     start: previous
-    hp: {learning_rate: 2.0e-4}
     select:
       seed: 6000
       episodes: 96

@@ -12,9 +12,7 @@ stages:
     start: scratch
     note: the first start rewarded unclipped forward progress (reconstructed as forward_progress 1, progress_clipped 0); 96.7 min
   - name: slopes_clipped
-    config: configs/slopes.yaml
-    overrides:
-      env: {task_options: {weights: {forward_progress: 0.0, progress_clipped: 1.0}, progress_clip_m_s: 1.2}}
+    overrides: {env: {task_options: {weights: {forward_progress: 0.0, progress_clipped: 1.0}}}}
     seed: 1
     steps: 568760
     start: previous

@@ -12,47 +12,44 @@ stages:
     start: scratch
     note: 36.5 min
   - name: stairs_land
-    config: configs/stairs_trot.yaml
+    overrides: {env: {observation_options: {landing_edges: true}}}
     seed: 32
     steps: 3146640
     start: previous
     note: 8 landing_edges inputs appended (zero weights); ran in two starts (79.4 + 30.7 min)
   - name: stairs_explore
-    config: configs/stairs_trot.yaml
-    hp: {ent_coef: 0.002, policy_kwargs: {net_arch: {pi: [256, 256], vf: [256, 256]}, log_std_init: -1.9}}
+    hp: {ent_coef: 0.002, policy_kwargs: {log_std_init: -1.9}}
     reset_log_std: true
     seed: 42
     steps: 5071400
     start: previous
     note: its 5,071,400-step checkpoint; ran in two starts (96.9 + about 45 min)
   - name: stairs_brake
-    config: configs/stairs_brake.yaml
+    overrides: {env: {task_options: {weights: {overspeed: 0.5}}}}
     seed: 61
     steps: 1100000
     start: previous
     note: 32.0 min
   - name: stairs_steer_fast
-    config: configs/stairs_steer.yaml
+    overrides: {env: {action_options: {heading_assist_gain_per_rad: 1.0}}}
     seed: 63
     steps: 500000
     start: previous
     note: learning rate 3e-4, 14.2 min
   - name: stairs_steer
-    config: configs/stairs_steer.yaml
     hp: {learning_rate: 1.0e-4}
     seed: 64
     steps: 1007872
     start: previous
     note: 32.9 min
   - name: stairs_slow
-    config: configs/stairs_steer.yaml
     hp: {learning_rate: 5.0e-5}
     seed: 65
     steps: 100000
     start: previous
     note: its 100,000-step checkpoint, 3.2 min
   - name: stairs_calm
-    config: configs/stairs_calm.yaml
+    overrides: {env: {task_options: {weights: {overspeed: 2.0}}}}
     hp: {learning_rate: 1.0e-4}
     seed: 66
     steps: 1500000

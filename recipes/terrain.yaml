@@ -34,9 +34,9 @@ stages:
       episodes_per_course: 8
       epochs: 8
   - name: finetune
-    config: configs/terrain_mixed.yaml
+    # the actor held for 250 k steps
+    overrides: {training: {checkpoint_freq: 250000, critic_warmup_steps: 250000}}
     hp: {learning_rate: 1.0e-4}
-    overrides: {training: {checkpoint_freq: 250000, critic_warmup_steps: 250000}}   # the actor held for 250 k steps
     seed: 94
     steps: 1500000
     start: previous
@@ -45,7 +45,12 @@ stages:
       planned at 2,000,000 steps and stopped with Ctrl-C after the 1,500,000-step checkpoint (1,507,816
       steps, 86.9 min at 289 env steps/s beside two or three other jobs) to leave time for the selection
   - name: swing
-    config: configs/terrain_swing.yaml
+    overrides:
+      curriculum: {promote_fraction: 1.0}
+      env:
+        action_options: {swing_terrain_lift_max_m: 0.12}
+      training: {checkpoint_freq: 100000, critic_warmup_steps: 50000}
+    hp: {learning_rate: 5.0e-5}
     seed: 107
     steps: 858424
     start: previous
@@ -57,7 +62,15 @@ stages:
       reference, the start (the finetune stage's model replayed with the swing on, not a candidate: its
       config is the finetune stage's) 68
   - name: sections
-    config: configs/terrain_sections.yaml
+    overrides:
+      curriculum:
+        num_levels: 13
+        per_section: true
+        ranges:
+          gap_width: [0.05, 0.35]
+          slope_deg: [5.0, 35.0]
+          stair_height: [0.02, 0.18]
+      training: {critic_warmup_steps: 50000}
     seed: 109
     steps: 1200000
     start: previous
@@ -67,7 +80,20 @@ stages:
       selection seeds: 500 k 62/80, 900 k 72, 1.0 M 75 (kept), 1.1 M 73, 1.2 M 73; the 1.3-1.5 M
       checkpoints were not scored (the end of the sitting), so the stage is the run's first 1.2 M steps
   - name: stairs_push
-    config: configs/terrain_stairs_push.yaml
+    overrides:
+      curriculum: !replace {demote_speed_m_s: 0.4, high: 0.18, low: 0.08, num_levels: 11, parameter: stair_height,
+        promote_fraction: 1.0}
+      env:
+        max_episode_steps: 1000
+        terrain: stairs
+        terrain_options: !replace {num_stairs: 4, stair_depth: [0.22, 0.35], stair_height: [0.1, 0.15]}
+      replay:
+        env:
+          terrain_options: !replace {num_stairs: 4, stair_depth: 0.3, stair_height: 0.15}
+      training:
+        eval_env:
+          terrain_options: !replace {num_stairs: 4, stair_depth: 0.3, stair_height: 0.15}
+        critic_warmup_steps: 50000
     seed: 116
     steps: 800000
     start: previous
@@ -77,7 +103,22 @@ stages:
       checkpoints: 500 k 17/40, 600 k 13, 700 k 15, 802 k 21 (kept; 46060-46099 16/40; the sections
       stage 13/40 on 46020-46059)
   - name: gaps_push
-    config: configs/terrain_gaps_push.yaml
+    overrides:
+      curriculum: !replace {demote_speed_m_s: 0.4, high: 0.35, low: 0.15, num_levels: 11, parameter: gap_width,
+        promote_fraction: 1.0}
+      env:
+        max_episode_steps: 1000
+        task_options:
+          overspeed_free_terrains: [gaps]
+        terrain: gaps
+        terrain_options: !replace {gap_spacing: [0.3, 0.8], gap_width: [0.2, 0.3], num_gaps: 4}
+      replay:
+        env:
+          terrain_options: !replace {gap_spacing: 0.6, gap_width: 0.3, num_gaps: 4}
+      training:
+        eval_env:
+          terrain_options: !replace {gap_spacing: 0.6, gap_width: 0.3, num_gaps: 4}
+        critic_warmup_steps: 50000
     seed: 122
     steps: 800000
     start: stage:sections
@@ -87,7 +128,7 @@ stages:
       other job); selected on 30 cm gaps: 300 k 6/20, 400 k 8 (kept; 46020-46059 14/40, the sections
       stage 6/40), 500 k 3, 600 k 5, 700 k 4, 800 k 4, 802 k 6
   - name: distill_push
-    config: configs/terrain_sections.yaml
+    overrides: {training: {critic_warmup_steps: 50000}}
     seed: 120
     steps: 500000                  # the cap on distillation samples
     start: stage:sections          # the student's first weights and statistics
@@ -113,7 +154,8 @@ stages:
       96/100, 30 cm gaps 38/100, 15 cm steps 42/100. 14 rounds instead of 8 (seed 123, 283,076 samples,
       16.1 min): 13/40 and 13/40 on the same probes, not kept
   - name: stairs_push2
-    config: configs/terrain_stairs_push.yaml
+    config: stage:stairs_push
+    overrides: {training: {critic_warmup_steps: 50000}}
     seed: 126
     steps: 800000
     start: stage:distill_push
@@ -123,7 +165,8 @@ stages:
       beside one other job); the level settled at 14-14.5 cm (13.5 cm the first time); 15 cm steps:
       300 k 12/40, 400 k 18, 500 k 22, 600 k 23, 700 k 28 (kept), 800 k 26, final 22
   - name: gaps_push2
-    config: configs/terrain_gaps_push.yaml
+    config: stage:gaps_push
+    overrides: {training: {critic_warmup_steps: 50000}}
     seed: 125
     steps: 800000
     start: stage:distill_push
@@ -133,7 +176,7 @@ stages:
       beside one other job); the level settled at 28-29 cm (27-28 the first time); 30 cm gaps: 300 k
       18/40, 400 k 21, 500 k 23, 600 k 29 (kept), 700 k 26, 800 k 29, final 29
   - name: distill_push2
-    config: configs/terrain_sections.yaml
+    overrides: {training: {critic_warmup_steps: 50000}}
     seed: 127
     steps: 500000
     start: stage:distill_push

@@ -74,9 +74,9 @@ def test_cpg_constant_baseline(tmp_path, run_script):
 
 
 def test_steering_probe(tmp_path, run_script):
-    out = run_script("benchmarks/steering_probe.py", "--config", "configs/omni_feedback.yaml", "--seeds", 1,
+    out = run_script("benchmarks/steering_probe.py", "--config", "recipes/omni.yaml:omni_feedback", "--seeds", 1,
                      "--mu", 1.5, "--rate-hz", 2.0, "--duration", 0.3, "--settle", 0.1, "--out", tmp_path)
-    table = json.loads((tmp_path / "probe.json").read_text())["configs/omni_feedback.yaml"]
+    table = json.loads((tmp_path / "probe.json").read_text())["recipes/omni.yaml:omni_feedback"]
     assert set(table) >= {"back", "left", "right", "turn_left", "turn_right"}
     assert all(row["cells"] == 1 for row in table.values()) and "of 7 cells stood" in out
 

@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from training import recipes
+
 ROOT = Path(__file__).resolve().parent.parent
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "docs" / "history").glob("*.md")),
          *sorted((ROOT / "models").glob("*/README.md"))]
@@ -92,7 +94,9 @@ def test_documented_command_parses(page, command, monkeypatch):
     for key in ("config", "recipe"):
         values = args.get(key)
         for value in (values if isinstance(values, list) else [values]):
-            if value is not None:
+            if value is not None and recipes.is_stage_spec(value):
+                recipes.stage_config_of(ROOT / str(value))  # RecipeError names a missing stage
+            elif value is not None:
                 assert (ROOT / value).is_file(), f"{page}: `{command}` names {value}, which does not exist"
     for value in [args.get("run_dir"), args.get("run"), *(args.get("policy") or []), args.get("init_from")]:
         if value is not None and str(value).startswith("models/"):

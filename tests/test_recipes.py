@@ -12,7 +12,7 @@ import yaml
 
 from conftest import run_main
 from training import recipes
-from utils.config import checkpoints, load_config, load_yaml, newest_checkpoint, resolve_config_file
+from utils.config import ALGOS, checkpoints, load_config, load_yaml, newest_checkpoint, resolve_config_file
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
@@ -601,3 +601,41 @@ def test_distill_teacher_lag_keeps_a_section_s_teacher_until_the_hind_feet_are_p
     for bad in (-0.1, 1.5, float("nan")):
         with pytest.raises(ValueError, match="teacher_lag_m"):
             DistillConfig(teachers=teachers, courses=[{}], teacher_lag_m=bad)
+
+
+def _config_parent(path: Path) -> Path | None:
+    parent = load_yaml(path).get("extends")
+    return None if parent is None else (path.parent / parent).resolve()
+
+
+def test_configs_are_bases_and_variants_every_one_reached():
+    """No config chain is deeper than base -> variant (the algorithm's defaults under them all), and
+    every file in ``configs/`` is an algorithm's defaults, named by a recipe stage, extended by one
+    that is, or used by a command in the docs."""
+    configs = sorted(p.resolve() for p in (ROOT / "configs").glob("*.y*ml"))
+    for path in configs:
+        parent = _config_parent(path)
+        assert parent is None or _config_parent(parent) is None, f"{path.name} -> {parent.name} -> ... is too deep"
+    reached = {(ROOT / "configs" / f"{algo}.yaml").resolve() for algo in ALGOS}  # --algo's defaults
+    for recipe_path in (ROOT / "recipes").glob("*.yaml"):
+        for stage in recipes.load_recipe(recipe_path).stages:
+            reached |= {(ROOT / f).resolve() for f in stage.config if not f.startswith("stage:")}
+    documents = [*ROOT.glob("*.md"), *(ROOT / "docs").glob("*.md"), *(ROOT / "models").glob("*/README.md"),
+                 *(ROOT / "benchmarks").glob("*.py"), ROOT / "Makefile"]
+    commands = [line for doc in documents for line in doc.read_text().splitlines()
+                if "python" in line or "run_sb3" in line or "tune_sb3" in line]
+    reached |= {path for path in configs if any(f"configs/{path.name}" in line for line in commands)}
+    reached |= {_config_parent(path) for path in reached if _config_parent(path)}
+    assert not {p.name for p in configs} - {p.name for p in reached}, "configs no recipe or documented command uses"
+
+
+def test_config_takes_a_recipe_stage(tmp_path):
+    """``--config RECIPE:STAGE`` trains with that stage's config; a stage the recipe lacks exits 2
+    naming its stages."""
+    config = recipes.stage_config_of("recipes/stairs.yaml:stairs_calm")
+    assert config["env"]["task_options"]["weights"]["overspeed"] == 2.0
+    assert config["env"]["action_options"]["heading_assist_gain_per_rad"] == 1.0
+    assert config["hyperparams"]["learning_rate"] == 1.0e-4 and config["training"]["seed"] == 66
+    bad = run("run_sb3.py", "--config", "recipes/stairs.yaml:stairs_nosuch", "--timesteps", 64, "--out", tmp_path / "r")
+    assert bad.returncode == 2 and "has no stage 'stairs_nosuch'" in bad.stderr and "stairs_calm" in bad.stderr
+    assert not (tmp_path / "r").exists()

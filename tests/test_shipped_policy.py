@@ -26,16 +26,19 @@ def test_shipped_run_folder_is_complete_and_small(name):
     assert sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) < 10 * 1024 * 1024
 
 
-@pytest.mark.parametrize("config", ["stairs_calm.yaml", "gaps_from_stairs.yaml"])
+@pytest.mark.parametrize("config", ["recipes/stairs.yaml:stairs_calm", "configs/gaps_from_stairs.yaml",
+                                    "configs/slopes_from_stairs.yaml", "configs/terrain_mixed.yaml"])
 def test_configs_that_start_from_models_stairs_match_its_spaces(config):
-    """The configs documented as ``--init-from models/stairs`` (its last stage, and gaps from it)
-    build envs whose observation and action spaces are the shipped policy's."""
+    """The configs documented as ``--init-from models/stairs`` (its last stage, gaps, the slopes
+    teacher and the mixed course from it) build envs whose observation and action spaces are the
+    shipped policy's."""
     import yaml
 
-    from utils.config import make_env_fn, resolve_config_file
+    from training.recipes import resolved_config
+    from utils.config import make_env_fn
 
     shipped = yaml.safe_load((ROOT / "models" / "stairs" / "config.yaml").read_text())
-    fresh = resolve_config_file(ROOT / "configs" / config)
+    fresh = resolved_config(config if config.startswith("recipes/") else ROOT / config)
     envs = [make_env_fn(c, 0, 0, None)() for c in (shipped, fresh)]
     try:
         assert envs[0].observation_space == envs[1].observation_space

@@ -562,13 +562,12 @@ def test_duty_factor_needs_the_modulate_action_and_a_sensible_share():
 
 def _constant_action_walks(config_name: str, commands, seed: int = 1):
     """Per command and constant action (μ 1, 1.5, 2 x 2, 3 Hz on every leg, no step-direction
-    correction) of ``configs/<config_name>.yaml``'s env, 4 s each in PyBullet: (command, μ, Hz,
+    correction) of the omni recipe's stage ``config_name``'s env, 4 s each in PyBullet: (command, μ, Hz,
     fell, mean body-frame (vx, vy, ω) after the first second, or None if it fell)."""
-    from pathlib import Path
+    from training.recipes import stage_config_of
+    from utils.config import env_kwargs
 
-    from utils.config import env_kwargs, load_config
-
-    kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / f"{config_name}.yaml"))
+    kwargs = env_kwargs(stage_config_of(f"recipes/omni.yaml:{config_name}"))
     kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
     e = QuadrupedGymEnv(**kwargs)
     out = []
@@ -597,7 +596,7 @@ def _standing(config_name: str, commands, seed: int = 1):
 
 @pytest.mark.slow
 def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_rolls_over():
-    """configs/omni_wide.yaml's gait (feet 6 cm out, duty 0.7) under the steering prior, six
+    """recipes/omni.yaml:omni_wide's gait (feet 6 cm out, duty 0.7) under the steering prior, six
     constant actions (μ 1, 1.5, 2 × 2, 3 Hz, no step-direction correction) per command,
     backwards and either side, 4 s each in PyBullet: most walk, and every one that stands moves
     the commanded way (body frame); configs/omni.yaml's gait (feet under the hips, even split)
@@ -634,7 +633,7 @@ def test_placement_feedback_moves_each_stride_centre_by_the_velocity_error_above
 
 
 def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
-    """configs/omni_feedback.yaml's env, turning so the heading moves: at every step the foot
+    """recipes/omni.yaml:omni_feedback's env, turning so the heading moves: at every step the foot
     targets differ from the same step without feedback by gain x (v - command) computed here
     from PyBullet's base velocity, rotated into the trunk frame, at the trunk point above each
     foot (clipped to 8 cm)."""
@@ -642,9 +641,10 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
     from pathlib import Path
 
     from env.actions import stride_centres_m
-    from utils.config import env_kwargs, load_config
+    from training.recipes import stage_config_of
+    from utils.config import env_kwargs
 
-    kwargs = env_kwargs(load_config(Path(__file__).resolve().parent.parent / "configs" / "omni_feedback.yaml"))
+    kwargs = env_kwargs(stage_config_of("recipes/omni.yaml:omni_feedback"))
     kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None, command_ramp_s=0.0)
     e = QuadrupedGymEnv(**kwargs)
     command = (0.3, 0.2, 0.8)
@@ -680,8 +680,8 @@ def test_env_feedback_shifts_the_foot_targets_by_pybullets_own_velocity_error():
 def test_feedback_makes_side_steps_and_turns_on_the_spot_stand_where_the_wide_trot_rolls_over():
     """The constant-action probe of docs/steering.md in PyBullet, one seed: 6 actions (μ 1,
     1.5, 2 x 2, 3 Hz, no corrections) per command, side-stepping at ±0.5 m/s and turning on
-    the spot at ±1 rad/s, 4 s each. With the feedback (configs/omni_feedback.yaml) all 24
-    stand and each moves the commanded way; configs/omni_wide.yaml's gait without it rolls
+    the spot at ±1 rad/s, 4 s each. With the feedback (recipes/omni.yaml:omni_feedback) all 24
+    stand and each moves the commanded way; recipes/omni.yaml:omni_wide's gait without it rolls
     over in some (measured 24 and 19)."""
     commands = [(0.0, 0.5, 0.0), (0.0, -0.5, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]
     stood = {name: _standing(name, commands) for name in ("omni_wide", "omni_feedback")}
@@ -734,9 +734,9 @@ def test_slow_prior_scales_strides_below_its_speed_and_leaves_faster_commands_al
 @pytest.mark.slow
 def test_slow_prior_turns_on_the_spot_at_the_commanded_rate_and_steps_in_place_in_pybullet():
     """Constant actions (μ 1, 1.5, 2 x 2, 3 Hz, no corrections), 4 s each in PyBullet, turning
-    on the spot at 1 and 0.5 rad/s and at a zero command. configs/omni_feedback.yaml's prior
+    on the spot at 1 and 0.5 rad/s and at a zero command. recipes/omni.yaml:omni_feedback's prior
     turns at the gait's rate whatever the command (measured: the 0.5 rad/s turn 0.92-0.96 of the
-    1 rad/s one) and walks off at 0.23-0.40 m/s at a zero command; configs/omni_slow.yaml's halves
+    1 rad/s one) and walks off at 0.23-0.40 m/s at a zero command; recipes/omni.yaml:omni_slow's halves
     the turn rate with the command (0.50-0.52) and steps in place (drift at most 0.14 m/s), every
     action standing."""
     commands = [(0.0, 0.0, 1.0), (0.0, 0.0, 0.5), (0.0, 0.0, 0.0)]

@@ -11,15 +11,14 @@ from env import a1
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.symmetry import (JOINT_SIGNS, MIRROR_LEG, SignedPermutation, action_mirror, env_mirrors, gait_is_symmetric,
                           heightmap_mirror, per_channel, per_leg)
-from utils.config import ROOT, deep_merge, env_kwargs, load_config, make_env_fn
-
-CONFIGS = ROOT / "configs"
+from training.recipes import resolved_config
+from utils.config import ROOT, deep_merge, env_kwargs, make_env_fn
 
 
 def _env(config: str, **changes) -> QuadrupedGymEnv:
-    """The env of ``configs/<config>`` (with ``changes`` to its keyword arguments), a planar
-    command held for the whole episode."""
-    kwargs = env_kwargs(load_config(CONFIGS / config))
+    """The env of a config file or recipe stage (``configs/ppo.yaml``, ``recipes/omni.yaml:omni_slow``;
+    with ``changes`` to its keyword arguments), a planar command held for the whole episode."""
+    kwargs = env_kwargs(resolved_config(ROOT / config if config.endswith(".yaml") else config))
     if "command_vx_m_s" in (kwargs.get("task_options") or {}):
         kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
     return QuadrupedGymEnv(**kwargs, **changes)
@@ -46,7 +45,7 @@ def test_the_mirror_swaps_left_and_right_legs_and_negates_abduction_and_step_dir
     assert MIRROR_LEG.tolist() == [a1.LEG_NAMES.index(n) for n in ("FL", "FR", "RL", "RR")]
 
 
-@pytest.mark.parametrize("config", ["omni_slow.yaml", "terrain_mixed.yaml", "ppo.yaml", "slopes.yaml"])
+@pytest.mark.parametrize("config", ["recipes/omni.yaml:omni_slow", "configs/terrain_mixed.yaml", "configs/ppo.yaml", "configs/slopes.yaml"])
 def test_every_mirror_is_its_own_inverse(config):
     """Mirroring twice gives the state back: M² = I for every observation layout and action space used."""
     env = _env(config)
@@ -80,7 +79,7 @@ def test_the_heightmap_mirror_needs_a_grid_symmetric_in_y():
 def test_mirrored_joint_angles_put_each_foot_at_its_twins_mirror_image_in_pybullet():
     """Random joint angles and their mirror, PyBullet's forward kinematics (the feet's link
     positions with the trunk at the origin): each foot lands at (x, −y, z) of its twin."""
-    env = _env("ppo.yaml")
+    env = _env("configs/ppo.yaml")
     rng = np.random.default_rng(3)
     lower, upper = a1.limits_for_all_joints()
     try:
@@ -131,20 +130,20 @@ SMOOTH_GROUPS = ("joint_position", "base_rpy", "base_linear_velocity", "previous
 
 
 def test_a_mirrored_state_and_action_walk_the_mirror_image_of_a_steered_trot():
-    """configs/omni_slow.yaml (steering prior, Raibert feedback), a command turning right while
+    """the omni recipe's omni_slow stage (steering prior, Raibert feedback), a command turning right while
     walking and side-stepping left, one constant action with a different step direction per leg:
     the mirror twin walks the mirror path for 1 s (trunk y within 1 cm, joint angles within
     0.06 rad; measured 3 mm, 0.024 rad), and with the step direction left un-negated it does not
     (measured 0.23 m, 0.19 rad)."""
     action = np.r_[np.full(4, -0.3), np.full(4, -0.2), [0.3, -0.2, 0.1, 0.4]]
-    errors, y = _twin_errors("omni_slow.yaml", (0.6, 0.2, -0.5), lambda k: action)
+    errors, y = _twin_errors("recipes/omni.yaml:omni_slow", (0.6, 0.2, -0.5), lambda k: action)
     assert y < 0.01, y
     assert errors["joint_position"] < 0.06 and errors["base_rpy"] < 0.03 and errors["base_linear_velocity"] < 0.1, errors
     assert max(errors[g] for g in SMOOTH_GROUPS if g not in ("joint_position", "base_rpy", "base_linear_velocity")) < 1e-6
-    env = _env("omni_slow.yaml")
+    env = _env("recipes/omni.yaml:omni_slow")
     unsigned = per_channel([1.0] * len(env.config.action.cpg_channels()))
     env.close()
-    errors, y = _twin_errors("omni_slow.yaml", (0.6, 0.2, -0.5), lambda k: action, action_mirror_map=unsigned)
+    errors, y = _twin_errors("recipes/omni.yaml:omni_slow", (0.6, 0.2, -0.5), lambda k: action, action_mirror_map=unsigned)
     assert y > 0.05 and errors["joint_position"] > 0.1, (y, errors)
 
 
@@ -154,7 +153,7 @@ def test_the_heightmap_and_edge_distances_mirror_on_a_mixed_course():
     along 1 s of a trot with varying actions."""
     rng = np.random.default_rng(0)
     actions = rng.uniform(-0.4, 0.4, (100, 16))
-    errors, y = _twin_errors("terrain_mixed.yaml", 0.8, lambda k: actions[k])
+    errors, y = _twin_errors("configs/terrain_mixed.yaml", 0.8, lambda k: actions[k])
     assert y < 0.01, y
     assert errors["heightmap"] < 0.02 and errors["foot_edges"] < 0.02 and errors["landing_edges"] < 0.02, errors
     assert errors["joint_position"] < 0.06, errors
@@ -176,9 +175,9 @@ def _model(config: dict, weight: float, seed: int = 0):
 
 
 def _omni_config() -> dict:
-    from utils.config import resolve_config_file
-
-    return deep_merge(resolve_config_file(CONFIGS / "omni_slow.yaml"), {"env": {"max_episode_steps": 40}})
+    config = deep_merge(resolved_config("recipes/omni.yaml:omni_slow"), {"env": {"max_episode_steps": 40}})
+    del config["training"]["critic_warmup_steps"]  # how that stage started, not what these tests train
+    return config
 
 
 def test_mirrored_inputs_are_the_normalised_mirror_of_the_raw_observation():
@@ -279,7 +278,7 @@ def test_the_trainer_refuses_what_the_symmetry_term_cannot_do(tmp_path, change, 
 
 # ------------------------------------------------- the env's command mirror
 def _mirror_env(on: bool) -> QuadrupedGymEnv:
-    return _env("omni_slow.yaml", mirror_right_commands=on)
+    return _env("recipes/omni.yaml:omni_slow", mirror_right_commands=on)
 
 
 def test_turns_right_splits_the_command_space_in_two_mirror_halves():
@@ -341,9 +340,7 @@ def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
     import json
 
     from evaluation.export import describe
-    from utils.config import resolve_config_file
-
-    config = resolve_config_file(CONFIGS / "omni_mirror.yaml")
+    config = resolved_config("recipes/omni.yaml:omni_mirror")
     model = _model(deep_merge(config, {"env": {"max_episode_steps": 40}}), 0.0)
     env = _mirror_env(True)
     try:
@@ -359,7 +356,7 @@ def test_an_export_of_a_mirror_policy_writes_down_the_mirror(tmp_path):
 def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirror_world():
     """Straight commands (vy = ω = 0) are mirrored in about the share asked for, drawn per
     command; right turns always, left turns never; the share needs the mirror on."""
-    env = _env("omni_mirror.yaml", mirror_straight_share=0.5)
+    env = _env("recipes/omni.yaml:omni_mirror", mirror_straight_share=0.5)
     try:
         straight = [env.reset(seed=s, options={"command": (0.5, 0.0, 0.0)}) and env.mirrored for s in range(40)]
         assert 10 <= sum(straight) <= 30, sum(straight)
@@ -370,4 +367,4 @@ def test_mirror_straight_share_walks_that_share_of_straight_commands_in_the_mirr
     with pytest.raises(ValueError, match="mirror_straight_share mirrors straight commands"):
         QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", mirror_straight_share=0.5)
     with pytest.raises(ValueError, match=r"mirror_straight_share must lie in \[0, 1\]"):
-        _env("omni_mirror.yaml", mirror_straight_share=1.5)
+        _env("recipes/omni.yaml:omni_mirror", mirror_straight_share=1.5)

@@ -72,6 +72,7 @@ from utils.config import (
     load_yaml,
     newest_checkpoint,
     plain,
+    resolve_config_file,
     total_steps,
 )
 
@@ -297,6 +298,29 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[
             raise RecipeError(f"stage {stage.name!r}: {err}") from None
         out.append(config)
     return out
+
+
+def is_stage_spec(spec) -> bool:
+    """Whether ``spec`` names a recipe stage (``recipes/omni.yaml:omni_wide``) rather than a file."""
+    head, sep, tail = str(spec).rpartition(":")
+    return bool(sep and tail and head.endswith((".yaml", ".yml")))
+
+
+def stage_config_of(spec) -> dict:
+    """The full config of ``RECIPE:STAGE`` (``recipes/omni.yaml:omni_wide``), as that stage trains
+    with it: what ``--config`` and the benchmarks take in place of a config file. RecipeError
+    naming the stages when the stage is not in the recipe."""
+    path, _, name = str(spec).rpartition(":")
+    recipe = load_recipe(Path(path) if Path(path).is_file() else _path(path))
+    names = [s.name for s in recipe.stages]
+    if name not in names:
+        raise RecipeError(f"{path} has no stage {name!r}; stages: {', '.join(names)}")
+    return stage_configs(recipe.stages)[names.index(name)]
+
+
+def resolved_config(spec) -> dict:
+    """What a config file (over its algorithm's defaults) or a ``RECIPE:STAGE`` trains with."""
+    return stage_config_of(spec) if is_stage_spec(spec) else resolve_config_file(Path(spec))
 
 
 def scaled_training(config: dict, factor: float) -> dict:
