@@ -112,7 +112,7 @@ def inverse_kinematics(p, leg, clamp: bool = False) -> np.ndarray:
     and the hip-to-foot distance in the leg plane is clipped to [0.04 m, 0.4 m] (10 % to 100 % of full reach).
     The hip angle is wrapped to (−π, π] and the thigh angle to
     [thigh lower limit, thigh lower limit + 2π), which holds its whole joint range.
-    Joint limits are not applied here: see :func:`within_joint_limits`.
+    Joint limits are not applied here (the PD controllers clip to them).
     """
     return _inverse_kinematics(_vec3("p", p), _side(leg), clamp)
 
@@ -235,12 +235,6 @@ def joint_torques_from_force(q, force, leg) -> np.ndarray:
     """Joint torques τ = J(q)ᵀ F (N·m) that make the foot push with force F (N)."""
     force = _vec3("force", force)
     return np.einsum("...ji,...j->...i", jacobian(q, leg), force)
-
-
-def within_joint_limits(q, lower, upper) -> np.ndarray:
-    """True where every joint of ``q`` lies inside [lower, upper]."""
-    q = np.asarray(q, dtype=float)
-    return np.all((q >= lower) & (q <= upper), axis=-1)
 
 
 def quaternion_xyzw_to_matrix(q) -> np.ndarray:

@@ -128,7 +128,6 @@ class MujocoQuadruped:
         self.trunk_id = m.body("trunk").id
         self.foot_body_ids = [m.body(f"{leg}_foot").id for leg in a1.LEG_NAMES]
         self.foot_geom_ids = [int(np.flatnonzero(m.geom_bodyid == b)[0]) for b in self.foot_body_ids]
-        self.floor_id = m.geom("floor").id
         self._is_terrain = np.asarray(m.geom_group) == TERRAIN_GEOM_GROUP
         self.terrain_geom_ids = np.flatnonzero(self._is_terrain)
         self.payload_id = m.body("payload").id

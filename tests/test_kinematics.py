@@ -173,3 +173,29 @@ def test_link_centres_of_mass_match_pybullet(rack_robot, empty_world):
         com = pb.getBasePositionAndOrientation(rack_robot.uid, physicsClientId=empty_world)[0]
         expected = np.array([com] + [link[0] for link in links])
         np.testing.assert_allclose(kinematics.link_centres_of_mass(q.reshape(12), base_pos, rot), expected, atol=1e-6)
+
+
+def _diagonal(inertia) -> np.ndarray:
+    ixx, _, _, iyy, _, izz = inertia
+    return np.array([ixx, iyy, izz])
+
+
+def test_published_masses_inertias_and_trunk_box_are_the_urdf_pybullet_loads(empty_world):
+    """env/a1.py's published link masses and inertias (a1_parameters.md) are what PyBullet reads
+    from the URDF: per link its mass and the diagonal of its inertia tensor (what PyBullet keeps of
+    it), and the trunk's collision box; the FR leg's values hold for every leg (mirrored)."""
+    uid = Quadruped(empty_world).uid  # a free base: PyBullet reports a fixed base's mass as 0
+    names = {pb.getJointInfo(uid, j, physicsClientId=empty_world)[12].decode(): j
+             for j in range(pb.getNumJoints(uid, physicsClientId=empty_world))}
+    trunk = pb.getDynamicsInfo(uid, -1, physicsClientId=empty_world)
+    assert trunk[0] == pytest.approx(a1.TRUNK_MASS_KG, rel=1e-4)
+    np.testing.assert_allclose(trunk[2], _diagonal(a1.TRUNK_INERTIA), rtol=1e-6)
+    for leg in ("FR", "FL", "RR", "RL"):
+        for link, mass, inertia in (("hip", a1.HIP_MASS_KG, a1.HIP_INERTIA_FR),
+                                    ("thigh", a1.THIGH_MASS_KG, a1.THIGH_INERTIA_FR),
+                                    ("calf", a1.CALF_MASS_KG, a1.CALF_INERTIA)):
+            info = pb.getDynamicsInfo(uid, names[f"{leg}_{link}"], physicsClientId=empty_world)
+            assert info[0] == pytest.approx(mass, rel=1e-4), (leg, link)
+            np.testing.assert_allclose(info[2], _diagonal(inertia), rtol=1e-6, err_msg=f"{leg} {link}")
+    boxes = [shape for shape in pb.getCollisionShapeData(uid, -1, physicsClientId=empty_world) if shape[2] == pb.GEOM_BOX]
+    assert any(np.allclose(shape[3], a1.TRUNK_SIZE_M, atol=1e-6) for shape in boxes), boxes

@@ -159,7 +159,7 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
                         terrain_options={"stair_height": 0.06, "stair_depth": 0.3, "num_stairs": 3},
                         action_options={"cpg": {"coupling_strength": 4.0}},
                         task_options={"weights": ALL_TERMS, "edge_margin_m": 0.05})
-    _, info0 = e.reset(seed=2)
+    e.reset(seed=2)
     uid, cid = e.robot.uid, e.client_id
     c = e.config.task
     boxes = _terrain_boxes(e)

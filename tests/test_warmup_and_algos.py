@@ -44,7 +44,7 @@ def test_critic_warmup_holds_the_actor_then_releases_it():
     assert not _changed(actor0, actor1), "the actor moved during the warm-up"
     assert _changed(critic0, critic1), "the critic did not train during the warm-up"
     model.learn(128, callback=CriticWarmup(128), reset_num_timesteps=False)
-    actor2, critic2 = _actor_critic(model)
+    actor2, _ = _actor_critic(model)
     assert _changed(actor1, actor2), "the actor stayed frozen after the warm-up"
     assert all(t.requires_grad for t in model.policy.parameters())
 

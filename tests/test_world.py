@@ -13,7 +13,6 @@ from env.terrain.grid import next_row
 mujoco_robot = pytest.importorskip("env.mujoco_robot", reason="needs the mujoco extra")
 
 TILE = 8.0
-ORIGIN = np.array([-TILE / 2, -TILE / 2])
 
 
 def one_tile(kind: str, seed: int = 0, **options) -> World:

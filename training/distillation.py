@@ -31,7 +31,7 @@ import numpy as np
 import yaml
 
 from env.terrain import SECTION_NAMES
-from utils.config import RunFolderError, check_run_folder, deep_merge, make_env_fn, total_steps
+from utils.config import deep_merge, make_env_fn, total_steps
 
 TEACHER_KEYS = (*SECTION_NAMES, "flat", "default")
 
@@ -128,18 +128,6 @@ def _key_for(teachers: dict, section: str | None) -> str:
     if key not in teachers:
         raise ValueError(f"no teacher for {section or 'flat'} sections and no default teacher")
     return key
-
-
-def teacher_runs(d: DistillConfig, root: Path) -> dict:
-    """Teacher name -> checked run folder (RunFolderError naming a missing one)."""
-    out = {}
-    for name, run in d.teachers.items():
-        path = Path(run) if Path(run).is_absolute() else root / run
-        try:
-            out[name] = check_run_folder(path)
-        except RunFolderError as err:
-            raise RunFolderError(f"distill teacher {name}: {err}") from None
-    return out
 
 
 @dataclass

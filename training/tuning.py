@@ -29,7 +29,6 @@ import yaml
 
 from utils.config import deep_merge, newest_checkpoint
 
-OBJECTIVES = ("return", "success")
 SEED_PARAM = "seed"
 
 #: Two-sided 95 % Student-t quantiles for 1..30 degrees of freedom (beyond: the normal 1.96).

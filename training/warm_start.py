@@ -184,23 +184,6 @@ def remap_state(source_state: dict, target_state: dict, maps: EntryMaps) -> dict
     return out
 
 
-def appended_inputs(source_space, target_space) -> int:
-    """How many observation entries ``target_space`` appends to ``source_space`` (0: the same
-    size); WarmStartError unless the target is the source followed by new entries with the
-    source's bounds (the check for spaces whose group layout is unknown)."""
-    n_old, n_new = source_space.shape[0], target_space.shape[0]
-    if n_new < n_old or len(source_space.shape) != 1 or len(target_space.shape) != 1:
-        raise WarmStartError(f"observations {source_space.shape} cannot grow into {target_space.shape}")
-    if n_new == n_old:
-        return 0  # the same layout (its bounds may have been refined since the source was saved)
-    same_bounds = np.allclose(source_space.low, target_space.low[:n_old]) and \
-        np.allclose(source_space.high, target_space.high[:n_old])
-    if not same_bounds:
-        raise WarmStartError(f"observations {source_space.shape} and {target_space.shape} differ in their "
-                             "leading entries (only groups appended at the end can be added)")
-    return n_new - n_old
-
-
 def warm_start_maps(source_run: Path, config: dict) -> EntryMaps:
     """The entry maps from the run folder ``source_run`` (its ``config.yaml``) to ``config``."""
     from utils.config import load_yaml

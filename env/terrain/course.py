@@ -268,11 +268,6 @@ class TerrainInstance:
         return self.start_length_m + self.obstacle_length_m() + self.finish_length_m
 
     @property
-    def course_start_x(self) -> float:
-        """x where the obstacles begin."""
-        return self.start_length_m
-
-    @property
     def finish_x(self) -> float:
         """x where the finish platform begins: reaching it is success."""
         return self.start_length_m + self.obstacle_length_m()
