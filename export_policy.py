@@ -16,18 +16,21 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import sys
 from pathlib import Path
 
 import numpy as np
 
+from evaluation.export import export
+from evaluation.replay import LoadedPolicy, replay_config
+from utils.config import RunFolderError, make_env_fn
+
 
 def recorded_observations(policy, n: int, seed: int) -> np.ndarray:
     """``n`` raw observations from the policy's own replay env, driven by the policy itself."""
-    from evaluation.replay import replay_config
-    from utils.config import make_env_fn
-
     env = make_env_fn(replay_config(policy.config), 0, seed, None)()
     rows = []
     try:
@@ -67,9 +70,6 @@ def main(argv=None) -> int:
         import onnxruntime  # noqa: F401
     except ImportError:
         parser.error('export needs onnx and onnxruntime: pip install -e ".[deploy]"')
-    from evaluation.replay import LoadedPolicy
-    from evaluation.export import export
-    from utils.config import RunFolderError
 
     try:
         policy = LoadedPolicy(args.run_dir, best=args.best)

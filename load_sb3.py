@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import dataclasses
 import json
@@ -23,14 +25,31 @@ from pathlib import Path
 
 import numpy as np
 
-from env.quadruped_gym_env import SIMULATORS, RandomizationConfig
-from evaluation.replay import (LoadedPolicy, evaluate_episodes, jsonable, parse_command, planar_policy, replay_config,
-                              summarise)
+from analysis import plots
 from analysis.gait_analysis import yaw_from_quaternion
+from env.quadruped_gym_env import SIMULATORS, RandomizationConfig
+from env.tasks import TaskConfig
+from evaluation.replay import (
+    LoadedPolicy,
+    evaluate_episodes,
+    jsonable,
+    parse_command,
+    planar_policy,
+    replay_config,
+    summarise,
+)
 from evaluation.rollouts import CommandSchedule
-from utils.config import (CommandArgumentParser, RunFolderError, check_run_folder, latest_run, make_env_fn,
-                            parse_key_values)
-
+from utils.config import (
+    CommandArgumentParser,
+    RunFolderError,
+    check_run_folder,
+    latest_run,
+    make_env_fn,
+    parse_key_values,
+    read_monitor_curves,
+)
+from utils.teleop import GamepadTeleop, KeyboardTeleop, TeleopDriver
+from utils.video import Both, FollowCamera, Snapshot
 
 MODELS_DIR = Path(__file__).resolve().parent / "models"
 """The shipped policies: replay reads them and writes elsewhere."""
@@ -193,19 +212,13 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     policy, config, out = resolve(args, parser)
 
-    from analysis import plots
-    from utils.config import read_monitor_curves
 
     run = policy.run
     planar = planar_policy(policy.config)
     camera = None
     if args.video:
-        from utils.video import FollowCamera
-
         camera = FollowCamera(out / "video.mp4", width=args.video_size[0], height=args.video_size[1])
     if args.snapshot is not None:
-        from utils.video import Both, Snapshot
-
         camera = Both(camera, Snapshot(out / "snapshot.png", args.snapshot, *args.video_size))
     seeds = [args.seed + k for k in range(args.episodes)]
     driver = _teleop_driver(args, config, parser) if args.teleop else None
@@ -290,9 +303,6 @@ def schedule_summary(episodes: list[dict], path: Path) -> dict:
 
 
 def _teleop_driver(args, config: dict, parser):
-    from env.tasks import TaskConfig
-    from utils.teleop import GamepadTeleop, KeyboardTeleop, TeleopDriver
-
     ranges = TaskConfig(name="velocity", **{k: v for k, v in (config["env"].get("task_options") or {}).items()
                                             if k != "weights"}).planar_ranges()
     try:

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import dataclasses
 import json
@@ -21,15 +23,21 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import plots
 from cpg.gaits import GAIT_NAMES
+from cpg.heading import HeadingCorrection
 from cpg.hopf import MODELS
 from cpg.presets import PRESET_NAMES, get_preset
-from cpg.heading import HeadingCorrection
 from env import a1
 from env.terrain import TERRAIN_NAMES, terrain_config
-from analysis import plots
+from evaluation.rollouts import (
+    SIMULATORS,
+    RolloutConfig,
+    rollout_metrics,
+    run_cpg_rollout,
+)
 from utils.config import parse_key_values
-from evaluation.rollouts import SIMULATORS, RolloutConfig, rollout_metrics, run_cpg_rollout
+from utils.video import FollowCamera
 
 #: CLI flag -> CPGParams field, for overriding a preset.
 PARAM_FLAGS = {
@@ -138,8 +146,6 @@ def main(argv=None) -> int:
 
     camera = None
     if args.video:
-        from utils.video import FollowCamera
-
         camera = FollowCamera(out / "video.mp4", width=args.video_size[0], height=args.video_size[1])
     log = run_cpg_rollout(params, config, gui=args.gui, frame_callback=camera)
     metrics = rollout_metrics(params, config, log)

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import datetime
 import shlex
@@ -21,25 +23,29 @@ from pathlib import Path
 
 import yaml
 
-from env.actions import MotorControlMode
+from env.actions import MotorControlMode, check_mode_options
 from env.observations import OBSERVATION_PRESETS
 from env.tasks import TASK_NAMES
 from env.terrain import TERRAIN_NAMES
-from utils.seeds import check_training_seed
+from training import recipes
+from training.recipes import check_hyperparams
+from training.run_config import NormalizeConfig, TrainingConfig
+from training.trainer import SpaceMismatch, train
 from utils.config import (
     ALGOS,
     RunFolderError,
     check_model_files,
     check_run_folder,
-    newest_checkpoint,
     deep_merge,
     default_config,
+    for_its_mode,
     load_config,
     load_yaml,
     make_env_fn,
+    newest_checkpoint,
     parse_key_values,
 )
-
+from utils.seeds import check_training_seed
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -95,8 +101,6 @@ RECIPE_EXCLUSIVE = ("algo", "mode", "task", "terrain", "observation", "command",
 
 def run_recipe(args, parser) -> int:
     """``--recipe``: resolve and check every stage (exit 2 on bad input), then train them."""
-    from training import recipes
-
     given = [f"--{k.replace('_', '-')}" for k in RECIPE_EXCLUSIVE if getattr(args, k) not in (None, False)]
     given += [f"--{k.replace('_', '-')}" for k in ("terrain_option", "task_option", "hp") if getattr(args, k)]
     if given or args.from_checkpoint or args.reset_log_std:
@@ -214,8 +218,6 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
                                     "hyperparams": overrides.get("hyperparams", {})})
         if "timesteps" not in overrides["training"]:
             parser.error("--resume needs --timesteps (how many more env steps to train)")
-        from training.recipes import check_hyperparams
-
         try:
             check_hyperparams(config["algo"], config["hyperparams"])
         except ValueError as err:
@@ -228,8 +230,6 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     algo = args.algo or "ppo"
     config = default_config(algo)
     if args.config:
-        from training import recipes
-
         try:
             given = (recipes.stage_config_of(args.config) if recipes.is_stage_spec(args.config)
                      else load_config(args.config))
@@ -240,6 +240,7 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
             parser.error(f"--config {args.config} is for {config['algo']}, not {algo}")
     config = deep_merge(config, overrides)
     config["algo"] = algo
+    config = for_its_mode(config)
     config["training"].setdefault("seed", 0)
     if args.reset_log_std and not args.init_from:
         parser.error("--reset-log-std goes with --init-from")
@@ -280,24 +281,23 @@ def _init_source(run: Path, algo: str, parser) -> dict:
 
 
 def _validate(config: dict, parser) -> None:
-    """Build one env from the config so bad env settings fail before training starts."""
+    """Check the config's sections, then build one env from it, so bad settings fail before
+    training starts."""
     try:
-        make_env_fn(config, 0, 0, None, curriculum=True)().close()
-    except (ValueError, TypeError) as err:
-        parser.error(f"invalid env or curriculum settings: {err}")
-    t = config["training"]
-    if int(t["timesteps"]) <= 0 or int(t["n_envs"]) <= 0:
-        parser.error("--timesteps and --n-envs must be positive")
-    try:
-        check_training_seed(t)
+        check_mode_options(config["env"].get("motor_control_mode", "CPG"), config["env"].get("action_options"))
+        TrainingConfig.from_dict(config["training"])
+        NormalizeConfig.from_dict(config.get("normalize"))
+        check_training_seed(config["training"])
     except ValueError as err:
         parser.error(str(err))
-    from training.recipes import check_hyperparams
-
     try:
         check_hyperparams(config["algo"], config["hyperparams"])
     except ValueError as err:
         parser.error(f"invalid --hp or hyperparams: {err}")
+    try:
+        make_env_fn(config, 0, 0, None, curriculum=True)().close()
+    except (ValueError, TypeError) as err:
+        parser.error(f"invalid env or curriculum settings: {err}")
 
 
 def main(argv=None) -> int:
@@ -308,7 +308,6 @@ def main(argv=None) -> int:
     if args.dry_run or args.resolved or args.from_stage or args.budget_scale != 1.0:
         parser.error("--dry-run, --resolved, --from-stage and --budget-scale go with --recipe")
     config, run, resuming = resolve(args, parser)
-    from training.trainer import SpaceMismatch, train
 
     try:
         result = train(config, run, resuming, command_line=shlex.join([sys.executable, *sys.argv]),

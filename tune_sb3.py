@@ -17,15 +17,21 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import shlex
 import sys
 from pathlib import Path
 
+import optuna
 import yaml
+from matplotlib.figure import Figure
 
+from training import tuning
+from training.recipes import check_hyperparams
+from utils.config import deep_merge, default_config, for_its_mode, load_config
 from utils.seeds import check_training_seed
-from utils.config import default_config, deep_merge, load_config
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -51,9 +57,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    import optuna
 
-    from training import tuning
 
     storage_url = args.storage or f"sqlite:///{(args.out / 'optuna.db').resolve()}"
     if args.report:
@@ -67,12 +71,11 @@ def main(argv=None) -> int:
         if args.config:
             config = deep_merge(config, load_config(args.config))
         config["algo"] = config.get("algo", args.algo)
+        config = for_its_mode(config)
         config["training"].setdefault("seed", 0)
         space = tuning.load_space(args.space) if args.space else None
         if space:
             tuning.check_space(config, space)
-        from training.recipes import check_hyperparams
-
         check_hyperparams(config["algo"], config["hyperparams"])
         for seed in args.seeds or [config["training"]["seed"]]:  # a trial's evaluations select: never on held-out seeds
             check_training_seed({**config["training"], "seed": seed})
@@ -125,10 +128,6 @@ def main(argv=None) -> int:
 
 
 def report(args, storage_url: str, parser) -> int:
-    import optuna
-
-    from training import tuning
-
     try:
         study = optuna.load_study(study_name=args.study, storage=tuning.make_storage(storage_url, args.heartbeat))
     except KeyError:
@@ -170,8 +169,6 @@ def report(args, storage_url: str, parser) -> int:
 def plot_params(trials, names, objective: str, path: Path, pruned=()) -> None:
     """The objective against each searched parameter: complete trials filled, pruned ones
     hollow at their last reported value."""
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(4 * len(names), 3.4))
     for k, name in enumerate(names):
         ax = fig.add_subplot(1, len(names), k + 1)

@@ -7,6 +7,8 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
+from analysis.stats import wilson_interval
+
 LEG_NAMES = ("FR", "FL", "RR", "RL")
 JOINT_LABELS = ("hip", "thigh", "calf")
 
@@ -177,8 +179,6 @@ def success_curves(rows: list[dict], path, parameter: str, terrain: str,
                    success: str = "finish reached without a fall") -> Path:
     """Success rate against a terrain parameter, one line per policy (rows of the terrain sweep),
     with 95 % Wilson intervals as error bars (10 episodes cannot separate 80 % from 50 %)."""
-    from analysis.stats import wilson_interval
-
     fig = Figure(figsize=(7, 4.5))
     ax = fig.add_subplot(1, 1, 1)
     for policy in dict.fromkeys(r["policy"] for r in rows):

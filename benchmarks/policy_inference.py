@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import time
 from pathlib import Path
@@ -22,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from evaluation.replay import LoadedPolicy
+from export_policy import recorded_observations
 from utils.config import RunFolderError, check_run_folders
 
 
@@ -34,8 +37,6 @@ def _rate(function, observations: np.ndarray) -> tuple[float, np.ndarray]:
 
 def measure(run: Path, n_obs: int, rounds: int, seed: int) -> dict:
     """One run folder's row: act and predict calls per second (medians), their ratio, parity."""
-    from export_policy import recorded_observations
-
     policy = LoadedPolicy(run)
     observations = recorded_observations(policy, n_obs, seed)
 

@@ -196,7 +196,8 @@ def sim2sim_table() -> str:
 def lineage_table(model: str) -> str:
     """A model's stages from its ``lineage.json``: how each started, its config, seed, env steps and wall time."""
     data = load(f"models/{model}/lineage.json")
-    lines = ["| stage | how | config | seed | env steps (or samples) | wall min |", "|---|---|---|---|---|---|"]
+    lines = ["| stage | how | config file (as recorded) | seed | env steps (or samples) | wall min |",
+             "|---|---|---|---|---|---|"]
     steps = minutes = 0
     for name, stage in data["stages"].items():
         trained = sum(int(s["steps"]) for s in stage.get("starts", [])) or int(stage.get("stage_steps", 0))

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import numpy as np
 import pybullet as pb
 

@@ -18,13 +18,31 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import csv
 import json
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
+from matplotlib.figure import Figure
+
+from analysis.gait_analysis import locomotion_metrics
+from cpg.heading import HeadingCorrection
+from cpg.presets import PRESETS, get_preset
+from env.quadruped_gym_env import QuadrupedGymEnv
+from evaluation.export import export
+from evaluation.replay import LoadedPolicy, replay_config
+from evaluation.rollouts import (
+    RolloutConfig,
+    policy_episode,
+    rollout_metrics,
+    run_cpg_rollout,
+)
+from utils.config import RunFolderError, env_kwargs
 
 SIMULATORS = ("pybullet", "mujoco")
 
@@ -57,15 +75,8 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
                 duration_s: float | None = None):
     """Rows and first-episode logs of a run folder's ONNX export in both simulators (episodes of
     ``duration_s``, default the policy's own time limit)."""
-    import gymnasium as gym
     import onnxruntime as ort
 
-    from evaluation.replay import LoadedPolicy, replay_config
-    from evaluation.export import export
-    from analysis.gait_analysis import locomotion_metrics
-    from env.quadruped_gym_env import QuadrupedGymEnv
-    from evaluation.rollouts import policy_episode
-    from utils.config import env_kwargs
 
     policy = LoadedPolicy(run)
     export(run, out / "onnx", policy)
@@ -104,10 +115,6 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
 
 def preset_rows(names: list[str], episodes: int, duration_s: float, seed: int):
     """Rows and first-episode logs of hand-tuned presets in both simulators."""
-    from cpg.heading import HeadingCorrection
-    from cpg.presets import get_preset
-    from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
-
     rows, firsts = [], {}
     for name in names:
         preset = get_preset(name)
@@ -147,8 +154,6 @@ def compare(rows: list[dict]) -> list[dict]:
 
 def overlay(firsts: dict, case, path: Path) -> None:
     """Base forward velocity and foot heights of the first episode of ``case`` in both simulators."""
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(9, 6))
     ax_v, ax_z = fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2, sharex=None)
     for simulator, style in zip(SIMULATORS, ("-", "--")):
@@ -195,13 +200,10 @@ def main(argv=None) -> int:
     except ImportError as err:
         parser.error(f'{err.name} is not installed: pip install -e ".[deploy,mujoco]"')
     if args.preset:
-        from cpg.presets import PRESETS
-
         unknown = [p for p in args.preset if p not in PRESETS]
         if unknown:
             parser.error(f"unknown presets {unknown}; known: {', '.join(PRESETS)}")
     args.out.mkdir(parents=True, exist_ok=True)
-    from utils.config import RunFolderError
 
     try:
         if args.run_dir is not None:

@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import csv
 import json
@@ -28,7 +30,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+import numpy as np
+
 from analysis.stats import wilson_interval  # noqa: E402
+from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
 from utils.config import RunFolderError, check_run_folders  # noqa: E402
 from utils.workers import worker_map  # noqa: E402
 
@@ -51,9 +56,6 @@ COLUMNS = ("policy", "course", "episodes", "successes", "success_rate", "ci95_lo
 
 def course_row(job) -> dict:
     """One policy on one course: the episodes' outcomes summarised."""
-    import numpy as np
-
-    from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
 
     run, course, seeds, start_noise, success_rule = job
     terrain, options, seconds = COURSES[course]

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import json
 import time
@@ -24,10 +26,19 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from matplotlib.figure import Figure
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.config import ALGOS, OFF_POLICY, algorithm_class, deep_merge, default_config, load_config, make_env_fn
+from utils.config import (
+    ALGOS,
+    OFF_POLICY,
+    algorithm_class,
+    deep_merge,
+    default_config,
+    load_config,
+    make_env_fn,
+)
 
 GOAL_SPEED_M_S = 0.8
 COMMAND_M_S = 1.0
@@ -96,8 +107,6 @@ def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: 
 
 
 def plot(out: Path) -> None:
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(8, 4.5))
     ax = fig.add_subplot(1, 1, 1)
     for path in sorted(out.glob("*.json")):

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import json
 import time
@@ -34,6 +36,7 @@ from env.mujoco_robot import MujocoQuadruped
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.robot import Quadruped
 from env.tasks import Task
+from training.run_config import TrainingConfig
 from utils.config import load_config, make_env_fn
 
 try:
@@ -101,7 +104,7 @@ def instrument(timers: Timers, model: PPO, venv: VecNormalize) -> None:
 
 
 def build(config: dict, seed: int) -> tuple[PPO, VecNormalize]:
-    n_envs = int(config["training"].get("n_envs", 1))
+    n_envs = TrainingConfig.from_dict(config["training"]).n_envs
     venv = DummyVecEnv([make_env_fn(config, rank, seed, None) for rank in range(n_envs)])
     norm = config.get("normalize", {})
     hp = dict(config["hyperparams"])
@@ -138,7 +141,7 @@ def main(argv=None) -> int:
         config["env"]["terrain"], config["env"]["terrain_options"] = args.terrain, {}
     if args.simulator:
         config["env"]["simulator"] = args.simulator
-    torch.set_num_threads(int(config["training"].get("torch_threads", 1)))
+    torch.set_num_threads(TrainingConfig.from_dict(config["training"]).torch_threads)
     model, venv = build(config, args.seed)
     iterate(model, 1)  # warm-up: first resets, world builds, torch's first calls
     timers = Timers()

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 import copy
 import json
@@ -28,6 +30,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
+from training.run_config import NormalizeConfig, TrainingConfig
 from utils.config import load_config, make_env_fn, parse_key_values
 
 
@@ -51,12 +54,12 @@ def with_settings(config: dict, settings: dict) -> dict:
 
 
 def build(config: dict, hyperparams: dict, seed: int) -> PPO:
-    t = config["training"]
-    vec = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
-    venv = vec([make_env_fn(config, rank, seed, None) for rank in range(int(t.get("n_envs", 1)))])
-    norm = config.get("normalize", {})
-    venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
-                        clip_obs=norm.get("clip_obs", 10.0), gamma=hyperparams.get("gamma", 0.99))
+    t = TrainingConfig.from_dict(config["training"])
+    vec = SubprocVecEnv if t.vec == "subproc" else DummyVecEnv
+    venv = vec([make_env_fn(config, rank, seed, None) for rank in range(t.n_envs)])
+    norm = NormalizeConfig.from_dict(config.get("normalize"))
+    venv = VecNormalize(venv, norm_obs=norm.norm_obs, norm_reward=norm.norm_reward, clip_obs=norm.clip_obs,
+                        gamma=hyperparams.get("gamma", 0.99))
     hp = dict(hyperparams)
     policy = hp.pop("policy", "MlpPolicy")
     return PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before numpy loads)
 
+# isort: split
+
 import argparse
 from pathlib import Path
 
@@ -20,6 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import pybullet as pb
 
 from env.quadruped_gym_env import QuadrupedGymEnv  # noqa: E402
 from env.terrain import TILE_KINDS  # noqa: E402
@@ -44,8 +47,6 @@ def camera(env: QuadrupedGymEnv) -> dict:
 
 
 def pybullet_image(width: int, height: int) -> np.ndarray:
-    import pybullet as pb
-
     env = grid_env("pybullet")
     cam, cid = camera(env), env.client_id
     env.robot.reset(base_position=np.array([0.0, 0.0, -5.0]))  # out of the picture

@@ -261,6 +261,25 @@ class ActionConfig:
 
 ACTION_SIZES = {MotorControlMode.PD: 12, MotorControlMode.CARTESIAN_PD: 12, MotorControlMode.CPG: 8}
 
+def mode_options(mode) -> frozenset[str]:
+    """The :class:`ActionConfig` options ``mode`` reads: PD its joint range, Cartesian PD its foot
+    box, CPG everything else (the oscillators, their channels and the planner's terms)."""
+    mode = MotorControlMode.parse(mode)
+    own = {MotorControlMode.PD: {"joint_range_rad"}, MotorControlMode.CARTESIAN_PD: {"foot_box_m"}}
+    if mode in own:
+        return frozenset(own[mode])
+    return frozenset(f.name for f in fields(ActionConfig)) - {"joint_range_rad", "foot_box_m"}
+
+
+def check_mode_options(mode, options) -> None:
+    """ValueError naming the action options another mode reads, given to ``mode`` (where they
+    would be silently ignored), and the ones ``mode`` takes."""
+    mode = MotorControlMode.parse(mode)
+    foreign = sorted(set(options or {}) & {f.name for f in fields(ActionConfig)} - mode_options(mode))
+    if foreign:
+        raise ValueError(f"action options {foreign} are not read in motor_control_mode {mode.value}; it takes: "
+                         f"{', '.join(sorted(mode_options(mode)))}")
+
 NOMINAL_FEET_M = kinematics.forward_kinematics(a1.NOMINAL_Q_RAD.reshape(4, 3), kinematics.LEGS)
 _LOWER, _UPPER = a1.limits_for_all_joints()
 

@@ -25,7 +25,7 @@ import numpy as np
 
 from env import a1, kinematics
 from env.action_terms import PlanInputs, action_terms
-from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets
+from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets, check_mode_options
 from env.observations import CPGBounds, ObservationConfig, build_layout
 from env.pybullet_physics import PyBulletPhysics
 from env.robot import RobotState
@@ -229,6 +229,7 @@ class QuadrupedGymEnv(gym.Env):
         # A window or rendered frames show Unitree's meshes (visual only) unless told otherwise.
         robot = a1.RobotConfig(time_step_s=time_step,
                                **{"visual_meshes": render_mode is not None, **(robot_options or {})})
+        check_mode_options(motor_control_mode, action_options)
         self.config = EnvConfig(
             motor_control_mode=MotorControlMode.parse(motor_control_mode),
             task=_with_options(TaskConfig, task, task_options, "task"),

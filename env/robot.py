@@ -12,12 +12,14 @@ centre of mass (they differ from the frame origin's by ω × 13 mm).
 
 from __future__ import annotations
 
+import hashlib
+import tempfile
 from dataclasses import dataclass
-
 from pathlib import Path
 
 import numpy as np
 import pybullet as pb
+import pybullet_data
 
 from env import a1, control
 from env.a1 import checked_array as _checked
@@ -57,10 +59,6 @@ class RobotState:
 def _mesh_urdf(path: Path) -> Path:
     """The mesh URDF with its ``a1/meshes/`` file names pointing into this ``pybullet_data``
     (PyBullet looks for meshes only beside the URDF), written once to a temporary folder."""
-    import hashlib
-    import tempfile
-
-    import pybullet_data
 
     meshes = Path(pybullet_data.getDataPath()) / "a1" / "meshes"
     if not (meshes / "trunk.obj").is_file():
@@ -331,8 +329,6 @@ class Quadruped:
 
 def make_world(gui: bool = False, time_step_s: float = 0.001, plane: bool = True, ground_friction: float = 1.0) -> int:
     """Connect a PyBullet client with gravity, the time step and (optionally) the ground plane of pybullet_data."""
-    import pybullet_data
-
     client = pb.connect(pb.GUI if gui else pb.DIRECT)
     pb.setGravity(0, 0, -a1.GRAVITY_M_S2, physicsClientId=client)
     pb.setTimeStep(time_step_s, physicsClientId=client)

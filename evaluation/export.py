@@ -14,12 +14,18 @@ from __future__ import annotations
 
 import hashlib
 import json
+import warnings
 from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
+import torch
 
+from env import a1
+from env.actions import NOMINAL_FEET_M, MotorControlMode
+from env.symmetry import env_mirrors
 from evaluation.actor import actor_module
+from evaluation.replay import LoadedPolicy
 from utils.config import env_kwargs, make_env_fn
 
 FORMAT = "quadruped-cpg-rl policy export 1"
@@ -28,8 +34,6 @@ OPSET = 17
 
 def deployed_module(model, vecnorm):
     """The torch module the ONNX graph is traced from (see the module docstring)."""
-    import torch
-
     actor, squashed = actor_module(model)
     low = torch.as_tensor(model.action_space.low, dtype=torch.float32)
     high = torch.as_tensor(model.action_space.high, dtype=torch.float32)
@@ -68,9 +72,6 @@ def deployed_module(model, vecnorm):
 def action_channels(env) -> list[dict]:
     """One row per action entry: index, leg or joint, the quantity it sets, its unit, the
     physical value at a = −1 and a = +1 (linear in between) and how the env uses it."""
-    from env import a1
-    from env.actions import NOMINAL_FEET_M, MotorControlMode
-
     base = env.unwrapped
     mode, cfg = base.config.motor_control_mode, base.config.action
     rows = []
@@ -112,9 +113,6 @@ def action_channels(env) -> list[dict]:
 
 def describe(run: Path, config: dict, model, vecnorm, env) -> dict:
     """The ``policy.json`` of an export (see the module docstring)."""
-    from env import a1
-    from env.actions import MotorControlMode
-
     base = env.unwrapped
     c = base.config
     layout = base.observation_layout
@@ -150,8 +148,6 @@ def describe(run: Path, config: dict, model, vecnorm, env) -> dict:
         "env": env_kwargs(config),
     }
     if c.mirror_right_commands:  # the graph acts in the mirror world of right-turning commands, as in the env
-        from env.symmetry import env_mirrors
-
         m_obs, m_act = env_mirrors(base)
         out["mirror_right_commands"] = {
             "rule": "when the command turns right (yaw rate < 0, or yaw rate = 0 and vy < 0), feed the graph "
@@ -174,9 +170,6 @@ ENV_SIDE_CPG_FEATURES = ("heading_assist_gain_per_rad", "foothold_margin_m", "sw
 def export(run: Path, out: Path, policy=None) -> dict:
     """Write ``policy.onnx``, ``policy.json`` and ``policy.pt`` (TorchScript) of a run folder into
     ``out``; returns the description."""
-    import torch
-
-    from evaluation.replay import LoadedPolicy
 
     policy = policy or LoadedPolicy(run)
     config = policy.config
@@ -191,7 +184,6 @@ def export(run: Path, out: Path, policy=None) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     example = torch.zeros(1, model.observation_space.shape[0])
-    import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the TorchScript-based exporter's deprecation notice

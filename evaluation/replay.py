@@ -15,14 +15,21 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import torch
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+from analysis.gait_analysis import locomotion_metrics
+from cpg.gaits import gait_phases
+from env.tasks import PLANAR_FIELDS
 from evaluation.actor import actor_module
+from evaluation.rollouts import policy_episode
 from utils.config import (
     RunFolderError,
     algorithm_class,
     check_model_files,
     check_run_folder,
     deep_merge,
+    for_its_mode,
     load_yaml,
     make_env_fn,
 )
@@ -52,7 +59,9 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
     (overrides.get("action_options") or {}).pop("initial_phase_noise_rad", None)
     if start_noise == "mild":
         overrides["initial_joint_noise_rad"] = MILD_START_NOISE["initial_joint_noise_rad"]
-        overrides.setdefault("action_options", {})["initial_phase_noise_rad"] = MILD_START_NOISE["initial_phase_noise_rad"]
+        if config["env"].get("motor_control_mode", "CPG") == "CPG":  # the other modes have no phases
+            overrides.setdefault("action_options", {})["initial_phase_noise_rad"] = \
+                MILD_START_NOISE["initial_phase_noise_rad"]
     if success_rule is not None:
         overrides.setdefault("task_options", {})["success_rule"] = success_rule
     if terrain:
@@ -61,7 +70,7 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
     if terrain_options:
         overrides.setdefault("terrain_options", {}).update(terrain_options)
     overrides["exact_reset"] = True
-    out = deep_merge(config, {"env": overrides})
+    out = for_its_mode(deep_merge(config, {"env": overrides}))  # a PD run saved before keeps replaying
     out["evaluation"] = {"start_noise": start_noise, "as_trained": bool(as_trained)}
     if terrain:
         out["env"]["terrain_options"] = overrides.get("terrain_options", {})
@@ -75,8 +84,6 @@ def replay_config(config: dict, terrain: str | None = None, terrain_options: dic
 
 def planar_policy(config: dict) -> bool:
     """Whether a run's config tracks a planar command (vx, vy, ω) rather than a forward speed."""
-    from env.tasks import PLANAR_FIELDS
-
     options = config["env"].get("task_options") or {}
     return config["env"].get("task") == "velocity" and any(options.get(name) is not None for name in PLANAR_FIELDS)
 
@@ -102,8 +109,6 @@ class LoadedPolicy:
     def __init__(self, run: Path, best: bool = False, deterministic: bool = True,
                  files: tuple[Path, Path] | None = None):
         """``files``: (model, statistics) to load instead of the folder's own, e.g. a checkpoint."""
-        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
         self.run = check_run_folder(run) if files is None else Path(run)
         if files is not None and not (self.run / "config.yaml").is_file():
             raise RunFolderError(f"{self.run} has no config.yaml")
@@ -149,7 +154,6 @@ class LoadedPolicy:
         normalised = self.vecnorm.normalize_obs(obs[None, :])
         if self._mean is None:
             return self.model.predict(normalised[0], deterministic=self.deterministic)[0]
-        import torch
 
         with torch.no_grad():
             action = self._mean(torch.as_tensor(normalised, dtype=torch.float32)).numpy()[0]
@@ -165,10 +169,6 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
     episode's log. A command is a forward speed or, for a planar-command policy, (vx, vy, ω_z);
     ``schedule`` (:class:`evaluation.rollouts.CommandSchedule`) drives every episode instead;
     ``step_callback`` goes to :func:`evaluation.rollouts.policy_episode` (teleop)."""
-    from cpg.gaits import gait_phases
-    from analysis.gait_analysis import locomotion_metrics
-    from evaluation.rollouts import policy_episode
-
     env = make_env_fn(config, 0, seeds[0], None, overrides={"render_mode": "human"} if gui else None)()
     try:
         policy.check_spaces(env)
@@ -200,8 +200,6 @@ def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], comma
     velocity command; a planar command: :func:`planar_score` of its per-axis errors) per seed, in
     ``config``'s env with exact resets; ``commands`` (one per seed) fixes each episode's command
     instead of the env's draw."""
-    from evaluation.rollouts import policy_episode
-
     env = make_env_fn(config, 0, seeds[0], None)()
     try:
         policy.check_spaces(env)

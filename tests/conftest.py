@@ -3,6 +3,8 @@ tiny warm-started pair of runs."""
 
 import utils.reproducibility  # noqa: F401  (before numpy: the recorded episodes replay to the bit)
 
+# isort: split
+
 import importlib.util
 import subprocess
 import sys

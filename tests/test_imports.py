@@ -83,6 +83,32 @@ def test_every_import_statement_points_down_or_sideways():
     assert not wrong, "\n".join(wrong)
 
 
+#: Optional extras (pyproject's deploy, mujoco, contrib, teleop) and the one module that gates
+#: MuJoCo: imported inside the function that needs them, so the core install never needs them.
+OPTIONAL = ("mujoco", "onnx", "onnxruntime", "sb3_contrib", "pygame", "env.mujoco_physics")
+
+
+def function_level_imports(path: Path) -> list[str]:
+    """``file:line module`` of every import statement inside a function."""
+    out = []
+    for fn in ast.walk(ast.parse(path.read_text())):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                if isinstance(node, ast.Import):
+                    out += [f"{path.relative_to(ROOT)}:{node.lineno} {a.name}" for a in node.names]
+                elif isinstance(node, ast.ImportFrom):
+                    out.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.module}")
+    return out
+
+
+def test_imports_sit_at_the_top_but_for_optional_extras():
+    """At most 10 imports inside functions outside the optional extras (today: none)."""
+    lazy = [i for path in project_sources() for i in function_level_imports(path)]
+    core = [i for i in lazy if not i.split(" ")[1].startswith(OPTIONAL)]
+    assert len(core) <= 10, "\n".join(core)
+    assert len(lazy) > len(core)  # the scan sees the optional ones
+
+
 def test_pure_rooms_never_import_the_simulator():
     wrong = []
     for path in project_sources():

@@ -180,6 +180,7 @@ def _tiny_stage(**kw):
     ([_tiny_stage(), _tiny_stage(name="b"), _tiny_stage(name="c", start="stage:a", resume=True)], [],
      "start: previous"),
     ([{k: v for k, v in _tiny_stage().items() if k != "config"}], [], "names its config"),
+    ([_tiny_stage(overrides={"training": {"n_env": 4}})], [], "unknown training keys ['n_env']"),
     ([_tiny_stage(), _tiny_stage(name="b", config="stage:c")], [], "not an earlier stage"),
     ([_tiny_stage(config=["stage:a", "configs/ppo.yaml"])], [], "stands alone"),
     ([_tiny_stage(config=["configs/ppo.yaml", "configs/sac.yaml"])], [], "different algorithms"),

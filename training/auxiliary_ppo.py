@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch as th
+import torch.nn.functional as F
 from stable_baselines3 import PPO
 from stable_baselines3.common.utils import explained_variance
 
@@ -145,8 +146,6 @@ class AuxiliaryPPO(PPO):
 
     def train(self) -> None:
         """SB3's PPO update plus the auxiliary terms."""
-        import torch.nn.functional as F
-
         self.policy.set_training_mode(True)
         self._update_learning_rate(self.policy.optimizer)
         clip_range = self.clip_range(self._current_progress_remaining)

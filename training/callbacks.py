@@ -6,7 +6,13 @@ import os
 from pathlib import Path
 
 import numpy as np
+import torch
+import yaml
 from stable_baselines3.common.callbacks import BaseCallback
+from tqdm import tqdm
+
+from env.curriculum import level_histogram
+from evaluation.rollouts import policy_episode
 
 
 class ProgressBar(BaseCallback):
@@ -21,8 +27,6 @@ class ProgressBar(BaseCallback):
         self._last = 0
 
     def _on_training_start(self) -> None:
-        from tqdm import tqdm
-
         self._start = self._last = self.model.num_timesteps
         self._bar = tqdm(total=self.total_steps, unit="step", dynamic_ncols=True, smoothing=0.05)
 
@@ -104,8 +108,6 @@ class PeriodicEvaluation(BaseCallback):
         return True
 
     def evaluate(self) -> None:
-        from evaluation.rollouts import policy_episode
-
         vecnorm = self.model.get_vec_normalize_env()
 
         def act(obs):
@@ -156,8 +158,6 @@ class CurriculumLog(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
-        from env.curriculum import level_histogram
-
         self.levels = [int(v) for v in self.training_env.get_attr("level")]
         counts = level_histogram(self.levels, self.num_levels)
         self.logger.record("curriculum/level_mean", float(np.mean(self.levels)))
@@ -172,8 +172,6 @@ class CurriculumLog(BaseCallback):
 
 
 def save_levels(path: Path, levels: list[int], steps: int, section_levels: list[dict] | None = None) -> None:
-    import yaml
-
     content = {"steps": int(steps), "levels": [int(v) for v in levels]}
     if section_levels:
         content["section_levels"] = [{k: int(v) for k, v in d.items()} for d in section_levels]
@@ -185,8 +183,6 @@ def save_levels(path: Path, levels: list[int], steps: int, section_levels: list[
 def load_levels(path: Path, n_envs: int) -> list | None:
     """Per-env levels saved by :class:`CurriculumLog` (cycled if the env count changed): the
     per-section levels (dicts) where it saved them, else one level per env."""
-    import yaml
-
     if not Path(path).is_file():
         return None
     saved = yaml.safe_load(Path(path).read_text()) or {}
@@ -279,8 +275,6 @@ class CriticWarmup(BaseCallback):
         self.frozen = False
 
     def actor_parameters(self):
-        import torch
-
         policy = self.model.policy
         if not hasattr(policy, "action_net") or not hasattr(policy.mlp_extractor, "policy_net"):
             raise ValueError(f"critic_warmup_steps needs an actor-critic policy, not {type(policy).__name__}")

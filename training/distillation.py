@@ -28,9 +28,15 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+import torch
 import yaml
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from env.terrain import SECTION_NAMES
+from evaluation.replay import LoadedPolicy
+from training.callbacks import save_model_and_statistics
+from training.run_config import TrainingConfig
 from utils.config import deep_merge, make_env_fn, total_steps
 
 TEACHER_KEYS = (*SECTION_NAMES, "flat", "default")
@@ -143,14 +149,11 @@ def distill(config: dict, d: DistillConfig, source: Path, run: Path, teachers: d
             sample_budget: int | None = None, command_line: str = "", log=print) -> dict:
     """Distil ``teachers`` into a student that starts from ``source``'s model and statistics;
     write the run folder ``run`` (see the module docstring). Returns the training-log entry."""
-    import torch
-
-    from evaluation.replay import LoadedPolicy
 
     run = Path(run)
     run.mkdir(parents=True, exist_ok=True)
     state_dir = run / "distill_state"
-    torch.set_num_threads(int(config["training"].get("torch_threads", 1)))
+    torch.set_num_threads(TrainingConfig.from_dict(config["training"]).torch_threads)
     torch.manual_seed(seed)
     state, model, vecnorm = _load_state(state_dir, source, config)
     policies = {name: LoadedPolicy(path) for name, path in teachers.items()}
@@ -215,8 +218,6 @@ def _course_name(course: dict, index: int) -> str:
 
 def _episode(env, d, policies, model, vecnorm, by_teacher, low, high, seed):
     """One episode: every state with its teacher's label; the driver's actions step the env."""
-    import torch
-
     base = env.unwrapped
     obs, _ = env.reset(seed=seed)
     instance = base.terrain.instance
@@ -246,8 +247,6 @@ def _mean(model, x):
 
 def _regress(model, vecnorm, optimiser, state, d, seed) -> float:
     """``epochs`` passes of MSE regression over the whole data set (normalised with the current statistics)."""
-    import torch
-
     obs = np.concatenate(state.observations)
     labels = torch.as_tensor(np.concatenate(state.labels))
     x = torch.as_tensor(vecnorm.normalize_obs(obs).astype(np.float32))
@@ -268,9 +267,6 @@ def _regress(model, vecnorm, optimiser, state, d, seed) -> float:
 
 def _load_state(state_dir: Path, source: Path, config: dict):
     """(state, student, statistics): a saved round's, or a fresh start from ``source``."""
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
     state = _State()
     folder = Path(source)
     if (state_dir / "state.pkl").is_file():
@@ -303,8 +299,6 @@ def _save_state(state_dir: Path, state: _State, model, vecnorm) -> None:
 
 
 def _save_run(run: Path, model, vecnorm, state: _State) -> None:
-    from training.callbacks import save_model_and_statistics
-
     class _Holder:
         """What :func:`save_model_and_statistics` asks of a model: itself and its statistics."""
 

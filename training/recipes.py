@@ -58,8 +58,12 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from training.distillation import DistillConfig, distill
+from env.actions import check_mode_options
+from training.run_config import NormalizeConfig, TrainingConfig
 from training.selection import SelectionConfig, replayable_copy, select_checkpoint
-from utils.seeds import check_training_seed
+from training.trainer import train
+from training.warm_start import SpaceLayout, WarmStartError, entry_maps
 from utils.config import (
     ROOT,
     RunFolderError,
@@ -68,6 +72,7 @@ from utils.config import (
     check_run_folder,
     deep_merge,
     default_config,
+    for_its_mode,
     load_config,
     load_yaml,
     newest_checkpoint,
@@ -75,6 +80,7 @@ from utils.config import (
     resolve_config_file,
     total_steps,
 )
+from utils.seeds import check_training_seed
 
 STAGE_KEYS = ("name", "config", "overrides", "hp", "seed", "steps", "start", "resume", "reset_log_std", "select",
               "distill", "shipped", "note")
@@ -209,8 +215,6 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
             raise RecipeError(f"{where}: {err}") from None
     distill = None
     if item.get("distill") is not None:
-        from training.distillation import DistillConfig
-
         if not isinstance(item["distill"], dict):
             raise RecipeError(f"{where}: distill must be a mapping")
         if start == "scratch" or resume or item.get("reset_log_std"):
@@ -285,7 +289,7 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[
         config = deep_merge(base, stage.overrides)
         config = deep_merge(config, {"hyperparams": stage.hp,
                                      "training": {"seed": stage.seed, "timesteps": stage.steps}})
-        unscaled.append(plain(config))
+        unscaled.append(for_its_mode(plain(config)))
     out = []
     for stage, config in zip(stages, unscaled):
         config = copy.deepcopy(config)
@@ -293,6 +297,9 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[
             config["training"] = scaled_training(config, budget_scale)
         try:
             check_hyperparams(config["algo"], config["hyperparams"])
+            check_mode_options(config["env"].get("motor_control_mode", "CPG"), config["env"].get("action_options"))
+            TrainingConfig.from_dict(config["training"])
+            NormalizeConfig.from_dict(config.get("normalize"))
             check_training_seed(config["training"])
         except ValueError as err:
             raise RecipeError(f"stage {stage.name!r}: {err}") from None
@@ -510,8 +517,6 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
 
 
 def _check_spaces(p: Plan) -> None:
-    from training.warm_start import SpaceLayout, WarmStartError, entry_maps
-
     cache: dict[str, tuple] = {}
 
     def layout_of(config):
@@ -606,8 +611,6 @@ class Lineage:
 
 def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> Path:
     """Train every stage of the plan in order (see the module docstring); returns ``<out>/final``."""
-    from training.trainer import train
-
     p.out.mkdir(parents=True, exist_ok=True)
     lineage = Lineage(p.out / "lineage.json", p.recipe, p.budget_scale)
     previous_output: Path | None = None
@@ -672,8 +675,6 @@ def run(p: Plan, command_line: str = "", progress: bool = False, log=print) -> P
 
 def _distill_stage(p: Plan, k: int, config, folder, source, record, lineage, command_line, log) -> None:
     """Distil the stage's teachers into a student from ``source`` (continuing a saved round)."""
-    from training.distillation import distill
-
     stage = p.recipe.stages[k]
     if (folder / "model.zip").is_file() and (folder / "distill_log.yaml").is_file() and \
             record.get("status") in ("selecting", "distilled"):

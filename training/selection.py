@@ -18,8 +18,16 @@ from pathlib import Path
 
 import yaml
 
+from evaluation.replay import LoadedPolicy, episode_outcomes, replay_config
+from utils.config import (
+    RunFolderError,
+    check_model_files,
+    check_run_folder,
+    checkpoints,
+    load_yaml,
+    total_steps,
+)
 from utils.seeds import check_selection_seeds
-from utils.config import RunFolderError, check_model_files, check_run_folder, checkpoints, load_yaml, total_steps
 
 METRICS = ("success", "return", "tracking", "tracking_max")
 RUN_FILES_COPIED = ("command.txt", "training_log.yaml", "curriculum.yaml", "distill_log.yaml")
@@ -133,8 +141,6 @@ def candidates(run: Path, from_steps: int = 0) -> list[tuple[int, Path, Path]]:
 
 def score(run: Path, model: Path, stats: Path, selection: SelectionConfig) -> dict:
     """One candidate on the selection seeds: successes, success rate, mean return, falls."""
-    from evaluation.replay import LoadedPolicy, episode_outcomes, replay_config
-
     policy = LoadedPolicy(run, files=(model, stats))
     config = replay_config(policy.config, None, dict(selection.terrain_options))
     if selection.task_options:

@@ -35,8 +35,20 @@ from training.callbacks import (
     load_levels,
     save_model_and_statistics,
 )
-from utils.config import algorithm_class, curriculum_config, deep_merge, make_env_fn, newest_checkpoint
-from training.warm_start import load_statistics, load_weights, reset_log_std, warm_start_maps
+from training.run_config import NormalizeConfig, TrainingConfig
+from training.warm_start import (
+    load_statistics,
+    load_weights,
+    reset_log_std,
+    warm_start_maps,
+)
+from utils.config import (
+    algorithm_class,
+    curriculum_config,
+    deep_merge,
+    make_env_fn,
+    newest_checkpoint,
+)
 
 
 class SpaceMismatch(ValueError):
@@ -69,15 +81,16 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
           progress: bool = True, extra_callbacks=()) -> TrainingResult:
     """Train ``config`` into the run folder ``run`` (see the module docstring)."""
     run = Path(run)
-    t = config["training"]
-    torch.set_num_threads(int(t.get("torch_threads", 1)))
+    t = TrainingConfig.from_dict(config["training"])
+    normalize = NormalizeConfig.from_dict(config.get("normalize"))
+    torch.set_num_threads(t.torch_threads)
     starts = _record_start(run, config, command_line)
     curriculum = curriculum_config(config)
-    venv = _training_envs(config, run, resuming, starts, curriculum)
-    eval_env = make_env_fn(deep_merge(config, {"env": t.get("eval_env") or {}}), 0, int(t["seed"]) + 10_000, None)()
+    venv = _training_envs(config, t, run, resuming, starts, curriculum)
+    eval_env = make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None)()
     try:
-        algo_cls, symmetry = _algorithm(config, eval_env)
-        model, checkpoint_steps = _model(config, run, venv, algo_cls, resuming, from_checkpoint)
+        algo_cls, symmetry = _algorithm(config["algo"], t, eval_env)
+        model, checkpoint_steps = _model(config, t, normalize, run, venv, algo_cls, resuming, from_checkpoint)
     except Exception:
         venv.close()
         eval_env.close()
@@ -85,10 +98,10 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     venv = model.get_env()
     if symmetry is not None:
         model.set_symmetry(*symmetry.mirrors, symmetry.config.weight, symmetry.straight_index)
-    evaluation, curriculum_log, callbacks = _callbacks(config, run, eval_env, resuming, checkpoint_steps, curriculum)
+    evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum)
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
-        callbacks.append(ProgressBar(int(t["timesteps"])))
+        callbacks.append(ProgressBar(t.timesteps))
     stop = callbacks[0]
 
     def on_signal(signum, frame):
@@ -98,7 +111,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
     previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
-        status, trained, elapsed = _learn(model, callbacks, int(t["timesteps"]), resuming, run, (venv, eval_env))
+        status, trained, elapsed = _learn(model, callbacks, t.timesteps, resuming, run, (venv, eval_env))
         _log_start(run, starts, status, trained, model.num_timesteps, elapsed, curriculum, curriculum_log)
     finally:
         for sig, handler in previous.items():
@@ -116,49 +129,46 @@ def _record_start(run: Path, config: dict, command_line: str) -> int:
     return starts
 
 
-def _training_envs(config: dict, run: Path, resuming: bool, starts: int, curriculum):
+def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, starts: int, curriculum):
     """The ``n_envs`` monitored training envs under ``training.vec``, each resumed on the
     curriculum level (or grid row) it ended on, seeded apart per start."""
-    t = config["training"]
-    n_envs = int(t["n_envs"])
-    vec_cls = SubprocVecEnv if t.get("vec", "dummy") == "subproc" else DummyVecEnv
+    n_envs = t.n_envs
+    vec_cls = SubprocVecEnv if t.vec == "subproc" else DummyVecEnv
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     if resuming and not curriculum and config["env"].get("terrain") == "grid":
         levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
-    seed = int(t["seed"]) + 1000 * starts
+    seed = t.seed + 1000 * starts
     return vec_cls([make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
                                 curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
 
 
-def _algorithm(config: dict, eval_env) -> tuple[type, _Symmetry | None]:
+def _algorithm(algo: str, t: TrainingConfig, eval_env) -> tuple[type, _Symmetry | None]:
     """The algorithm class and, with ``training.symmetry``, PPO's mirror term (ValueError if it or
     the critic warm-up cannot apply)."""
-    if int(config["training"].get("critic_warmup_steps", 0) or 0) and config["algo"] != "ppo":
-        raise SpaceMismatch(f"training.critic_warmup_steps is for PPO, not {config['algo']}")
-    section = config["training"].get("symmetry")
-    if not section:
-        return algorithm_class(config["algo"]), None
+    if t.critic_warmup_steps and algo != "ppo":
+        raise SpaceMismatch(f"training.critic_warmup_steps is for PPO, not {algo}")
+    if t.symmetry is None:
+        return algorithm_class(algo), None
     try:
-        symmetry = SymmetryConfig.from_dict(section)
-        if config["algo"] != "ppo":
-            raise ValueError(f"it is for PPO, not {config['algo']}")
+        if algo != "ppo":
+            raise ValueError(f"it is for PPO, not {algo}")
         mirrors = env_mirrors(eval_env)
         straight_index = None
-        if symmetry.states == "straight":
+        if t.symmetry.states == "straight":
             if not eval_env.unwrapped.config.task.planar:
                 raise ValueError("states: straight needs a planar velocity command")
             command = eval_env.unwrapped.observation_layout["command"]
             straight_index = (command.start + 1, command.start + 2)
     except (TypeError, ValueError) as err:
         raise ValueError(f"training.symmetry: {err}") from None
-    return AuxiliaryPPO, _Symmetry(symmetry, mirrors, straight_index)
+    return AuxiliaryPPO, _Symmetry(t.symmetry, mirrors, straight_index)
 
 
-def _model(config: dict, run: Path, venv, algo_cls: type, resuming: bool, from_checkpoint: bool):
+def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Path, venv, algo_cls: type,
+           resuming: bool, from_checkpoint: bool):
     """(model on the normalised ``venv``, checkpoint steps or None): resumed from the run folder
     (its model or newest checkpoint), warm-started from ``training.init_from``, or new."""
-    t = config["training"]
-    device = t.get("device", "cpu")
+    device = t.device
     if resuming:
         model_path, stats_path, checkpoint_steps = run / "model.zip", run / "vecnormalize.pkl", None
         if from_checkpoint:
@@ -172,7 +182,7 @@ def _model(config: dict, run: Path, venv, algo_cls: type, resuming: bool, from_c
             raise SpaceMismatch(f"{model_path} does not match its config's spaces")
         return model, checkpoint_steps
     gamma = config["hyperparams"].get("gamma", 0.99)
-    init = t.get("init_from")
+    init = t.init_from
     maps = None
     if init:  # fine-tuning: the statistics and weights of another run, this config's hyperparameters
         try:
@@ -185,12 +195,11 @@ def _model(config: dict, run: Path, venv, algo_cls: type, resuming: bool, from_c
             print(f"--init-from {init['run']}: {maps.added_inputs} observation entries and {maps.added_actions} "
                   "actions are new, their weights start at 0")
     else:
-        norm = config.get("normalize", {})
-        venv = VecNormalize(venv, norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
-                            clip_obs=norm.get("clip_obs", 10.0), gamma=gamma)
+        venv = VecNormalize(venv, norm_obs=normalize.norm_obs, norm_reward=normalize.norm_reward,
+                            clip_obs=normalize.clip_obs, gamma=gamma)
     hp = dict(config["hyperparams"])
     policy = hp.pop("policy", "MlpPolicy")
-    model = algo_cls(policy, venv, seed=int(t["seed"]), device=device, verbose=0, tensorboard_log=str(run / "tb"),
+    model = algo_cls(policy, venv, seed=t.seed, device=device, verbose=0, tensorboard_log=str(run / "tb"),
                      **hp)
     if init:
         try:
@@ -205,26 +214,22 @@ def _model(config: dict, run: Path, venv, algo_cls: type, resuming: bool, from_c
     return model, None
 
 
-def _callbacks(config: dict, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum):
+def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum):
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
     log and the critic warm-up."""
-    t = config["training"]
-    n_envs = int(t["n_envs"])
-    seed = int(t["seed"])
-    evaluation = PeriodicEvaluation(eval_env, run, max(1, int(t["eval_freq"]) // n_envs), int(t["eval_episodes"]),
-                                    seed + 10_000, metric=t.get("eval_metric", "return"))
+    evaluation = PeriodicEvaluation(eval_env, run, max(1, t.eval_freq // t.n_envs), t.eval_episodes,
+                                    t.seed + 10_000, metric=t.eval_metric)
     if resuming:
         evaluation.restore(up_to_steps=checkpoint_steps)
-    callbacks = [StopOnRequest(), AtomicCheckpoint(run / "checkpoints", max(1, int(t["checkpoint_freq"]) // n_envs)),
+    callbacks = [StopOnRequest(), AtomicCheckpoint(run / "checkpoints", max(1, t.checkpoint_freq // t.n_envs)),
                  evaluation]
     curriculum_log = None
     if curriculum is not None:
         curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section)
         callbacks.append(curriculum_log)
-    warmup = int(t.get("critic_warmup_steps", 0) or 0)
-    if warmup:
-        callbacks.append(CriticWarmup(warmup))
+    if t.critic_warmup_steps:
+        callbacks.append(CriticWarmup(t.critic_warmup_steps))
     return evaluation, curriculum_log, callbacks
 
 

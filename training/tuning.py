@@ -19,15 +19,20 @@ Search space YAML: a dotted path into the training config per parameter::
 from __future__ import annotations
 
 import copy
+import inspect
 import math
 import time
 import warnings
 from pathlib import Path
 
 import numpy as np
+import optuna
+import sqlalchemy.exc
 import yaml
+from stable_baselines3.common.callbacks import BaseCallback
 
-from utils.config import deep_merge, newest_checkpoint
+from training.trainer import train
+from utils.config import algorithm_class, deep_merge, make_env_fn, newest_checkpoint
 
 SEED_PARAM = "seed"
 
@@ -58,9 +63,6 @@ def check_space(config: dict, space: dict) -> None:
     """ValueError for a parameter the training would not accept, before any trial starts: a
     hyperparameter the algorithm does not take, a training key the config does not have, or
     an env option the env rejects (tried at the range's ends)."""
-    import inspect
-
-    from utils.config import algorithm_class, make_env_fn
 
     accepted = set(inspect.signature(algorithm_class(config["algo"]).__init__).parameters) - {"self", "env"}
     for name, spec in space.items():
@@ -128,8 +130,6 @@ class OptunaReport:
         self.pruned = False
 
     def __call__(self, evaluation):
-        from stable_baselines3.common.callbacks import BaseCallback
-
         report = self
 
         class _Callback(BaseCallback):
@@ -152,16 +152,11 @@ class OptunaReport:
 
 def _retry_class():
     """Optuna's callback that re-queues a trial whose heartbeat went stale (named so since 4.9)."""
-    import optuna
-
     return getattr(optuna.storages, "RetryHeartbeatStaleTrialCallback", None) or optuna.storages.RetryFailedTrialCallback
 
 
 def make_storage(url: str, heartbeat_s: int = 60):
     """Optuna's relational storage with a heartbeat: trials of dead workers fail and are retried."""
-    import optuna
-
-    import sqlalchemy.exc
 
     warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
     # SQLite: wait for the other workers' writes instead of failing at once.
@@ -188,9 +183,6 @@ def trial_folder(out: Path, study: str, number: int) -> Path:
 def run_trial(trial, base_config: dict, space: dict | None, out: Path, study: str, timesteps: int,
               objective: str, command_line: str) -> float:
     """Train one trial's run folder (or continue a dead one's from its newest checkpoint)."""
-    import optuna
-
-    from training.trainer import train
 
     params = suggest(trial, space) if space else {}
     if SEED_PARAM in trial.params:

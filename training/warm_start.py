@@ -20,6 +20,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import torch
+from stable_baselines3.common.vec_env import VecNormalize
+
+from utils.config import load_yaml, make_env_fn
 
 
 class WarmStartError(ValueError):
@@ -47,8 +51,6 @@ class SpaceLayout:
 
     @classmethod
     def of_config(cls, config: dict) -> "SpaceLayout":
-        from utils.config import make_env_fn
-
         env = make_env_fn(config, 0, 0, None)()
         try:
             return cls.of_env(env)
@@ -186,8 +188,6 @@ def remap_state(source_state: dict, target_state: dict, maps: EntryMaps) -> dict
 
 def warm_start_maps(source_run: Path, config: dict) -> EntryMaps:
     """The entry maps from the run folder ``source_run`` (its ``config.yaml``) to ``config``."""
-    from utils.config import load_yaml
-
     path = Path(source_run) / "config.yaml"
     try:
         source_config = load_yaml(path)
@@ -200,8 +200,6 @@ def warm_start_maps(source_run: Path, config: dict) -> EntryMaps:
 def load_statistics(path: Path, venv, gamma: float, maps: EntryMaps | None = None):
     """``venv`` wrapped in the source's VecNormalize statistics, carried over entry by entry
     (``maps``; None: the same spaces). Returns the VecNormalize."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
     try:
         with open(path, "rb") as f:
             saved = pickle.load(f)
@@ -251,8 +249,6 @@ def reset_log_std(model, log_std: float) -> None:
     A long training lets PPO's noise shrink (``ent_coef`` 0): a fine-tuning that should
     explore again (new terrain, a stalled curriculum) starts it afresh here, weights kept.
     """
-    import torch
-
     param = getattr(model.policy, "log_std", None)
     if param is None:
         raise WarmStartError(f"{type(model.policy).__name__} has no state-independent log_std to reset")

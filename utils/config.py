@@ -15,11 +15,21 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import pickle
 import re
 import sys
+import zipfile
 from pathlib import Path
 
+import gymnasium as gym
+import numpy as np
 import yaml
+from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.monitor import Monitor
+
+import env
+from env.actions import mode_options
+from env.curriculum import CurriculumConfig, CurriculumWrapper
 
 ALGOS = ("ppo", "sac", "tqc", "crossq")
 # Off-policy actor-critics with a replay buffer (TQC and CrossQ come from sb3-contrib).
@@ -69,8 +79,6 @@ def plain(value):
 
 def algorithm_class(name: str):
     """The Stable-Baselines3 class of an algorithm name (the project's one algorithm table)."""
-    from stable_baselines3 import PPO, SAC
-
     if name not in ALGOS:
         raise ValueError(f"unknown algorithm {name!r}; known: {', '.join(ALGOS)}")
     if name in ("tqc", "crossq"):
@@ -86,6 +94,26 @@ def default_config(algo: str) -> dict:
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGOS)}")
     return plain(load_config(CONFIG_DIR / f"{algo}.yaml"))
+
+
+def for_its_mode(config: dict) -> dict:
+    """``config`` without the action options its motor control mode does not read where they are
+    the algorithm's defaults (``configs/ppo.yaml`` sets the CPG's coupling and start phases; a PD
+    run does not inherit them), in ``env`` and ``replay.env``. An option of another mode set to
+    anything else stays, and :func:`env.actions.check_mode_options` refuses it."""
+    out = copy.deepcopy(config)
+    mode = out.get("env", {}).get("motor_control_mode", "CPG")
+    defaults = default_config(out.get("algo", "ppo"))
+    for section, base in ((out.get("env"), defaults["env"]),
+                          ((out.get("replay") or {}).get("env"), (defaults.get("replay") or {}).get("env", {}))):
+        options = (section or {}).get("action_options")
+        if not options:
+            continue
+        default = base.get("action_options") or {}
+        for key in sorted(set(options) - mode_options(mode)):
+            if key in default and options[key] == default[key]:
+                del options[key]
+    return out
 
 
 def load_yaml(path: Path) -> dict:
@@ -129,7 +157,7 @@ def resolve_config_file(path: Path | None, algo: str | None = None) -> dict:
     name = data.get("algo") or algo or "ppo"
     if algo is not None and data.get("algo", algo) != algo:
         raise ValueError(f"config {path} is for {data['algo']}, not {algo}")
-    return plain(deep_merge(default_config(name), {**data, "algo": name}))
+    return for_its_mode(plain(deep_merge(default_config(name), {**data, "algo": name})))
 
 
 class CommandArgumentParser(argparse.ArgumentParser):
@@ -189,8 +217,6 @@ def make_env_fn(config: dict, rank: int, seed: int, monitor_dir: Path | None, ov
 
 def curriculum_config(config: dict):
     """The run's :class:`env.curriculum.CurriculumConfig`, or None without a ``curriculum:`` section."""
-    from env.curriculum import CurriculumConfig
-
     section = config.get("curriculum")
     return CurriculumConfig.from_dict(section) if section else None
 
@@ -202,11 +228,6 @@ class _EnvFactory:
         self.curriculum, self.curriculum_level = curriculum, curriculum_level
 
     def __call__(self):
-        import gymnasium as gym
-        from stable_baselines3.common.monitor import Monitor
-
-        import env  # noqa: F401  (registers the id)
-
         kwargs = deep_merge(env_kwargs(self.config), self.overrides)
         steps = int(self.config["env"].get("max_episode_steps", 1000))
         e = gym.make(env.ENV_ID, max_episode_steps=steps, **kwargs)
@@ -214,8 +235,6 @@ class _EnvFactory:
         if grid and self.curriculum_level is not None and curriculum_config(self.config) is None:
             e.unwrapped.set_terrain_level(int(self.curriculum_level))  # a resumed run's row
         if self.curriculum:
-            from env.curriculum import CurriculumWrapper
-
             e = CurriculumWrapper(e, curriculum_config(self.config), steps * e.unwrapped.config.control_dt,
                                   seed=self.seed + self.rank, level=self.curriculum_level)
         filename = None
@@ -262,10 +281,7 @@ def total_steps(run: Path) -> int:
 
 def check_model_files(model_path: Path, stats_path: Path) -> None:
     """RunFolderError naming the file when a model zip or its statistics pickle is truncated or
-    not what SB3 writes (checked without loading torch or building an env)."""
-    import pickle
-    import zipfile
-
+    not what SB3 writes (checked without loading the model or building an env)."""
     try:
         with zipfile.ZipFile(model_path) as archive:
             if "data" not in archive.namelist() or archive.testzip() is not None:
@@ -317,8 +333,6 @@ def latest_run(root: Path = Path("runs")) -> Path:
 
 def read_monitor_curves(monitor_dir: Path):
     """Episodes of all Monitor CSVs sorted by wall time: (cumulative env steps, returns, lengths)."""
-    import numpy as np
-
     rows = []
     for csv in sorted(Path(monitor_dir).glob("*.monitor.csv")):
         lines = csv.read_text().splitlines()

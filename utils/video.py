@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import imageio.v2 as imageio
 import numpy as np
 
 from env.camera import capture_frame
@@ -40,7 +41,6 @@ class FollowCamera:
         """Write the MP4 (H.264 through imageio-ffmpeg); None when no frame was taken."""
         if not self._frames:
             return None
-        import imageio.v2 as imageio
 
         with imageio.get_writer(self.path, fps=self.fps, codec="libx264", quality=7, macro_block_size=16) as writer:
             for frame in self._frames:
@@ -69,7 +69,6 @@ class Snapshot:
         """Write the PNG; None when the episode ended before ``t_s``."""
         if self.frame is None:
             return None
-        import imageio.v2 as imageio
 
         imageio.imwrite(self.path, self.frame)
         return self.path

@@ -1,0 +1,112 @@
+"""The ``training`` and ``normalize`` sections of a run's config, parsed once into typed configs.
+
+A run's ``config.yaml`` keeps them as plain mappings (the run folder is a contract outside
+scripts read); :func:`TrainingConfig.from_dict` and :func:`NormalizeConfig.from_dict` are where
+they are checked (unknown keys, types, ranges) and turned into what the trainer reads. The
+``env`` section is the env's keyword arguments (the env checks them), ``hyperparams`` the
+algorithm's (:func:`training.recipes.check_hyperparams`), ``curriculum`` is
+:class:`env.curriculum.CurriculumConfig`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+
+from training.auxiliary_ppo import SymmetryConfig
+
+VEC_ENVS = ("dummy", "subproc")
+EVAL_METRICS = ("return", "success")
+
+
+def _known(section, cls, what: str) -> dict:
+    if not isinstance(section, dict):
+        raise ValueError(f"{what} must be a mapping, got {section!r}")
+    known = [f.name for f in fields(cls)]
+    unknown = sorted(set(section) - set(known))
+    if unknown:
+        raise ValueError(f"unknown {what} keys {unknown}; known: {', '.join(known)}")
+    return dict(section)
+
+
+def _count(section: dict, key: str, low: int) -> None:
+    value = section.get(key)
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or int(value) != value or value < low:
+        raise ValueError(f"training.{key} must be an integer >= {low}, got {value!r}")
+    section[key] = int(value)
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """How a run trains (``training:``).
+
+    timesteps: env steps of this start (more steps when resuming); seed: the training seed
+    (env ranks add to it; the periodic evaluation plays ``seed + 10000`` on);
+    n_envs: training envs, stepped in one process (``vec: dummy``) or one process each
+    (``subproc``); torch_threads, device: torch's; checkpoint_freq, eval_freq: env steps between
+    checkpoints and between evaluations of ``eval_episodes`` episodes on a separate env with the
+    ``eval_env`` settings over the run's, ranked by ``eval_metric``; symmetry: PPO's
+    mirror-symmetry term (:class:`training.auxiliary_ppo.SymmetryConfig`); critic_warmup_steps: env
+    steps the actor is held while the critic fits; init_from: where a fine-tuning started
+    (``run``, ``total_steps``, optionally ``log_std_init``), filled in by ``--init-from``.
+    """
+
+    timesteps: int = 1_000_000
+    seed: int = 0
+    n_envs: int = 8
+    vec: str = "dummy"
+    torch_threads: int = 1
+    device: str = "cpu"
+    checkpoint_freq: int = 100_000
+    eval_freq: int = 50_000
+    eval_episodes: int = 4
+    eval_metric: str = "return"
+    eval_env: dict = field(default_factory=dict)
+    symmetry: SymmetryConfig | None = None
+    critic_warmup_steps: int = 0
+    init_from: dict | None = None
+
+    @classmethod
+    def from_dict(cls, section) -> "TrainingConfig":
+        """ValueError naming the key for an unknown key or a value out of range."""
+        t = _known(section, cls, "training")
+        for key, low in (("timesteps", 1), ("n_envs", 1), ("torch_threads", 1), ("checkpoint_freq", 1),
+                         ("eval_freq", 1), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0)):
+            _count(t, key, low)
+        if t.get("critic_warmup_steps") is None:
+            t.pop("critic_warmup_steps", None)
+        if t.get("vec", "dummy") not in VEC_ENVS:
+            raise ValueError(f"training.vec must be one of {', '.join(VEC_ENVS)}, got {t['vec']!r}")
+        if t.get("eval_metric", "return") not in EVAL_METRICS:
+            raise ValueError(f"training.eval_metric must be one of {', '.join(EVAL_METRICS)}, got {t['eval_metric']!r}")
+        if not isinstance(t.get("eval_env") or {}, dict):
+            raise ValueError(f"training.eval_env must be a mapping of env settings, got {t['eval_env']!r}")
+        t["eval_env"] = dict(t.get("eval_env") or {})
+        if t.get("symmetry"):
+            try:
+                t["symmetry"] = SymmetryConfig.from_dict(t["symmetry"])
+            except (TypeError, ValueError) as err:
+                raise ValueError(f"training.symmetry: {err}") from None
+        else:
+            t["symmetry"] = None
+        init = t.get("init_from")
+        if init is not None and not (isinstance(init, dict) and init.get("run")):
+            raise ValueError(f"training.init_from must be a mapping with the source run, got {init!r}")
+        return cls(**t)
+
+
+@dataclass(frozen=True)
+class NormalizeConfig:
+    """VecNormalize's settings (``normalize:``): normalise observations and rewards, clip observations."""
+
+    norm_obs: bool = True
+    norm_reward: bool = True
+    clip_obs: float = 10.0
+
+    @classmethod
+    def from_dict(cls, section) -> "NormalizeConfig":
+        n = _known(section or {}, cls, "normalize")
+        if not float(n.get("clip_obs", 10.0)) > 0:
+            raise ValueError(f"normalize.clip_obs must be > 0, got {n['clip_obs']!r}")
+        return cls(**n)
