@@ -37,8 +37,7 @@ from utils.config import (
     check_model_files,
     check_run_folder,
     deep_merge,
-    default_config,
-    for_its_mode,
+    compose,
     load_config,
     load_yaml,
     make_env_fn,
@@ -228,19 +227,17 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
             parser.error(str(err))
         return config, run, True
     algo = args.algo or "ppo"
-    config = default_config(algo)
+    given = {}
     if args.config:
         try:
             given = (recipes.stage_config_of(args.config) if recipes.is_stage_spec(args.config)
                      else load_config(args.config))
-            config = deep_merge(config, given)
         except ValueError as err:
             parser.error(str(err))
-        if config.get("algo", algo) != algo:
-            parser.error(f"--config {args.config} is for {config['algo']}, not {algo}")
-    config = deep_merge(config, overrides)
-    config["algo"] = algo
-    config = for_its_mode(config)
+    try:
+        config = compose(algo, given, overrides)
+    except ValueError as err:
+        parser.error(f"--config {args.config} {err}")
     config["training"].setdefault("seed", 0)
     if args.reset_log_std and not args.init_from:
         parser.error("--reset-log-std goes with --init-from")

@@ -30,7 +30,7 @@ from matplotlib.figure import Figure
 
 from training import tuning
 from training.recipes import check_hyperparams
-from utils.config import deep_merge, default_config, for_its_mode, load_config
+from utils.config import compose, default_config, load_config
 from utils.seeds import check_training_seed
 
 
@@ -66,12 +66,8 @@ def main(argv=None) -> int:
         parser.error("give --space (a search) or --seeds (a seed study), one of them")
     if args.timesteps <= 0:
         parser.error("--timesteps must be positive")
-    config = default_config(args.algo)
     try:
-        if args.config:
-            config = deep_merge(config, load_config(args.config))
-        config["algo"] = config.get("algo", args.algo)
-        config = for_its_mode(config)
+        config = compose(None, default_config(args.algo), load_config(args.config) if args.config else {})
         config["training"].setdefault("seed", 0)
         space = tuning.load_space(args.space) if args.space else None
         if space:

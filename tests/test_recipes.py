@@ -412,7 +412,7 @@ def test_tracking_max_ranks_by_the_worst_episode_then_the_mean():
 def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_keys(monkeypatch):
     """Scoring with task_options runs the episodes on those task settings over the replay ones;
     without them the cache key is the one written before the field existed."""
-    import evaluation.replay as evaluation
+    import training.selection as selection_module
     from training.selection import SelectionConfig, score
 
     seen = {}
@@ -421,7 +421,7 @@ def test_selection_task_options_reach_the_scored_episodes_and_keep_old_cache_key
         seen["task"], seen["seeds"] = config["env"]["task_options"], list(seeds)
         return [{"success": True, "return": 1.0, "fell": False, "tracking_error_m_s": 0.1 * k} for k in (1, 2)]
 
-    monkeypatch.setattr(evaluation, "episode_outcomes", fake_outcomes)
+    monkeypatch.setattr(selection_module, "episode_outcomes", fake_outcomes)  # what score() calls
     run = ROOT / "models" / "flat_sac"
     selection = SelectionConfig(seed=6000, episodes=2, metric="tracking_max", task_options={"command_m_s": [0.5, 2.0]})
     out = score(run, run / "model.zip", run / "vecnormalize.pkl", selection)
@@ -439,7 +439,7 @@ def test_selection_commands_cycle_over_the_episodes_and_join_the_cache_key(monke
     """``commands``: episode k plays seed + k at command k mod N; the key names them only when
     set (older caches keep theirs); speeds and planar triples parse, anything else is refused
     before a candidate is scored; a run without a velocity task refuses them."""
-    import evaluation.replay as evaluation
+    import training.selection as selection_module
     from training.selection import SelectionConfig, score
 
     seen = {}
@@ -448,7 +448,7 @@ def test_selection_commands_cycle_over_the_episodes_and_join_the_cache_key(monke
         seen["seeds"], seen["commands"] = list(seeds), commands
         return [{"success": True, "return": 1.0, "fell": False, "tracking_error_m_s": 0.1} for _ in seeds]
 
-    monkeypatch.setattr(evaluation, "episode_outcomes", fake_outcomes)
+    monkeypatch.setattr(selection_module, "episode_outcomes", fake_outcomes)  # what score() calls
     run = ROOT / "models" / "flat_sac"
     selection = SelectionConfig.from_dict({"seed": 6000, "episodes": 3, "metric": "tracking", "commands": [0.5, 1.5]})
     score(run, run / "model.zip", run / "vecnormalize.pkl", selection)

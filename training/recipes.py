@@ -71,7 +71,7 @@ from utils.config import (
     check_model_files,
     check_run_folder,
     deep_merge,
-    default_config,
+    compose,
     for_its_mode,
     load_config,
     load_yaml,
@@ -255,17 +255,9 @@ def _stage_config_files(where: str, value) -> tuple[str, ...]:
 def _config_of_files(stage: Stage) -> dict:
     """The stage's config files composed over the algorithm's defaults."""
     try:
-        parts = [load_config(_path(f)) for f in stage.config]
+        return compose(None, *[load_config(_path(f)) for f in stage.config])
     except ValueError as err:
         raise RecipeError(f"stage {stage.name!r}: {err}") from None
-    algos = {part["algo"] for part in parts if part.get("algo")}
-    if len(algos) > 1:
-        raise RecipeError(f"stage {stage.name!r}: its config files name different algorithms: {', '.join(sorted(algos))}")
-    algo = algos.pop() if algos else "ppo"
-    config = default_config(algo)
-    for part in parts:
-        config = deep_merge(config, part)
-    return plain({**config, "algo": algo})
 
 
 def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[dict]:

@@ -150,14 +150,31 @@ def load_config(path: Path, _chain: tuple = ()) -> dict:
     return deep_merge(load_config(path.parent / parent, (*_chain, key)), data)
 
 
+def compose(algo: str | None, *parts: dict) -> dict:
+    """The one config resolver: the algorithm's defaults (``configs/<algo>.yaml``; the algorithm
+    the parts name, else ``algo``, else ppo) with each part deep-merged over them in order, and
+    the defaults' action options its mode does not read dropped (:func:`for_its_mode`).
+    ValueError when the parts name different algorithms, or one other than ``algo``."""
+    named = sorted({part["algo"] for part in parts if part.get("algo")})
+    if len(named) > 1:
+        raise ValueError(f"the config's parts name different algorithms: {', '.join(named)}")
+    name = named[0] if named else (algo or "ppo")
+    if algo is not None and name != algo:
+        raise ValueError(f"is for {name}, not {algo}")
+    config = default_config(name)
+    for part in parts:
+        config = deep_merge(config, part)
+    return for_its_mode(plain({**config, "algo": name}))
+
+
 def resolve_config_file(path: Path | None, algo: str | None = None) -> dict:
-    """What a config file trains with: the algorithm's defaults (``configs/<algo>.yaml``; the
-    algorithm named in the file, else ``algo``, else ppo) with the file's extends chain merged over them."""
+    """What a config file trains with: :func:`compose` of the file's extends chain (ValueError
+    naming the file when it is for another algorithm than ``algo``)."""
     data = load_config(path) if path is not None else {}
-    name = data.get("algo") or algo or "ppo"
-    if algo is not None and data.get("algo", algo) != algo:
-        raise ValueError(f"config {path} is for {data['algo']}, not {algo}")
-    return for_its_mode(plain(deep_merge(default_config(name), {**data, "algo": name})))
+    try:
+        return compose(algo, data)
+    except ValueError as err:
+        raise ValueError(f"config {path} {err}") from None
 
 
 class CommandArgumentParser(argparse.ArgumentParser):
