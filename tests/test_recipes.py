@@ -552,6 +552,28 @@ def test_terrain_targets_refuses_a_missing_policy_and_runs_a_small_table(tmp_pat
     assert all(0 <= r["ci95_low"] <= r["success_rate"] <= r["ci95_high"] <= 1 for r in rows)
 
 
+def test_grid_targets_drive_a_planar_policy_on_hard_tiles_and_refuse_other_policies(tmp_path, run_script, capsys):
+    """A short grid table of models/omni (a flat-ground policy) on 8 cm rough ground and under
+    1 m/s pushes: the counts are the episodes with no fall and mean errors inside the bands, and a
+    forward-speed policy is refused."""
+    from benchmarks.grid_targets import tracked
+
+    with pytest.raises(SystemExit) as refused:
+        run_script("benchmarks/grid_targets.py", "--policy", "models/flat", "--seed", 7000)
+    assert refused.value.code == 2 and "takes no planar command" in capsys.readouterr().err
+    run_script("benchmarks/grid_targets.py", "--policy", "models/omni", "--cases", "rough_8cm", "grid_push_1m_s",
+               "--episodes", 2, "--episode-seconds", 6, "--seed", 7000, "--workers", 1, "--out", tmp_path)
+    table = json.loads((tmp_path / "grid_targets.json").read_text())
+    rows = table["rows"]
+    assert [(r["case"], r["episodes"]) for r in rows] == [("rough_8cm", 2), ("grid_push_1m_s", 2)]
+    assert all(0 <= r["ci95_low"] <= r["success_rate"] <= r["ci95_high"] <= 1 for r in rows)
+    assert all(r["successes"] <= r["episodes"] - r["falls"] for r in rows)
+    assert table["cases"]["rough_8cm"]["options"] == {"height_range_m": 0.08}
+    assert not tracked({"fell": True, "planar_error": [0.0, 0.0, 0.0]})
+    assert tracked({"fell": False, "planar_error": [0.2, 0.1, 0.29]})
+    assert not tracked({"fell": False, "planar_error": [0.3, 0.1, 0.1]})
+
+
 @pytest.mark.slow
 def test_a_recipe_stopped_during_its_selection_says_so_and_the_same_command_finishes_it(tmp_path):
     """Started as ``nohup ... &`` starts it (SIGINT ignored), a recipe still stops on ``kill -INT``
