@@ -1,4 +1,4 @@
-# SAC on ramps up and down (issue 27's terrain result): configs/slopes.yaml's env, task, heightmap
+# SAC on ramps up and down (models/slopes_sac): configs/slopes.yaml's env, task, heightmap
 # and ramp-angle curriculum with configs/sac.yaml's learner (4 envs, UTD 0.25, [256, 256]).
 extends: slopes.yaml
 algo: sac
