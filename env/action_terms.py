@@ -5,7 +5,7 @@ action terms in order; each term fills in what it owns (a per-leg step factor, s
 offsets, stride shifts, swing lifts) and the planner
 (:meth:`env.actions.ActionMapper.targets`) turns the result into targets. A term is built from
 its options of :class:`env.actions.ActionConfig` (:func:`action_terms`), owns its checks (a CPG
-term in PD mode is refused there, with one line), and resets with the episode. The order is the
+option in PD mode is refused by :func:`env.actions.check_mode_options`), and resets with the episode. The order is the
 one the env always used, so an episode replays bit for bit:
 
 | term | option | what it sets |
@@ -145,9 +145,11 @@ class TerrainSwing(ActionTerm):
 
 
 def action_terms(mode: MotorControlMode, config: ActionConfig, planar: bool) -> list[ActionTerm]:
-    """The terms ``config`` switches on, in the planner's order; each refused with one line where it
-    cannot work (a CPG term in another mode, a planar-command term without a planar command)."""
-    cpg = mode is MotorControlMode.CPG
+    """The terms ``config`` switches on, in the planner's order (none outside CPG mode, whose options
+    :func:`env.actions.check_mode_options` refuses there); a planar-command term without a planar
+    command is refused with one line."""
+    if mode is not MotorControlMode.CPG:
+        return []
     planar_hint = "a planar velocity command (task_options command_vx_m_s / command_vy_m_s / command_yaw_rad_s)"
     terms: list[ActionTerm] = []
 
@@ -156,19 +158,15 @@ def action_terms(mode: MotorControlMode, config: ActionConfig, planar: bool) -> 
             raise ValueError(message)
 
     if config.heading_assist_gain_per_rad > 0:
-        need(cpg, "the heading assist (heading_assist_gain_per_rad > 0) needs motor_control_mode CPG")
         terms.append(HeadingAssist(config.heading_assist_gain_per_rad))
     if config.cpg_steering_prior:
-        need(cpg and planar, f"the steering prior (cpg_steering_prior) needs motor_control_mode CPG and {planar_hint}")
+        need(planar, f"the steering prior (cpg_steering_prior) needs {planar_hint}")
         terms.append(SteeringPrior())
     if config.foothold_margin_m > 0:
-        need(cpg, "foothold adaptation (foothold_margin_m > 0) needs motor_control_mode CPG")
         terms.append(Footholds(config.foothold_margin_m, config.foothold_max_shift_m, config.foothold_min_step_m))
     if config.cpg_velocity_feedback_s > 0:
-        need(cpg and planar, f"foot-placement feedback (cpg_velocity_feedback_s > 0) needs motor_control_mode CPG "
-                             f"and {planar_hint}")
+        need(planar, f"foot-placement feedback (cpg_velocity_feedback_s > 0) needs {planar_hint}")
         terms.append(PlacementFeedback())
     if config.swing_terrain_lift_max_m > 0:
-        need(cpg, "the terrain-aware swing (swing_terrain_lift_max_m > 0) needs motor_control_mode CPG")
         terms.append(TerrainSwing(config.swing_terrain_lift_max_m))
     return terms

@@ -119,7 +119,7 @@ def test_foothold_options_are_checked():
     with pytest.raises(ValueError, match="foothold_max_shift_m"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"foothold_margin_m": 0.05,
                                                                    "foothold_max_shift_m": 0.0})
-    with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
+    with pytest.raises(ValueError, match="not read in motor_control_mode PD"):
         QuadrupedGymEnv(motor_control_mode="PD", action_options={"foothold_margin_m": 0.05})
 
 
@@ -147,5 +147,5 @@ def test_heading_assist_straightens_a_turning_trot_in_pybullet():
     assert abs(yaw_assist) < 0.3 * abs(yaw_open) and abs(y_assist) < 0.5 * abs(y_open), (yaw_assist, y_assist, y_open)
     with pytest.raises(ValueError, match="heading_assist_gain_per_rad"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={"heading_assist_gain_per_rad": -1.0})
-    with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
+    with pytest.raises(ValueError, match="not read in motor_control_mode PD"):
         QuadrupedGymEnv(motor_control_mode="PD", action_options={"heading_assist_gain_per_rad": 1.0})

@@ -17,6 +17,7 @@ def test_every_shipped_default_parses():
 @pytest.mark.parametrize("section, message", [
     ({"n_env": 4}, "unknown training keys ['n_env']"),
     ({"n_envs": 0}, "training.n_envs must be an integer >= 1"),
+    ({"eval_freq": -1}, "training.eval_freq must be an integer >= 0"),
     ({"n_envs": 2.5}, "training.n_envs must be an integer >= 1"),
     ({"timesteps": "many"}, "training.timesteps must be an integer"),
     ({"vec": "threads"}, "training.vec must be one of dummy, subproc"),

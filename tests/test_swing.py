@@ -58,5 +58,5 @@ def test_swings_are_raised_by_the_riser_ahead_and_not_on_flat_ground():
 def test_the_terrain_swing_needs_cpg_mode_and_a_sane_maximum():
     with pytest.raises(ValueError, match="swing_terrain_lift_max_m"):
         QuadrupedGymEnv(motor_control_mode="CPG", action_options={**TROT, "swing_terrain_lift_max_m": 0.5})
-    with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
+    with pytest.raises(ValueError, match="not read in motor_control_mode PD"):
         QuadrupedGymEnv(motor_control_mode="PD", action_options={"swing_terrain_lift_max_m": 0.1})

@@ -58,7 +58,7 @@ class PeriodicEvaluation(BaseCallback):
     format of SB3's EvalCallback, and each episode's mean forward speed in ``speeds``) and keeps the best model with its statistics in
     ``<run>/best/``. ``metric`` ranks evaluations: ``return`` (mean return) or ``success``
     (success rate, mean return breaking ties). :meth:`restore` continues a resumed run's
-    curve and best score instead of overwriting them.
+    curve and best score instead of overwriting them. ``every_calls`` 0: never (``eval_freq: 0``).
     """
 
     def __init__(self, env, run: Path, every_calls: int, episodes: int, seed: int, metric: str = "return"):
@@ -103,7 +103,7 @@ class PeriodicEvaluation(BaseCallback):
         return len(self.evaluations_timesteps)
 
     def _on_step(self) -> bool:
-        if self.n_calls % self.every_calls == 0:
+        if self.every_calls and self.n_calls % self.every_calls == 0:
             self.evaluate()
         return True
 

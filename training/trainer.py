@@ -218,7 +218,8 @@ def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoin
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
     log and the critic warm-up."""
-    evaluation = PeriodicEvaluation(eval_env, run, max(1, t.eval_freq // t.n_envs), t.eval_episodes,
+    every = max(1, t.eval_freq // t.n_envs) if t.eval_freq else 0
+    evaluation = PeriodicEvaluation(eval_env, run, every, t.eval_episodes,
                                     t.seed + 10_000, metric=t.eval_metric)
     if resuming:
         evaluation.restore(up_to_steps=checkpoint_steps)
