@@ -24,7 +24,7 @@ start), and the robot must then stand ``finish_hold_s`` on the platform without 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -229,6 +229,9 @@ DEFAULT_WEIGHTS = {
 """Default weights per task; ``velocity_planar``: the velocity task with a planar command."""
 
 PLANAR_FIELDS = ("command_vx_m_s", "command_vy_m_s", "command_yaw_rad_s")
+PLANAR_OPTIONS = ("zero_command_share", "single_axis_share", "edge_share", "walk_turn_share", "command_resample_s",
+                  "tracking_yaw_sigma_rad2_s2", "command_yaw_limit_rad_s", "command_heading_rad", "heading_gain_per_s")
+"""Options only the planar command reads: given to a task without one, they are refused."""
 SUCCESS_RULES = ("trunk", "rear_foot")
 
 
@@ -446,6 +449,11 @@ class TaskConfig:
 
     def _check_planar(self) -> None:
         if not self.planar:
+            defaults = {f.name: f.default for f in fields(self) if f.name in PLANAR_OPTIONS}
+            set_here = sorted(name for name, default in defaults.items() if getattr(self, name) != default)
+            if set_here:
+                raise ValueError(f"task options {set_here} are for the planar command, which this task has not "
+                                 f"(set one of {', '.join(PLANAR_FIELDS)} in the velocity task)")
             return
         if self.name != "velocity":
             raise ValueError(f"the planar command ({', '.join(PLANAR_FIELDS)}) needs the velocity task, "

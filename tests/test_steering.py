@@ -269,6 +269,8 @@ def test_task_config_planar_command_validation_and_sampling():
     ramp = TaskConfig(name="velocity", command_ramp_s=1.0, command_ramp_start_m_s=0.5, **PLANAR)
     np.testing.assert_allclose(ramp.planar_at(np.array([1.5, 0.3, -0.4]), 0.5), [1.0, 0.3, -0.4])
     for bad, match in [({"name": "traverse", "command_vx_m_s": 1.0}, "needs the velocity task"),
+                       ({"name": "traverse", "command_resample_s": 5.0}, r"\['command_resample_s'\] are for the planar"),
+                       ({"name": "velocity", "walk_turn_share": 0.4}, "which this task has not"),
                        ({"name": "velocity", "command_vy_m_s": [0.5, -0.5]}, "ranges"),
                        ({"name": "velocity", "command_yaw_rad_s": 9.0}, "ranges"),
                        ({"name": "velocity", "command_vx_m_s": 1.0, "zero_command_share": 1.5}, "zero_command_share"),
