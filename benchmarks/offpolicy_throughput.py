@@ -27,7 +27,7 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from utils.config import algorithm_class, deep_merge, default_config, make_env_fn
+from utils.config import algorithm_class, compose, make_env_fn
 
 # name -> (algo, n_envs, hyperparameters over configs/<algo>.yaml, torch threads)
 VARIANTS = {
@@ -66,7 +66,7 @@ class _Timer(BaseCallback):
 
 def measure(name: str, steps: int, learning_starts: int, seed: int) -> dict:
     algo, n_envs, hp_over, threads = VARIANTS[name]
-    config = deep_merge(default_config(algo), {"hyperparams": {**hp_over, "learning_starts": learning_starts}})
+    config = compose(algo, {"hyperparams": {**hp_over, "learning_starts": learning_starts}})
     torch.set_num_threads(threads)
     venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
                         norm_reward=False)

@@ -34,8 +34,7 @@ from utils.config import (
     ALGOS,
     OFF_POLICY,
     algorithm_class,
-    deep_merge,
-    default_config,
+    compose,
     load_config,
     make_env_fn,
 )
@@ -87,7 +86,7 @@ class GoalEvaluation(BaseCallback):
 
 def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: int | None, extra: dict,
           algo: str = "ppo") -> dict:
-    config = deep_merge(deep_merge(default_config(algo), extra), {
+    config = compose(algo, extra, {
         "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S, "command_ramp_s": 0.0}},
     })
     n_envs = int(n_envs or config["training"]["n_envs"])

@@ -85,8 +85,8 @@ def test_steering_probe(tmp_path, run_script):
 def test_training_cost_ppo_and_sac(tmp_path, run_script):
     short = tmp_path / "short.yaml"
     short.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100}, "hyperparams": {"n_steps": 128}}))
-    run_script("benchmarks/training_cost.py", "--modes", "CPG", "--budget", 1024, "--eval-every", 512, "--eval-episodes", 1,
-        "--n-envs", 2, "--config", short, "--out", tmp_path)
+    run_script("benchmarks/training_cost.py", "--modes", "CPG", "PD", "--budget", 1024, "--eval-every", 512,
+               "--eval-episodes", 1, "--n-envs", 2, "--config", short, "--out", tmp_path)
     cfg = tmp_path / "sac.yaml"
     cfg.write_text(yaml.safe_dump({"algo": "sac", "hyperparams": {"learning_starts": 100, "buffer_size": 2000},
                                    "env": {"max_episode_steps": 100}}))
@@ -94,6 +94,7 @@ def test_training_cost_ppo_and_sac(tmp_path, run_script):
         "--eval-every", 200, "--eval-episodes", 1, "--label", "sac", "--out", tmp_path)
     ppo, sac = json.loads((tmp_path / "CPG.json").read_text()), json.loads((tmp_path / "CPG-sac.json").read_text())
     assert ppo["algo"] == "ppo" and sac["algo"] == "sac"
+    assert json.loads((tmp_path / "PD.json").read_text())["curve"]  # PD trains from the CPG defaults' config
     assert len(ppo["curve"]) >= 1 and len(sac["curve"]) >= 1
     assert all("tracking_error_m_s" in p for p in sac["curve"])
     assert (tmp_path / "learning_curves.png").stat().st_size > 1000
