@@ -3,8 +3,9 @@
 # noisy 11 x 7 heightmap in its yaw frame) and no helper reading the true geometry in the control
 # path. The first stage puts models/omni's planar-command policy on the grid; the second trains it
 # under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
-# latency) in 20 s episodes. Stages still to come: distilling models/terrain's gaps and stairs in,
-# then the grid's hardest rows.
+# latency) in 20 s episodes. Still to come: the courses' gaps and stairs and the grid's hardest
+# rows (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot
+# label this policy's actions directly).
 name: a1
 description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
 stages:
@@ -22,4 +23,5 @@ stages:
     steps: 6000000
     start: previous
     note: >-
-      running: continue its wip/ folder with run_sb3.py --resume (its command.txt)
+      running: 4,216,784 steps in 249.1 min in two starts so far (276 and 290 env steps/s beside other jobs);
+      continue its wip/ folder with run_sb3.py --resume (its README)

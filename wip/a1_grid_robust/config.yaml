@@ -103,7 +103,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 6000000
+  timesteps: 3700000
   n_envs: 8
   vec: subproc
   torch_threads: 1
