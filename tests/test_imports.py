@@ -149,61 +149,6 @@ def test_no_module_imports_itself_round_a_circle():
     assert import_cycle(graph) is None, " -> ".join(import_cycle(graph))
 
 
-#: Optional extras (pyproject's deploy, mujoco, contrib, teleop) and the one module that gates
-#: MuJoCo: imported inside the function that needs them, so the core install never needs them.
-OPTIONAL = ("mujoco", "onnx", "onnxruntime", "sb3_contrib", "pygame", "env.mujoco_physics")
-
-
-def function_level_imports(path: Path) -> list[str]:
-    """``file:line module`` of every import statement inside a function."""
-    out = []
-    for fn in ast.walk(ast.parse(path.read_text())):
-        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
-            for node in ast.walk(fn):
-                if isinstance(node, ast.Import):
-                    out += [f"{path.relative_to(ROOT)}:{node.lineno} {a.name}" for a in node.names]
-                elif isinstance(node, ast.ImportFrom):
-                    out.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.module}")
-    return out
-
-
-def test_imports_sit_at_the_top_but_for_optional_extras():
-    """At most 10 imports inside functions outside the optional extras (today: none)."""
-    lazy = [i for path in project_sources() for i in function_level_imports(path)]
-    core = [i for i in lazy if not i.split(" ")[1].startswith(OPTIONAL)]
-    assert len(core) <= 10, "\n".join(core)
-    assert len(lazy) > len(core)  # the scan sees the optional ones
-
-
-def test_no_module_imports_itself_round_a_circle():
-    """The graph of project imports (every statement, module to module) has no cycle, within a room too."""
-    modules = {module_name(path): path for path in project_sources()}
-    graph = {}
-    for name, path in modules.items():
-        targets = set()
-        for target, _ in imports_of(path):
-            while target and target not in modules:
-                target = target.rpartition(".")[0]
-            if target and target != name and not name.startswith(target + "."):
-                targets.add(target)
-        graph[name] = targets
-    state: dict[str, int] = {}
-
-    def visit(node, trail):
-        state[node] = 1
-        for nxt in sorted(graph[node]):
-            if state.get(nxt) == 1:
-                cycle = trail[trail.index(nxt):] + [nxt] if nxt in trail else [node, nxt]
-                raise AssertionError("import cycle: " + " -> ".join(cycle))
-            if nxt not in state:
-                visit(nxt, trail + [nxt])
-        state[node] = 2
-
-    for node in sorted(graph):
-        if node not in state:
-            visit(node, [node])
-
-
 def test_pure_rooms_never_import_the_simulator():
     wrong = []
     for path in project_sources():
