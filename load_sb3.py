@@ -212,7 +212,6 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     policy, config, out = resolve(args, parser)
 
-
     run = policy.run
     planar = planar_policy(policy.config)
     camera = None

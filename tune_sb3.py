@@ -58,7 +58,6 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
 
-
     storage_url = args.storage or f"sqlite:///{(args.out / 'optuna.db').resolve()}"
     if args.report:
         return report(args, storage_url, parser)

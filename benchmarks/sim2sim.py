@@ -77,7 +77,6 @@ def policy_rows(run: Path, commands: list[float], episodes: int, seed: int, out:
     ``duration_s``, default the policy's own time limit)."""
     import onnxruntime as ort
 
-
     policy = LoadedPolicy(run)
     export(run, out / "onnx", policy)
     session = ort.InferenceSession(str(out / "onnx" / "policy.onnx"), providers=["CPUExecutionProvider"])

@@ -29,10 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import plots
 from cpg.heading import HeadingCorrection
 from cpg.presets import PRESET_NAMES, get_preset
 from env.terrain import TERRAIN_NAMES, TerrainConfig, difficulty_options
-from analysis import plots
 from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
 from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 from utils.config import RunFolderError, check_run_folders, parse_key_values

@@ -76,6 +76,7 @@ THIGH_INERTIA_FR = (0.005529065, -4.825e-06, 0.000343869, 0.005139339, -2.2448e-
 CALF_COM_M = (0.006435, 0.0, -0.107388)
 CALF_INERTIA = (0.002997972, 0.0, -0.000141163, 0.003014022, 0.0, 3.2426e-05)
 
+
 def link_com_offsets_m(leg: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Hip, thigh and calf centres of mass (m) in their own link frames for ``leg`` (0..3)."""
     rear, left = leg >= 2, LEG_SIDE_SIGN[leg] > 0

@@ -261,6 +261,7 @@ class ActionConfig:
 
 ACTION_SIZES = {MotorControlMode.PD: 12, MotorControlMode.CARTESIAN_PD: 12, MotorControlMode.CPG: 8}
 
+
 def mode_options(mode) -> frozenset[str]:
     """The :class:`ActionConfig` options ``mode`` reads: PD its joint range, Cartesian PD its foot
     box, CPG everything else (the oscillators, their channels and the planner's terms)."""

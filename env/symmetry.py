@@ -37,7 +37,6 @@ JOINT_SIGNS = np.array([-1.0, 1.0, 1.0])
 """Per leg (hip abduction, thigh, knee): the sign of a joint angle in the mirror image."""
 
 
-
 def gait_is_symmetric(gait: str) -> bool:
     """Whether a gait's phase table, legs swapped, is the table shifted by one common phase."""
     phases = gait_phases(gait)

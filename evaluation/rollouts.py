@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from analysis.gait_analysis import locomotion_metrics, yaw_from_quaternion
 from cpg.gaits import gait_phases
 from cpg.heading import HeadingCorrection
 from cpg.hopf import CPGParams
@@ -22,7 +23,6 @@ from env import a1, kinematics
 from env.actions import stride_centres_m
 from env.quadruped_gym_env import SIMULATORS, QuadrupedGymEnv
 from env.terrain import TerrainConfig, TileTerrainConfig, is_terrain_config
-from analysis.gait_analysis import locomotion_metrics, yaw_from_quaternion
 
 
 @dataclass(frozen=True)

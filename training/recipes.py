@@ -58,8 +58,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from training.distillation import DistillConfig, distill
 from env.actions import check_mode_options
+from training.distillation import DistillConfig, distill
 from training.run_config import NormalizeConfig, TrainingConfig
 from training.selection import SelectionConfig, replayable_copy, select_checkpoint
 from training.trainer import train
@@ -70,8 +70,8 @@ from utils.config import (
     algorithm_class,
     check_model_files,
     check_run_folder,
-    deep_merge,
     compose,
+    deep_merge,
     for_its_mode,
     load_config,
     load_yaml,
@@ -412,7 +412,6 @@ class Plan:
         lines.append(f"  final: {self.out / 'final'}" + (f" (shipped as {self.recipe.shipped})"
                                                          if self.recipe.shipped else ""))
         return "\n".join(lines)
-
 
     def resolved(self) -> list[dict]:
         """Every planned stage as it trains, in order, in one canonical form (``--resolved``):

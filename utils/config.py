@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import functools
 import json
 import pickle
 import re
@@ -28,7 +29,7 @@ from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.monitor import Monitor
 
 import env
-from env.actions import mode_options
+from env.actions import MotorControlMode, mode_options
 from env.curriculum import CurriculumConfig, CurriculumWrapper
 
 ALGOS = ("ppo", "sac", "tqc", "crossq")
@@ -91,8 +92,14 @@ def algorithm_class(name: str):
 
 
 def default_config(algo: str) -> dict:
+    """A fresh copy of the algorithm's defaults (``configs/<algo>.yaml``, read once per process)."""
     if algo not in ALGOS:
         raise ValueError(f"unknown algorithm {algo!r}; known: {', '.join(ALGOS)}")
+    return copy.deepcopy(_defaults_file(algo))
+
+
+@functools.cache
+def _defaults_file(algo: str) -> dict:
     return plain(load_config(CONFIG_DIR / f"{algo}.yaml"))
 
 
@@ -103,6 +110,8 @@ def for_its_mode(config: dict) -> dict:
     anything else stays, and :func:`env.actions.check_mode_options` refuses it."""
     out = copy.deepcopy(config)
     mode = out.get("env", {}).get("motor_control_mode", "CPG")
+    if MotorControlMode.parse(mode) is MotorControlMode.CPG:
+        return out  # the defaults set CPG options only
     defaults = default_config(out.get("algo", "ppo"))
     for section, base in ((out.get("env"), defaults["env"]),
                           ((out.get("replay") or {}).get("env"), (defaults.get("replay") or {}).get("env", {}))):

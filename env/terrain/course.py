@@ -382,7 +382,6 @@ class TerrainInstance:
         return build_course_world(self, rng)
 
 
-
 def build_course_world(instance: TerrainInstance, rng: np.random.Generator) -> World:
     """The world of a course: the pit floor, the start platform, every section's boxes and the
     joins between them, the finish platform and the run-out; the robot stands on z = 0 at x = 0."""
