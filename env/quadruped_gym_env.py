@@ -95,6 +95,27 @@ class RandomizationConfig:
         if not (np.isfinite(self.push_interval_s) and self.push_interval_s >= 0):
             raise ValueError(f"push_interval_s must be >= 0 (0: no pushes), got {self.push_interval_s}")
 
+    def scaled(self, scale: float) -> "RandomizationConfig":
+        """The ranges ``scale`` of the way from nominal to their full width, as a curriculum brings
+        randomisation in (scale 1: this config; 0: the nominal value, or the end of the range nearest
+        it: ground friction 1, no payload or offset, motor strength 1, no push size, no latency).
+        The push interval stays."""
+        if not (isinstance(scale, (int, float)) and 0.0 <= scale <= 1.0):
+            raise ValueError(f"randomization scale must lie in [0, 1], got {scale!r}")
+        if scale == 1.0:
+            return self
+
+        def toward(span, nominal):
+            nominal = min(max(nominal, span[0]), span[1])
+            return (nominal + scale * (span[0] - nominal), nominal + scale * (span[1] - nominal))
+
+        friction = None if self.friction_range is None else toward(self.friction_range, 1.0)
+        return dataclasses.replace(
+            self, friction_range=friction, added_mass_kg_range=toward(self.added_mass_kg_range, 0.0),
+            payload_offset_m_range=toward(self.payload_offset_m_range, 0.0),
+            motor_strength_range=toward(self.motor_strength_range, 1.0),
+            push_velocity_m_s=toward(self.push_velocity_m_s, 0.0), latency_s_range=toward(self.latency_s_range, 0.0))
+
     @classmethod
     def nominal(cls, **fixed) -> "RandomizationConfig":
         """Enabled, with every field nominal (terrain friction, no payload, motor strength 1,
@@ -279,6 +300,7 @@ class QuadrupedGymEnv(gym.Env):
         self._steps = 0
         self._layout_seed = 0
         self._motor_strength = 1.0
+        self._randomization_scale = 1.0
         self._command = cfg.task.planar_ranges()[:, 0] if self._planar else cfg.task.command_range()[0]
         self._next_resample_s = np.inf
         self._needs_foot_velocity = "foot_slip" in self._task.weights
@@ -288,6 +310,7 @@ class QuadrupedGymEnv(gym.Env):
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
+        self._drawn_randomization = self.config.randomization
         self._latency_physics_steps = 0
         self._late_queue: deque = deque()
         self._next_push_s = np.inf
@@ -447,13 +470,21 @@ class QuadrupedGymEnv(gym.Env):
         for term in self._action_terms:
             term.on_world(instance)
 
+    def set_randomization_scale(self, scale: float) -> None:
+        """Draw the randomisation ``scale`` of the way from nominal to the config's ranges from
+        the next reset on (:meth:`RandomizationConfig.scaled`; a training's ramp sets it)."""
+        self.config.randomization.scaled(scale)
+        self._randomization_scale = float(scale)
+
     def _apply_randomization(self, rng: np.random.Generator) -> None:
-        rand = self.config.randomization
-        self._next_push_s = rand.push_interval_s if rand.enabled and rand.push_interval_s > 0 else np.inf
+        configured = self.config.randomization
+        self._next_push_s = configured.push_interval_s if configured.enabled and configured.push_interval_s > 0 \
+            else np.inf
         self._latency_physics_steps = 0
-        if not rand.enabled:
+        if not configured.enabled:
             self._randomization = {}
             return
+        rand = self._drawn_randomization = configured.scaled(self._randomization_scale)
         friction = None
         if rand.friction_range is not None:
             friction = float(rng.uniform(*rand.friction_range))
@@ -461,12 +492,14 @@ class QuadrupedGymEnv(gym.Env):
         self._motor_strength = float(rng.uniform(*rand.motor_strength_range))
         mass = float(rng.uniform(*rand.added_mass_kg_range))
         offset = rng.uniform(*rand.payload_offset_m_range, size=2)
-        if rand.added_mass_kg_range != (0.0, 0.0):
+        if configured.added_mass_kg_range != (0.0, 0.0):
             self._physics.set_payload(mass, offset, self._trunk_start())
         self._randomization = {"friction": self._terrain.instance.friction if friction is None else friction,
                                "added_mass_kg": mass, "payload_offset_m": offset.tolist(),
                                "motor_strength": self._motor_strength}
-        if rand.latency_s_range != (0.0, 0.0):
+        if self._randomization_scale < 1.0:
+            self._randomization["scale"] = self._randomization_scale
+        if configured.latency_s_range != (0.0, 0.0):
             latency = float(rng.uniform(*rand.latency_s_range))
             self._latency_physics_steps = int(round(latency / self.config.robot.time_step_s))
             self._randomization["latency_s"] = self._latency_physics_steps * self.config.robot.time_step_s
@@ -476,9 +509,8 @@ class QuadrupedGymEnv(gym.Env):
         the trunk (m/s, drawn from the env's seeded generator), applied now; else None."""
         if self._steps * self.config.control_dt + 1e-9 < self._next_push_s:
             return None
-        rand = self.config.randomization
-        self._next_push_s += rand.push_interval_s
-        size = self.np_random.uniform(*rand.push_velocity_m_s)
+        self._next_push_s += self.config.randomization.push_interval_s
+        size = self.np_random.uniform(*self._drawn_randomization.push_velocity_m_s)
         heading = self.np_random.uniform(0.0, 2 * np.pi)
         push = size * np.array([np.cos(heading), np.sin(heading)])
         self.robot.add_base_velocity(np.array([push[0], push[1], 0.0]))
@@ -884,7 +916,7 @@ class QuadrupedGymEnv(gym.Env):
     @property
     def applied_randomization(self) -> dict:
         """What the randomisation drew at the last reset (friction, added_mass_kg,
-        payload_offset_m, motor_strength); empty when it is off."""
+        payload_offset_m, motor_strength, latency_s when drawn, scale when below 1); empty when it is off."""
         return dict(self._randomization)
 
     def sync_state(self) -> RobotState:

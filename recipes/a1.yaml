@@ -3,9 +3,9 @@
 # noisy 11 x 7 heightmap in its yaw frame) and no helper reading the true geometry in the control
 # path. The first stage puts models/omni's planar-command policy on the grid; the second trains it
 # under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
-# latency) in 20 s episodes. Still to come: the courses' gaps and stairs and the grid's hardest
-# rows (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot
-# label this policy's actions directly).
+# latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp. Still
+# to come: the courses' gaps and stairs and the grid's hardest rows (models/terrain acts in another
+# action space, stride scales on a fixed trot, so it cannot label this policy's actions directly).
 name: a1
 description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
 stages:
@@ -20,8 +20,20 @@ stages:
   - name: a1_grid_robust
     config: configs/a1_grid_robust.yaml
     seed: 302
-    steps: 6000000
+    steps: 4216784
     start: previous
     note: >-
-      running: 4,216,784 steps in 249.1 min in two starts so far (276 and 290 env steps/s beside other jobs);
-      continue its wip/ folder with run_sb3.py --resume (its README)
+      stopped at 4,216,784 of a planned 6,000,000 steps (249.1 min in two starts, 276 and 290 env
+      steps/s beside other jobs): its training rows sat at 0-6 of 10 with 39 % of the episodes ended
+      early, no better than its start on the hardest tiles (wip/a1_grid_robust/README.md); the run is
+      wip/a1_grid_robust
+  - name: a1_grid_ramp
+    seed: 303
+    steps: 5000000
+    start: previous
+    overrides:
+      training:
+        randomization_ramp_steps: 2500000
+    note: >-
+      the same config, its randomisation brought in from nominal over the first 2.5 M steps, so the
+      grid's rows are climbed before pushes, low friction and latency come back in full

@@ -696,3 +696,49 @@ def test_the_2_ms_physics_step_walks_and_a_coarser_one_is_refused(simulator):
         QuadrupedGymEnv(time_step=0.005, action_repeat=2, simulator=simulator)
     QuadrupedGymEnv(time_step=0.005, action_repeat=2, simulator=simulator,
                     robot_options={"allow_unvalidated_time_step": True}).close()
+
+
+def test_scaled_randomization_draws_from_nominal_toward_the_full_ranges():
+    """At scale s the env draws from ranges s of the way from nominal to the config's: what PyBullet
+    holds for the ground's friction and the payload's mass is what was drawn, and the pushes'
+    sizes stay within s times the configured ones."""
+    from env.quadruped_gym_env import RandomizationConfig
+
+    rand = {"friction_range": (0.3, 1.25), "added_mass_kg_range": (1.0, 5.0), "motor_strength_range": (0.9, 1.1),
+            "push_interval_s": 0.2, "push_velocity_m_s": (0.5, 1.0), "latency_s_range": (0.0, 0.01)}
+    full = RandomizationConfig(enabled=True, **rand)
+    assert full.scaled(1.0) is full
+    half = full.scaled(0.5)
+    assert half.friction_range == pytest.approx((0.65, 1.125)) and half.added_mass_kg_range == pytest.approx((1.0, 3.0))
+    assert half.motor_strength_range == pytest.approx((0.95, 1.05)) and half.push_velocity_m_s == (0.5, 0.75)
+    assert half.latency_s_range == (0.0, 0.005) and half.push_interval_s == 0.2
+    zero = full.scaled(0.0)
+    assert zero.friction_range == (1.0, 1.0) and zero.added_mass_kg_range == (1.0, 1.0)  # nominal 0 kg, clipped
+    assert zero.push_velocity_m_s == (0.5, 0.5) and zero.motor_strength_range == (1.0, 1.0)
+    assert RandomizationConfig(enabled=True, friction_range=(0.2, 0.6)).scaled(0.0).friction_range == (0.6, 0.6)
+    for bad in (-0.1, 1.5, float("nan"), "half"):
+        with pytest.raises(ValueError, match="randomization scale"):
+            full.scaled(bad)
+    e = QuadrupedGymEnv(motor_control_mode="PD", randomization=rand)
+    with pytest.raises(ValueError, match="randomization scale"):
+        e.set_randomization_scale(2.0)
+    for scale, spans in ((0.0, zero), (0.5, half)):
+        e.set_randomization_scale(scale)
+        for seed in range(4):
+            e.reset(seed=seed)
+            drawn = e.applied_randomization
+            friction = pb.getDynamicsInfo(e.terrain.body_ids[1], -1, physicsClientId=e.client_id)[1]
+            assert friction == pytest.approx(drawn["friction"])
+            assert spans.friction_range[0] - 1e-9 <= friction <= spans.friction_range[1] + 1e-9
+            assert spans.added_mass_kg_range[0] - 1e-9 <= drawn["added_mass_kg"] <= spans.added_mass_kg_range[1] + 1e-9
+            assert drawn["latency_s"] <= spans.latency_s_range[1] + 1e-9 and drawn["scale"] == scale
+            pushes = []
+            for _ in range(60):
+                _, _, terminated, _, info = e.step(np.zeros(12))
+                if "push_velocity_m_s" in info:
+                    pushes.append(np.linalg.norm(info["push_velocity_m_s"]))
+                if terminated:
+                    break
+            assert pushes and all(spans.push_velocity_m_s[0] - 1e-9 <= p <= spans.push_velocity_m_s[1] + 1e-9
+                                  for p in pushes)
+    e.close()

@@ -199,17 +199,19 @@ def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, ca
 
 def test_a_stage_writes_only_what_it_changes(tmp_path):
     """A stage without a config continues the config of the stage it starts from (its overrides and
-    hp too, but not how that stage started: critic_warmup_steps); ``stage:<name>`` takes an earlier
+    hp too, but not how that stage started: critic_warmup_steps, randomization_ramp_steps); ``stage:<name>`` takes an earlier
     stage's; a list of files composes them in order."""
     task = tmp_path / "task.yaml"
     write(task, {"env": {"task_options": {"command_m_s": 1.0}, "max_episode_steps": 100}})
     stages = [_tiny_stage(hp={"learning_rate": 1.0e-4},
-                          overrides={"env": {"max_episode_steps": 200}, "training": {"critic_warmup_steps": 5000}}),
+                          overrides={"env": {"max_episode_steps": 200}, "training": {"critic_warmup_steps": 5000,
+                                                                                 "randomization_ramp_steps": 9000}}),
               {"name": "b", "seed": 1, "steps": 1024, "overrides": {"env": {"initial_joint_noise_rad": 0.1}}},
               {"name": "c", "seed": 2, "steps": 1024, "config": "stage:a"},
               {"name": "d", "seed": 3, "steps": 1024, "start": "scratch", "config": ["configs/ppo.yaml", str(task)]}]
     a, b, c, d = recipes.stage_configs(recipes.load_recipe(_recipe(tmp_path, stages)).stages)
     assert a["training"]["critic_warmup_steps"] == 5000 and "critic_warmup_steps" not in b["training"]
+    assert a["training"]["randomization_ramp_steps"] == 9000 and "randomization_ramp_steps" not in b["training"]
     assert b["hyperparams"]["learning_rate"] == 1.0e-4 and b["env"]["max_episode_steps"] == 200
     assert b["env"]["initial_joint_noise_rad"] == 0.1 and b["training"]["seed"] == 1
     assert c["env"] == a["env"] and c["hyperparams"] == a["hyperparams"] and c["training"]["seed"] == 2

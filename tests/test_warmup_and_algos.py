@@ -82,3 +82,32 @@ def test_unknown_algorithm_is_named():
     with pytest.raises(ValueError, match="unknown algorithm 'ddpg'.*ppo, sac, tqc, crossq"):
         algorithm_class("ddpg")
     assert ALGOS == ("ppo", "sac", "tqc", "crossq")
+
+
+def test_randomization_ramp_grows_the_envs_scale_with_the_runs_steps(tmp_path, monkeypatch):
+    """A training with ``randomization_ramp_steps`` sets its envs' scale to steps / ramp at each
+    rollout (what the envs then report drawing), and it is refused without randomisation."""
+    import yaml
+
+    from training import trainer
+    from training.callbacks import RandomizationRamp
+
+    config = deep_merge(default_config("ppo"), {
+        "env": {"max_episode_steps": 16, "randomization": {"push_interval_s": 0.0}},
+        "hyperparams": {"n_steps": 16, "batch_size": 32, "n_epochs": 1},
+        "training": {"seed": 0, "timesteps": 96, "n_envs": 2, "eval_freq": 0, "randomization_ramp_steps": 64}})
+    seen = []
+
+    class Watch(RandomizationRamp):
+        def _on_rollout_start(self):
+            super()._on_rollout_start()
+            seen.append((self.model.num_timesteps, self.training_env.get_attr("_randomization_scale")))
+
+    monkeypatch.setattr(trainer, "RandomizationRamp", Watch)
+    trainer.train(config, tmp_path / "run", resuming=False, progress=False)
+    assert [steps for steps, _ in seen] == [0, 32, 64]
+    assert [scales for _, scales in seen] == [[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]]
+    assert yaml.safe_load((tmp_path / "run" / "config.yaml").read_text())["training"]["randomization_ramp_steps"] == 64
+    config["env"]["randomization"] = False
+    with pytest.raises(ValueError, match="randomization_ramp_steps needs env.randomization"):
+        trainer.train(config, tmp_path / "off", resuming=False, progress=False)

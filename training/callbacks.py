@@ -302,3 +302,30 @@ class CriticWarmup(BaseCallback):
     def _on_training_end(self) -> None:
         if self.frozen:
             self._set_frozen(False)
+
+
+class RandomizationRamp(BaseCallback):
+    """Bring the training envs' randomisation in linearly over the run's first ``steps`` env steps.
+
+    A policy that meets pushes, low friction, payload and latency all at once on terrain it cannot
+    yet cross falls in most episodes and learns little of either; at each rollout's start every env
+    is set to draw its randomisation ``min(1, num_timesteps / steps)`` of the way from nominal to
+    its configured ranges (from its next reset on). Steps count from the run's total, so a resumed
+    run continues the ramp where it was.
+    """
+
+    def __init__(self, steps: int):
+        super().__init__()
+        if int(steps) <= 0:
+            raise ValueError(f"randomization_ramp_steps must be > 0, got {steps}")
+        self.steps = int(steps)
+        self.scale = None
+
+    def _on_rollout_start(self) -> None:
+        scale = min(1.0, self.model.num_timesteps / self.steps)
+        if scale != self.scale:
+            self.training_env.env_method("set_randomization_scale", scale)
+            self.scale = scale
+
+    def _on_step(self) -> bool:
+        return True

@@ -19,8 +19,8 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
   - ``stage:<name>``, an earlier stage's config with its overrides and hp;
   - nothing, in a stage that starts from an earlier stage (``previous``, ``stage:<name>``): the
     config of the stage it starts from, so a stage writes only what it changes;
-  a config taken from a stage leaves out that stage's ``training.critic_warmup_steps`` (how that
-  stage started, not what it trained);
+  a config taken from a stage leaves out that stage's ``training.critic_warmup_steps`` and
+  ``training.randomization_ramp_steps`` (how that stage started, not what it trained);
 - ``overrides`` (the stage's own changes, a mapping deep-merged over its config; ``!replace``
   replaces an inherited mapping), ``hp`` (hyperparameter changes), ``seed``, ``steps`` (env steps
   of this stage);
@@ -86,6 +86,7 @@ STAGE_KEYS = ("name", "config", "overrides", "hp", "seed", "steps", "start", "re
               "distill", "shipped", "note")
 RECIPE_KEYS = ("name", "description", "shipped", "after", "stages")
 IGNORED_IN_HASH = ("init_from", "timesteps")
+STARTING_KEYS = ("critic_warmup_steps", "randomization_ramp_steps")  # how a stage started, not inherited
 """Training fields that say where a run started and how long it was asked to run, not what it trains."""
 
 
@@ -277,7 +278,8 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[
             if ref not in names[:k]:
                 raise RecipeError(f"stage {stage.name!r}: its config names {source}, not an earlier stage")
             base = copy.deepcopy(unscaled[names.index(ref)])
-            base["training"].pop("critic_warmup_steps", None)
+            for key in STARTING_KEYS:
+                base["training"].pop(key, None)
         config = deep_merge(base, stage.overrides)
         config = deep_merge(config, {"hyperparams": stage.hp,
                                      "training": {"seed": stage.seed, "timesteps": stage.steps}})

@@ -48,7 +48,9 @@ class TrainingConfig:
     checkpoints and between evaluations of ``eval_episodes`` episodes on a separate env with the
     ``eval_env`` settings over the run's, ranked by ``eval_metric`` (``eval_freq: 0``: none); symmetry: PPO's
     mirror-symmetry term (:class:`training.auxiliary_ppo.SymmetryConfig`); critic_warmup_steps: env
-    steps the actor is held while the critic fits; init_from: where a fine-tuning started
+    steps the actor is held while the critic fits; randomization_ramp_steps: env steps over which
+    the env's randomisation grows linearly from nominal to its configured ranges
+    (:meth:`env.quadruped_gym_env.RandomizationConfig.scaled`; 0: full from the start); init_from: where a fine-tuning started
     (``run``, ``total_steps``, optionally ``log_std_init``), filled in by ``--init-from``.
     """
 
@@ -65,6 +67,7 @@ class TrainingConfig:
     eval_env: dict = field(default_factory=dict)
     symmetry: SymmetryConfig | None = None
     critic_warmup_steps: int = 0
+    randomization_ramp_steps: int = 0
     init_from: dict | None = None
 
     @classmethod
@@ -72,7 +75,8 @@ class TrainingConfig:
         """ValueError naming the key for an unknown key or a value out of range."""
         t = _known(section, cls, "training")
         for key, low in (("timesteps", 1), ("n_envs", 1), ("torch_threads", 1), ("checkpoint_freq", 1),
-                         ("eval_freq", 0), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0)):
+                         ("eval_freq", 0), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0),
+                         ("randomization_ramp_steps", 0)):
             _count(t, key, low)
         if t.get("critic_warmup_steps") is None:
             t.pop("critic_warmup_steps", None)

@@ -30,6 +30,7 @@ from training.callbacks import (
     CurriculumLog,
     PeriodicEvaluation,
     ProgressBar,
+    RandomizationRamp,
     StopOnRequest,
     load_grid_rows,
     load_levels,
@@ -86,6 +87,10 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     torch.set_num_threads(t.torch_threads)
     starts = _record_start(run, config, command_line)
     curriculum = curriculum_config(config)
+    randomization = config["env"].get("randomization")
+    if t.randomization_ramp_steps and not (randomization is True or (isinstance(randomization, dict)
+                                                                      and randomization.get("enabled", True))):
+        raise ValueError("training.randomization_ramp_steps needs env.randomization enabled")
     venv = _training_envs(config, t, run, resuming, starts, curriculum)
     eval_env = make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None)()
     try:
@@ -217,7 +222,7 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
 def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum):
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
-    log and the critic warm-up."""
+    log, the critic warm-up and the randomisation ramp."""
     every = max(1, t.eval_freq // t.n_envs) if t.eval_freq else 0
     evaluation = PeriodicEvaluation(eval_env, run, every, t.eval_episodes,
                                     t.seed + 10_000, metric=t.eval_metric)
@@ -231,6 +236,8 @@ def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoin
         callbacks.append(curriculum_log)
     if t.critic_warmup_steps:
         callbacks.append(CriticWarmup(t.critic_warmup_steps))
+    if t.randomization_ramp_steps:
+        callbacks.append(RandomizationRamp(t.randomization_ramp_steps))
     return evaluation, curriculum_log, callbacks
 
 
