@@ -1,9 +1,10 @@
 """PPO env steps/s of two training set-ups side by side in one run, each with its own process layout.
 
-Each contender is a run folder or config (its env, ``training.n_envs`` and ``training.vec``);
+Each contender is a run folder or config (its env, ``training.n_envs``, ``training.vec`` and
+``training.workers``);
 ``--set KEY=VALUE`` changes the second one (``env.time_step=0.002``, ``training.vec=subproc``, ...).
-Both train with the first one's PPO hyperparameters (``--hp-from``), so the update costs the same
-and only the env, the physics settings and the layout differ. After a warm-up iteration each, the
+Both train with the first one's PPO hyperparameters, so the update's work is the same and only
+the env, the physics settings, the layout and ``training.torch_threads`` differ. After a warm-up iteration each, the
 contenders alternate ``--rounds`` times, each round ``--iterations`` PPO iterations (rollouts of
 ``n_steps`` per env plus the update) timed by the wall clock (the layouts differ in how many cores
 they use, so CPU time would not compare them); the ratio is the median over rounds of the second's
@@ -28,9 +29,10 @@ from pathlib import Path
 import numpy as np
 import torch
 from stable_baselines3 import PPO
-from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+from stable_baselines3.common.vec_env import VecNormalize
 
 from training.run_config import NormalizeConfig, TrainingConfig
+from training.trainer import vec_env
 from utils.config import load_config, make_env_fn, parse_key_values
 
 
@@ -55,8 +57,7 @@ def with_settings(config: dict, settings: dict) -> dict:
 
 def build(config: dict, hyperparams: dict, seed: int) -> PPO:
     t = TrainingConfig.from_dict(config["training"])
-    vec = SubprocVecEnv if t.vec == "subproc" else DummyVecEnv
-    venv = vec([make_env_fn(config, rank, seed, None) for rank in range(t.n_envs)])
+    venv = vec_env([make_env_fn(config, rank, seed, None) for rank in range(t.n_envs)], t)
     norm = NormalizeConfig.from_dict(config.get("normalize"))
     venv = VecNormalize(venv, norm_obs=norm.norm_obs, norm_reward=norm.norm_reward, clip_obs=norm.clip_obs,
                         gamma=hyperparams.get("gamma", 0.99))
@@ -65,7 +66,9 @@ def build(config: dict, hyperparams: dict, seed: int) -> PPO:
     return PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)
 
 
-def timed_round(model: PPO, iterations: int) -> float:
+def timed_round(model: PPO, iterations: int, threads: int) -> float:
+    """Env steps/s of ``iterations`` PPO iterations, the update on ``threads`` torch threads."""
+    torch.set_num_threads(threads)
     steps = iterations * model.n_steps * model.n_envs
     start = time.perf_counter()
     model.learn(total_timesteps=steps, reset_num_timesteps=False)
@@ -94,21 +97,25 @@ def main(argv=None) -> int:
         dt = float(config["env"].get("time_step", 0.001)) * int(config["env"].get("action_repeat", 10))
         if abs(dt - 0.01) > 1e-9:
             parser.error(f"both contenders control at 100 Hz; one has a {dt * 1000:.0f} ms control step")
-    torch.set_num_threads(1)
     hyperparams = reference["hyperparams"]
     models = {"reference": build(reference, hyperparams, args.seed), "candidate": build(candidate, hyperparams, args.seed)}
-    for model in models.values():
-        timed_round(model, 1)  # warm-up: world builds, first resets, torch's first calls
+    threads = {"reference": TrainingConfig.from_dict(reference["training"]).torch_threads,
+               "candidate": TrainingConfig.from_dict(candidate["training"]).torch_threads}
+    for name, model in models.items():
+        timed_round(model, 1, threads[name])  # warm-up: world builds, first resets, torch's first calls
     rates = {name: [] for name in models}
     for _ in range(args.rounds):
         for name, model in models.items():
-            rates[name].append(timed_round(model, args.iterations))
+            rates[name].append(timed_round(model, args.iterations, threads[name]))
     ratio = float(np.median(np.array(rates["candidate"]) / np.array(rates["reference"])))
-    layouts = {name: {"n_envs": model.n_envs, "vec": type(model.get_env().venv).__name__} for name, model in models.items()}
+    layouts = {name: {"n_envs": model.n_envs, "vec": type(model.get_env().venv).__name__, "torch_threads": threads[name],
+                      "processes": len(getattr(model.get_env().venv, "processes", [])) or 1}
+               for name, model in models.items()}
     for name in models:
         print(f"{name:<10} {args.reference if name == 'reference' else args.candidate}: "
               f"{np.median(rates[name]):.0f} env steps/s (rounds: {', '.join(f'{r:.0f}' for r in rates[name])}), "
-              f"{layouts[name]['n_envs']} envs in {layouts[name]['vec']}")
+              f"{layouts[name]['n_envs']} envs in {layouts[name]['vec']} ({layouts[name]['processes']} processes), "
+              f"{threads[name]} torch threads")
     print(f"candidate / reference: {ratio:.2f}x")
     for model in models.values():
         model.get_env().close()

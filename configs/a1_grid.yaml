@@ -81,6 +81,7 @@ training:
   timesteps: 3000000
   n_envs: 8
   vec: subproc
+  workers: 2
   torch_threads: 1
   device: cpu
   checkpoint_freq: 100000

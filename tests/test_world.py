@@ -94,6 +94,30 @@ def test_pyramid_slopes_have_their_angle():
         assert (grade > 0) != inverted  # up towards the centre, or down into the pit
 
 
+def test_height_queries_near_each_other_see_every_shape_a_full_scan_sees():
+    """``World.height_at`` keeps a neighbourhood of shapes between queries: a robot's walk of small
+    queries across the whole grid (its window refreshed many times), and queries far apart, give
+    exactly the heights of every shape tested one by one."""
+    world = TileTerrainConfig(name="grid", rows=3, tile_size_m=4.0, border_m=1.0).sample(None).world(
+        np.random.default_rng(2))
+
+    def scan(xy):
+        tops = [box.top_heights(xy) for box in world.boxes] + [field.surface(xy) for field in world.heightfields]
+        top = np.max(tops, axis=0)
+        return np.where(np.isfinite(top), top, world.floor_z_m)
+
+    x0, x1, y0, y1 = world.extent()
+    rng = np.random.default_rng(5)
+    walk = np.column_stack([np.linspace(x0, x1, 300), np.linspace(y0, y1, 300) + rng.normal(0, 0.5, 300)])
+    refreshes, last = 0, None
+    for centre in [*walk, *rng.uniform((x0, y0), (x1, y1), (40, 2))]:
+        xy = centre + rng.uniform(-0.9, 0.9, (77, 2))
+        np.testing.assert_array_equal(world.height_at(xy), scan(xy))
+        refreshes += world._window is not last
+        last = world._window
+    assert 20 < refreshes < 340  # the neighbourhood was reused and refreshed
+
+
 def test_level_pitch_on_tiles_is_the_slope_pybullet_rays_find_along_the_heading():
     """The fall test's ground pitch on a pyramid-slopes tile, at 20 random places and headings on
     its faces: the least-squares slope of PyBullet ray-cast heights over ±0.3 m along the heading."""

@@ -52,16 +52,18 @@ def test_training_speed_measures_both_layouts_side_by_side(tmp_path):
     import training_speed
 
     base = {"env": {"motor_control_mode": "CPG", "task": "velocity"},
-            "training": {"n_envs": 2, "vec": "dummy"},
+            "training": {"n_envs": 3, "vec": "dummy"},
             "hyperparams": {"n_steps": 32, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}
     path = tmp_path / "base.yaml"
     path.write_text(yaml.safe_dump(base))
     out = tmp_path / "speed.json"
     assert training_speed.main([str(path), str(path), "--set", "env.time_step=0.002", "--set", "env.action_repeat=5",
-                                "--set", "training.vec=subproc", "--rounds", "1", "--out", str(out)]) == 0
+                                "--set", "training.vec=subproc", "--set", "training.workers=2",
+                                "--set", "training.torch_threads=2", "--rounds", "1", "--out", str(out)]) == 0
     result = json.loads(out.read_text())
-    assert result["layouts"] == {"reference": {"n_envs": 2, "vec": "DummyVecEnv"},
-                                 "candidate": {"n_envs": 2, "vec": "SubprocVecEnv"}}
+    assert result["layouts"] == {
+        "reference": {"n_envs": 3, "vec": "DummyVecEnv", "torch_threads": 1, "processes": 1},
+        "candidate": {"n_envs": 3, "vec": "WorkerVecEnv", "torch_threads": 2, "processes": 2}}
     assert result["ratio"] > 0 and len(result["rates"]["candidate"]) == 1
     with pytest.raises(SystemExit):
         training_speed.main([str(path), str(path), "--set", "env.time_step=0.005"])  # a 50 ms control step

@@ -43,8 +43,9 @@ class TrainingConfig:
 
     timesteps: env steps of this start (more steps when resuming); seed: the training seed
     (env ranks add to it; the periodic evaluation plays ``seed + 10000`` on);
-    n_envs: training envs, stepped in one process (``vec: dummy``) or one process each
-    (``subproc``); torch_threads, device: torch's; checkpoint_freq, eval_freq: env steps between
+    n_envs: training envs, stepped in one process (``vec: dummy``) or in worker processes
+    (``subproc``): one per env, or with ``workers`` that many, each stepping its share of the envs
+    (:class:`training.vec_envs.WorkerVecEnv`; the same episodes either way); torch_threads, device: torch's; checkpoint_freq, eval_freq: env steps between
     checkpoints and between evaluations of ``eval_episodes`` episodes on a separate env with the
     ``eval_env`` settings over the run's, ranked by ``eval_metric`` (``eval_freq: 0``: none); symmetry: PPO's
     mirror-symmetry term (:class:`training.auxiliary_ppo.SymmetryConfig`); critic_warmup_steps: env
@@ -58,6 +59,7 @@ class TrainingConfig:
     seed: int = 0
     n_envs: int = 8
     vec: str = "dummy"
+    workers: int = 0
     torch_threads: int = 1
     device: str = "cpu"
     checkpoint_freq: int = 100_000
@@ -76,12 +78,18 @@ class TrainingConfig:
         t = _known(section, cls, "training")
         for key, low in (("timesteps", 1), ("n_envs", 1), ("torch_threads", 1), ("checkpoint_freq", 1),
                          ("eval_freq", 0), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0),
-                         ("randomization_ramp_steps", 0)):
+                         ("randomization_ramp_steps", 0), ("workers", 0)):
             _count(t, key, low)
         if t.get("critic_warmup_steps") is None:
             t.pop("critic_warmup_steps", None)
         if t.get("vec", "dummy") not in VEC_ENVS:
             raise ValueError(f"training.vec must be one of {', '.join(VEC_ENVS)}, got {t['vec']!r}")
+        if t.get("workers"):
+            if t.get("vec", "dummy") != "subproc":
+                raise ValueError("training.workers splits the envs over processes: it goes with vec: subproc")
+            if t["workers"] > t.get("n_envs", cls.n_envs):
+                raise ValueError(f"training.workers must be at most n_envs ({t.get('n_envs', cls.n_envs)}), "
+                                 f"got {t['workers']}")
         if t.get("eval_metric", "return") not in EVAL_METRICS:
             raise ValueError(f"training.eval_metric must be one of {', '.join(EVAL_METRICS)}, got {t['eval_metric']!r}")
         if not isinstance(t.get("eval_env") or {}, dict):

@@ -37,6 +37,7 @@ from training.callbacks import (
     save_model_and_statistics,
 )
 from training.run_config import NormalizeConfig, TrainingConfig
+from training.vec_envs import WorkerVecEnv
 from training.warm_start import (
     load_statistics,
     load_weights,
@@ -135,16 +136,26 @@ def _record_start(run: Path, config: dict, command_line: str) -> int:
 
 
 def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, starts: int, curriculum):
-    """The ``n_envs`` monitored training envs under ``training.vec``, each resumed on the
+    """The ``n_envs`` monitored training envs under ``training.vec`` (and ``workers``), each resumed on the
     curriculum level (or grid row) it ended on, seeded apart per start."""
     n_envs = t.n_envs
-    vec_cls = SubprocVecEnv if t.vec == "subproc" else DummyVecEnv
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     if resuming and not curriculum and config["env"].get("terrain") == "grid":
         levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
     seed = t.seed + 1000 * starts
-    return vec_cls([make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
-                                curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)])
+    fns = [make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
+                       curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)]
+    return vec_env(fns, t)
+
+
+def vec_env(fns: list, t: TrainingConfig):
+    """The envs of ``fns`` under ``t``'s layout: one process (``vec: dummy``), one process each
+    (``subproc``), or ``workers`` processes sharing them."""
+    if t.vec != "subproc":
+        return DummyVecEnv(fns)
+    if t.workers and t.workers < len(fns):
+        return WorkerVecEnv(fns, t.workers)
+    return SubprocVecEnv(fns)
 
 
 def _algorithm(algo: str, t: TrainingConfig, eval_env) -> tuple[type, _Symmetry | None]:

@@ -20,6 +20,8 @@ import numpy as np
 
 PIT_DEPTH_M = 1.0
 """Depth of the floor below gaps and pits (a foot that misses falls, and ray casts find it)."""
+NEAR_WINDOW_M = 1.5
+"""How far around a query ``World.height_at``'s cached neighbourhood of shapes reaches (m)."""
 BOX_BOTTOM_Z_M = -PIT_DEPTH_M - 0.1
 """Where a terrain box's solid ends below ground unless told otherwise."""
 
@@ -148,9 +150,9 @@ class World:
         the pit floor where there is none. Level boxes are tested all at once; ramps and
         heightfields one by one, only those whose footprint overlaps the points."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        index = self._index()
         x0, y0 = xy.min(axis=0)
         x1, y1 = xy.max(axis=0)
+        index = self._near(x0, x1, y0, y1)
         prints = index["prints"]
         near = (prints[:, 0] <= x1) & (prints[:, 1] >= x0) & (prints[:, 2] <= y1) & (prints[:, 3] >= y0)
         top = np.full(len(xy), -np.inf)
@@ -165,6 +167,24 @@ class World:
             surface = shape.top_heights(xy) if isinstance(shape, Box) else shape.surface(xy)
             np.maximum(top, surface, out=top)
         return np.where(np.isfinite(top), top, self.floor_z_m)
+
+    def _near(self, x0: float, x1: float, y0: float, y1: float) -> dict:
+        """The index restricted to the shapes whose footprints meet a window around the query box
+        (x0..x1, y0..y1), kept while queries stay inside it: a robot's queries all fall near it, and
+        testing its few dozen neighbours instead of a grid's thousands of shapes is what makes a
+        query cheap. The same shapes in the same order as the full index, so the same heights."""
+        window = getattr(self, "_window", None)
+        if window is None or window[1] is not self._index() or not (
+                window[0][0] <= x0 and x1 <= window[0][1] and window[0][2] <= y0 and y1 <= window[0][3]):
+            index = self._index()
+            bounds = (x0 - NEAR_WINDOW_M, x1 + NEAR_WINDOW_M, y0 - NEAR_WINDOW_M, y1 + NEAR_WINDOW_M)
+            prints = index["prints"]
+            keep = np.flatnonzero((prints[:, 0] <= bounds[1]) & (prints[:, 1] >= bounds[0])
+                                  & (prints[:, 2] <= bounds[3]) & (prints[:, 3] >= bounds[2]))
+            near = {"shapes": [index["shapes"][k] for k in keep],
+                    **{key: index[key][keep] for key in ("prints", "level", "centre", "half")}}
+            self._window = window = (bounds, index, near)
+        return window[2]
 
     def _index(self) -> dict:
         """Every shape, its footprint, and the level boxes' centres and half extents as arrays,

@@ -119,6 +119,7 @@
       timesteps: 1541016
       torch_threads: 1
       vec: subproc
+      workers: 2
   distill: null
   name: a1_grid
   reset_log_std: false
@@ -271,6 +272,7 @@
       timesteps: 4216784
       torch_threads: 1
       vec: subproc
+      workers: 2
   distill: null
   name: a1_grid_robust
   reset_log_std: false
@@ -424,6 +426,7 @@
       timesteps: 5000000
       torch_threads: 1
       vec: subproc
+      workers: 2
   distill: null
   name: a1_grid_ramp
   reset_log_std: false
