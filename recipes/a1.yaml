@@ -14,19 +14,11 @@ stages:
     seed: 301
     steps: 1541016
     start: models/omni
-    note: >-
-      1,541,016 steps in 70.0 min in three starts (301, 489 and 437 env steps/s beside other jobs);
-      the run is wip/a1_grid
   - name: a1_grid_robust
     config: configs/a1_grid_robust.yaml
     seed: 302
     steps: 4216784
     start: previous
-    note: >-
-      stopped at 4,216,784 of a planned 6,000,000 steps (249.1 min in two starts, 276 and 290 env
-      steps/s beside other jobs): its training rows sat at 0-6 of 10 with 39 % of the episodes ended
-      early, no better than its start on the hardest tiles (wip/a1_grid_robust/README.md); the run is
-      wip/a1_grid_robust
   - name: a1_grid_ramp
     seed: 303
     steps: 5000000

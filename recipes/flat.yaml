@@ -9,6 +9,3 @@ stages:
     seed: 2
     steps: 2165584
     start: previous
-    note: >-
-      ran in two starts (98.7 + 18.5 min, the second a --resume), the first 1,744,304 steps on the
-      earlier 3 m wide flat strip (flat ground is 80 m wide now), so it does not reproduce bit for bit

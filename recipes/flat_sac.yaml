@@ -10,7 +10,3 @@ stages:
     start: scratch
     select: {seed: 6000, episodes: 80, metric: tracking_max, from_steps: 300000,
              task_options: {command_m_s: [0.5, 2.0]}}   # the target's commands, ranked by the worst episode
-    note: >-
-      planned at 1,000,000 steps and stopped with Ctrl-C after the 600,000-step checkpoint (607,524 steps,
-      96.9 min at 105 env steps/s beside one or two other jobs) once the 400-450 k checkpoints were
-      within 0.05 m/s on every selection episode; the selected checkpoint is at 450,000 steps

@@ -9,7 +9,6 @@ stages:
     seed: 71
     steps: 2317968
     start: previous
-    note: ran in two starts (35.1 + 20.5 min), so it does not reproduce bit for bit
   - name: gaps_polish
     hp: {learning_rate: 1.0e-4}
     seed: 75
@@ -17,4 +16,3 @@ stages:
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000,
              terrain_options: {gap_width: 0.2, gap_spacing: 0.6}}
-    note: the shipped weights are the 700,000-step checkpoint (21.9 min), 75/80 on seeds 45000-45079

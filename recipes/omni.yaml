@@ -26,9 +26,6 @@ stages:
     start: models/flat_nominal
     hp: {learning_rate: 2.0e-4}
     overrides: {training: {critic_warmup_steps: 100000}}   # the critic fits the new rewards first
-    note: >-
-      planned at 1.5 M steps, raised to 2 M after its first start; 2,003,560 steps in 101.6 min in two
-      starts (299 and 343 env steps/s beside another job)
   - name: omni_wide
     # the critic meets the wider, slower gait first
     overrides:
@@ -40,9 +37,6 @@ stages:
     seed: 23
     steps: 2877760
     start: previous
-    note: >-
-      planned at 1.75 M steps, raised to 3 M and stopped with Ctrl-C at 2,877,760 steps (119.2 min in two
-      starts, 390 and 423 env steps/s beside other jobs); not at its targets (13 of 24 held-out falls)
   - name: omni_feedback
     # the critic meets the feedback gait first
     overrides:
@@ -53,10 +47,6 @@ stages:
     seed: 25
     steps: 1175400
     start: previous
-    note: >-
-      planned at 2.5 M steps and stopped with Ctrl-C at 1,175,400 (45.1 min in three starts, 304, 436 and
-      473 env steps/s beside other jobs): 0 falls in 24 diagnostic episodes, but it turned on the spot at
-      ~2 rad/s for commands of 0.5 and 1 alike, which its gait could not do otherwise (the next stage)
   - name: omni_slow
     # the critic meets the slower strides first
     overrides: {env: {action_options: {cpg_steering_slow_m_s: 0.5}}, training: {critic_warmup_steps: 50000}}
@@ -72,11 +62,6 @@ stages:
       from_steps: 1750000
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4]]
-    note: >-
-      planned at 2 M steps (2,002,944 in 59.0 min, 565 env steps/s beside another job), then raised to 3 M
-      (999,424 more in 35.9 min, 465 steps/s); the selection chose 2,752,944 steps. Not shipped: 6 of 120
-      held-out episodes fall (side-steps) and it over-turns walking right (docs/steering.md); its selected
-      checkpoint was kept in wip/omni_slow until models/omni shipped
   - name: omni_mirror
     overrides: {env: {mirror_right_commands: true}}
     seed: 27
@@ -91,9 +76,6 @@ stages:
       include_start: true
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]
-    note: >-
-      planned at 1.5 M steps and stopped with Ctrl-C at 1,064,160 (40.5 min, 438 env steps/s beside one or
-      two other jobs): its side-steps were ~0.26 m/s slow, which its reward barely asked to fix (the next stage)
   - name: omni_track
     # the critic meets the narrower kernels first
     overrides:
@@ -111,9 +93,6 @@ stages:
       include_start: true
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6]]
-    note: >-
-      not shipped since the ninth stage: 1 fall in 150 held-out episodes and walking straight at 0.5 m/s it
-      turned right at 0.36-0.83 rad/s (docs/steering.md)
   # The sixth stage's grid plus walking straight at 0.45 and 0.7 m/s, where it turned.
   - name: omni_straight
     overrides: {env: {mirror_straight_share: 0.5}}
@@ -127,20 +106,12 @@ stages:
       from_steps: 750000
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0]]
-    note: >-
-      planned at 1 M steps and stopped with Ctrl-C at the end of a session at 791,904 (28.1 min, 470 env steps/s
-      beside a CI run), resumed for 303,104 more (12.6 min, 401 steps/s); the selection chose the final model
-      (worst episode 0.244, the sixth stage's 0.393 on the same grid)
   - name: omni_straight_symmetry
     config: stage:omni_track
     overrides: {training: {symmetry: {states: straight, weight: 0.02}}}
     seed: 33
     steps: 500000
     start: previous
-    note: >-
-      ran 961,056 steps in two starts (753,664 in 27.6 min, 207,392 in 7.9 min, stopped with Ctrl-C); the next
-      stage started from its 500,000-step checkpoint, where a run of this stage's 500,000 steps ends one PPO
-      update later (503,808 steps). It walked straight, 0.25-0.3 m/s too fast at 0.5-0.7 m/s
   - name: omni_slow_symmetry
     overrides: {env: {action_options: {cpg_steering_slow_m_s: 0.8}}}
     seed: 34
@@ -153,9 +124,6 @@ stages:
       from_steps: 500000
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0]]
-    note: >-
-      1,003,520 steps in 36.3 min (460 env steps/s beside another job); the selection chose 1,000,000 (worst
-      episode 0.208). The same stage with seed 35 (784,752 steps in 26.6 min, stopped) scored 0.214-0.240
   # The ninth stage's grid plus two walking turns near 0.8 m/s, where the ninth stage overshot.
   - name: omni_narrow
     overrides: {env: {task_options: {tracking_sigma_m2_s2: 0.05}}}
@@ -170,10 +138,6 @@ stages:
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
                  [0.85, 0, 0.55], [0.75, 0, -0.65]]
-    note: >-
-      1,003,520 steps in 36.1 min (464 env steps/s beside another job); the selection chose the final model
-      (worst episode 0.126; 750,000 0.127; the ninth stage 0.236 on the same grid). Resumed for 503,808 more
-      steps (14.9 min) as a probe: its checkpoints at 1.25 M and 1.5 M scored 0.140 and 0.128, no better
   # The grid above plus a back-diagonal corner and a fast turning side-step.
   - name: omni_narrow_cover
     overrides: {env: {task_options: {edge_share: 0.2, walk_turn_share: 0.4}}}
@@ -188,10 +152,6 @@ stages:
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
                  [0.85, 0, 0.55], [0.75, 0, -0.65], [-0.45, 0.45, 0], [1.3, -0.4, 0.7]]
-    note: >-
-      1,003,520 steps in 28.9 min (578 env steps/s beside another job); the selection chose 1,000,000 (worst
-      episode 0.127, mean 0.075; 500 k 0.142, 750 k 0.151, final 0.132; the tenth stage's continuation to 1.5 M
-      steps, all of whose checkpoints from 750 k scored 0.127-0.140, was the other candidate)
   # The same grid as the eleventh stage.
   - name: omni_yaw
     overrides: {env: {task_options: {extra_weights: {yaw_tracking: 1.0}}}}
@@ -206,6 +166,3 @@ stages:
       commands: [[0, -0.45, 0], [0, 0.45, 0], [0, 0, 0.9], [0, 0, -0.9], [-0.45, 0, 0], [1.4, 0, 0],
                  [0.4, -0.25, 0.3], [-0.2, -0.3, 0.4], [0.6, 0, 0.6], [0.6, 0, -0.6], [0.45, 0, 0], [0.7, 0, 0],
                  [0.85, 0, 0.55], [0.75, 0, -0.65], [-0.45, 0.45, 0], [1.3, -0.4, 0.7]]
-    note: >-
-      1,003,520 steps in 32.8 min (509 env steps/s beside other jobs); the selection chose 500,000 (worst episode
-      0.114, mean 0.064; 750 k 0.127, 1 M 0.122, final 0.126; the eleventh stage 0.127, mean 0.075)

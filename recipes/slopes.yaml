@@ -10,11 +10,9 @@ stages:
     seed: 1
     steps: 1537240
     start: scratch
-    note: the first start rewarded unclipped forward progress (reconstructed as forward_progress 1, progress_clipped 0); 96.7 min
   - name: slopes_clipped
     overrides: {env: {task_options: {weights: {forward_progress: 0.0, progress_clipped: 1.0}}}}
     seed: 1
     steps: 568760
     start: previous
     resume: true
-    note: --resume with progress clipped at 1.2 m/s (25.3 min); the final weights were kept (10/10 on seeds 45000-45009)

@@ -10,44 +10,37 @@ stages:
     seed: 31
     steps: 1298568
     start: scratch
-    note: 36.5 min
   - name: stairs_land
     overrides: {env: {observation_options: {landing_edges: true}}}
     seed: 32
     steps: 3146640
     start: previous
-    note: 8 landing_edges inputs appended (zero weights); ran in two starts (79.4 + 30.7 min)
   - name: stairs_explore
     hp: {ent_coef: 0.002, policy_kwargs: {log_std_init: -1.9}}
     reset_log_std: true
     seed: 42
     steps: 5071400
     start: previous
-    note: its 5,071,400-step checkpoint; ran in two starts (96.9 + about 45 min)
   - name: stairs_brake
     overrides: {env: {task_options: {weights: {overspeed: 0.5}}}}
     seed: 61
     steps: 1100000
     start: previous
-    note: 32.0 min
   - name: stairs_steer_fast
     overrides: {env: {action_options: {heading_assist_gain_per_rad: 1.0}}}
     seed: 63
     steps: 500000
     start: previous
-    note: learning rate 3e-4, 14.2 min
   - name: stairs_steer
     hp: {learning_rate: 1.0e-4}
     seed: 64
     steps: 1007872
     start: previous
-    note: 32.9 min
   - name: stairs_slow
     hp: {learning_rate: 5.0e-5}
     seed: 65
     steps: 100000
     start: previous
-    note: its 100,000-step checkpoint, 3.2 min
   - name: stairs_calm
     overrides: {env: {task_options: {weights: {overspeed: 2.0}}}}
     hp: {learning_rate: 1.0e-4}
@@ -56,4 +49,3 @@ stages:
     start: previous
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 700000,
              terrain_options: {stair_height: 0.10, stair_depth: 0.30}}
-    note: the shipped weights are the 1,200,000-step checkpoint (42.6 min), chosen by hand on seeds 45000-45159
