@@ -36,8 +36,9 @@ from env.mujoco_robot import MujocoQuadruped
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.robot import Quadruped
 from env.tasks import Task
+from training.recipes import load_run_config
 from training.run_config import TrainingConfig
-from utils.config import load_config, make_env_fn
+from utils.config import make_env_fn
 
 try:
     import mujoco
@@ -122,19 +123,20 @@ def iterate(model: PPO, iterations: int) -> None:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--run", type=Path, required=True, help="a run folder (its config.yaml) or a config file")
+    parser.add_argument("--run", required=True,
+                        help="a run folder (its config.yaml), a config file or a recipe stage (recipes/a1.yaml:a1_grid)")
     parser.add_argument("--terrain", help="replace the terrain (e.g. grid), its options reset")
     parser.add_argument("--simulator", choices=["pybullet", "mujoco"], help="replace the physics engine")
     parser.add_argument("--iterations", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, help="write the table as JSON here")
     args = parser.parse_args(argv)
-    path = args.run / "config.yaml" if args.run.is_dir() else args.run
-    if not path.is_file():
-        parser.error(f"--run: no config at {path}")
     if args.iterations < 1:
         parser.error("--iterations must be positive")
-    config = load_config(path)
+    try:
+        config = load_run_config(args.run)
+    except (OSError, ValueError) as err:
+        parser.error(f"--run: {err}")
     if config.get("algo", "ppo") != "ppo":
         parser.error(f"--run: the profile is of PPO, this config trains {config['algo']}")
     if args.terrain:
@@ -152,13 +154,13 @@ def main(argv=None) -> int:
     wall = time.perf_counter() - start
     steps = args.iterations * model.n_steps * model.n_envs
     shares = {piece: timers.total.get(piece, 0.0) / wall for piece in PIECES}
-    print(f"{path} on {config['env'].get('terrain', 'flat')} ({config['env'].get('simulator', 'pybullet')}): {steps} env steps in {wall:.1f} s "
+    print(f"{args.run} on {config['env'].get('terrain', 'flat')} ({config['env'].get('simulator', 'pybullet')}): {steps} env steps in {wall:.1f} s "
           f"({steps / wall:.0f} steps/s with the update), n_envs {model.n_envs}, n_steps {model.n_steps}")
     for piece in PIECES:
         print(f"  {piece:<16}{100 * shares[piece]:6.1f} %")
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps({"config": str(path), "terrain": config["env"].get("terrain"),
+        args.out.write_text(json.dumps({"config": str(args.run), "terrain": config["env"].get("terrain"),
                                         "simulator": config["env"].get("simulator", "pybullet"), "steps": steps,
                                         "wall_s": wall, "shares": shares}, indent=2))
     venv.close()

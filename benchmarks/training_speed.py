@@ -10,7 +10,7 @@ contenders alternate ``--rounds`` times, each round ``--iterations`` PPO iterati
 they use, so CPU time would not compare them); the ratio is the median over rounds of the second's
 steps/s over the first's. Run it on a quiet machine::
 
-    python benchmarks/training_speed.py models/terrain configs/a1_grid.yaml --rounds 3 --iterations 1 \\
+    python benchmarks/training_speed.py models/terrain recipes/a1.yaml:a1_grid_robust --rounds 3 --iterations 1 \\
         --out results/training_speed.json
 """
 
@@ -31,15 +31,16 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 
+from training.recipes import load_run_config
 from training.run_config import NormalizeConfig, TrainingConfig
 from training.trainer import vec_env
-from utils.config import load_config, make_env_fn, parse_key_values
+from utils.config import make_env_fn, parse_key_values
 
 
-def load(path: Path) -> dict:
-    config = load_config(path / "config.yaml" if path.is_dir() else path)
+def load(spec: str) -> dict:
+    config = load_run_config(spec)
     if config.get("algo", "ppo") != "ppo":
-        raise ValueError(f"{path}: the benchmark trains PPO, this config trains {config['algo']}")
+        raise ValueError(f"{spec}: the benchmark trains PPO, this config trains {config['algo']}")
     return config
 
 
@@ -77,8 +78,8 @@ def timed_round(model: PPO, iterations: int, threads: int) -> float:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("reference", type=Path, help="run folder or config: today's set-up")
-    parser.add_argument("candidate", type=Path, help="run folder or config: the faster set-up")
+    parser.add_argument("reference", help="run folder, config or recipe stage: today's set-up")
+    parser.add_argument("candidate", help="run folder, config or recipe stage (recipes/a1.yaml:a1_grid): the faster set-up")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a dotted setting of the candidate's config, repeatable (env.time_step=0.002)")
     parser.add_argument("--rounds", type=int, default=3)

@@ -10,12 +10,34 @@ name: a1
 description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
 stages:
   - name: a1_grid
-    config: configs/a1_grid.yaml
+    # models/omni's last stage as it trained, onto the grid: the 2 ms physics step, the grid and its
+    # curriculum, the 2-D heightmap; no heading assist, edge distances or terrain-aware swing
+    config: [recipes/omni.yaml:omni_yaw, configs/robot/physics_2ms.yaml, configs/terrain/grid.yaml,
+             configs/observation/heightmap_2d.yaml]
+    overrides:
+      training: {checkpoint_freq: 100000, vec: subproc, workers: 2}
+      replay: !replace {env: {initial_joint_noise_rad: 0.02, action_options: {initial_phase_noise_rad: 0.1}}}
+    hp: {learning_rate: 1.0e-4}
     seed: 301
     steps: 1541016
     start: models/omni
   - name: a1_grid_robust
-    config: configs/a1_grid_robust.yaml
+    # the randomisation the A1 must survive, all at once, in 20 s episodes (the held-out tile
+    # test's length), the heightmap read from the world description (the rays' heights, cheaper)
+    overrides:
+      env:
+        max_episode_steps: 2000
+        observation_options: {heightmap_source: world}
+        randomization:
+          enabled: true
+          friction_range: [0.3, 1.25]
+          added_mass_kg_range: [0.0, 5.0]
+          payload_offset_m_range: [-0.05, 0.05]
+          motor_strength_range: [0.9, 1.1]
+          push_interval_s: 5.0
+          push_velocity_m_s: [0.0, 1.0]
+          latency_s_range: [0.0, 0.01]
+      replay: {env: {randomization: {enabled: false}}}
     seed: 302
     steps: 4216784
     start: previous

@@ -64,15 +64,17 @@ def test_the_heading_modes_yaw_rate_is_the_gain_times_the_simulated_trunks_headi
 
 
 def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
-    """configs/a1_grid.yaml's env has no geometry helper (no heading assist, edge distances,
-    terrain-aware swing); models/terrain's has them; a noisy heightmap differs from the true one by
-    its configured noise."""
+    """The models/a1 recipe's last stage's env has no geometry helper (no heading assist, edge
+    distances, terrain-aware swing); models/terrain's has them; a noisy heightmap differs from the
+    true one by its configured noise."""
     import yaml
 
+    from training.recipes import load_recipe, stage_config_of
     from utils.config import make_env_fn
 
     root = __import__("pathlib").Path(__file__).resolve().parent.parent
-    a1 = yaml.safe_load((root / "configs" / "a1_grid.yaml").read_text())
+    last = load_recipe(root / "recipes" / "a1.yaml").stages[-1].name
+    a1 = stage_config_of(f"recipes/a1.yaml:{last}")
     a1["env"]["terrain_options"] = {"rows": 2, "kinds": ["flat", "pyramid_stairs"]}
     terrain = yaml.safe_load((root / "models" / "terrain" / "config.yaml").read_text())
     envs = [make_env_fn(c, 0, 0, None)() for c in (a1, terrain)]

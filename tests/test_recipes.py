@@ -219,6 +219,25 @@ def test_a_stage_writes_only_what_it_changes(tmp_path):
     assert d["hyperparams"]["learning_rate"] == 3.0e-4
 
 
+def test_a_stage_config_may_compose_another_recipes_stage(tmp_path):
+    """A ``config`` part ``RECIPE:STAGE`` is that stage's config as it trained (less how it
+    started); files after it compose over it; a recipe naming itself that way is refused."""
+    grid = write(tmp_path / "grid.yaml", {"env": {"terrain": "grid"}})
+    stages = [{"name": "a", "seed": 5, "steps": 1024, "start": "scratch",
+               "config": ["recipes/omni.yaml:omni_track", str(grid)]}]
+    (a,) = recipes.stage_configs(recipes.load_recipe(_recipe(tmp_path, stages)).stages)
+    omni = recipes.stage_config_of("recipes/omni.yaml:omni_track")
+    assert omni["training"]["critic_warmup_steps"] == 50000 and "critic_warmup_steps" not in a["training"]
+    assert a["env"] == {**omni["env"], "terrain": "grid"} and a["hyperparams"] == omni["hyperparams"]
+    assert a["training"]["seed"] == 5
+    path = tmp_path / "r.yaml"
+    write(path, {"name": "r", "stages": [_tiny_stage(), {**_tiny_stage(name="b"), "config": [f"{path}:a"]}]})
+    with pytest.raises(recipes.RecipeError, match="names a recipe being resolved"):
+        recipes.stage_config_of(f"{path}:b")
+    with pytest.raises(recipes.RecipeError, match="does not exist"):
+        recipes.load_recipe(_recipe(tmp_path, [_tiny_stage(config=["recipes/nosuch.yaml:x"])]))
+
+
 def test_recipe_flags_that_conflict_exit_2(tmp_path):
     result = run("run_sb3.py", "--recipe", "recipes/gaps.yaml", "--out", tmp_path / "o", "--seed", 3)
     assert result.returncode == 2 and "--seed" in result.stderr
@@ -637,21 +656,22 @@ def test_configs_are_bases_and_variants_every_one_reached():
     """No config chain is deeper than base -> variant (the algorithm's defaults under them all), and
     every file in ``configs/`` is an algorithm's defaults, named by a recipe stage, extended by one
     that is, or used by a command in the docs."""
-    configs = sorted(p.resolve() for p in (ROOT / "configs").glob("*.y*ml"))
+    configs = sorted(p.resolve() for p in (ROOT / "configs").rglob("*.y*ml"))
     for path in configs:
         parent = _config_parent(path)
         assert parent is None or _config_parent(parent) is None, f"{path.name} -> {parent.name} -> ... is too deep"
     reached = {(ROOT / "configs" / f"{algo}.yaml").resolve() for algo in ALGOS}  # --algo's defaults
     for recipe_path in (ROOT / "recipes").glob("*.yaml"):
         for stage in recipes.load_recipe(recipe_path).stages:
-            reached |= {(ROOT / f).resolve() for f in stage.config if not f.startswith("stage:")}
+            reached |= {(ROOT / f).resolve() for f in stage.config
+                        if not f.startswith("stage:") and not recipes.is_stage_spec(f)}
     documents = [*ROOT.glob("*.md"), *(ROOT / "docs").glob("*.md"), *(ROOT / "models").glob("*/README.md"),
                  *(ROOT / "benchmarks").glob("*.py"), ROOT / "Makefile"]
     commands = [line for doc in documents for line in doc.read_text().splitlines()
                 if "python" in line or "run_sb3" in line or "tune_sb3" in line]
-    reached |= {path for path in configs if any(f"configs/{path.name}" in line for line in commands)}
+    reached |= {path for path in configs if any(str(path.relative_to(ROOT)) in line for line in commands)}
     reached |= {_config_parent(path) for path in reached if _config_parent(path)}
-    assert not {p.name for p in configs} - {p.name for p in reached}, "configs no recipe or documented command uses"
+    assert not {str(p.relative_to(ROOT)) for p in set(configs) - reached}, "configs no recipe or documented command uses"
 
 
 def test_config_takes_a_recipe_stage(tmp_path):

@@ -237,7 +237,8 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
 
 
 def _stage_config_files(where: str, value) -> tuple[str, ...]:
-    """A stage's ``config`` as a tuple: files (checked to exist), one ``stage:<name>``, or empty."""
+    """A stage's ``config`` as a tuple: files and other recipes' stages (``RECIPE:STAGE``, checked
+    to exist), one ``stage:<name>``, or empty."""
     if value is None:
         return ()
     files = [value] if isinstance(value, str) else value
@@ -248,23 +249,39 @@ def _stage_config_files(where: str, value) -> tuple[str, ...]:
             raise RecipeError(f"{where}: config stage:<name> stands alone, not in a list of files")
         return tuple(files)
     for f in files:
-        if not _path(f).is_file():
+        path = _path(f.rpartition(":")[0] if is_stage_spec(f) else f)
+        if not path.is_file():
             raise RecipeError(f"{where}: config {f} does not exist")
     return tuple(files)
 
 
-def _config_of_files(stage: Stage) -> dict:
-    """The stage's config files composed over the algorithm's defaults."""
+def _config_of_files(stage: Stage, within: tuple[Path, ...]) -> dict:
+    """The stage's config parts composed in order over the algorithm's defaults: files, and other
+    recipes' stages (``recipes/omni.yaml:omni_yaw``, that stage's full config as it trained, less
+    how it started). ``within``: the recipes being resolved, which a part may not name again."""
+    parts = []
+    for f in stage.config:
+        if not is_stage_spec(f):
+            parts.append(load_config(_path(f)))
+            continue
+        if _path(f.rpartition(":")[0]).resolve() in within:
+            raise RecipeError(f"stage {stage.name!r}: config {f} names a recipe being resolved (a cycle; "
+                              "within a recipe, name it stage:<name>)")
+        part = stage_config_of(f, within)
+        for key in STARTING_KEYS:
+            part["training"].pop(key, None)
+        parts.append(part)
     try:
-        return compose(None, *[load_config(_path(f)) for f in stage.config])
+        return compose(None, *parts)
     except ValueError as err:
         raise RecipeError(f"stage {stage.name!r}: {err}") from None
 
 
-def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[dict]:
+def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0, within: tuple[Path, ...] = ()) -> list[dict]:
     """The full config each stage trains with (without ``init_from``, which the runner fills in),
     in order: a stage's config is composed from its files, or taken from the stage it names or
-    starts from (the module docstring), then its overrides, hp, seed and steps go over it."""
+    starts from (the module docstring), then its overrides, hp, seed and steps go over it.
+    ``within``: the recipes these stages belong to (so a stage cannot name them as a config part)."""
     names = [s.name for s in stages]
     unscaled: list[dict] = []
     for k, stage in enumerate(stages):
@@ -272,7 +289,7 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0) -> list[
         if source is None and not stage.config:
             source = f"stage:{names[k - 1]}" if stage.start == "previous" else stage.start
         if source is None:
-            base = _config_of_files(stage)
+            base = _config_of_files(stage, within)
         else:
             ref = source[len("stage:"):]
             if ref not in names[:k]:
@@ -307,21 +324,30 @@ def is_stage_spec(spec) -> bool:
     return bool(sep and tail and head.endswith((".yaml", ".yml")))
 
 
-def stage_config_of(spec) -> dict:
+def stage_config_of(spec, within: tuple[Path, ...] = ()) -> dict:
     """The full config of ``RECIPE:STAGE`` (``recipes/omni.yaml:omni_wide``), as that stage trains
-    with it: what ``--config`` and the benchmarks take in place of a config file. RecipeError
-    naming the stages when the stage is not in the recipe."""
+    with it: what ``--config``, the benchmarks and other recipes' stages take in place of a config
+    file. RecipeError naming the stages when the stage is not in the recipe."""
     path, _, name = str(spec).rpartition(":")
     recipe = load_recipe(Path(path) if Path(path).is_file() else _path(path))
     names = [s.name for s in recipe.stages]
     if name not in names:
         raise RecipeError(f"{path} has no stage {name!r}; stages: {', '.join(names)}")
-    return stage_configs(recipe.stages)[names.index(name)]
+    return stage_configs(recipe.stages, within=(*within, recipe.path.resolve()))[names.index(name)]
 
 
 def resolved_config(spec) -> dict:
     """What a config file (over its algorithm's defaults) or a ``RECIPE:STAGE`` trains with."""
     return stage_config_of(spec) if is_stage_spec(spec) else resolve_config_file(Path(spec))
+
+
+def load_run_config(spec) -> dict:
+    """The config of a run folder (its ``config.yaml`` as saved), a config file or a ``RECIPE:STAGE``:
+    what the benchmarks that build a run's training set-up take."""
+    path = Path(spec)
+    if path.is_dir():
+        return load_config(path / "config.yaml")
+    return resolved_config(spec)
 
 
 def scaled_training(config: dict, factor: float) -> dict:
@@ -460,7 +486,7 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
         if from_stage not in names:
             raise RecipeError(f"--from-stage {from_stage!r} is not a stage of {recipe.path}; stages: {', '.join(names)}")
         first = names.index(from_stage)
-    configs, starts = stage_configs(recipe.stages, budget_scale), [None] * len(names)
+    configs, starts = stage_configs(recipe.stages, budget_scale, (recipe.path.resolve(),)), [None] * len(names)
     for k in range(first, len(names)):
         stage = recipe.stages[k]
         if stage.start == "previous" and k == first and k > 0:
