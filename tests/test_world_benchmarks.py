@@ -26,8 +26,10 @@ def test_world_throughput_rows_hold_both_engines_ratios(tmp_path):
 
 
 def test_training_profile_shares_cover_the_measured_time(tmp_path):
-    config = yaml.safe_load((ROOT / "configs" / "a1_grid.yaml").read_text())
-    config["training"].update(n_envs=1, vec="dummy")
+    from training.recipes import stage_config_of
+
+    config = stage_config_of("recipes/a1.yaml:a1_grid")
+    config["training"].update(n_envs=1, vec="dummy", workers=0)
     config["hyperparams"].update(n_steps=64, batch_size=64, n_epochs=1)
     config["env"]["terrain_options"] = {"rows": 2, "kinds": ["flat", "rough"]}
     path = tmp_path / "config.yaml"
