@@ -118,7 +118,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "no payload, motor strength 1, no pushes)")
     p.add_argument("--episode-seconds", type=float, metavar="S",
                    help="time limit of each episode (default: the policy's own, e.g. 10 s); a mixed course "
-                        "needs longer (configs/terrain_mixed.yaml: 23 s)")
+                        "needs longer (recipes/terrain.yaml:distill and the stages after it: 23 s)")
     p.add_argument("--settle", type=float, default=1.0, help="seconds ignored before measuring speed (default 1)")
     return p
 

@@ -1,6 +1,6 @@
 # models/omni: planar velocity commands (vx, vy, yaw rate) through the CPG's step directions,
 # fine-tuned from models/flat_nominal: its forward-speed tracking carries over, the steering prior
-# (configs/omni.yaml) turns the strides the way the command asks and the policy learns the rest.
+# (configs/cpg/steering.yaml) turns the strides the way the command asks and the policy learns the rest.
 # The first stage steers while walking forwards but rolls over stepping sideways or backwards; the
 # second widens the stance and lengthens the stance phase (omni_wide) and trains on;
 # the third adds Raibert's foot placement to the gait (omni_feedback), which makes
@@ -20,12 +20,17 @@ description: Omnidirectional velocity tracking (vx, vy, yaw rate) on flat ground
 shipped: models/omni
 stages:
   - name: omni
-    config: configs/omni.yaml
+    # configs/ppo.yaml's coupled CPG with the planar command and the steering channel; its
+    # forward-speed input becomes the command's vx entry, the new inputs and the step-direction
+    # outputs start at zero weight
+    config: [configs/task/planar_command.yaml, configs/cpg/steering.yaml]
     seed: 22
     steps: 2000000
     start: models/flat_nominal
     hp: {learning_rate: 2.0e-4}
-    overrides: {training: {critic_warmup_steps: 100000}}   # the critic fits the new rewards first
+    overrides:
+      training: {checkpoint_freq: 250000, eval_freq: 100000, eval_episodes: 8,
+                 critic_warmup_steps: 100000}   # the critic fits the new rewards first
   - name: omni_wide
     # the critic meets the wider, slower gait first
     overrides:

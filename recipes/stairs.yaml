@@ -1,10 +1,11 @@
-# models/stairs: 4 steps up, a landing, 4 down, on the 4.8 Hz trot (configs/stairs_*.yaml).
+# models/stairs: 4 steps up, a landing, 4 down, on the 4.8 Hz trot.
 name: stairs
 description: 10 cm stairs up and down, eight stages from scratch (13.4 M steps).
 shipped: models/stairs
 stages:
   - name: stairs_trot
-    config: configs/stairs_trot.yaml
+    config: [configs/cpg/trot_stride.yaml, configs/task/traverse.yaml, configs/observation/feet_lines.yaml,
+             configs/terrain/stairs.yaml]
     overrides:
       env: {observation_options: {landing_edges: false}}   # landing_edges came in the next stage
     seed: 31

@@ -8,14 +8,26 @@ description: One policy for every terrain, distilled from the specialists and fi
 shipped: models/terrain
 stages:
   - name: slopes_teacher
-    config: configs/slopes_from_stairs.yaml
+    config: [configs/cpg/trot_stride.yaml, configs/task/traverse.yaml, configs/observation/feet_lines.yaml,
+             configs/terrain/ramps.yaml]
+    overrides:
+      env:
+        task_options: {weights: {overspeed: 2.0}}             # models/stairs' brake
+        action_options: {heading_assist_gain_per_rad: 1.0}   # and its heading assist
+    hp: {ent_coef: 0.002, policy_kwargs: {log_std_init: -1.9}}   # and its exploration
     seed: 82
     steps: 800000
     start: models/stairs
     select: {seed: 45000, episodes: 80, metric: success, from_steps: 500000, terrain_options: {slope_deg: 25.0}}
     shipped: wip/slopes_teacher      # its selected 600 k checkpoint, so --from-stage distill can start without it
   - name: distill
-    config: configs/terrain_mixed.yaml
+    config: [configs/cpg/trot_stride.yaml, configs/task/traverse.yaml, configs/observation/feet_lines.yaml,
+             configs/terrain/mixed.yaml]
+    overrides:
+      env:
+        task_options: {weights: {overspeed: 2.0}}             # models/stairs' brake
+        action_options: {heading_assist_gain_per_rad: 1.0}   # and its heading assist
+    hp: {ent_coef: 0.002, policy_kwargs: {log_std_init: -1.9}}   # and its exploration
     seed: 91
     steps: 1000000                 # the cap on distillation samples
     start: models/stairs           # the student's first weights and statistics

@@ -254,7 +254,8 @@ def test_from_stage_starts_from_the_shipped_model_of_the_stage_before():
     result = run("run_sb3.py", "--recipe", "recipes/gaps.yaml", "--from-stage", "gaps_stairs", "--dry-run")
     assert result.returncode == 0, result.stderr
     assert "skipped (--from-stage)" in result.stdout
-    assert "gaps_stairs: configs/gaps_from_stairs.yaml, seed 71, 2,317,968 steps, init-from models/stairs" in result.stdout
+    assert ("gaps_stairs: configs/cpg/trot_stride.yaml + configs/task/traverse.yaml + configs/observation/feet_lines.yaml"
+            " + configs/terrain/gaps.yaml, seed 71, 2,317,968 steps, init-from models/stairs") in result.stdout
 
 
 def _replays(folder: Path, tmp_path: Path):
@@ -523,7 +524,7 @@ def test_a_distill_stage_labels_each_section_with_its_teacher_and_writes_a_run_f
 name: d
 stages:
   - name: student
-    config: configs/terrain_mixed.yaml
+    config: recipes/terrain.yaml:distill
     overrides: {env: {max_episode_steps: 80}}
     seed: 5
     steps: 100000
@@ -556,7 +557,7 @@ stages:
     with pytest.raises(ValueError, match="no teacher for slopes"):
         d.teacher_for("slopes")
     bad = write(tmp_path / "bad.yaml", {"name": "b", "stages": [{
-        "name": "s", "config": "configs/terrain_mixed.yaml", "seed": 0, "steps": 10, "start": "models/stairs",
+        "name": "s", "config": "recipes/terrain.yaml:distill", "seed": 0, "steps": 10, "start": "models/stairs",
         "distill": {"teachers": {"slopes": "models/slopes"}, "courses": [{}]}}]})
     refused = run("run_sb3.py", "--recipe", bad, "--out", tmp_path / "b", "--dry-run")
     assert refused.returncode == 2 and "distill teacher slopes" in refused.stderr   # mu/omega actions: 8, not 16

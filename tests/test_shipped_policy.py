@@ -26,8 +26,8 @@ def test_shipped_run_folder_is_complete_and_small(name):
     assert sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) < 10 * 1024 * 1024
 
 
-@pytest.mark.parametrize("config", ["recipes/stairs.yaml:stairs_calm", "configs/gaps_from_stairs.yaml",
-                                    "configs/slopes_from_stairs.yaml", "configs/terrain_mixed.yaml"])
+@pytest.mark.parametrize("config", ["recipes/stairs.yaml:stairs_calm", "recipes/gaps.yaml:gaps_stairs",
+                                    "recipes/terrain.yaml:slopes_teacher", "recipes/terrain.yaml:distill"])
 def test_configs_that_start_from_models_stairs_match_its_spaces(config):
     """The configs documented as ``--init-from models/stairs`` (its last stage, gaps, the slopes
     teacher and the mixed course from it) build envs whose observation and action spaces are the

@@ -601,7 +601,7 @@ def test_wide_long_stance_trot_walks_backwards_and_sideways_where_the_even_one_r
     """recipes/omni.yaml:omni_wide's gait (feet 6 cm out, duty 0.7) under the steering prior, six
     constant actions (μ 1, 1.5, 2 × 2, 3 Hz, no step-direction correction) per command,
     backwards and either side, 4 s each in PyBullet: most walk, and every one that stands moves
-    the commanded way (body frame); configs/omni.yaml's gait (feet under the hips, even split)
+    the commanded way (body frame); recipes/omni.yaml:omni's gait (feet under the hips, even split)
     rolls over on most of the same actions (what stopped the first omni stage, docs/steering.md;
     measured 15 and 5 of 18)."""
     commands = [(-0.4, 0.0, 0.0), (0.0, 0.4, 0.0), (0.0, -0.4, 0.0)]

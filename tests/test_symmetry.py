@@ -45,7 +45,7 @@ def test_the_mirror_swaps_left_and_right_legs_and_negates_abduction_and_step_dir
     assert MIRROR_LEG.tolist() == [a1.LEG_NAMES.index(n) for n in ("FL", "FR", "RL", "RR")]
 
 
-@pytest.mark.parametrize("config", ["recipes/omni.yaml:omni_slow", "configs/terrain_mixed.yaml", "configs/ppo.yaml", "configs/slopes.yaml"])
+@pytest.mark.parametrize("config", ["recipes/omni.yaml:omni_slow", "recipes/terrain.yaml:distill", "configs/ppo.yaml", "configs/slopes.yaml"])
 def test_every_mirror_is_its_own_inverse(config):
     """Mirroring twice gives the state back: M² = I for every observation layout and action space used."""
     env = _env(config)
@@ -153,7 +153,7 @@ def test_the_heightmap_and_edge_distances_mirror_on_a_mixed_course():
     along 1 s of a trot with varying actions."""
     rng = np.random.default_rng(0)
     actions = rng.uniform(-0.4, 0.4, (100, 16))
-    errors, y = _twin_errors("configs/terrain_mixed.yaml", 0.8, lambda k: actions[k])
+    errors, y = _twin_errors("recipes/terrain.yaml:distill", 0.8, lambda k: actions[k])
     assert y < 0.01, y
     assert errors["heightmap"] < 0.02 and errors["foot_edges"] < 0.02 and errors["landing_edges"] < 0.02, errors
     assert errors["joint_position"] < 0.06, errors

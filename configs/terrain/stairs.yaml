@@ -1,10 +1,9 @@
-# Stairs, first stage (recipes/stairs.yaml): the trot base on 4 steps up, a landing, 4 down,
-# with a curriculum over the step height.
-extends: terrain_trot.yaml
+# Stairs: 4 steps up, a landing, 4 down, treads drawn per episode; a curriculum over the step
+# height (2-20 cm, 10 levels); replayed on 10 cm steps with 0.30 m treads.
 env:
   terrain: stairs
   terrain_options:
-    num_stairs: 4                  # 4 up, a landing, 4 down
+    num_stairs: 4
     stair_depth: [0.22, 0.35]      # tread (m), sampled per episode
     stair_height: [0.04, 0.12]     # periodic evaluation during training (the curriculum sets training heights)
 curriculum:

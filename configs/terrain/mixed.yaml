@@ -1,13 +1,10 @@
-# The mixed course (recipes/terrain.yaml, models/terrain): the trot base's action space, observation
-# and rewards with models/stairs' last settings, on a gaps section, a flight of stairs up and down
-# and a ramp up and down in a seeded order, joined by flat ground, with the gaps fall test and one
-# difficulty curriculum over all three (5-30 cm gaps, 2-15 cm steps, 5-30 degree ramps).
-extends: terrain_trot.yaml
+# The mixed course: a gaps section, a flight of stairs up and down and a ramp up and down in a
+# seeded order, joined by flat ground, with the gaps fall test and one difficulty curriculum over
+# all three (5-30 cm gaps, 2-15 cm steps, 5-30 degree ramps); replayed and evaluated on the target
+# course (20 cm gaps, 10 cm stairs on 0.30 m treads, 20 degree ramps).
 env:
   task_options:
-    weights: {overspeed: 2.0}      # models/stairs' brake
     fall_foot_depth_m: 0.12        # a foot 12 cm down a gap ends the episode
-  action_options: {heading_assist_gain_per_rad: 1.0}
   terrain: mixed
   terrain_options:
     sections: [gaps, stairs, slopes]
@@ -30,7 +27,7 @@ curriculum:
   demote_speed_m_s: 0.4
 replay:
   env:
-    terrain_options:               # the target course: 20 cm gaps, 10 cm stairs on 0.30 m treads, 20 degree ramps
+    terrain_options:
       sections: [gaps, stairs, slopes]
       section_order: random
       num_gaps: 4
@@ -46,6 +43,3 @@ training:
   eval_env:
     terrain_options: {gap_width: 0.2, gap_spacing: 0.6, stair_height: 0.1, stair_depth: 0.3, slope_deg: 20.0,
                       join_length_m: 1.0}
-hyperparams:
-  ent_coef: 0.002
-  policy_kwargs: {log_std_init: -1.9}
