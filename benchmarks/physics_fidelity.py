@@ -1,8 +1,9 @@
 """What a coarser physics step, or the other engine, does to the gaits and to a shipped policy.
 
 Every setting (``ENGINE:STEP_MSxREPEAT``, e.g. ``pybullet:1x10``, the reference, ``pybullet:2x5``,
-``mujoco:5x2``; the control period stays 10 ms for the policy, the presets run their CPG at
-every physics step) is set beside the 1 ms PyBullet reference:
+``mujoco:5x2``, ``mujoco_pd:5x2``: MuJoCo with the joint PD in its actuators, ``pd_in_engine``;
+the control period stays 10 ms for the policy, the presets run their CPG at every physics step)
+is set beside the 1 ms PyBullet reference:
 
 - every CPG preset (``cpg/presets.py``), ``--seeds`` 10 s rollouts of ``run_cpg.py``: forward
   speed, mean duty factor and cost of transport, and each as a ratio to the reference;
@@ -34,6 +35,8 @@ from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
 from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
 REFERENCE = "pybullet:1x10"
+ENGINES = {"pybullet": ("pybullet", False), "mujoco": ("mujoco", False), "mujoco_pd": ("mujoco", True)}
+"""A setting's engine: (simulator, the joint PD in the engine's actuators)."""
 SELECTION_SEED = 45000
 
 
@@ -45,8 +48,8 @@ def parse_setting(text: str) -> tuple[str, float, int]:
         step_s, repeat = float(ms) / 1000.0, int(repeat)
     except ValueError:
         raise ValueError(f"a setting is ENGINE:MSxREPEAT (e.g. pybullet:2x5), got {text!r}") from None
-    if engine not in ("pybullet", "mujoco"):
-        raise ValueError(f"unknown engine {engine!r} in {text!r}; known: pybullet, mujoco")
+    if engine not in ENGINES:
+        raise ValueError(f"unknown engine {engine!r} in {text!r}; known: {', '.join(ENGINES)}")
     if abs(step_s * repeat - 0.01) > 1e-9:
         raise ValueError(f"{text}: the physics step times the repeat must be the 10 ms control period")
     return engine, step_s, repeat
@@ -54,15 +57,17 @@ def parse_setting(text: str) -> tuple[str, float, int]:
 
 def preset_rows(setting: str, seeds: int) -> dict:
     engine, step_s, _ = parse_setting(setting)
+    simulator, in_engine = ENGINES[engine]
     out = {}
     for name in PRESET_NAMES:
         preset = get_preset(name)
         params = preset.params
         speeds, duties, cots, falls = [], [], [], 0
         for seed in range(seeds):
-            config = RolloutConfig(duration_s=10.0, seed=seed, simulator=engine,
+            config = RolloutConfig(duration_s=10.0, seed=seed, simulator=simulator,
                                    heading=HeadingCorrection(enabled=preset.heading_correction),
-                                   robot=a1.RobotConfig(time_step_s=step_s, allow_unvalidated_time_step=True))
+                                   robot=a1.RobotConfig(time_step_s=step_s, allow_unvalidated_time_step=True,
+                                                        pd_in_engine=in_engine))
             metrics = rollout_metrics(params, config, run_cpg_rollout(params, config))
             speeds.append(metrics["forward_speed_m_s"])
             duties.append(float(np.mean(metrics["duty_factor"])))
@@ -75,10 +80,14 @@ def preset_rows(setting: str, seeds: int) -> dict:
 
 def policy_row(setting: str, run: Path, commands: list[float], seeds: int) -> dict:
     engine, step_s, repeat = parse_setting(setting)
+    simulator, in_engine = ENGINES[engine]
     policy = LoadedPolicy(run)
     config = replay_config(policy.config, start_noise="mild", success_rule=None)
-    config["env"].update(time_step=step_s, action_repeat=repeat, simulator=engine)
-    config["env"].setdefault("robot_options", {})["allow_unvalidated_time_step"] = True  # the table shows 5 ms breaking
+    config["env"].update(time_step=step_s, action_repeat=repeat, simulator=simulator)
+    options = config["env"].setdefault("robot_options", {})
+    options["allow_unvalidated_time_step"] = True  # the table shows 5 ms breaking
+    if in_engine:
+        options["pd_in_engine"] = True
     rows, _ = evaluate_episodes(policy, config, [SELECTION_SEED + k for k in range(seeds)], commands)
     errors = [abs(r["forward_speed_m_s"] - r["command"]) for r in rows]
     return {"falls": int(sum(r["fell"] for r in rows)), "episodes": len(rows),

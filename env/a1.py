@@ -164,6 +164,10 @@ class RobotConfig:
     visual_meshes: load :data:`MESH_URDF_PATH` (Unitree's A1 meshes from ``pybullet_data``
         as visual geometry; collision shapes and masses unchanged) instead of the primitive
         visuals: for the GUI and videos (~80 ms more per world build, so not for training).
+    pd_in_engine: MuJoCo only: the joint PD law (the same gains and torque clip) in MuJoCo's
+        position actuators, its damping integrated implicitly (``implicitfast``), instead of
+        torques Python computes at every physics step: no Python per physics step, and a
+        physics step the explicit law cannot take (``docs/performance.md``).
     """
 
     time_step_s: float = 0.001
@@ -176,6 +180,7 @@ class RobotConfig:
     cartesian_gains: CartesianPDGains = field(default_factory=CartesianPDGains)
     visual_meshes: bool = False
     allow_unvalidated_time_step: bool = False
+    pd_in_engine: bool = False
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.time_step_s) and 0 < self.time_step_s <= 0.01):

@@ -87,6 +87,13 @@ def build_model(config: a1.RobotConfig, ground_friction: float = 1.0, solref=Non
         for geom in spec.body(f"{leg}_foot").geoms:
             geom.friction = friction
             geom.solref = solref
+    if config.pd_in_engine:
+        spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        for name in a1.JOINT_NAMES:
+            actuator = spec.add_actuator(name=f"{name}_pd", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            actuator.set_to_position(kp=config.joint_gains.kp_nm_per_rad, kv=config.joint_gains.kd_nm_s_per_rad)
+            actuator.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            actuator.forcerange = [-config.torque_limit_nm, config.torque_limit_nm]
     return spec.compile()
 
 
@@ -140,6 +147,7 @@ class MujocoQuadruped:
         self._free = not self.config.on_rack
         self._last_torque = np.zeros(a1.NUM_JOINTS)
         self._force = np.zeros(6)
+        self._engine_gains = None
         self.reset()
 
     @property
@@ -296,9 +304,37 @@ class MujocoQuadruped:
             self._last_torque = tau.copy()
         return energy * self.time_step_s, torque_sq / max(n_rows, 1)
 
+    def _run_in_engine(self, q_des_rows, kp: float, kd: float, limit: float) -> tuple[float, float]:
+        """The joint PD in the position actuators (``pd_in_engine``): their gains and force range set
+        to this call's, each row their targets for one physics step; (Σ|τ·q̇| dt in J, mean Σ τ²),
+        τ the actuators' forces over the step and q̇ the rates it started from."""
+        mj, m, d = self._mj, self.model, self.data
+        gains = (kp, kd, limit)
+        if gains != self._engine_gains:
+            m.actuator_gainprm[:, 0] = kp
+            m.actuator_biasprm[:, 1] = -kp
+            m.actuator_biasprm[:, 2] = -kd
+            m.actuator_forcerange[:] = (-limit, limit)
+            self._engine_gains = gains
+        energy = torque_sq = 0.0
+        tau = None
+        for row in q_des_rows:
+            dq = d.qvel[self._dadr].copy()
+            d.ctrl[:] = row
+            mj.mj_step(m, d)
+            tau = d.actuator_force
+            energy += float(np.abs(tau * dq).sum())
+            torque_sq += float(tau @ tau)
+        if tau is not None:
+            self._last_torque = tau.copy()
+        return energy * self.time_step_s, torque_sq / max(len(q_des_rows), 1)
+
     def run_joint_pd(self, q_des_rows, kp: float, kd: float, torque_scale: float = 1.0) -> tuple[float, float]:
-        """Joint PD at every physics step (the law and clip of :meth:`env.robot.Quadruped.run_joint_pd`);
-        returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps)."""
+        """Joint PD at every physics step (the law and clip of :meth:`env.robot.Quadruped.run_joint_pd`,
+        in the engine's actuators with ``pd_in_engine``); returns (Σ|τ·q̇| dt in J, mean Σ τ² over the steps)."""
+        if self.config.pd_in_engine:
+            return self._run_in_engine(q_des_rows, kp * torque_scale, kd * torque_scale,
+                                       self.config.torque_limit_nm * torque_scale)
         kp, kd = kp * torque_scale, kd * torque_scale
         laws = (lambda q, dq, row=row: kp * (np.asarray(row) - q) - kd * dq for row in q_des_rows)
         return self._run(len(q_des_rows), laws, self.config.torque_limit_nm * torque_scale)
@@ -306,6 +342,9 @@ class MujocoQuadruped:
     def run_cartesian_pd(self, q_des_rows, feet_rows, joint_gains: a1.JointPDGains,
                          cartesian_gains: a1.CartesianPDGains, torque_scale: float = 1.0) -> tuple[float, float]:
         """Joint PD plus Cartesian PD (:func:`env.control.joint_plus_cartesian_pd_floats`) at every physics step."""
+        if self.config.pd_in_engine:
+            raise ValueError("pd_in_engine runs the joint PD law in the engine; Cartesian PD runs in Python: "
+                             "drop pd_in_engine for the CARTESIAN_PD mode")
         kp, kd = joint_gains.kp_nm_per_rad * torque_scale, joint_gains.kd_nm_s_per_rad * torque_scale
         kp_c = tuple(torque_scale * g for g in cartesian_gains.kp_n_per_m)
         kd_c = tuple(torque_scale * g for g in cartesian_gains.kd_n_s_per_m)

@@ -250,6 +250,11 @@ class QuadrupedGymEnv(gym.Env):
         # A window or rendered frames show Unitree's meshes (visual only) unless told otherwise.
         robot = a1.RobotConfig(time_step_s=time_step,
                                **{"visual_meshes": render_mode is not None, **(robot_options or {})})
+        if robot.pd_in_engine and simulator != "mujoco":
+            raise ValueError("robot_options pd_in_engine puts the joint PD in MuJoCo's actuators: it needs "
+                             "simulator: mujoco")
+        if robot.pd_in_engine and MotorControlMode.parse(motor_control_mode) == MotorControlMode.CARTESIAN_PD:
+            raise ValueError("robot_options pd_in_engine is the joint PD law; CARTESIAN_PD runs in Python")
         check_mode_options(motor_control_mode, action_options)
         self.config = EnvConfig(
             motor_control_mode=MotorControlMode.parse(motor_control_mode),

@@ -128,6 +128,43 @@ def test_two_second_trot_walks_in_mujoco():
     assert same(0, 3) > 0.8 and same(1, 2) > 0.8 and same(0, 1) < 0.6
 
 
+def test_the_pd_law_in_the_engines_actuators_is_the_clipped_joint_pd():
+    """``pd_in_engine``: on the rack, the force MuJoCo's actuators apply over each step is
+    kp (q_des - q) - kd q_dot of the state the step starts from, clipped to the motor limit (scaled
+    by motor strength), computed here independently; and at 1 ms the joints follow a step of the
+    targets as the Python law's do (the same law, its damping integrated implicitly)."""
+    rng = np.random.default_rng(3)
+    config = a1.RobotConfig(on_rack=True, pd_in_engine=True)
+    robot = MujocoQuadruped(config)
+    assert robot.model.nu == 12 and robot.model.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    kp, kd = config.joint_gains.kp_nm_per_rad, config.joint_gains.kd_nm_s_per_rad
+    for scale in (1.0, 0.8):
+        limit = config.torque_limit_nm * scale
+        for _ in range(40):
+            row = a1.NOMINAL_Q_RAD + rng.normal(0.0, 0.6, 12)
+            q, dq = robot.joint_states()
+            q, dq = q.copy(), dq.copy()
+            robot.run_joint_pd([row], kp, kd, torque_scale=scale)
+            expected = np.clip(scale * (kp * (row - q) - kd * dq), -limit, limit)
+            np.testing.assert_allclose(robot.data.actuator_force, expected, atol=1e-9)
+    assert np.abs(robot.data.actuator_force).max() == pytest.approx(0.8 * config.torque_limit_nm)
+    paths = []
+    for in_engine in (False, True):
+        r = MujocoQuadruped(a1.RobotConfig(on_rack=True, pd_in_engine=in_engine))
+        target = a1.NOMINAL_Q_RAD + 0.3
+        path = []
+        for _ in range(200):
+            r.run_joint_pd([target], kp, kd)
+            path.append(r.joint_states()[0].copy())
+        paths.append(np.array(path))
+    assert np.abs(paths[0] - paths[1]).max() < 0.01
+    assert np.abs(paths[1][-1] - (a1.NOMINAL_Q_RAD + 0.3)).max() < 0.05
+    with pytest.raises(ValueError, match="needs simulator: mujoco"):
+        QuadrupedGymEnv(robot_options={"pd_in_engine": True})
+    with pytest.raises(ValueError, match="CARTESIAN_PD runs in Python"):
+        MujocoQuadrupedGymEnv(motor_control_mode="CARTESIAN_PD", robot_options={"pd_in_engine": True})
+
+
 def test_back_end_refuses_what_it_cannot_simulate():
     with pytest.raises(ValueError, match="renders nothing"):
         MujocoQuadrupedGymEnv(motor_control_mode="CPG", render_mode="rgb_array")
