@@ -108,21 +108,24 @@ def test_standing_feet_carry_the_weight():
     e.close()
 
 
-def test_two_second_trot_walks_in_mujoco():
-    """CI's MuJoCo rollout: the hand-tuned trot, 2 s, through the same CPG path as in PyBullet:
-    no fall, forward, diagonal pairs in phase."""
+@pytest.mark.parametrize("robot", [a1.RobotConfig(), a1.RobotConfig(time_step_s=0.002, pd_in_engine=True)],
+                         ids=["python_pd_1ms", "engine_pd_2ms"])
+def test_two_second_trot_walks_in_mujoco(robot):
+    """CI's MuJoCo rollout: the hand-tuned trot, 2 s, through the same CPG path as in PyBullet,
+    with the joint PD in Python at 1 ms and in the engine's actuators at 2 ms: no fall, forward,
+    diagonal pairs in phase."""
     from cpg.heading import HeadingCorrection
     from cpg.presets import get_preset
     from evaluation.rollouts import RolloutConfig, rollout_metrics, run_cpg_rollout
 
     preset = get_preset("trot")
-    config = RolloutConfig(duration_s=2.0, seed=0, simulator="mujoco",
+    config = RolloutConfig(duration_s=2.0, seed=0, simulator="mujoco", robot=robot,
                            heading=HeadingCorrection(enabled=preset.heading_correction))
     log = run_cpg_rollout(preset.params, config)
     m = rollout_metrics(preset.params, config, log, settle_s=0.5)
     assert m["fell"] is False
     assert m["forward_speed_m_s"] > 0.2
-    contact = np.asarray(log["foot_contact"], dtype=bool)[500:]
+    contact = np.asarray(log["foot_contact"], dtype=bool)[int(0.5 / robot.time_step_s):]
     # FR with RL and FL with RR move together (trot); the two pairs alternate.
     same = lambda a, b: np.mean(contact[:, a] == contact[:, b])  # noqa: E731
     assert same(0, 3) > 0.8 and same(1, 2) > 0.8 and same(0, 1) < 0.6

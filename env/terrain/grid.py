@@ -34,6 +34,8 @@ MAX_TILES = 400
 MAX_WORLD_SIDE_M = 400.0
 LEVEL_PITCH_PROBE_M = 0.3
 """The fall test's ground slope on tiles: the height difference this far ahead and behind the trunk."""
+LEVEL_PITCH_OFFSETS_M = np.linspace(-LEVEL_PITCH_PROBE_M, LEVEL_PITCH_PROBE_M, 7)
+"""Where along the heading (m) that slope is probed."""
 FLOOR_BELOW_LOWEST_M = 0.2
 """The pit floor lies 1 m down, or this far below the lowest ground of a deeper tile (an inverted pyramid)."""
 WORLD_FIELDS = ("tile_size_m", "tiles_per_side", "friction")
@@ -266,7 +268,7 @@ class TileTerrainInstance:
         with the ground: the least-squares rise of the ground over ±0.3 m along the heading, from the
         world description, pits and gaps left out (a gap is no slope, as on a course)."""
         heading = np.array([np.cos(yaw_rad), np.sin(yaw_rad)])
-        s = np.linspace(-LEVEL_PITCH_PROBE_M, LEVEL_PITCH_PROBE_M, 7)
+        s = LEVEL_PITCH_OFFSETS_M
         heights = world.height_at(np.asarray(xy[:2], dtype=float) + s[:, None] * heading)
         solid = heights > world.floor_z_m + 0.05
         if solid.sum() < 2 or np.ptp(s[solid]) < LEVEL_PITCH_PROBE_M:

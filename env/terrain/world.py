@@ -147,42 +147,43 @@ class World:
 
     def height_at(self, xy) -> np.ndarray:
         """Ground height (m) at the points ``xy`` (n, 2): the highest surface above each point,
-        the pit floor where there is none. Level boxes are tested all at once; ramps and
-        heightfields one by one, only those whose footprint overlaps the points."""
+        the pit floor where there is none. The level boxes near the points are tested all at once;
+        ramps and heightfields one by one, only those whose footprint overlaps the points."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
         x0, y0 = xy.min(axis=0)
         x1, y1 = xy.max(axis=0)
-        index = self._near(x0, x1, y0, y1)
-        prints = index["prints"]
-        near = (prints[:, 0] <= x1) & (prints[:, 1] >= x0) & (prints[:, 2] <= y1) & (prints[:, 3] >= y0)
+        near = self._near(x0, x1, y0, y1)
         top = np.full(len(xy), -np.inf)
-        level = np.flatnonzero(near & index["level"])
-        if level.size:
-            c, h = index["centre"][level], index["half"][level]
-            inside = ((np.abs(xy[:, None, 0] - c[None, :, 0]) <= h[None, :, 0])
-                      & (np.abs(xy[:, None, 1] - c[None, :, 1]) <= h[None, :, 1]))
-            top = np.maximum(top, np.where(inside, (c[:, 2] + h[:, 2])[None, :], -np.inf).max(axis=1))
-        for k in np.flatnonzero(near & ~index["level"]):
-            shape = index["shapes"][k]
-            surface = shape.top_heights(xy) if isinstance(shape, Box) else shape.surface(xy)
-            np.maximum(top, surface, out=top)
+        if near["level_top"].size:
+            inside = ((np.abs(xy[:, 0, None] - near["level_x"]) <= near["level_hx"])
+                      & (np.abs(xy[:, 1, None] - near["level_y"]) <= near["level_hy"]))
+            top = np.maximum(top, np.where(inside, near["level_top"], -np.inf).max(axis=1))
+        for shape, (p0, p1, p2, p3) in near["others"]:
+            if p0 <= x1 and p1 >= x0 and p2 <= y1 and p3 >= y0:
+                surface = shape.top_heights(xy) if isinstance(shape, Box) else shape.surface(xy)
+                np.maximum(top, surface, out=top)
         return np.where(np.isfinite(top), top, self.floor_z_m)
 
     def _near(self, x0: float, x1: float, y0: float, y1: float) -> dict:
-        """The index restricted to the shapes whose footprints meet a window around the query box
-        (x0..x1, y0..y1), kept while queries stay inside it: a robot's queries all fall near it, and
-        testing its few dozen neighbours instead of a grid's thousands of shapes is what makes a
-        query cheap. The same shapes in the same order as the full index, so the same heights."""
+        """The shapes whose footprints meet a window around the query box (x0..x1, y0..y1), kept
+        while queries stay inside it: a robot's queries all fall near it, and testing its few dozen
+        neighbours instead of a grid's thousands of shapes is what makes a query cheap. A box of
+        the window that no point is on adds nothing, so the heights are a full scan's. The level
+        boxes as arrays (centre x, y, half extents, top z); the other shapes with their footprints,
+        in the index's order."""
         window = getattr(self, "_window", None)
         if window is None or window[1] is not self._index() or not (
                 window[0][0] <= x0 and x1 <= window[0][1] and window[0][2] <= y0 and y1 <= window[0][3]):
             index = self._index()
             bounds = (x0 - NEAR_WINDOW_M, x1 + NEAR_WINDOW_M, y0 - NEAR_WINDOW_M, y1 + NEAR_WINDOW_M)
             prints = index["prints"]
-            keep = np.flatnonzero((prints[:, 0] <= bounds[1]) & (prints[:, 1] >= bounds[0])
-                                  & (prints[:, 2] <= bounds[3]) & (prints[:, 3] >= bounds[2]))
-            near = {"shapes": [index["shapes"][k] for k in keep],
-                    **{key: index[key][keep] for key in ("prints", "level", "centre", "half")}}
+            keep = (prints[:, 0] <= bounds[1]) & (prints[:, 1] >= bounds[0]) & (prints[:, 2] <= bounds[3]) \
+                & (prints[:, 3] >= bounds[2])
+            level = np.flatnonzero(keep & index["level"])
+            centre, half = index["centre"][level], index["half"][level]
+            near = {"level_x": centre[:, 0], "level_y": centre[:, 1], "level_hx": half[:, 0], "level_hy": half[:, 1],
+                    "level_top": centre[:, 2] + half[:, 2],
+                    "others": [(index["shapes"][k], tuple(prints[k])) for k in np.flatnonzero(keep & ~index["level"])]}
             self._window = window = (bounds, index, near)
         return window[2]
 
