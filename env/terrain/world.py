@@ -100,9 +100,10 @@ class HeightField:
         fx = (xy[:, 0] - self.origin_xy[0]) / self.cell_m
         fy = (xy[:, 1] - self.origin_xy[1]) / self.cell_m
         inside = (fx >= 0) & (fx <= nx - 1) & (fy >= 0) & (fy <= ny - 1)
-        i = np.clip(np.floor(fx).astype(int), 0, nx - 2)
-        j = np.clip(np.floor(fy).astype(int), 0, ny - 2)
-        u, w = np.clip(fx - i, 0.0, 1.0), np.clip(fy - j, 0.0, 1.0)
+        # np.minimum(np.maximum(...)) is np.clip without its per-call overhead (a hot path on the grid)
+        i = np.minimum(np.maximum(np.floor(fx).astype(int), 0), nx - 2)
+        j = np.minimum(np.maximum(np.floor(fy).astype(int), 0), ny - 2)
+        u, w = np.minimum(np.maximum(fx - i, 0.0), 1.0), np.minimum(np.maximum(fy - j, 0.0), 1.0)
         z00, z10, z11, z01 = h[i, j], h[i + 1, j], h[i + 1, j + 1], h[i, j + 1]
         lower = z00 + u * (z10 - z00) + w * (z11 - z10)  # the triangle (i,j), (i+1,j), (i+1,j+1)
         upper = z00 + w * (z01 - z00) + u * (z11 - z01)  # the triangle (i,j), (i,j+1), (i+1,j+1)
