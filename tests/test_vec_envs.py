@@ -73,3 +73,18 @@ def test_the_layout_follows_the_training_config():
     for bad in (0, 5, 1.5):
         with pytest.raises(ValueError, match="workers must be an integer"):
             WorkerVecEnv(_fns(4), bad)
+
+
+def test_a_training_runs_and_resumes_over_workers(tmp_path):
+    """``training.workers`` end to end: a run over one worker process trains, writes both envs'
+    monitors and resumes from its folder."""
+    from training.trainer import train
+
+    config = deep_merge(default_config("ppo"), {
+        "env": {"max_episode_steps": 20},
+        "hyperparams": {"n_steps": 16, "batch_size": 32, "n_epochs": 1},
+        "training": {"seed": 0, "timesteps": 64, "n_envs": 2, "vec": "subproc", "workers": 1, "eval_freq": 0}})
+    run = tmp_path / "run"
+    assert train(config, run, resuming=False, progress=False).total_steps == 64
+    assert (run / "model.zip").is_file() and len(list((run / "monitor").glob("*.monitor.csv"))) == 2
+    assert train(config, run, resuming=True, progress=False).total_steps == 128
