@@ -124,7 +124,8 @@ def iterate(model: PPO, iterations: int) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--run", required=True,
-                        help="a run folder (its config.yaml), a config file or a recipe stage (recipes/a1.yaml:a1_grid)")
+                        help="a run folder (its config.yaml), a config file or a recipe stage "
+                             "(recipes/a1.yaml:a1_grid)")
     parser.add_argument("--terrain", help="replace the terrain (e.g. grid), its options reset")
     parser.add_argument("--simulator", choices=["pybullet", "mujoco"], help="replace the physics engine")
     parser.add_argument("--iterations", type=int, default=2)

@@ -79,7 +79,8 @@ def timed_round(model: PPO, iterations: int, threads: int) -> float:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("reference", help="run folder, config or recipe stage: today's set-up")
-    parser.add_argument("candidate", help="run folder, config or recipe stage (recipes/a1.yaml:a1_grid): the faster set-up")
+    parser.add_argument("candidate",
+                        help="run folder, config or recipe stage (recipes/a1.yaml:a1_grid): the faster set-up")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a dotted setting of the candidate's config, repeatable (env.time_step=0.002)")
     parser.add_argument("--rounds", type=int, default=3)
@@ -99,7 +100,8 @@ def main(argv=None) -> int:
         if abs(dt - 0.01) > 1e-9:
             parser.error(f"both contenders control at 100 Hz; one has a {dt * 1000:.0f} ms control step")
     hyperparams = reference["hyperparams"]
-    models = {"reference": build(reference, hyperparams, args.seed), "candidate": build(candidate, hyperparams, args.seed)}
+    models = {"reference": build(reference, hyperparams, args.seed),
+              "candidate": build(candidate, hyperparams, args.seed)}
     threads = {"reference": TrainingConfig.from_dict(reference["training"]).torch_threads,
                "candidate": TrainingConfig.from_dict(candidate["training"]).torch_threads}
     for name, model in models.items():
@@ -109,7 +111,8 @@ def main(argv=None) -> int:
         for name, model in models.items():
             rates[name].append(timed_round(model, args.iterations, threads[name]))
     ratio = float(np.median(np.array(rates["candidate"]) / np.array(rates["reference"])))
-    layouts = {name: {"n_envs": model.n_envs, "vec": type(model.get_env().venv).__name__, "torch_threads": threads[name],
+    layouts = {name: {"n_envs": model.n_envs, "vec": type(model.get_env().venv).__name__,
+                      "torch_threads": threads[name],
                       "processes": len(getattr(model.get_env().venv, "processes", [])) or 1}
                for name, model in models.items()}
     for name in models:

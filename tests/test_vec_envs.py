@@ -59,7 +59,8 @@ def test_workers_step_the_same_episodes_as_one_process():
 def test_the_layout_follows_the_training_config():
     fns = _fns(2)
     layouts = {(): "DummyVecEnv", (("vec", "subproc"),): "SubprocVecEnv",
-               (("vec", "subproc"), ("workers", 1)): "WorkerVecEnv", (("vec", "subproc"), ("workers", 2)): "SubprocVecEnv"}
+               (("vec", "subproc"), ("workers", 1)): "WorkerVecEnv",
+               (("vec", "subproc"), ("workers", 2)): "SubprocVecEnv"}
     for settings, name in layouts.items():
         venv = vec_env(fns, TrainingConfig.from_dict({"n_envs": 2, **dict(settings)}))
         try:
