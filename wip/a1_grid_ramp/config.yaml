@@ -103,7 +103,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 5000000
+  timesteps: 2315712
   n_envs: 8
   vec: subproc
   torch_threads: 1
