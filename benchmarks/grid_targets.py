@@ -1,6 +1,6 @@
 """The grid targets table: a planar-command policy driven by random commands on each hard tile.
 
-    python benchmarks/grid_targets.py --policy wip/a1_grid_robust --episodes 20 --seed 46100 --workers 2
+    python benchmarks/grid_targets.py --policy wip/a1_grid_ramp --episodes 20 --seed 46100 --workers 2
 
 Cases (:data:`CASES`, the hardest row of ``models/a1``'s targets): a fill of each tile kind at
 its hardest setting (pyramid stairs 15 cm up and inverted, stepping stones, rough 8 cm,
