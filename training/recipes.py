@@ -255,6 +255,13 @@ def _stage_config_files(where: str, value) -> tuple[str, ...]:
     return tuple(files)
 
 
+def _continued(config: dict) -> dict:
+    """``config`` as another stage continues it: without how its own stage started (:data:`STARTING_KEYS`)."""
+    for key in STARTING_KEYS:
+        config["training"].pop(key, None)
+    return config
+
+
 def _config_of_files(stage: Stage, within: tuple[Path, ...]) -> dict:
     """The stage's config parts composed in order over the algorithm's defaults: files, and other
     recipes' stages (``recipes/omni.yaml:omni_yaw``, that stage's full config as it trained, less
@@ -267,10 +274,7 @@ def _config_of_files(stage: Stage, within: tuple[Path, ...]) -> dict:
         if _path(f.rpartition(":")[0]).resolve() in within:
             raise RecipeError(f"stage {stage.name!r}: config {f} names a recipe being resolved (a cycle; "
                               "within a recipe, name it stage:<name>)")
-        part = stage_config_of(f, within)
-        for key in STARTING_KEYS:
-            part["training"].pop(key, None)
-        parts.append(part)
+        parts.append(_continued(stage_config_of(f, within)))
     try:
         return compose(None, *parts)
     except ValueError as err:
@@ -294,9 +298,7 @@ def stage_configs(stages: tuple[Stage, ...], budget_scale: float = 1.0, within: 
             ref = source[len("stage:"):]
             if ref not in names[:k]:
                 raise RecipeError(f"stage {stage.name!r}: its config names {source}, not an earlier stage")
-            base = copy.deepcopy(unscaled[names.index(ref)])
-            for key in STARTING_KEYS:
-                base["training"].pop(key, None)
+            base = _continued(copy.deepcopy(unscaled[names.index(ref)]))
         config = deep_merge(base, stage.overrides)
         config = deep_merge(config, {"hyperparams": stage.hp,
                                      "training": {"seed": stage.seed, "timesteps": stage.steps}})

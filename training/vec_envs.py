@@ -90,6 +90,9 @@ class WorkerVecEnv(VecEnv):
         self.waiting = False
         self.closed = False
         observation_space, action_space = self._ask(0, "spaces", None)
+        if not isinstance(observation_space, gym.spaces.Box):
+            self.close()
+            raise TypeError(f"WorkerVecEnv stacks Box observations, got {type(observation_space).__name__}")
         super().__init__(n, observation_space, action_space)
 
     def _ask(self, worker: int, command: str, data):
@@ -123,7 +126,7 @@ class WorkerVecEnv(VecEnv):
         results = [r for remote in self.remotes for r in remote.recv()]
         self.waiting = False
         obs, rewards, dones, infos, self.reset_infos = zip(*results, strict=True)
-        return _stacked(obs, self.observation_space), np.array(rewards, dtype=np.float32), np.array(dones), infos
+        return np.stack(obs), np.array(rewards, dtype=np.float32), np.array(dones), infos
 
     def reset(self):
         args = [[(self._seeds[i], self._options[i]) for i in share] for share in self._shares]
@@ -131,7 +134,7 @@ class WorkerVecEnv(VecEnv):
         obs, self.reset_infos = zip(*results, strict=True)
         self._reset_seeds()
         self._reset_options()
-        return _stacked(obs, self.observation_space)
+        return np.stack(obs)
 
     def close(self) -> None:
         if self.closed:
@@ -166,12 +169,3 @@ class WorkerVecEnv(VecEnv):
     def env_is_wrapped(self, wrapper_class: type[gym.Wrapper], indices: VecEnvIndices = None) -> list[bool]:
         return self._indexed("is_wrapped", indices, wrapper_class)
 
-
-def _stacked(obs: Sequence, space: gym.spaces.Space):
-    """The envs' observations stacked as SB3's vec envs return them (a flat Box here; a Dict or
-    Tuple space stacked per key)."""
-    if isinstance(space, gym.spaces.Dict):
-        return {key: np.stack([o[key] for o in obs]) for key in space.spaces}
-    if isinstance(space, gym.spaces.Tuple):
-        return tuple(np.stack([o[k] for o in obs]) for k in range(len(space.spaces)))
-    return np.stack(obs)
