@@ -299,6 +299,7 @@ class QuadrupedGymEnv(gym.Env):
         self._spawn: tuple[int, int] | None = None
         self._heading_target: float | None = None
         self._row: int | None = None
+        self._kind_rows: dict[str, int] = {}
         self._start_xy = np.zeros(2)
         self._commanded_xy = np.zeros(2)
         self._fell = False
@@ -394,7 +395,8 @@ class QuadrupedGymEnv(gym.Env):
     def _spawn_on_tile(self, rng: np.random.Generator) -> None:
         """On a tile world: the tile this episode starts on (a fill's centre tile; on a grid the
         env's row, moved by the curriculum after the last episode, and a column drawn by the
-        proportions); None on a course, whose start is the origin."""
+        proportions; with ``rows_per_kind`` the row kept for that column's kind); None on a
+        course, whose start is the origin."""
         instance = self._terrain.instance
         if not isinstance(instance, TileTerrainInstance):
             self._spawn = None
@@ -403,14 +405,22 @@ class QuadrupedGymEnv(gym.Env):
         if config.name != GRID_NAME:
             row, column = instance.start_tile()
         else:
+            kinds = config.column_kinds()
             if self._row is None:
                 top = config.rows // 2 - 1 if config.start_row_max is None else config.start_row_max
                 self._row = int(rng.integers(max(top, 0) + 1)) if config.curriculum else 0
+                if config.rows_per_kind:
+                    self._kind_rows = {k: int(rng.integers(max(top, 0) + 1)) for k in sorted(set(kinds))}
             elif config.curriculum and self._steps > 0:
                 walked = float(np.linalg.norm(self._state.base_position[:2] - self._start_xy))
                 commanded = float(np.linalg.norm(self._commanded_xy))
                 self._row = next_row(self._row, walked, commanded, self._fell, config, rng)
-            row, column = self._row, int(rng.integers(config.shape[1]))
+                if config.rows_per_kind and self._spawn is not None and self._spawn[1] < len(kinds):
+                    self._kind_rows[kinds[self._spawn[1]]] = self._row
+            column = int(rng.integers(config.shape[1]))
+            if config.rows_per_kind:
+                self._row = self._kind_rows.setdefault(kinds[column], self._row)
+            row = self._row
         self._spawn = (row, column)
 
     def _trunk_start(self) -> np.ndarray:
@@ -426,6 +436,11 @@ class QuadrupedGymEnv(gym.Env):
         """On a grid: the row (difficulty level) this env's episodes start on; None elsewhere."""
         return self._row
 
+    @property
+    def kind_rows(self) -> dict[str, int]:
+        """With ``rows_per_kind``: the row this env keeps for each kind (empty otherwise)."""
+        return dict(self._kind_rows)
+
     def set_terrain_level(self, row: int) -> None:
         """On a grid: start the next episodes on ``row`` (the curriculum moves it from there)."""
         config = self.config.terrain
@@ -434,6 +449,8 @@ class QuadrupedGymEnv(gym.Env):
         if not (isinstance(row, (int, np.integer)) and 0 <= row < config.rows):
             raise ValueError(f"the grid's rows are 0 … {config.rows - 1}, got {row!r}")
         self._row = int(row)
+        if config.rows_per_kind:
+            self._kind_rows = {k: int(row) for k in sorted(set(config.column_kinds()))}
 
     @property
     def spawn_tile(self) -> tuple[int, int] | None:

@@ -3,9 +3,11 @@
 # noisy 11 x 7 heightmap in its yaw frame) and no helper reading the true geometry in the control
 # path. The first stage puts models/omni's planar-command policy on the grid; the second trains it
 # under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
-# latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp. Still
-# to come: the courses' gaps and stairs and the grid's hardest rows (models/terrain acts in another
-# action space, stride scales on a fixed trot, so it cannot label this policy's actions directly).
+# latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp; the
+# fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
+# height channels) and the curriculum a row per kind. Still to come: the courses' gaps and stairs
+# (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
+# this policy's actions directly).
 name: a1
 description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
 stages:
@@ -43,7 +45,7 @@ stages:
     start: previous
   - name: a1_grid_ramp
     seed: 303
-    steps: 5000000
+    steps: 3384296
     start: previous
     overrides:
       training:
@@ -51,3 +53,15 @@ stages:
     note: >-
       the same config, its randomisation brought in from nominal over the first 2.5 M steps, so the
       grid's rows are climbed before pushes, low friction and latency come back in full
+  - name: a1_grid_swing
+    # the hardest rows' stairs (15 cm) and obstacles (10 cm) stand higher than the trot's fixed
+    # 7 cm swing: per leg, a swing height of 0 to 14 cm (its centre, the action's 0, is the 7 cm
+    # the policy walked with) and a foot height shift of ±8 cm (the trunk's pitch and height on
+    # stairs and slopes); a row per kind, so rough ground's promotions no longer lift the stairs
+    seed: 304
+    steps: 6000000
+    start: previous
+    overrides:
+      env:
+        action_options: {cpg_clearance_range_m: [0.0, 0.14], cpg_foot_z_offset_m: 0.08}
+        terrain_options: {rows_per_kind: true}

@@ -345,6 +345,39 @@ def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_
     assert "terrain_level" in header
 
 
+def test_rows_per_kind_move_only_the_row_of_the_kind_just_walked_on():
+    """A 2-kind grid with a row per kind: an episode that walked 5 m (more than half a tile)
+    promotes its own kind's row only, and each episode starts on its column's kind's row."""
+    from env.quadruped_gym_env import QuadrupedGymEnv
+
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="grid",
+                          task_options={"command_m_s": 1.0},
+                          terrain_options={"rows": 6, "kinds": ["flat", "rough"], "rows_per_kind": True})
+    try:
+        env.reset(seed=3)
+        env.set_terrain_level(1)
+        kinds = env.config.terrain.column_kinds()
+        for _ in range(12):
+            env.reset()
+            before, walked_kind = env.kind_rows, kinds[env.spawn_tile[1]]
+            assert env.spawn_tile[0] == env.terrain_level == before[walked_kind]
+            start = env.state.base_position.copy()
+            env.step(np.zeros(env.action_space.shape))
+            env.robot.reset(base_position=start + np.array([5.0, 0.0, 0.0]))
+            env.sync_state()
+            env.reset()
+            after = env.kind_rows
+            other = next(k for k in before if k != walked_kind)
+            assert after[other] == before[other]
+            assert after[walked_kind] == before[walked_kind] + 1 or before[walked_kind] == 5
+            assert env.spawn_tile[0] == after[kinds[env.spawn_tile[1]]]
+        assert max(env.kind_rows.values()) >= 4
+    finally:
+        env.close()
+    with pytest.raises(ValueError, match="rows_per_kind"):
+        terrain_config("grid", {"rows_per_kind": True, "curriculum": False})
+
+
 def test_a_resumed_grid_training_starts_each_env_on_the_row_it_ended_on(tmp_path):
     """``run_sb3.py --resume`` on a grid: every env's first episode of the new start is on the row
     its last logged episode was on (the rows come back from the Monitor CSVs)."""

@@ -7,7 +7,9 @@ for tiles of side L = ``tile_size_m``; row r is built at difficulty
 ``proportions`` gives it (legged_gym's rule: columns in order, each kind its share of them).
 ``border_m`` of level ground surrounds the grid. A robot spawns at a tile's centre; with
 ``curriculum`` its row rises when it walked more than half a tile from where it started, and
-falls when it walked less than half of what its command asked (:func:`next_row`).
+falls when it walked less than half of what its command asked (:func:`next_row`); with
+``rows_per_kind`` each env keeps a row per kind and moves only the row of the kind it just
+walked on, so an easy kind's promotions do not lift a hard kind above what the robot can do.
 
 Fill (``terrain=KIND``): ``tiles_per_side`` × ``tiles_per_side`` tiles of KIND, each with its own
 random draw, the centre tile centred on the origin where the robot starts: 9 tiles of 8 m reach
@@ -55,6 +57,8 @@ class TileTerrainConfig:
     tiles_per_side: a fill's tiles along each side (odd, so the start is at a tile's centre).
     friction: the ground's friction coefficient.
     curriculum: on a grid, move each env's row by :func:`next_row` after every episode.
+    rows_per_kind: with ``curriculum``, each env keeps one row per kind (the last episode's
+        kind's row moves; the next episode starts on its own kind's row).
     start_row_max: curriculum start rows are uniform in 0 … this (default the lower half).
     """
 
@@ -70,6 +74,7 @@ class TileTerrainConfig:
     tiles_per_side: int = 9
     friction: float = 1.0
     curriculum: bool = True
+    rows_per_kind: bool = False
     start_row_max: int | None = None
 
     def __post_init__(self) -> None:
@@ -109,6 +114,8 @@ class TileTerrainConfig:
         if rows * cols > MAX_TILES or max(rows, cols) * self.tile_size_m + 2 * self.border_m > MAX_WORLD_SIDE_M:
             raise ValueError(f"a {rows} x {cols} grid of {self.tile_size_m} m tiles is too large (at most {MAX_TILES} "
                              f"tiles and {MAX_WORLD_SIDE_M:.0f} m across)")
+        if self.rows_per_kind and not (self.name == GRID_NAME and self.curriculum):
+            raise ValueError("rows_per_kind moves the grid curriculum's rows: it needs terrain 'grid' with curriculum: true")
         if self.start_row_max is not None and not (0 <= self.start_row_max < self.rows):
             raise ValueError(f"start_row_max must lie in 0 … rows − 1 = {self.rows - 1}, got {self.start_row_max}")
         for kind in set(kinds):
