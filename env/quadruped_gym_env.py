@@ -452,6 +452,21 @@ class QuadrupedGymEnv(gym.Env):
         if config.rows_per_kind:
             self._kind_rows = {k: int(row) for k in sorted(set(config.column_kinds()))}
 
+    def set_kind_rows(self, rows: dict) -> None:
+        """With ``rows_per_kind``: start each kind's next episode on ``rows[kind]`` (every kind of
+        the grid, each a row of it; the curriculum moves them from there)."""
+        config = self.config.terrain
+        if not (isinstance(config, TileTerrainConfig) and config.name == GRID_NAME and config.rows_per_kind):
+            raise ValueError("rows per kind need a grid with rows_per_kind: true")
+        kinds = sorted(set(config.column_kinds()))
+        if sorted(rows) != kinds:
+            raise ValueError(f"rows per kind must name the grid's kinds {kinds}, got {sorted(rows)}")
+        bad = {k: v for k, v in rows.items() if not (isinstance(v, (int, np.integer)) and 0 <= v < config.rows)}
+        if bad:
+            raise ValueError(f"the grid's rows are 0 … {config.rows - 1}, got {bad}")
+        self._kind_rows = {k: int(rows[k]) for k in kinds}
+        self._row = self._kind_rows[kinds[0]]
+
     @property
     def spawn_tile(self) -> tuple[int, int] | None:
         """(row, column) of the tile this episode started on; None on a course."""

@@ -406,3 +406,45 @@ def test_a_resumed_grid_training_starts_each_env_on_the_row_it_ended_on(tmp_path
     for i in range(2):
         before, after = rows(run / "monitor" / f"start0-env{i}.monitor.csv"), rows(run / "monitor" / f"start1-env{i}.monitor.csv")
         assert before and after and after[0] == before[-1]
+
+
+def test_rows_per_kind_are_logged_and_a_resumed_training_starts_every_kind_where_it_was(tmp_path):
+    """A training on a grid with a row per kind writes every env's rows to ``grid_rows.yaml`` and
+    each kind's mean row to ``training_log.yaml``; the envs of a resumed start hold those rows
+    before their first step; rows naming other kinds or rows off the grid are refused."""
+    import yaml
+
+    import run_sb3
+    from training.run_config import TrainingConfig
+    from training.trainer import _training_envs
+    from utils.config import load_yaml, make_env_fn
+
+    cfg = tmp_path / "grid.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "env": {"motor_control_mode": "CPG", "task": "velocity", "terrain": "grid", "max_episode_steps": 20,
+                "terrain_options": {"rows": 8, "kinds": ["flat", "rough"], "start_row_max": 7,
+                                    "rows_per_kind": True}},
+        "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 10_000, "eval_episodes": 1},
+        "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}))
+    run = tmp_path / "run"
+    assert run_sb3.main(["--config", str(cfg), "--timesteps", "256", "--out", str(run), "--seed", "3",
+                         "--no-progress"]) == 0
+    saved = yaml.safe_load((run / "grid_rows.yaml").read_text())["kind_rows"]
+    assert len(saved) == 2 and all(sorted(r) == ["flat", "rough"] for r in saved)
+    means = yaml.safe_load((run / "training_log.yaml").read_text())[-1]["grid_kind_row_means"]
+    assert set(means) == {"flat", "rough"}
+    config = load_yaml(run / "config.yaml")
+    venv = _training_envs(config, TrainingConfig.from_dict(config["training"]), run, True, 1, None)
+    try:
+        assert venv.get_attr("kind_rows") == saved
+    finally:
+        venv.close()
+    env = make_env_fn(config, 0, 0, None)()
+    try:
+        with pytest.raises(ValueError, match="must name the grid's kinds"):
+            env.unwrapped.set_kind_rows({"flat": 1})
+        with pytest.raises(ValueError, match="rows are 0"):
+            env.unwrapped.set_kind_rows({"flat": 1, "rough": 9})
+    finally:
+        env.close()
+    assert run_sb3.main(["--resume", str(run), "--timesteps", "128", "--no-progress"]) == 0

@@ -212,6 +212,48 @@ def load_grid_rows(monitor_dir: Path, n_envs: int) -> list | None:
     return [r if r is not None else known[i % len(known)] for i, r in enumerate(rows)] if known else None
 
 
+class GridRowLog(BaseCallback):
+    """After every rollout on a grid with ``rows_per_kind``: each kind's mean row over the envs to
+    TensorBoard (``grid/<kind>_row_mean``) and every env's rows to ``<run>/grid_rows.yaml``, which
+    ``--resume`` restarts them from."""
+
+    def __init__(self, path: Path):
+        super().__init__()
+        self.path = Path(path)
+        self.rows: list[dict] = []
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self.rows = [dict(v) for v in self.training_env.get_attr("kind_rows")]
+        if not all(self.rows):
+            return  # before every env's first reset
+        for kind in self.rows[0]:
+            self.logger.record(f"grid/{kind}_row_mean", float(np.mean([r[kind] for r in self.rows])))
+        content = {"steps": int(self.model.num_timesteps), "kind_rows": [{k: int(v) for k, v in r.items()}
+                                                                        for r in self.rows]}
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(yaml.safe_dump(content))
+        tmp.replace(self.path)
+
+    def summary(self) -> dict:
+        """Each kind's mean row at the last rollout (empty before one)."""
+        if not self.rows or not all(self.rows):
+            return {}
+        return {k: round(float(np.mean([r[k] for r in self.rows])), 2) for k in self.rows[0]}
+
+
+def load_kind_rows(path: Path, n_envs: int) -> list | None:
+    """Per env, its rows per kind from ``grid_rows.yaml`` (cycled if the env count changed); None
+    without the file."""
+    if not Path(path).exists():
+        return None
+    saved = yaml.safe_load(Path(path).read_text()) or {}
+    rows = saved.get("kind_rows") or []
+    return [{k: int(v) for k, v in rows[i % len(rows)].items()} for i in range(n_envs)] if rows else None
+
+
 def save_model_and_statistics(model, model_path: Path, stats_path: Path) -> None:
     """Write the model and its VecNormalize statistics atomically (a temporary file each, then a
     rename; the statistics first, so a complete model file always has its statistics): a

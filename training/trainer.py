@@ -32,7 +32,9 @@ from training.callbacks import (
     ProgressBar,
     RandomizationRamp,
     StopOnRequest,
+    GridRowLog,
     load_grid_rows,
+    load_kind_rows,
     load_levels,
     save_model_and_statistics,
 )
@@ -105,6 +107,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     if symmetry is not None:
         model.set_symmetry(*symmetry.mirrors, symmetry.config.weight, symmetry.straight_index)
     evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum)
+    grid_rows = GridRowLog(run / "grid_rows.yaml") if _rows_per_kind(config) else None
+    callbacks += [grid_rows] if grid_rows is not None else []
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
         callbacks.append(ProgressBar(t.timesteps))
@@ -118,7 +122,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
         status, trained, elapsed = _learn(model, callbacks, t.timesteps, resuming, run, (venv, eval_env))
-        _log_start(run, starts, status, trained, model.num_timesteps, elapsed, curriculum, curriculum_log)
+        _log_start(run, starts, status, trained, model.num_timesteps, elapsed, curriculum, curriculum_log, grid_rows)
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
@@ -141,11 +145,19 @@ def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, s
     n_envs = t.n_envs
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     if resuming and not curriculum and config["env"].get("terrain") == "grid":
-        levels = load_grid_rows(run / "monitor", n_envs)  # the grid's own row curriculum picks up where it was
+        # the grid's own row curriculum picks up where it was: every kind's row, or the last episode's
+        levels = (load_kind_rows(run / "grid_rows.yaml", n_envs) if _rows_per_kind(config) else None) \
+            or load_grid_rows(run / "monitor", n_envs)
     seed = t.seed + 1000 * starts
     fns = [make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
                        curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)]
     return vec_env(fns, t)
+
+
+def _rows_per_kind(config: dict) -> bool:
+    """Whether the run trains on a grid whose curriculum keeps a row per kind."""
+    env_section = config["env"]
+    return env_section.get("terrain") == "grid" and bool((env_section.get("terrain_options") or {}).get("rows_per_kind"))
 
 
 def vec_env(fns: list, t: TrainingConfig):
@@ -280,8 +292,9 @@ def _learn(model, callbacks: list, timesteps: int, resuming: bool, run: Path, en
 
 
 def _log_start(run: Path, starts: int, status: str, trained: int, total: int, elapsed: float, curriculum,
-               curriculum_log) -> None:
-    """Append this start to ``training_log.yaml``, with the curriculum levels it ended on."""
+               curriculum_log, grid_rows: GridRowLog | None = None) -> None:
+    """Append this start to ``training_log.yaml``, with the curriculum levels (or each grid
+    kind's mean row) it ended on."""
     log_path = run / "training_log.yaml"
     history = yaml.safe_load(log_path.read_text()) if log_path.exists() else []
     entry = {"start": starts, "status": status, "steps": int(trained), "total_steps": int(total),
@@ -292,5 +305,7 @@ def _log_start(run: Path, starts: int, status: str, trained: int, total: int, el
             entry["curriculum_section_levels"] = {
                 kind: level_histogram([v[kind] for v in curriculum_log.section_levels], curriculum.num_levels)
                 for kind in curriculum.sections}
+    if grid_rows is not None and grid_rows.summary():
+        entry["grid_kind_row_means"] = grid_rows.summary()
     history.append(entry)
     log_path.write_text(yaml.safe_dump(history, sort_keys=False))

@@ -229,13 +229,15 @@ def env_kwargs(config: dict) -> dict:
 
 
 def make_env_fn(config: dict, rank: int, seed: int, monitor_dir: Path | None, overrides: dict | None = None,
-                prefix: str = "", curriculum: bool = False, curriculum_level: int | None = None):
+                prefix: str = "", curriculum: bool = False, curriculum_level: int | dict | None = None):
     """A picklable factory of one monitored, time-limited env (for Dummy/SubprocVecEnv).
 
     Monitor files are ``<monitor_dir>/<prefix>env<rank>.monitor.csv``; a new prefix per
     training start keeps resumed runs' CSVs apart (each with its own start time). With
     ``curriculum`` and a ``curriculum:`` section in the config, the env is wrapped in
-    :class:`env.curriculum.CurriculumWrapper` (starting at ``curriculum_level`` if given).
+    :class:`env.curriculum.CurriculumWrapper` (starting at ``curriculum_level`` if given); on a
+    grid with its own row curriculum, ``curriculum_level`` is the env's row, or with
+    ``rows_per_kind`` its row per kind (a dict).
     """
     return _EnvFactory(config, rank, seed, None if monitor_dir is None else str(monitor_dir), overrides or {}, prefix,
                        curriculum and bool(config.get("curriculum")), curriculum_level)
@@ -259,7 +261,10 @@ class _EnvFactory:
         e = gym.make(env.ENV_ID, max_episode_steps=steps, **kwargs)
         grid = kwargs.get("terrain") == "grid" and (kwargs.get("terrain_options") or {}).get("curriculum", True)
         if grid and self.curriculum_level is not None and curriculum_config(self.config) is None:
-            e.unwrapped.set_terrain_level(int(self.curriculum_level))  # a resumed run's row
+            if isinstance(self.curriculum_level, dict):
+                e.unwrapped.set_kind_rows(self.curriculum_level)  # a resumed run's rows, one per kind
+            else:
+                e.unwrapped.set_terrain_level(int(self.curriculum_level))  # a resumed run's row
         if self.curriculum:
             e = CurriculumWrapper(e, curriculum_config(self.config), steps * e.unwrapped.config.control_dt,
                                   seed=self.seed + self.rank, level=self.curriculum_level)
