@@ -4,7 +4,8 @@ Each contender is a run folder or config (its env, ``training.n_envs``, ``traini
 ``training.workers``);
 ``--set KEY=VALUE`` changes the second one (``env.time_step=0.002``, ``training.vec=subproc``, ...).
 Both train with the first one's PPO hyperparameters, so the update's work is the same and only
-the env, the physics settings, the layout and ``training.torch_threads`` differ. After a warm-up iteration each, the
+the env, the physics settings, the layout and ``training.torch_threads`` (``update_threads``: torch's
+threads during the update only) differ. After a warm-up iteration each, the
 contenders alternate ``--rounds`` times, each round ``--iterations`` PPO iterations (rollouts of
 ``n_steps`` per env plus the update) timed by the wall clock (the layouts differ in how many cores
 they use, so CPU time would not compare them); the ratio is the median over rounds of the second's
@@ -31,6 +32,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 
+from training.callbacks import UpdateThreads
 from training.recipes import load_run_config
 from training.run_config import NormalizeConfig, TrainingConfig
 from training.trainer import vec_env
@@ -67,12 +69,14 @@ def build(config: dict, hyperparams: dict, seed: int) -> PPO:
     return PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)
 
 
-def timed_round(model: PPO, iterations: int, threads: int) -> float:
-    """Env steps/s of ``iterations`` PPO iterations, the update on ``threads`` torch threads."""
+def timed_round(model: PPO, iterations: int, threads: int, update_threads: int = 0) -> float:
+    """Env steps/s of ``iterations`` PPO iterations on ``threads`` torch threads (the update on
+    ``update_threads`` if set)."""
     torch.set_num_threads(threads)
+    callback = UpdateThreads(update_threads, threads) if update_threads and update_threads != threads else None
     steps = iterations * model.n_steps * model.n_envs
     start = time.perf_counter()
-    model.learn(total_timesteps=steps, reset_num_timesteps=False)
+    model.learn(total_timesteps=steps, reset_num_timesteps=False, callback=callback)
     return steps / (time.perf_counter() - start)
 
 
@@ -102,24 +106,26 @@ def main(argv=None) -> int:
     hyperparams = reference["hyperparams"]
     models = {"reference": build(reference, hyperparams, args.seed),
               "candidate": build(candidate, hyperparams, args.seed)}
-    threads = {"reference": TrainingConfig.from_dict(reference["training"]).torch_threads,
-               "candidate": TrainingConfig.from_dict(candidate["training"]).torch_threads}
+    settings = {"reference": TrainingConfig.from_dict(reference["training"]),
+                "candidate": TrainingConfig.from_dict(candidate["training"])}
+    threads = {name: t.torch_threads for name, t in settings.items()}
+    update_threads = {name: t.update_threads or t.torch_threads for name, t in settings.items()}
     for name, model in models.items():
-        timed_round(model, 1, threads[name])  # warm-up: world builds, first resets, torch's first calls
+        timed_round(model, 1, threads[name], update_threads[name])  # warm-up: world builds, first resets, torch's first calls
     rates = {name: [] for name in models}
     for _ in range(args.rounds):
         for name, model in models.items():
-            rates[name].append(timed_round(model, args.iterations, threads[name]))
+            rates[name].append(timed_round(model, args.iterations, threads[name], update_threads[name]))
     ratio = float(np.median(np.array(rates["candidate"]) / np.array(rates["reference"])))
     layouts = {name: {"n_envs": model.n_envs, "vec": type(model.get_env().venv).__name__,
-                      "torch_threads": threads[name],
+                      "torch_threads": threads[name], "update_threads": update_threads[name],
                       "processes": len(getattr(model.get_env().venv, "processes", [])) or 1}
                for name, model in models.items()}
     for name in models:
         print(f"{name:<10} {args.reference if name == 'reference' else args.candidate}: "
               f"{np.median(rates[name]):.0f} env steps/s (rounds: {', '.join(f'{r:.0f}' for r in rates[name])}), "
               f"{layouts[name]['n_envs']} envs in {layouts[name]['vec']} ({layouts[name]['processes']} processes), "
-              f"{threads[name]} torch threads")
+              f"{threads[name]} torch threads ({update_threads[name]} in the update)")
     print(f"candidate / reference: {ratio:.2f}x")
     for model in models.values():
         model.get_env().close()

@@ -111,3 +111,35 @@ def test_randomization_ramp_grows_the_envs_scale_with_the_runs_steps(tmp_path, m
     config["env"]["randomization"] = False
     with pytest.raises(ValueError, match="randomization_ramp_steps needs env.randomization"):
         trainer.train(config, tmp_path / "off", resuming=False, progress=False)
+
+
+def test_update_threads_give_the_update_its_threads_and_the_collection_its_own(tmp_path, monkeypatch):
+    """With ``training.update_threads: 2`` and ``torch_threads: 1`` the PPO update runs on 2 torch
+    threads and every policy step of the collection on 1, and 1 is left set after the training."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from training import trainer
+
+    config = deep_merge(default_config("ppo"), {
+        "env": {"max_episode_steps": 16},
+        "hyperparams": {"n_steps": 16, "batch_size": 32, "n_epochs": 1},
+        "training": {"seed": 0, "timesteps": 64, "n_envs": 2, "eval_freq": 0, "torch_threads": 1,
+                     "update_threads": 2}})
+    during_update, during_collection = [], []
+    original_train, original_forward = PPO.train, ActorCriticPolicy.forward
+
+    def train(self):
+        during_update.append(torch.get_num_threads())
+        return original_train(self)
+
+    def forward(self, *args, **kwargs):
+        during_collection.append(torch.get_num_threads())
+        return original_forward(self, *args, **kwargs)
+
+    monkeypatch.setattr(PPO, "train", train)
+    monkeypatch.setattr(ActorCriticPolicy, "forward", forward)
+    trainer.train(config, tmp_path / "run", resuming=False, progress=False)
+    assert during_update == [2, 2] and during_collection and set(during_collection) == {1}
+    assert torch.get_num_threads() == 1

@@ -371,3 +371,30 @@ class RandomizationRamp(BaseCallback):
 
     def _on_step(self) -> bool:
         return True
+
+
+class UpdateThreads(BaseCallback):
+    """Torch's threads: ``update`` while the algorithm updates, ``collect`` while it collects.
+
+    While the envs' worker processes step, they hold the cores and a second torch thread only
+    competes with them in every policy forward; while the update runs, they wait, so the update
+    can have the cores to itself. Set at each rollout's end (before the update) and start (after it).
+    """
+
+    def __init__(self, update: int, collect: int):
+        super().__init__()
+        if int(update) < 1 or int(collect) < 1:
+            raise ValueError(f"torch threads must be >= 1, got update {update}, collect {collect}")
+        self.update, self.collect = int(update), int(collect)
+
+    def _on_rollout_start(self) -> None:
+        torch.set_num_threads(self.collect)
+
+    def _on_rollout_end(self) -> None:
+        torch.set_num_threads(self.update)
+
+    def _on_training_end(self) -> None:
+        torch.set_num_threads(self.collect)
+
+    def _on_step(self) -> bool:
+        return True

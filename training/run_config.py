@@ -45,7 +45,9 @@ class TrainingConfig:
     (env ranks add to it; the periodic evaluation plays ``seed + 10000`` on);
     n_envs: training envs, stepped in one process (``vec: dummy``) or in worker processes
     (``subproc``): one per env, or with ``workers`` that many, each stepping its share of the envs
-    (:class:`training.vec_envs.WorkerVecEnv`; the same episodes either way); torch_threads, device: torch's; checkpoint_freq, eval_freq: env steps between
+    (:class:`training.vec_envs.WorkerVecEnv`; the same episodes either way); torch_threads, device: torch's;
+    update_threads: torch's threads during the update only (0: ``torch_threads``), the collection
+    keeping ``torch_threads`` (:class:`training.callbacks.UpdateThreads`); checkpoint_freq, eval_freq: env steps between
     checkpoints and between evaluations of ``eval_episodes`` episodes on a separate env with the
     ``eval_env`` settings over the run's, ranked by ``eval_metric`` (``eval_freq: 0``: none); symmetry: PPO's
     mirror-symmetry term (:class:`training.auxiliary_ppo.SymmetryConfig`); critic_warmup_steps: env
@@ -61,6 +63,7 @@ class TrainingConfig:
     vec: str = "dummy"
     workers: int = 0
     torch_threads: int = 1
+    update_threads: int = 0
     device: str = "cpu"
     checkpoint_freq: int = 100_000
     eval_freq: int = 50_000
@@ -78,7 +81,7 @@ class TrainingConfig:
         t = _known(section, cls, "training")
         for key, low in (("timesteps", 1), ("n_envs", 1), ("torch_threads", 1), ("checkpoint_freq", 1),
                          ("eval_freq", 0), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0),
-                         ("randomization_ramp_steps", 0), ("workers", 0)):
+                         ("randomization_ramp_steps", 0), ("workers", 0), ("update_threads", 0)):
             _count(t, key, low)
         if t.get("critic_warmup_steps") is None:
             t.pop("critic_warmup_steps", None)

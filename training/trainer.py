@@ -28,11 +28,12 @@ from training.callbacks import (
     AtomicCheckpoint,
     CriticWarmup,
     CurriculumLog,
+    GridRowLog,
     PeriodicEvaluation,
     ProgressBar,
     RandomizationRamp,
     StopOnRequest,
-    GridRowLog,
+    UpdateThreads,
     load_grid_rows,
     load_kind_rows,
     load_levels,
@@ -261,6 +262,8 @@ def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoin
         callbacks.append(CriticWarmup(t.critic_warmup_steps))
     if t.randomization_ramp_steps:
         callbacks.append(RandomizationRamp(t.randomization_ramp_steps))
+    if t.update_threads and t.update_threads != t.torch_threads:
+        callbacks.append(UpdateThreads(t.update_threads, t.torch_threads))
     return evaluation, curriculum_log, callbacks
 
 
