@@ -11,7 +11,10 @@ measured); 30 cm gaps, 15 cm steps and 30° ramps; flat ground (10 s). Every epi
 noisy as the policy's training did (``--start-noise mild``: the env's standard start states) in a
 freshly built world (``load_sb3.py``'s evaluation) and succeeds under ``--success-rule``: by
 default the rear-most foot past the last obstacle, then 0.5 s on the finish platform, without a
-fall (``trunk``: the trunk past the finish line; flat ground: no fall). Writes
+fall (``trunk``: the trunk past the finish line; flat ground: no fall). A forward-speed policy
+is commanded 1.0 m/s; a planar-command policy (``models/a1``) (``--vx``, 0) with the heading mode
+holding the course's heading (its yaw-rate command from the heading error; the env does not
+steer). Writes
 ``targets.csv`` and ``targets.json`` (successes, falls, speed, 95 % Wilson interval per policy
 and course) to ``--out`` and prints the table.
 """
@@ -33,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import numpy as np
 
 from analysis.stats import wilson_interval  # noqa: E402
-from evaluation.replay import LoadedPolicy, evaluate_episodes, replay_config
+from evaluation.replay import LoadedPolicy, evaluate_episodes, heading_command, planar_policy, replay_config
 from utils.config import RunFolderError, check_run_folders  # noqa: E402
 from utils.workers import worker_map  # noqa: E402
 
@@ -57,12 +60,14 @@ COLUMNS = ("policy", "course", "episodes", "successes", "success_rate", "ci95_lo
 def course_row(job) -> dict:
     """One policy on one course: the episodes' outcomes summarised."""
 
-    run, course, seeds, start_noise, success_rule = job
+    run, course, seeds, start_noise, success_rule, vx = job
     terrain, options, seconds = COURSES[course]
     policy = LoadedPolicy(Path(run))
     config = replay_config(policy.config, terrain, dict(options), episode_seconds=seconds, start_noise=start_noise,
                            success_rule=success_rule)
     commands = [1.0] if policy.config["env"].get("task") == "velocity" else None
+    if planar_policy(policy.config):
+        config, commands = heading_command(config, vx), None
     episodes, _ = evaluate_episodes(policy, config, seeds, commands)
     successes = int(sum(e["success"] for e in episodes))
     lo, hi = wilson_interval(successes, len(episodes))
@@ -70,7 +75,8 @@ def course_row(job) -> dict:
     return {"policy": run, "course": course, "episodes": len(episodes), "successes": successes,
             "success_rate": successes / len(episodes), "ci95_low": lo, "ci95_high": hi,
             "falls": int(sum(e["fell"] for e in episodes)), "speed_mean_m_s": float(np.nanmean(speeds)),
-            "seeds": [seeds[0], seeds[-1]], "start_noise": start_noise, "success_rule": success_rule}
+            "seeds": [seeds[0], seeds[-1]], "start_noise": start_noise, "success_rule": success_rule,
+            **({"command": [vx, 0.0], "heading_rad": 0.0} if planar_policy(policy.config) else {})}
 
 
 def main(argv=None) -> int:
@@ -83,17 +89,21 @@ def main(argv=None) -> int:
     p.add_argument("--workers", type=int, default=2, help="processes (one policy and course each)")
     p.add_argument("--start-noise", choices=["training", "mild"], default="training")
     p.add_argument("--success-rule", choices=["rear_foot", "trunk"], default="rear_foot")
+    p.add_argument("--vx", type=float, default=0.8,
+                   help="a planar-command policy's forward command (m/s), its heading held at 0")
     p.add_argument("--out", type=Path, default=Path("results/terrain_targets"))
     args = p.parse_args(argv)
     if args.episodes < 1 or args.flat_episodes < 1 or args.workers < 1:
         p.error("--episodes, --flat-episodes and --workers must be positive")
+    if not (np.isfinite(args.vx) and -5.0 <= args.vx <= 5.0):
+        p.error(f"--vx must be a speed within ±5 m/s, got {args.vx}")
     try:
         check_run_folders(args.policy)
     except RunFolderError as err:
         p.error(f"--policy: {err}")
     args.out.mkdir(parents=True, exist_ok=True)
     jobs = [(run, course, list(range(args.seed, args.seed + (args.flat_episodes if course == "flat" else args.episodes))),
-             args.start_noise, args.success_rule) for run in args.policy for course in args.courses]
+             args.start_noise, args.success_rule, args.vx) for run in args.policy for course in args.courses]
     with worker_map(args.workers, "spawn") as map_jobs:
         rows = map_jobs(course_row, jobs)
     with open(args.out / "targets.csv", "w", newline="") as f:

@@ -88,6 +88,23 @@ def planar_policy(config: dict) -> bool:
     return config["env"].get("task") == "velocity" and any(options.get(name) is not None for name in PLANAR_FIELDS)
 
 
+def heading_command(config: dict, vx_m_s: float, heading_rad: float = 0.0) -> dict:
+    """``config`` (a replay config of a planar-command policy) driven along a course: the fixed
+    command (vx, 0) held for the whole episode, its yaw rate the heading mode's (the command
+    turns the trunk back to ``heading_rad``, as a driver holding a heading would; the env does
+    not steer)."""
+    if not planar_policy(config):
+        raise ValueError("a heading command drives a planar-command policy; this one tracks a forward speed")
+    if not np.isfinite(vx_m_s):
+        raise ValueError(f"the course command must be finite, got {vx_m_s}")
+    options = {"command_vx_m_s": float(vx_m_s), "command_vy_m_s": 0.0, "command_heading_rad": float(heading_rad),
+               "command_resample_s": None, "zero_command_share": 0.0}
+    yaw = (config["env"].get("task_options") or {}).get("command_yaw_rad_s")
+    if yaw is None or isinstance(yaw, (int, float)):
+        options["command_yaw_rad_s"] = [-1.0, 1.0]  # the heading mode's yaw-rate limit
+    return deep_merge(config, {"env": {"task_options": options}})
+
+
 def parse_command(text: str, planar: bool):
     """``V`` (a forward speed; for a planar policy (V, 0, 0)) or ``VX,VY,WZ`` (planar only)."""
     try:

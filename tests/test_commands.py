@@ -128,3 +128,33 @@ def test_a_resampled_episodes_tracking_error_is_measured_against_each_command_in
     assert error == pytest.approx(np.mean([s["error"] for s in segments], axis=0).tolist())
     against_first = np.abs(np.array(log["settled_velocity"]) - segments[0]["command"])
     assert max(error) < 0.3 and max(against_first) > max(error)
+
+
+def test_a_course_replay_of_a_planar_policy_holds_the_courses_heading_by_command():
+    """``evaluation.replay.heading_command`` (the terrain table's course command for a planar
+    policy): vx 0.8 and vy 0 held all episode, and a trunk turned 0.6 rad off the course gets a
+    yaw-rate command of −gain × 0.6 back to it; a forward-speed policy is refused."""
+    import pybullet as pb
+
+    from evaluation.replay import heading_command, replay_config
+    from utils.config import load_yaml, make_env_fn
+
+    config = heading_command(replay_config(load_yaml("models/omni/config.yaml"), "stairs"), 0.8)
+    env = make_env_fn(config, 0, 0, None)()
+    base = env.unwrapped
+    try:
+        env.reset(seed=1)
+        assert base.config.task.heading_mode
+        base.robot.reset(base_position=base.state.base_position.copy(),
+                         base_orientation=pb.getQuaternionFromEuler([0.0, 0.0, 0.6]))
+        base.sync_state()
+        for _ in range(150):
+            env.step(np.zeros(env.action_space.shape))
+        vx, vy, wz = base.command_now()
+        yaw = base.state.base_rpy[2]
+        assert (vx, vy) == (0.8, 0.0)
+        assert wz == pytest.approx(-base.config.task.heading_gain_per_s * yaw, abs=1e-6) and abs(yaw) > 0.1
+    finally:
+        env.close()
+    with pytest.raises(ValueError, match="planar-command policy"):
+        heading_command(load_yaml("models/stairs/config.yaml"), 0.8)
