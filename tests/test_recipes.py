@@ -594,6 +594,14 @@ def test_grid_targets_drive_a_planar_policy_on_hard_tiles_and_refuse_other_polic
     assert not tracked({"fell": True, "planar_error": [0.0, 0.0, 0.0]})
     assert tracked({"fell": False, "planar_error": [0.2, 0.1, 0.29]})
     assert not tracked({"fell": False, "planar_error": [0.3, 0.1, 0.1]})
+    assert not tracked({"fell": False, "planar_error": [0.22, 0.1, 0.1]}, band_m_s=0.2)
+    mujoco = tmp_path / "mujoco"
+    run_script("benchmarks/grid_targets.py", "--policy", "models/omni", "--cases", "rough_3cm", "--simulator", "mujoco",
+               "--band", 0.2, "--episodes", 1, "--episode-seconds", 4, "--seed", 7000, "--workers", 1, "--out", mujoco)
+    table = json.loads((mujoco / "grid_targets.json").read_text())
+    assert table["simulator"] == "mujoco" and table["bands"]["velocity_m_s"] == 0.2
+    assert [(r["case"], r["simulator"], r["episodes"]) for r in table["rows"]] == [("rough_3cm", "mujoco", 1)]
+    assert table["cases"]["rough_3cm"]["options"] == {"height_range_m": 0.03}
 
 
 @pytest.mark.slow
