@@ -854,7 +854,7 @@ class QuadrupedGymEnv(gym.Env):
         else:
             heights = self._ground_heights(xy, pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
-        return np.clip(heights - pos[2], -clip, clip)
+        return np.minimum(np.maximum(heights - pos[2], -clip), clip)  # np.clip without its call overhead
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance

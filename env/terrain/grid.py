@@ -21,6 +21,7 @@ The world is built once per env (reset is a teleport), from the env's layout see
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,7 +38,8 @@ MAX_WORLD_SIDE_M = 400.0
 LEVEL_PITCH_PROBE_M = 0.3
 """The fall test's ground slope on tiles: the height difference this far ahead and behind the trunk."""
 LEVEL_PITCH_OFFSETS_M = np.linspace(-LEVEL_PITCH_PROBE_M, LEVEL_PITCH_PROBE_M, 7)
-"""Where along the heading (m) that slope is probed."""
+"""Where along the heading (m) that slope is probed (centred on the trunk)."""
+LEVEL_PITCH_INV_SS = 1.0 / float(LEVEL_PITCH_OFFSETS_M @ LEVEL_PITCH_OFFSETS_M)
 FLOOR_BELOW_LOWEST_M = 0.2
 """The pit floor lies 1 m down, or this far below the lowest ground of a deeper tile (an inverted pyramid)."""
 WORLD_FIELDS = ("tile_size_m", "tiles_per_side", "friction")
@@ -274,16 +276,20 @@ class TileTerrainInstance:
         """The pitch (rad, nose down positive) of a trunk at ``xy`` heading ``yaw_rad`` that is level
         with the ground: the least-squares rise of the ground over ±0.3 m along the heading, from the
         world description, pits and gaps left out (a gap is no slope, as on a course)."""
-        heading = np.array([np.cos(yaw_rad), np.sin(yaw_rad)])
         s = LEVEL_PITCH_OFFSETS_M
-        heights = world.height_at(np.asarray(xy[:2], dtype=float) + s[:, None] * heading)
+        points = np.empty((len(s), 2))
+        points[:, 0] = xy[0] + s * math.cos(yaw_rad)
+        points[:, 1] = xy[1] + s * math.sin(yaw_rad)
+        heights = world.height_at(points)
         solid = heights > world.floor_z_m + 0.05
+        if solid.all():  # the offsets are centred: the slope is Σ s h / Σ s²
+            return -math.atan(float(s @ heights) * LEVEL_PITCH_INV_SS)
         if solid.sum() < 2 or np.ptp(s[solid]) < LEVEL_PITCH_PROBE_M:
             return 0.0
         s, h = s[solid], heights[solid]
         s_centred = s - s.mean()
         grade = float(s_centred @ (h - h.mean())) / float(s_centred @ s_centred)  # the least-squares line's slope
-        return -float(np.arctan(grade))
+        return -math.atan(grade)
 
     def keep_out_along(self, world: World, point, yaw_rad: float, margin_m: float, reach_m: float = 1.0) -> np.ndarray:
         """Foothold adaptation on tiles: merged keep-out intervals (K, 2) in metres along the heading
