@@ -17,6 +17,8 @@ point above the foot, clipped.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from cpg.hopf import CPGParams
@@ -55,9 +57,13 @@ def placement_feedback(velocity_xy_m_s, yaw_rate_rad_s: float, command, feet_xy_
     command (vx, vy, ω)."""
     v = np.asarray(velocity_xy_m_s, dtype=float).reshape(2)
     c = np.asarray(command, dtype=float).reshape(3)
-    if not (np.all(np.isfinite(v)) and np.isfinite(yaw_rate_rad_s) and np.all(np.isfinite(c))):
+    vx, vy, cx, cy, cw = float(v[0]), float(v[1]), float(c[0]), float(c[1]), float(c[2])
+    if not all(math.isfinite(x) for x in (vx, vy, float(yaw_rate_rad_s), cx, cy, cw)):
         raise ValueError(f"velocity and command must be finite, got {v}, {yaw_rate_rad_s}, {c}")
     feet = np.asarray(feet_xy_m, dtype=float).reshape(4, 2)
-    dw = float(yaw_rate_rad_s) - c[2]
-    error = np.column_stack([(v[0] - c[0]) - dw * feet[:, 1], (v[1] - c[1]) + dw * feet[:, 0]])
-    return np.clip(float(gain_s) * error, -float(max_shift_m), float(max_shift_m))
+    dw = float(yaw_rate_rad_s) - cw
+    error = np.empty((4, 2))
+    error[:, 0] = (vx - cx) - dw * feet[:, 1]
+    error[:, 1] = (vy - cy) + dw * feet[:, 0]
+    limit = float(max_shift_m)
+    return np.minimum(np.maximum(float(gain_s) * error, -limit), limit)  # np.clip without its call overhead

@@ -362,6 +362,7 @@ class ActionMapper:
             self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
         self._planar = config.cpg.y_offset_m == 0.0 and self._direction_slice is None
         self._stride_centres = stride_centres_m(config.cpg)
+        self._steering_cache = None  # (command, its steering prior)
         # stride scale, x shift, ω, ψ and frequency scale of the last control step
         self._last_channels = (1.0, 0.0, None, 0.0, 1.0)
 
@@ -407,12 +408,17 @@ class ActionMapper:
         the step direction ψ_c (rad) and the stride ratio ‖v_i‖ / mean ‖v_j‖ (all 1 for a
         command of zero), or with ``cpg_steering_slow_m_s`` = v_s ‖v_i‖ / max(mean ‖v_j‖, v_s)
         (all 0 for a command of zero)."""
-        vx, vy, wz = (float(v) for v in command)
+        key = tuple(float(v) for v in command)
+        if self._steering_cache is not None and self._steering_cache[0] == key:
+            return self._steering_cache[1]  # a command holds for seconds: the same prior, read-only
+        vx, vy, wz = key
         psi, scale = leg_strides(vx, vy, wz, 1.0, self._stride_centres, max_scale=np.inf)
         mean, slow = float(scale.mean()), self.config.cpg_steering_slow_m_s
-        if slow > 0:
-            return psi, scale / max(mean, slow)
-        return psi, (scale / mean if mean > 1e-9 else np.ones(4))
+        ratio = scale / max(mean, slow) if slow > 0 else (scale / mean if mean > 1e-9 else np.ones(4))
+        psi.setflags(write=False)
+        ratio.setflags(write=False)
+        self._steering_cache = (key, (psi, ratio))
+        return psi, ratio
 
     def placement_shift(self, velocity_xy_m_s, yaw_rate_rad_s: float, command) -> np.ndarray:
         """``cpg_velocity_feedback_s``'s stride-centre shifts (4, 2) (m) for the measured trunk
