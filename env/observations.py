@@ -11,6 +11,13 @@ forward speed (1, m/s).
 trunk's yaw-aligned frame: x from ``grid_x_m`` (ahead and behind), y from ``grid_y_m``,
 measured with one batched PyBullet ray cast per control step.
 
+``foot_heights_rings_m`` (an option of either preset) appends, per foot, the terrain heights
+relative to that foot (m) under it and on rings of these radii around it, ``foot_heights_ring_points``
+points each, the first straight ahead, in the trunk's yaw frame: the ground a foot is about
+to step on, finer than the trunk's grid (the height samples around each foot of ANYmal's
+perceptive policy, Miki et al., Science Robotics 2022). They come from the same source and
+carry the same noise as the heightmap.
+
 ``foot_edges`` (an option of either preset) appends, per foot, the distance along the
 course (x, m) to the next edge ahead and from the last edge behind (a gap's rims, a
 step's nosing; clipped to ``edge_range_m``): the exact version of what the heightmap
@@ -63,6 +70,8 @@ class ObservationConfig:
         within 5 mm away from edges, several times cheaper than MuJoCo's ray casts).
     heightmap_noise_m: standard deviation (m) of Gaussian noise on every heightmap sample at every
         step, from the env's seeded generator (a perceived heightmap, not the true one).
+    foot_heights_rings_m / foot_heights_ring_points: the rings (radii, m; empty: off) of the
+        height samples around each foot and the points on each ring (module docstring).
     """
 
     preset: str = "default"
@@ -78,8 +87,17 @@ class ObservationConfig:
     heading_free: bool = False
     heightmap_source: str = "rays"
     heightmap_noise_m: float = 0.0
+    foot_heights_rings_m: tuple[float, ...] = ()
+    foot_heights_ring_points: int = 8
 
     def __post_init__(self) -> None:
+        rings = tuple(float(r) for r in self.foot_heights_rings_m)
+        if not all(np.isfinite(r) and 0 < r <= 0.5 for r in rings):
+            raise ValueError(f"foot_heights_rings_m must be radii in (0, 0.5] m, got {self.foot_heights_rings_m}")
+        object.__setattr__(self, "foot_heights_rings_m", rings)
+        n = self.foot_heights_ring_points
+        if not (isinstance(n, (int, np.integer)) and 1 <= n <= 32):
+            raise ValueError(f"foot_heights_ring_points must be an integer in 1 … 32, got {n!r}")
         if not (np.isfinite(self.heightmap_noise_m) and self.heightmap_noise_m >= 0):
             raise ValueError(f"heightmap_noise_m must be >= 0 (m), got {self.heightmap_noise_m}")
         if self.heightmap_source not in HEIGHTMAP_SOURCES:
@@ -91,6 +109,16 @@ class ObservationConfig:
             raise ValueError(f"edge_range_m must be positive, got {self.edge_range_m}")
         if not (np.isfinite(self.noise_std) and self.noise_std >= 0):
             raise ValueError(f"noise_std must be non-negative, got {self.noise_std}")
+
+    @property
+    def foot_pattern(self) -> np.ndarray:
+        """(P, 2) offsets (m, yaw frame) of the height samples around one foot: the foot's own
+        point, then each ring's points counter-clockwise from straight ahead (empty when off)."""
+        if not self.foot_heights_rings_m:
+            return np.zeros((0, 2))
+        angles = 2 * np.pi * np.arange(self.foot_heights_ring_points) / self.foot_heights_ring_points
+        ring = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        return np.concatenate([np.zeros((1, 2))] + [r * ring for r in self.foot_heights_rings_m])
 
     @property
     def grid_points(self) -> np.ndarray:
@@ -171,6 +199,8 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
         groups.append(_group("command", bounds.size, bounds))
     if config.preset == "heightmap":
         groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
+    if config.foot_heights_rings_m:
+        groups.append(_group("foot_heights", 4 * len(config.foot_pattern), config.heightmap_clip_m, 0.01))
     if config.foot_edges:
         groups.append(_group("foot_edges", 8, config.edge_range_m, 0.01, low=0.0))
     if config.landing_edges:

@@ -314,6 +314,7 @@ class QuadrupedGymEnv(gym.Env):
         self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
         self._needs_section = bool(self.config.task.overspeed_free_terrains)
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
+        self._foot_pattern = cfg.observation.foot_pattern if cfg.observation.foot_heights_rings_m else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
         self._drawn_randomization = self.config.randomization
@@ -823,6 +824,11 @@ class QuadrupedGymEnv(gym.Env):
             noise = self.config.observation.heightmap_noise_m
             if noise > 0:
                 values["heightmap"] = values["heightmap"] + self.np_random.normal(0.0, noise, len(self._grid))
+        if self._foot_pattern is not None:
+            values["foot_heights"] = self.foot_heights()
+            noise = self.config.observation.heightmap_noise_m
+            if noise > 0:
+                values["foot_heights"] = values["foot_heights"] + self.np_random.normal(0.0, noise, 4 * len(self._foot_pattern))
         if self.config.observation.foot_edges:
             values["foot_edges"] = self._edges_ahead_behind(self.feet_world())
         if self.config.observation.landing_edges:
@@ -855,6 +861,21 @@ class QuadrupedGymEnv(gym.Env):
             heights = self._ground_heights(xy, pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
         return np.minimum(np.maximum(heights - pos[2], -clip), clip)  # np.clip without its call overhead
+
+    def foot_heights(self) -> np.ndarray:
+        """Per foot (leg-major, 4 × P), the terrain heights (m) relative to the foot at its
+        sample pattern (``ObservationConfig.foot_pattern``), yaw-aligned."""
+        feet, yaw = self.feet_world(), self._state.base_rpy[2]
+        c, s = np.cos(yaw), np.sin(yaw)
+        offsets = self._foot_pattern @ np.array([[c, s], [-s, c]])
+        xy = (feet[:, None, :2] + offsets[None]).reshape(-1, 2)
+        if self.config.observation.heightmap_source == "world":
+            heights = self._terrain.world.height_at(xy)
+        else:
+            heights = self._ground_heights(xy, float(feet[:, 2].max()) + 1.0)
+        clip = self.config.observation.heightmap_clip_m
+        relative = heights.reshape(4, -1) - feet[:, 2:3]
+        return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance

@@ -16,7 +16,8 @@ what points sideways or turns about x or z:
 - CPG states, contacts and per-foot edge distances only swap legs;
 - CPG actions swap legs; the step direction ψ changes sign (the stride runs along (cos ψ, sin ψ));
   joint PD actions mirror as joints, Cartesian PD actions negate the foot's y;
-- the heightmap samples at (x, y) and (x, −y) trade places (the grid must be symmetric in y).
+- the heightmap samples at (x, y) and (x, −y) trade places (the grid must be symmetric in y);
+  the height samples around each foot swap legs and trade (x, y) for (x, −y) within the pattern.
 
 The oscillators' phase table must map onto itself under the swap up to a common phase shift
 (trot, walk, pace, bound and pronk do; the transverse gallop, whose leads change side, does not).
@@ -134,8 +135,18 @@ def heightmap_mirror(grid_points: np.ndarray, tol_m: float = 1e-9) -> SignedPerm
     return SignedPermutation(index, np.ones(len(points)))
 
 
+def foot_heights_mirror(pattern: np.ndarray) -> SignedPermutation:
+    """The samples around each foot (leg-major, ``pattern`` (P, 2) per foot): legs swap, and
+    within the pattern the sample at (x, y) takes the one at (x, −y)."""
+    within = heightmap_mirror(pattern).index
+    size = len(within)
+    index = np.concatenate([MIRROR_LEG[leg] * size + within for leg in range(4)])
+    return SignedPermutation(index, np.ones(4 * size))
+
+
 def observation_mirror(slices: dict[str, slice], action: SignedPermutation,
-                       grid_points: np.ndarray | None = None) -> SignedPermutation:
+                       grid_points: np.ndarray | None = None, foot_pattern: np.ndarray | None = None
+                       ) -> SignedPermutation:
     """The mirror of an observation laid out as ``slices`` (group name -> slice, in order, as
     ``env.observation_layout``), with ``action`` the action mirror (for ``previous_action``)."""
     rules = {
@@ -164,6 +175,10 @@ def observation_mirror(slices: dict[str, slice], action: SignedPermutation,
             if grid_points is None:
                 raise ValueError("the heightmap's mirror needs its grid points")
             rule = heightmap_mirror(grid_points)
+        elif name == "foot_heights":
+            if foot_pattern is None:
+                raise ValueError("the foot heights' mirror needs their sample pattern")
+            rule = foot_heights_mirror(foot_pattern)
         elif name in rules:
             rule = rules[name]
         else:
@@ -189,4 +204,5 @@ def env_mirrors(env) -> tuple[SignedPermutation, SignedPermutation]:
     mode = cfg.motor_control_mode
     channels = cfg.action.cpg_channels() if str(mode.value) == "CPG" else ()
     action = action_mirror(mode.value, channels, cfg.action.cpg.gait)
-    return observation_mirror(env.observation_layout, action, cfg.observation.grid_points), action
+    return observation_mirror(env.observation_layout, action, cfg.observation.grid_points,
+                              cfg.observation.foot_pattern), action

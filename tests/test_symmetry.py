@@ -17,11 +17,11 @@ from utils.config import ROOT, deep_merge, env_kwargs, make_env_fn
 
 def _env(config: str, **changes) -> QuadrupedGymEnv:
     """The env of a config file or recipe stage (``configs/ppo.yaml``, ``recipes/omni.yaml:omni_slow``;
-    with ``changes`` to its keyword arguments), a planar command held for the whole episode."""
-    kwargs = env_kwargs(resolved_config(ROOT / config if config.endswith(".yaml") else config))
+    with ``changes`` merged into its keyword arguments), a planar command held for the whole episode."""
+    kwargs = deep_merge(env_kwargs(resolved_config(ROOT / config if config.endswith(".yaml") else config)), changes)
     if "command_vx_m_s" in (kwargs.get("task_options") or {}):
         kwargs["task_options"] = dict(kwargs["task_options"], command_resample_s=None)
-    return QuadrupedGymEnv(**kwargs, **changes)
+    return QuadrupedGymEnv(**kwargs)
 
 
 # ----------------------------------------------------------------- pure maps
@@ -95,11 +95,11 @@ def test_mirrored_joint_angles_put_each_foot_at_its_twins_mirror_image_in_pybull
         env.close()
 
 
-def _twin_errors(config: str, command, action_of, steps: int = 100, action_mirror_map=None):
+def _twin_errors(config: str, command, action_of, steps: int = 100, action_mirror_map=None, changes=None):
     """Env A from a seeded reset, env B in A's mirror state (joints, CPG phases, the command); A
     acts ``action_of(k)``, B its mirror, for ``steps`` control steps. Per observation group, the
     largest |obs_B − M_o(obs_A)|, and the largest |y_A + y_B| of the trunks (m)."""
-    a_env, b_env = _env(config), _env(config)
+    a_env, b_env = _env(config, **(changes or {})), _env(config, **(changes or {}))
     m_obs, m_act = env_mirrors(a_env)
     m_act = m_act if action_mirror_map is None else action_mirror_map
     try:
@@ -157,6 +157,26 @@ def test_the_heightmap_and_edge_distances_mirror_on_a_mixed_course():
     assert y < 0.01, y
     assert errors["heightmap"] < 0.02 and errors["foot_edges"] < 0.02 and errors["landing_edges"] < 0.02, errors
     assert errors["joint_position"] < 0.06, errors
+
+
+def test_the_height_samples_around_the_feet_mirror_on_a_mixed_course():
+    """The same twins with two rings of height samples around each foot: the twin's samples are
+    the mirror of the original's (legs swapped, each ring read the other way round)."""
+    rng = np.random.default_rng(1)
+    actions = rng.uniform(-0.4, 0.4, (100, 16))
+    rings = {"observation_options": {"foot_heights_rings_m": [0.08, 0.16], "foot_heights_ring_points": 6}}
+    errors, y = _twin_errors("recipes/terrain.yaml:distill", 0.8, lambda k: actions[k], changes=rings)
+    assert y < 0.01 and errors["foot_heights"] < 0.02, (y, errors)
+    env = _env("recipes/terrain.yaml:distill", **rings)
+    try:
+        m_obs, _ = env_mirrors(env)
+        group = env.observation_layout["foot_heights"]
+        assert group.stop - group.start == 4 * 13
+        within = m_obs.index[group][:13] - group.start
+        assert within[0] == 13 * 1  # FR's point under the foot comes from FL's
+        assert (within - 13).tolist() == [0, 1, 6, 5, 4, 3, 2, 7, 12, 11, 10, 9, 8]
+    finally:
+        env.close()
 
 
 # ------------------------------------------------------------- the PPO term

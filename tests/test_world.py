@@ -304,6 +304,57 @@ def test_the_heightmap_from_the_world_description_matches_the_engines_rays(terra
             e.close()
 
 
+@pytest.mark.parametrize("simulator", ["pybullet", "mujoco"])
+def test_the_height_samples_around_the_feet_are_the_ground_under_them_relative_to_each_foot(simulator):
+    """``foot_heights_rings_m``: standing on flat ground, every sample is minus the foot's height
+    above the ground where the engine puts it (−0.02 m, the foot sphere's radius, within 5 mm);
+    on pyramid stairs the world description's samples match the engine's rays within 5 mm at most
+    points with the robot put at 20 places, turned every way, and show the steps."""
+    from env.quadruped_gym_env import QuadrupedGymEnv
+
+    rings = {"foot_heights_rings_m": [0.08, 0.16], "foot_heights_ring_points": 8}
+    flat = QuadrupedGymEnv(motor_control_mode="CPG", simulator=simulator, observation_options=rings)
+    try:
+        obs, _ = flat.reset(seed=0)
+        for _ in range(50):
+            obs, *_ = flat.step(np.zeros(flat.action_space.shape))
+        standing = flat.foot_heights().reshape(4, 17)
+        contact = flat.state.foot_contact > 0.5
+        assert contact.sum() >= 2
+        np.testing.assert_allclose(standing[contact], -0.02, atol=0.005)
+        assert obs[flat.observation_layout["foot_heights"]].shape == (68,)
+    finally:
+        flat.close()
+    envs = [QuadrupedGymEnv(motor_control_mode="CPG", terrain="pyramid_stairs", simulator=simulator,
+                            terrain_options={"tiles_per_side": 3, "stair_height": 0.1},
+                            observation_options={**rings, "heightmap_source": source}) for source in ("rays", "world")]
+    try:
+        close, relief = [], []
+        for e in envs:
+            e.reset(seed=5)
+        rng = np.random.default_rng(0)
+        for _ in range(20):
+            x, y = rng.uniform(-3.5, 3.5, 2)
+            yaw = rng.uniform(-np.pi, np.pi)
+            samples = []
+            for e in envs:
+                ground = e.terrain.world.height_at(np.array([[x, y]]))[0]
+                e.robot.reset(base_position=np.array([x, y, max(ground, 0.0) + 0.3]),
+                              base_orientation=np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]))
+                e.sync_state()
+                samples.append(e.foot_heights())
+            close.append(np.abs(samples[0] - samples[1]) < 0.005)
+            relief.append(np.ptp(samples[0].reshape(4, 17), axis=1).max())
+        assert np.mean(close) > 0.95 and max(relief) > 0.09
+    finally:
+        for e in envs:
+            e.close()
+    with pytest.raises(ValueError, match="foot_heights_rings_m"):
+        QuadrupedGymEnv(observation_options={"foot_heights_rings_m": [0.8]})
+    with pytest.raises(ValueError, match="foot_heights_ring_points"):
+        QuadrupedGymEnv(observation_options={"foot_heights_rings_m": [0.1], "foot_heights_ring_points": 0})
+
+
 def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_them(tmp_path):
     """An env on a 4-row grid: a robot that stands still while commanded 1 m/s is demoted, one
     put 5 m from its spawn (more than half a tile) is promoted; the training's Monitor CSV logs the
