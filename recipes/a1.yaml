@@ -65,3 +65,4 @@ stages:
       env:
         action_options: {cpg_clearance_range_m: [0.0, 0.14], cpg_foot_z_offset_m: 0.08}
         terrain_options: {rows_per_kind: true}
+      training: {update_threads: 2}  # the update on both cores while the workers wait (from its second start)

@@ -143,3 +143,21 @@ def test_update_threads_give_the_update_its_threads_and_the_collection_its_own(t
     trainer.train(config, tmp_path / "run", resuming=False, progress=False)
     assert during_update == [2, 2] and during_collection and set(during_collection) == {1}
     assert torch.get_num_threads() == 1
+
+
+def test_a_resume_takes_update_threads_and_records_them(tmp_path, capsys):
+    """``run_sb3.py --resume RUN --update-threads 2`` continues the run with the update on two
+    threads and writes that into its config.yaml; a negative count is refused with one line."""
+    import yaml
+
+    import run_sb3
+
+    run = tmp_path / "run"
+    base = ["--algo", "ppo", "--mode", "CPG", "--n-envs", "2", "--timesteps", "64", "--hp", "n_steps=32",
+            "--hp", "batch_size=64", "--hp", "n_epochs=1", "--no-progress"]
+    assert run_sb3.main(base + ["--out", str(run), "--seed", "1"]) == 0
+    assert run_sb3.main(["--resume", str(run), "--timesteps", "64", "--update-threads", "2", "--no-progress"]) == 0
+    assert yaml.safe_load((run / "config.yaml").read_text())["training"]["update_threads"] == 2
+    with pytest.raises(SystemExit) as refused:
+        run_sb3.main(["--resume", str(run), "--timesteps", "64", "--update-threads", "-1", "--no-progress"])
+    assert refused.value.code == 2 and "update_threads" in capsys.readouterr().err

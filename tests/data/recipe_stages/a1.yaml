@@ -583,6 +583,7 @@
         weight: 0.02
       timesteps: 6000000
       torch_threads: 1
+      update_threads: 2
       vec: subproc
       workers: 2
   distill: null
