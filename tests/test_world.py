@@ -269,6 +269,24 @@ def test_foothold_keep_outs_on_tiles_cover_gaps_and_edges_along_any_heading():
         env.close()
 
 
+def _readings_at(envs, places, read) -> list[tuple]:
+    """Per place ((x, y), yaw): every env's ``read(env)`` with its trunk put 0.3 m above the
+    ground there, turned to ``yaw`` (each env reset with seed 5 first)."""
+    for e in envs:
+        e.reset(seed=5)
+    out = []
+    for (x, y), yaw in places:
+        readings = []
+        for e in envs:
+            ground = e.terrain.world.height_at(np.array([[x, y]]))[0]
+            e.robot.reset(base_position=np.array([x, y, max(ground, 0.0) + 0.3]),
+                          base_orientation=np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]))
+            e.sync_state()
+            readings.append(read(e))
+        out.append(tuple(readings))
+    return out
+
+
 @pytest.mark.parametrize("simulator", ["pybullet", "mujoco"])
 @pytest.mark.parametrize("terrain", ["mixed", "pyramid_stairs", "rough"])
 def test_the_heightmap_from_the_world_description_matches_the_engines_rays(terrain, simulator):
@@ -282,23 +300,12 @@ def test_the_heightmap_from_the_world_description_matches_the_engines_rays(terra
                             terrain_options=options, observation_options={"heightmap_source": source})
             for source in ("rays", "world")]
     try:
-        close, relief = [], []
-        for e in envs:
-            e.reset(seed=5)
         rng = np.random.default_rng(0)
-        for _ in range(30):
-            x, y = (rng.uniform(1.5, 12.0), rng.uniform(-1.0, 1.0)) if terrain == "mixed" else rng.uniform(-3.5, 3.5, 2)
-            yaw = rng.uniform(-np.pi, np.pi)
-            maps = []
-            for e in envs:
-                ground = e.terrain.world.height_at(np.array([[x, y]]))[0]
-                e.robot.reset(base_position=np.array([x, y, max(ground, 0.0) + 0.3]),
-                              base_orientation=np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]))
-                e.sync_state()
-                maps.append(e.heightmap())
-            close.append(np.abs(maps[0] - maps[1]) < 0.005)
-            relief.append(np.ptp(maps[0]))
-        assert np.mean(close) > 0.95 and max(relief) > 0.03
+        places = [((rng.uniform(1.5, 12.0), rng.uniform(-1.0, 1.0)) if terrain == "mixed" else rng.uniform(-3.5, 3.5, 2),
+                   rng.uniform(-np.pi, np.pi)) for _ in range(30)]
+        maps = _readings_at(envs, places, lambda e: e.heightmap())
+        close = [np.abs(rays - world) < 0.005 for rays, world in maps]
+        assert np.mean(close) > 0.95 and max(np.ptp(rays) for rays, _ in maps) > 0.03
     finally:
         for e in envs:
             e.close()
@@ -329,23 +336,11 @@ def test_the_height_samples_around_the_feet_are_the_ground_under_them_relative_t
                             terrain_options={"tiles_per_side": 3, "stair_height": 0.1},
                             observation_options={**rings, "heightmap_source": source}) for source in ("rays", "world")]
     try:
-        close, relief = [], []
-        for e in envs:
-            e.reset(seed=5)
         rng = np.random.default_rng(0)
-        for _ in range(20):
-            x, y = rng.uniform(-3.5, 3.5, 2)
-            yaw = rng.uniform(-np.pi, np.pi)
-            samples = []
-            for e in envs:
-                ground = e.terrain.world.height_at(np.array([[x, y]]))[0]
-                e.robot.reset(base_position=np.array([x, y, max(ground, 0.0) + 0.3]),
-                              base_orientation=np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]))
-                e.sync_state()
-                samples.append(e.foot_heights())
-            close.append(np.abs(samples[0] - samples[1]) < 0.005)
-            relief.append(np.ptp(samples[0].reshape(4, 17), axis=1).max())
-        assert np.mean(close) > 0.95 and max(relief) > 0.09
+        places = [(rng.uniform(-3.5, 3.5, 2), rng.uniform(-np.pi, np.pi)) for _ in range(20)]
+        samples = _readings_at(envs, places, lambda e: e.foot_heights())
+        close = [np.abs(rays - world) < 0.005 for rays, world in samples]
+        assert np.mean(close) > 0.95 and max(np.ptp(rays.reshape(4, 17), axis=1).max() for rays, _ in samples) > 0.09
     finally:
         for e in envs:
             e.close()
