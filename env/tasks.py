@@ -151,6 +151,12 @@ def penalty_orientation(s: StepInfo, c: TaskConfig) -> float:
     return -float(s.base_rpy[0] ** 2 + s.base_rpy[1] ** 2)
 
 
+def penalty_terrain_orientation(s: StepInfo, c: TaskConfig) -> float:
+    """roll² + (pitch − the ground's pitch along the heading)² (rad²): a trunk level with a slope
+    or a flight of stairs it climbs is not tilted, as ``orientation`` counts it."""
+    return -float(s.base_rpy[0] ** 2 + (s.base_rpy[1] - s.terrain_pitch_rad) ** 2)
+
+
 def penalty_yaw_rate(s: StepInfo, c: TaskConfig) -> float:
     """Yaw rate² (rad²/s²) in the body frame."""
     return -float(s.base_angular_velocity_body[2] ** 2)
@@ -204,6 +210,7 @@ REWARD_TERMS = {
     "torque": penalty_torque,
     "action_rate": penalty_action_rate,
     "orientation": penalty_orientation,
+    "terrain_orientation": penalty_terrain_orientation,
     "yaw_rate": penalty_yaw_rate,
     "heading": penalty_heading,
     "lateral_velocity": penalty_lateral_velocity,

@@ -7,7 +7,7 @@ bodies' bounding boxes, never from the env's state record:
 
 - energy Σ|τ·q̇|·dt and torque Σ τ², with τ the joint PD law on the joint positions and
   velocities PyBullet held before each 1 ms physics step (one physics step per control step);
-- orientation roll² + pitch², heading yaw², yaw rate and lateral velocity in the body frame,
+- orientation roll² + pitch² (terrain orientation: less the ground's pitch along the heading), heading yaw², yaw rate and lateral velocity in the body frame,
   velocity tracking, forward progress (and its clipped, tracking and overspeed forms) from the
   base frame's pose (the COM pose less the inertial offset PyBullet holds);
 - height above the terrain under the trunk from the terrain boxes' AABBs;
@@ -90,6 +90,8 @@ def _reference_terms(env, c, before: dict, action, previous_action, command, box
         "torque": -before.get("torque_sq", np.nan),
         "action_rate": -np.abs(action - previous_action).sum(),
         "orientation": -(roll ** 2 + pitch ** 2),
+        # the ground's pitch from the terrain's definition (tests/test_world.py checks it against rays)
+        "terrain_orientation": -(roll ** 2 + (pitch - env.terrain.instance.level_pitch_rad(pos, yaw, env.terrain.world)) ** 2),
         "yaw_rate": -w_body[2] ** 2,
         "heading": -yaw ** 2,
         "lateral_velocity": -v_body[1] ** 2,
@@ -245,3 +247,28 @@ def test_termination_term_charges_the_step_that_falls_as_pybullet_shows_it():
     assert terminated and not truncated and k < 299
     assert reward == pytest.approx(1.0 - 5.0) and info["reward_terms"]["termination"] == -1.0
     e.close()
+
+
+def test_terrain_orientation_counts_the_tilt_against_the_slope_pybullet_holds_the_trunk_at():
+    """A trunk put on a 20° pyramid slope, facing uphill and pitched with it: PyBullet's pitch is
+    about the slope's, so ``orientation`` charges it (−pitch², about −0.13) and
+    ``terrain_orientation`` hardly (the trunk level with the ground); both from PyBullet's pose."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="pyramid_slopes",
+                        terrain_options={"slope_deg": 20.0, "tiles_per_side": 1},
+                        task_options={"weights": {"orientation": 1.0, "terrain_orientation": 1.0}})
+    try:
+        e.reset(seed=0)
+        x, yaw = 2.0, np.pi
+        ground = e.terrain.world.height_at(np.array([[x, 0.0]]))[0]
+        slope_pitch = e.terrain.instance.level_pitch_rad(np.array([x, 0.0]), yaw, e.terrain.world)
+        e.robot.reset(base_position=np.array([x, 0.0, ground + 0.3]),
+                      base_orientation=np.array(pb.getQuaternionFromEuler([0.0, slope_pitch, yaw])))
+        e.sync_state()
+        _, _, _, _, info = e.step(np.zeros(e.action_space.shape))
+        roll, pitch, _ = pb.getEulerFromQuaternion(_base_frame(e.robot.uid, e.client_id)[4])
+        terms = info["reward_terms"]
+        assert abs(slope_pitch) == pytest.approx(np.radians(20.0), abs=0.02)
+        assert terms["orientation"] == pytest.approx(-(roll ** 2 + pitch ** 2), rel=1e-6)
+        assert terms["orientation"] < -0.1 and terms["terrain_orientation"] > -0.01
+    finally:
+        e.close()
