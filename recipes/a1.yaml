@@ -5,7 +5,8 @@
 # under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
 # latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp; the
 # fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
-# height channels) and the curriculum a row per kind. Still to come: the courses' gaps and stairs
+# height channels) and the curriculum a row per kind; the fifth the height samples around each
+# foot and the tilt against the ground's slope. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
@@ -59,10 +60,23 @@ stages:
     # the policy walked with) and a foot height shift of ±8 cm (the trunk's pitch and height on
     # stairs and slopes); a row per kind, so rough ground's promotions no longer lift the stairs
     seed: 304
-    steps: 6000000
+    steps: 2177824
     start: previous
     overrides:
       env:
         action_options: {cpg_clearance_range_m: [0.0, 0.14], cpg_foot_z_offset_m: 0.08}
         terrain_options: {rows_per_kind: true}
       training: {update_threads: 2}  # the update on both cores while the workers wait (from its second start)
+  - name: a1_grid_feet
+    # what the feet are about to step on: the terrain heights under each foot and on two rings
+    # of 8 points 6 and 12 cm around it (a gap or a stone's edge between the 15 cm heightmap's
+    # samples), with the heightmap's noise; and the trunk's tilt charged against the ground's
+    # slope along its heading, not against the horizon (a trunk level with a 25 deg pyramid or
+    # a flight it climbs is not tilted)
+    seed: 305
+    steps: 6000000
+    start: previous
+    overrides:
+      env:
+        observation_options: {foot_heights_rings_m: [0.06, 0.12], foot_heights_ring_points: 8}
+        task_options: {extra_weights: {orientation: 0.0, terrain_orientation: 0.5}}
