@@ -21,8 +21,8 @@ env:
     single_axis_share: 0.3
     tracking_sigma_m2_s2: 0.05
     tracking_yaw_sigma_rad2_s2: 0.1
-    walk_turn_share: 0.4
     edge_share: 0.2
+    walk_turn_share: 0.4
     extra_weights:
       yaw_tracking: 1.0
   action_options:
@@ -34,9 +34,13 @@ env:
     cpg_steering_prior: true
     cpg_steering_max_rad: 0.5
     cpg_duty_factor: 0.7
-    cpg_velocity_feedback_s: 0.1
     cpg_velocity_feedback_max_m: 0.08
+    cpg_velocity_feedback_s: 0.1
     cpg_steering_slow_m_s: 0.8
+    cpg_clearance_range_m:
+    - 0.0
+    - 0.14
+    cpg_foot_z_offset_m: 0.08
   initial_joint_noise_rad: 0.05
   terrain: grid
   terrain_options:
@@ -44,10 +48,9 @@ env:
     tile_size_m: 8.0
     border_m: 8.0
     curriculum: true
+    rows_per_kind: true
   observation: heightmap
   max_episode_steps: 2000
-  time_step: 0.002
-  action_repeat: 5
   observation_options:
     heading_free: true
     noise_std: 0.5
@@ -74,6 +77,8 @@ env:
     heightmap_clip_m: 1.0
     heightmap_source: world
   mirror_right_commands: true
+  time_step: 0.002
+  action_repeat: 5
   randomization:
     enabled: true
     friction_range:
@@ -103,7 +108,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 2315712
+  timesteps: 4622184
   n_envs: 8
   vec: subproc
   torch_threads: 1
@@ -113,15 +118,15 @@ training:
   eval_episodes: 8
   eval_metric: return
   eval_env: {}
-  workers: 2
+  seed: 304
   symmetry:
-    weight: 0.02
     states: straight
-  seed: 303
-  randomization_ramp_steps: 2500000
+    weight: 0.02
+  workers: 2
   init_from:
-    run: runs/a1_grid_robust
-    total_steps: 4216784
+    run: runs/a1_grid_ramp
+    total_steps: 3384296
+  update_threads: 2
 normalize:
   norm_obs: true
   norm_reward: true
