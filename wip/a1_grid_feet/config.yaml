@@ -25,6 +25,8 @@ env:
     walk_turn_share: 0.4
     extra_weights:
       yaw_tracking: 1.0
+      orientation: 0.0
+      terrain_orientation: 0.5
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -76,6 +78,10 @@ env:
     - 0.45
     heightmap_clip_m: 1.0
     heightmap_source: world
+    foot_heights_rings_m:
+    - 0.06
+    - 0.12
+    foot_heights_ring_points: 8
   mirror_right_commands: true
   time_step: 0.002
   action_repeat: 5
@@ -108,7 +114,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 4622184
+  timesteps: 6000000
   n_envs: 8
   vec: subproc
   torch_threads: 1
@@ -118,15 +124,15 @@ training:
   eval_episodes: 8
   eval_metric: return
   eval_env: {}
-  seed: 304
+  seed: 305
   symmetry:
     states: straight
     weight: 0.02
   workers: 2
-  init_from:
-    run: runs/a1_grid_ramp
-    total_steps: 3384296
   update_threads: 2
+  init_from:
+    run: runs/a1_grid_swing
+    total_steps: 2177824
 normalize:
   norm_obs: true
   norm_reward: true
