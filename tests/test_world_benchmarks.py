@@ -61,11 +61,11 @@ def test_training_speed_measures_both_layouts_side_by_side(tmp_path):
     out = tmp_path / "speed.json"
     assert training_speed.main([str(path), str(path), "--set", "env.time_step=0.002", "--set", "env.action_repeat=5",
                                 "--set", "training.vec=subproc", "--set", "training.workers=2",
-                                "--set", "training.torch_threads=2", "--rounds", "1", "--out", str(out)]) == 0
+                                "--set", "training.update_threads=2", "--rounds", "1", "--out", str(out)]) == 0
     result = json.loads(out.read_text())
     assert result["layouts"] == {
-        "reference": {"n_envs": 3, "vec": "DummyVecEnv", "torch_threads": 1, "processes": 1},
-        "candidate": {"n_envs": 3, "vec": "WorkerVecEnv", "torch_threads": 2, "processes": 2}}
+        "reference": {"n_envs": 3, "vec": "DummyVecEnv", "torch_threads": 1, "update_threads": 1, "processes": 1},
+        "candidate": {"n_envs": 3, "vec": "WorkerVecEnv", "torch_threads": 1, "update_threads": 2, "processes": 2}}
     assert result["ratio"] > 0 and len(result["rates"]["candidate"]) == 1
     with pytest.raises(SystemExit):
         training_speed.main([str(path), str(path), "--set", "env.time_step=0.005"])  # a 50 ms control step
