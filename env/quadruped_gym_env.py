@@ -820,15 +820,9 @@ class QuadrupedGymEnv(gym.Env):
         if self._use_command:
             values["command"] = self.command_now()
         if self._grid is not None:
-            values["heightmap"] = self.heightmap()
-            noise = self.config.observation.heightmap_noise_m
-            if noise > 0:
-                values["heightmap"] = values["heightmap"] + self.np_random.normal(0.0, noise, len(self._grid))
+            values["heightmap"] = self._perceived(self.heightmap())
         if self._foot_pattern is not None:
-            values["foot_heights"] = self.foot_heights()
-            noise = self.config.observation.heightmap_noise_m
-            if noise > 0:
-                values["foot_heights"] = values["foot_heights"] + self.np_random.normal(0.0, noise, 4 * len(self._foot_pattern))
+            values["foot_heights"] = self._perceived(self.foot_heights())
         if self.config.observation.foot_edges:
             values["foot_edges"] = self._edges_ahead_behind(self.feet_world())
         if self.config.observation.landing_edges:
@@ -850,15 +844,24 @@ class QuadrupedGymEnv(gym.Env):
         down to −2 m (−2 where a ray meets no terrain)."""
         return self._physics.ground_heights(xy, top_z)
 
+    def _sensed_heights(self, xy: np.ndarray, top_z: float) -> np.ndarray:
+        """Terrain heights (m) at the world points ``xy`` from the heightmap's source: the world
+        description, or the engine's rays cast down from ``top_z``."""
+        if self.config.observation.heightmap_source == "world":
+            return self._terrain.world.height_at(xy)
+        return self._ground_heights(xy, top_z)
+
+    def _perceived(self, heights: np.ndarray) -> np.ndarray:
+        """Height samples with the configured ``heightmap_noise_m`` (from the env's generator)."""
+        noise = self.config.observation.heightmap_noise_m
+        return heights + self.np_random.normal(0.0, noise, len(heights)) if noise > 0 else heights
+
     def heightmap(self) -> np.ndarray:
         """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
         pos, yaw = self._state.base_position, self._state.base_rpy[2]
         c, s = np.cos(yaw), np.sin(yaw)
         xy = pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
-        if self.config.observation.heightmap_source == "world":
-            heights = self._terrain.world.height_at(xy)
-        else:
-            heights = self._ground_heights(xy, pos[2] + 1.0)
+        heights = self._sensed_heights(xy, pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
         return np.minimum(np.maximum(heights - pos[2], -clip), clip)  # np.clip without its call overhead
 
@@ -869,10 +872,7 @@ class QuadrupedGymEnv(gym.Env):
         c, s = np.cos(yaw), np.sin(yaw)
         offsets = self._foot_pattern @ np.array([[c, s], [-s, c]])
         xy = (feet[:, None, :2] + offsets[None]).reshape(-1, 2)
-        if self.config.observation.heightmap_source == "world":
-            heights = self._terrain.world.height_at(xy)
-        else:
-            heights = self._ground_heights(xy, float(feet[:, 2].max()) + 1.0)
+        heights = self._sensed_heights(xy, float(feet[:, 2].max()) + 1.0)
         clip = self.config.observation.heightmap_clip_m
         relative = heights.reshape(4, -1) - feet[:, 2:3]
         return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)

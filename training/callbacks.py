@@ -175,6 +175,11 @@ def save_levels(path: Path, levels: list[int], steps: int, section_levels: list[
     content = {"steps": int(steps), "levels": [int(v) for v in levels]}
     if section_levels:
         content["section_levels"] = [{k: int(v) for k, v in d.items()} for d in section_levels]
+    _write_yaml(path, content)
+
+
+def _write_yaml(path: Path, content: dict) -> None:
+    """``content`` to ``path`` as YAML through a temporary file and a rename (never half written)."""
     tmp = Path(path).with_suffix(".tmp")
     tmp.write_text(yaml.safe_dump(content))
     tmp.replace(path)
@@ -220,28 +225,23 @@ class GridRowLog(BaseCallback):
     def __init__(self, path: Path):
         super().__init__()
         self.path = Path(path)
-        self.rows: list[dict] = []
+        self.means: dict[str, float] = {}
 
     def _on_step(self) -> bool:
         return True
 
     def _on_rollout_end(self) -> None:
-        self.rows = [dict(v) for v in self.training_env.get_attr("kind_rows")]
-        if not all(self.rows):
+        rows = [{k: int(v) for k, v in r.items()} for r in self.training_env.get_attr("kind_rows")]
+        if not all(rows):
             return  # before every env's first reset
-        for kind in self.rows[0]:
-            self.logger.record(f"grid/{kind}_row_mean", float(np.mean([r[kind] for r in self.rows])))
-        content = {"steps": int(self.model.num_timesteps), "kind_rows": [{k: int(v) for k, v in r.items()}
-                                                                        for r in self.rows]}
-        tmp = self.path.with_suffix(".tmp")
-        tmp.write_text(yaml.safe_dump(content))
-        tmp.replace(self.path)
+        self.means = {kind: float(np.mean([r[kind] for r in rows])) for kind in rows[0]}
+        for kind, mean in self.means.items():
+            self.logger.record(f"grid/{kind}_row_mean", mean)
+        _write_yaml(self.path, {"steps": int(self.model.num_timesteps), "kind_rows": rows})
 
     def summary(self) -> dict:
         """Each kind's mean row at the last rollout (empty before one)."""
-        if not self.rows or not all(self.rows):
-            return {}
-        return {k: round(float(np.mean([r[k] for r in self.rows])), 2) for k in self.rows[0]}
+        return {k: round(v, 2) for k, v in self.means.items()}
 
 
 def load_kind_rows(path: Path, n_envs: int) -> list | None:
