@@ -16,6 +16,7 @@ import utils.reproducibility  # noqa: F401  (first: numpy's SIMD capped before n
 
 import argparse
 import datetime
+import math
 import shlex
 import signal
 import sys
@@ -72,9 +73,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--init-from", type=Path, metavar="RUN",
                    help="a new run that starts from RUN's model and statistics (fine-tuning, e.g. with "
                         "randomisation); its observation and action spaces must match")
-    p.add_argument("--reset-log-std", action="store_true",
+    p.add_argument("--reset-log-std", nargs="*", metavar="CHANNEL=LOG_STD",
                    help="with --init-from (PPO): the action noise restarts at this config's "
-                        "policy_kwargs.log_std_init instead of the source's learnt one, to explore again")
+                        "policy_kwargs.log_std_init instead of the source's learnt one, to explore again; "
+                        "with CHANNEL=LOG_STD (clearance=-0.7) only on those CPG channels, at that log std")
     p.add_argument("--config", type=Path, help="YAML with any of: env, training, normalize, hyperparams; or "
                                                "RECIPE:STAGE (recipes/omni.yaml:omni_wide), the config that stage trains with")
     p.add_argument("--hp", action="append", default=[], metavar="KEY=VALUE", help="hyperparameter override (YAML value)")
@@ -104,7 +106,7 @@ def run_recipe(args, parser) -> int:
     """``--recipe``: resolve and check every stage (exit 2 on bad input), then train them."""
     given = [f"--{k.replace('_', '-')}" for k in RECIPE_EXCLUSIVE if getattr(args, k) not in (None, False)]
     given += [f"--{k.replace('_', '-')}" for k in ("terrain_option", "task_option", "hp") if getattr(args, k)]
-    if given or args.from_checkpoint or args.reset_log_std:
+    if given or args.from_checkpoint or args.reset_log_std is not None:
         parser.error(f"--recipe sets every stage itself; {', '.join(given) or '--from-checkpoint/--reset-log-std'} "
                      "cannot be combined with it (edit the recipe, or run the stage's config directly)")
     if args.out is None and not args.dry_run and args.resolved is None:
@@ -242,13 +244,16 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
     except ValueError as err:
         parser.error(f"--config {args.config} {err}")
     config["training"].setdefault("seed", 0)
-    if args.reset_log_std and not args.init_from:
+    resetting = args.reset_log_std is not None
+    if resetting and not args.init_from:
         parser.error("--reset-log-std goes with --init-from")
-    if args.reset_log_std and algo != "ppo":
+    if resetting and algo != "ppo":
         parser.error("--reset-log-std: only PPO has a state-independent action noise to reset")
     if args.init_from:
         config["training"]["init_from"] = _init_source(args.init_from, algo, parser)
         if args.reset_log_std:
+            config["training"]["init_from"]["log_std_init"] = _channel_log_stds(args.reset_log_std, parser)
+        elif resetting:
             log_std = config["hyperparams"].get("policy_kwargs", {}).get("log_std_init")
             if log_std is None:
                 parser.error("--reset-log-std needs hyperparams.policy_kwargs.log_std_init in the config")
@@ -262,6 +267,18 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
         out = Path("runs") / f"{stamp}-{algo}-{config['env']['motor_control_mode']}"
     _validate(config, parser)
     return config, out, False
+
+
+def _channel_log_stds(items: list[str], parser) -> dict:
+    """``--reset-log-std CHANNEL=LOG_STD ...`` as {channel: log std} (exit 2 on a malformed item)."""
+    try:
+        values = parse_key_values(items, "--reset-log-std")
+    except ValueError as err:
+        parser.error(str(err))
+    for name, value in values.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            parser.error(f"--reset-log-std {name}={value!r}: the log std must be a finite number")
+    return {name: float(value) for name, value in values.items()}
 
 
 def _init_source(run: Path, algo: str, parser) -> dict:

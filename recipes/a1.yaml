@@ -74,9 +74,24 @@ stages:
     # slope along its heading, not against the horizon (a trunk level with a 25 deg pyramid or
     # a flight it climbs is not tilted)
     seed: 305
-    steps: 6000000
+    steps: 2033088  # stopped there: the stairs' rows stayed at 4-5 of 10, stones' and gaps' at 0-1
     start: previous
     overrides:
       env:
         observation_options: {foot_heights_rings_m: [0.06, 0.12], foot_heights_ring_points: 8}
         task_options: {extra_weights: {orientation: 0.0, terrain_orientation: 0.5}}
+  - name: a1_grid_hard
+    # the kinds that lag get the training: 12 columns, three of pyramid stairs and two each of
+    # stepping stones and gaps (58 % of the tiles, 38 % before), one of each other kind; and the
+    # swing height, which PPO left at its 7 cm centre with its starting noise (std 0.2 of the
+    # action, 1.4 cm), explores again at std 0.5 (3.5 cm), the other channels keeping theirs
+    seed: 306
+    steps: 6000000
+    start: previous
+    reset_log_std: {clearance: -0.7}
+    overrides:
+      env:
+        terrain_options:
+          kinds: [flat, rough, pyramid_slopes, pyramid_stairs, discrete_obstacles, stepping_stones, gap, wave]
+          proportions: [1, 1, 1, 3, 1, 2, 2, 1]
+          columns: 12

@@ -184,6 +184,8 @@ def _tiny_stage(**kw):
     ([_tiny_stage(), _tiny_stage(name="b", config="stage:c")], [], "not an earlier stage"),
     ([_tiny_stage(config=["stage:a", "configs/ppo.yaml"])], [], "stands alone"),
     ([_tiny_stage(config=["configs/ppo.yaml", "configs/sac.yaml"])], [], "different algorithms"),
+    ([_tiny_stage(), _tiny_stage(name="b", reset_log_std={"omega": "wide"})], [], "reset_log_std must be true"),
+    ([_tiny_stage(), _tiny_stage(name="b", reset_log_std={})], [], "reset_log_std must be true"),
 ])
 def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, capsys):
     """run_sb3.py's own main, in this process (the exit code and message are argparse's)."""

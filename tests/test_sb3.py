@@ -359,7 +359,9 @@ def test_init_from_starts_a_new_run_from_another_runs_weights_and_statistics(tmp
 @pytest.mark.slow
 def test_reset_log_std_restarts_the_action_noise_and_keeps_the_weights(tmp_path):
     """--init-from --reset-log-std: every weight is the source's, the noise is the new config's
-    log_std_init (not the source's ~-1.0); without --init-from, or for SAC, exit 2."""
+    log_std_init (not the source's ~-1.0); ``CHANNEL=LOG_STD`` restarts that CPG channel's noise
+    alone; an unknown channel, a non-finite value or a malformed item, without --init-from, or
+    for SAC, exit 2."""
     import torch
     from stable_baselines3 import PPO
 
@@ -379,6 +381,20 @@ def test_reset_log_std_restarts_the_action_noise_and_keeps_the_weights(tmp_path)
     assert torch.allclose(b["log_std"], torch.full_like(b["log_std"], -2.5))
     init = yaml.safe_load((tuned / "config.yaml").read_text())["training"]["init_from"]
     assert init["log_std_init"] == -2.5
+    # One CPG channel (the default mode's mu, omega): omega's four actions restart, mu keeps what it learnt.
+    channel = run("run_sb3.py", "--config", cfg, "--init-from", source, "--reset-log-std", "omega=-0.4",
+                  "--timesteps", 128, "--out", tmp_path / "omega", "--hp", "learning_rate=0.0", "--no-progress")
+    assert channel.returncode == 0, channel.stderr
+    c = PPO.load(tmp_path / "omega" / "model.zip", device="cpu").policy.state_dict()["log_std"]
+    assert torch.equal(c[:4], a["log_std"][:4]) and torch.allclose(c[4:], torch.full((4,), -0.4))
+    init = yaml.safe_load((tmp_path / "omega" / "config.yaml").read_text())["training"]["init_from"]
+    assert init["log_std_init"] == {"omega": -0.4}
+    for bad, message in ((["clearance=-0.7"], "no action channel 'clearance'"), (["omega=nan"], "finite number"),
+                         (["omega"], "KEY=VALUE")):
+        refused = run("run_sb3.py", "--config", cfg, "--init-from", source, "--reset-log-std", *bad,
+                      "--timesteps", 128, "--out", tmp_path / "bad", "--no-progress")
+        assert refused.returncode == 2 and message in refused.stderr, refused.stderr
+        assert "Traceback" not in refused.stderr
     alone = run("run_sb3.py", "--config", cfg, "--reset-log-std", "--timesteps", 128, "--out", tmp_path / "x")
     assert alone.returncode == 2 and "goes with --init-from" in alone.stderr
     sac = run("run_sb3.py", "--algo", "sac", "--init-from", source, "--reset-log-std", "--timesteps", 128,

@@ -29,7 +29,9 @@ stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
   the run starts after it, so two stages can branch from one) or a run folder such as
   ``models/stairs``; ``resume: true`` continues the previous stage's
   training (its optimiser and step count, ``run_sb3.py --resume``) instead of starting a
-  new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``;
+  new run from its weights (``--init-from``); ``reset_log_std`` as ``--reset-log-std``: ``true``
+  (every action at the stage's ``log_std_init``) or a mapping of CPG channels to their log std
+  (``{clearance: -0.7}``);
 - ``select``: score the stage's checkpoints and continue from the best
   (:class:`training.selection.SelectionConfig`: ``seed``, ``episodes``, ``metric``, ``task_options``,
   ``from_steps``, ``terrain_options``, ``commands``);
@@ -49,6 +51,7 @@ import dataclasses
 import hashlib
 import inspect
 import json
+import math
 import shutil
 import subprocess
 import time
@@ -106,7 +109,8 @@ class Stage:
     overrides: dict = field(default_factory=dict)
     hp: dict = field(default_factory=dict)
     resume: bool = False
-    reset_log_std: bool = False
+    reset_log_std: bool | dict = False
+    """True: every action's noise at ``log_std_init``; a mapping: those CPG channels' at their log std."""
     select: SelectionConfig | None = None
     distill: object = None
     shipped: str | None = None
@@ -232,8 +236,21 @@ def _stage(path: Path, k: int, item, first: bool) -> Stage:
                 except RunFolderError as err:
                     raise RecipeError(f"{where}: distill teacher {teacher}: {err}") from None
     return Stage(name, config, seed, steps, start, dict(item.get("overrides") or {}),
-                 dict(item.get("hp") or {}), resume, bool(item.get("reset_log_std", False)), select, distill,
+                 dict(item.get("hp") or {}), resume, _reset_log_std(where, item.get("reset_log_std", False)),
+                 select, distill,
                  item.get("shipped"), str(item.get("note") or ""))
+
+
+def _reset_log_std(where: str, value) -> bool | dict:
+    """A stage's ``reset_log_std``: a bool, or a mapping of CPG channel names to finite log stds."""
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, dict) and value and all(
+            isinstance(k, str) and isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+            for k, v in value.items()):
+        return {k: float(v) for k, v in value.items()}
+    raise RecipeError(f"{where}: reset_log_std must be true, false or a mapping of CPG channels to finite log stds "
+                      f"({{clearance: -0.7}}), got {value!r}")
 
 
 def _stage_config_files(where: str, value) -> tuple[str, ...]:
@@ -428,7 +445,7 @@ class Plan:
                              f"{c['training']['timesteps']:,} samples"
                              + (f"; teacher lag {d.teacher_lag_m} m" if d.teacher_lag_m else ""))
             if stage.reset_log_std:
-                lines.append(f"      reset_log_std to {c['hyperparams']['policy_kwargs']['log_std_init']}")
+                lines.append(f"      reset_log_std to {_stage_log_std(stage, c)}")
             if stage.select:
                 s = stage.select.scaled(self.budget_scale) if self.budget_scale != 1 else stage.select
                 lines.append(f"      select by {s.metric} on seeds {s.seed}-{s.seed + s.episodes - 1} "
@@ -515,7 +532,8 @@ def plan(recipe: Recipe, out: Path, budget_scale: float = 1.0, from_stage: str |
         if stage.reset_log_std:
             if configs[k]["algo"] != "ppo" or starts[k] == "scratch":
                 raise RecipeError(f"stage {stage.name!r}: reset_log_std needs a PPO stage that starts from a model")
-            if configs[k]["hyperparams"].get("policy_kwargs", {}).get("log_std_init") is None:
+            if stage.reset_log_std is True and \
+                    configs[k]["hyperparams"].get("policy_kwargs", {}).get("log_std_init") is None:
                 raise RecipeError(f"stage {stage.name!r}: reset_log_std needs hyperparams.policy_kwargs.log_std_init")
     for k in range(first, len(names)):
         stage = recipe.stages[k]
@@ -728,6 +746,13 @@ def _distill_stage(p: Plan, k: int, config, folder, source, record, lineage, com
     lineage.save()
 
 
+def _stage_log_std(stage: Stage, config: dict) -> float | dict:
+    """What a stage's ``reset_log_std`` sets: the config's ``log_std_init``, or its channel mapping."""
+    if isinstance(stage.reset_log_std, dict):
+        return dict(stage.reset_log_std)
+    return float(config["hyperparams"]["policy_kwargs"]["log_std_init"])
+
+
 def _how(stage: Stage, source: Path | None) -> str:
     if stage.distill is not None:
         return "distill"
@@ -781,8 +806,7 @@ def _train_stage(stage, config, folder, source, record, lineage, command_line, p
             run_config["training"].setdefault("init_from", {"run": str(source),
                                                             "total_steps": total_steps(source) or None})
             if stage.reset_log_std:
-                run_config["training"]["init_from"]["log_std_init"] = float(
-                    config["hyperparams"]["policy_kwargs"]["log_std_init"])
+                run_config["training"]["init_from"]["log_std_init"] = _stage_log_std(stage, config)
         remaining = planned - already
         run_config["training"]["timesteps"] = remaining
         record["status"] = "training"

@@ -42,6 +42,7 @@ from training.callbacks import (
 from training.run_config import NormalizeConfig, TrainingConfig
 from training.vec_envs import WorkerVecEnv
 from training.warm_start import (
+    action_channels,
     load_statistics,
     load_weights,
     reset_log_std,
@@ -237,7 +238,7 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
             raise SpaceMismatch(f"--init-from {init['run']}: its model does not match this config: {err}") from None
         if "log_std_init" in init:
             try:
-                reset_log_std(model, init["log_std_init"])
+                reset_log_std(model, init["log_std_init"], action_channels(venv))
             except ValueError as err:
                 raise SpaceMismatch(f"--reset-log-std: {err}") from None
     return model, None

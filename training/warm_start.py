@@ -243,16 +243,43 @@ def load_weights(model, path: Path, algo_cls, device: str, maps: EntryMaps | Non
     model.policy.load_state_dict(remap_state(source.policy.state_dict(), model.policy.state_dict(), maps))
 
 
-def reset_log_std(model, log_std: float) -> None:
-    """Set a PPO policy's state-independent action noise to ``exp(log_std)`` on every action.
+def action_channels(venv) -> tuple[str, ...]:
+    """The CPG channel names of ``venv``'s envs, in action order (empty outside CPG mode)."""
+    config = venv.get_attr("config", indices=[0])[0]
+    return tuple(config.action.cpg_channels()) if config.motor_control_mode.value == "CPG" else ()
 
-    A long training lets PPO's noise shrink (``ent_coef`` 0): a fine-tuning that should
-    explore again (new terrain, a stalled curriculum) starts it afresh here, weights kept.
+
+def reset_log_std(model, log_std, channels: tuple[str, ...] = ()) -> None:
+    """Set a PPO policy's state-independent action noise to ``exp(log_std)``: on every action
+    (a number), or on the CPG channel groups a mapping names (``{"clearance": -0.7}``: the four
+    swing-height actions; ``channels`` is the policy's channel order, 4 actions each), the other
+    actions keeping their learnt noise.
+
+    A long training lets PPO's noise shrink (``ent_coef`` 0), and a channel added at zero weight
+    keeps the noise it started with; a fine-tuning that should explore again (new terrain, a
+    stalled curriculum, an unused channel) starts it afresh here, weights kept.
     """
     param = getattr(model.policy, "log_std", None)
     if param is None:
         raise WarmStartError(f"{type(model.policy).__name__} has no state-independent log_std to reset")
-    if not np.isfinite(log_std):
-        raise WarmStartError(f"log_std_init must be finite, got {log_std}")
+    values = np.full(param.shape, np.nan)
+    if isinstance(log_std, dict):
+        if not log_std:
+            raise WarmStartError("log_std_init names no action channel")
+        for name, value in log_std.items():
+            if name not in channels:
+                raise WarmStartError(f"log_std_init: no action channel {name!r}; this policy's channels: "
+                                     f"{', '.join(channels) or 'none (not a CPG policy)'}")
+            k = channels.index(name)
+            values[4 * k:4 * k + 4] = _finite_log_std(value)
+    else:
+        values[:] = _finite_log_std(log_std)
     with torch.no_grad():
-        param.fill_(float(log_std))
+        keep = torch.as_tensor(np.isnan(values))
+        param.copy_(torch.where(keep, param, torch.as_tensor(values, dtype=param.dtype)))
+
+
+def _finite_log_std(value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+        raise WarmStartError(f"log_std_init must be a finite number, got {value!r}")
+    return float(value)
