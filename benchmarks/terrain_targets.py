@@ -7,7 +7,8 @@ notch past every specialist, and flat ground, on held-out seeds.
 Courses (:data:`COURSES`): the target mixed course (4 × 20 cm gaps on 0.6 m platforms, 4 × 10 cm
 steps up and down on 0.30 m treads, a 20° ramp up and down, 1 m joins, random order, 23 s);
 20 cm gaps, 10 cm stairs and 20° ramps on their own courses (10 s, as the specialists were
-measured); 30 cm gaps, 15 cm steps and 30° ramps; flat ground (10 s). Every episode starts as
+measured); 30 cm gaps, 15 cm steps and 30° ramps; the reach of `models/a1`, 20 cm steps and 40 cm
+gaps; flat ground (10 s). Every episode starts as
 noisy as the policy's training did (``--start-noise mild``: the env's standard start states) in a
 freshly built world (``load_sb3.py``'s evaluation) and succeeds under ``--success-rule``: by
 default the rear-most foot past the last obstacle, then 0.5 s on the finish platform, without a
@@ -51,8 +52,12 @@ COURSES = {
     "gaps_30cm": ("gaps", {"num_gaps": 4, "gap_width": 0.3, "gap_spacing": 0.6}, 10.0),
     "stairs_15cm": ("stairs", {"num_stairs": 4, "stair_height": 0.15, "stair_depth": 0.3}, 10.0),
     "slopes_30deg": ("slopes", {"slope_deg": 30.0, "ramp_length_m": 2.0}, 10.0),
+    "stairs_20cm": ("stairs", {"num_stairs": 4, "stair_height": 0.2, "stair_depth": 0.3}, 10.0),
+    "gaps_40cm": ("gaps", {"num_gaps": 4, "gap_width": 0.4, "gap_spacing": 0.6}, 10.0),
     "flat": ("flat", {}, 10.0),
 }
+REACH = ("stairs_20cm", "gaps_40cm")
+"""``models/a1``'s reach rows: played when named (``benchmarks/a1_targets.py``), not by default."""
 COLUMNS = ("policy", "course", "episodes", "successes", "success_rate", "ci95_low", "ci95_high", "falls",
            "speed_mean_m_s")
 
@@ -82,7 +87,8 @@ def course_row(job) -> dict:
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--policy", nargs="+", required=True, help="run folders")
-    p.add_argument("--courses", nargs="+", default=list(COURSES), choices=list(COURSES))
+    p.add_argument("--courses", nargs="+", default=[c for c in COURSES if c not in REACH], choices=list(COURSES),
+                   help="default: every course but the reach rows (stairs_20cm, gaps_40cm)")
     p.add_argument("--episodes", type=int, default=100)
     p.add_argument("--flat-episodes", type=int, default=20, help="episodes on flat ground")
     p.add_argument("--seed", type=int, default=50_000, help="first held-out seed")

@@ -606,6 +606,30 @@ def test_grid_targets_drive_a_planar_policy_on_hard_tiles_and_refuse_other_polic
     assert table["cases"]["rough_3cm"]["options"] == {"height_range_m": 0.03}
 
 
+def test_a1_targets_measures_and_judges_every_row_it_is_given(tmp_path, run_script, capsys):
+    """models/a1's table on models/omni (a flat-ground planar policy): a course, the pushes and a
+    flat command, each judged against its target; a forward-speed policy is refused."""
+    from benchmarks.a1_targets import FLAT_BANDS, flat_command_row, judged
+
+    with pytest.raises(SystemExit) as refused:
+        run_script("benchmarks/a1_targets.py", "--policy", "models/flat", "--seed", 7000)
+    assert refused.value.code == 2 and "takes no planar command" in capsys.readouterr().err
+    run_script("benchmarks/a1_targets.py", "--policy", "models/omni", "--rows", "reach: 40 cm gaps",
+               "1.0 m/s pushes on the grid", "--episodes", 1, "--seed", 7000, "--workers", 1, "--out", tmp_path)
+    table = json.loads((tmp_path / "a1_targets.json").read_text())
+    assert [(r["row"], r["episodes"]) for r in table["rows"]] == [("1.0 m/s pushes on the grid", 1),
+                                                                  ("reach: 40 cm gaps", 1)]
+    gaps = table["rows"][1]
+    assert gaps["measured"]["course"] == "gaps_40cm" and gaps["met"] == (gaps["successes"] >= 0.5)
+    command = flat_command_row(("models/omni", (0.5, 0.0, 0.0), [7000]))
+    assert command["episodes"] == 1 and len(command["worst_error"]) == 3
+    assert command["met"] == (command["falls"] == 0 and all(e <= b for e, b in zip(command["worst_error"], FLAT_BANDS)))
+    row = {"successes": 4, "episodes": 5, "falls": 0}
+    assert judged("r", "tile", ("c", 0.8), "", row)["met"] and not judged("r", "tile", ("c", 0.9), "", row)["met"]
+    assert judged("r", "pushes", ("c", None), "", row)["met"] and not judged("r", "mujoco", ("c", None), "", row)["met"]
+    assert not judged("r", "pushes", ("c", None), "", {**row, "falls": 1})["met"]
+
+
 @pytest.mark.slow
 def test_a_recipe_stopped_during_its_selection_says_so_and_the_same_command_finishes_it(tmp_path):
     """Started as ``nohup ... &`` starts it (SIGINT ignored), a recipe still stops on ``kill -INT``
