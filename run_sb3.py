@@ -84,6 +84,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--torch-threads", type=int, help="torch threads (default 1: fastest here)")
     p.add_argument("--update-threads", type=int,
                    help="torch threads during the update only (the envs' workers wait then; 2 on two cores)")
+    p.add_argument("--eval-workers", type=int,
+                   help="processes the periodic evaluation's episodes are split over (2 on two cores; 0: this one)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     r = p.add_argument_group("recipes (every stage of a shipped policy, resumable: the same command continues)")
     r.add_argument("--recipe", type=Path, help="recipes/<name>.yaml: train its stages in order into --out")
@@ -99,7 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 RECIPE_EXCLUSIVE = ("algo", "mode", "task", "terrain", "observation", "command", "timesteps", "n_envs", "vec",
-                    "seed", "resume", "init_from", "config", "device", "torch_threads", "update_threads")
+                    "seed", "resume", "init_from", "config", "device", "torch_threads", "update_threads",
+                    "eval_workers")
 
 
 def run_recipe(args, parser) -> int:
@@ -175,7 +178,8 @@ def cli_overrides(args, parser) -> dict:
         env.setdefault("task_options", {})["command_m_s"] = (
             args.command[0] if len(args.command) == 1 else list(args.command))
     for key, name in (("timesteps", "timesteps"), ("n_envs", "n_envs"), ("vec", "vec"), ("seed", "seed"),
-                      ("device", "device"), ("torch_threads", "torch_threads"), ("update_threads", "update_threads")):
+                      ("device", "device"), ("torch_threads", "torch_threads"), ("update_threads", "update_threads"),
+                      ("eval_workers", "eval_workers")):
         if getattr(args, key) is not None:
             training[name] = getattr(args, key)
     out = {"env": env, "training": training}
@@ -229,7 +233,7 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
             check_model_files(*files)
         except RunFolderError as err:
             parser.error(str(err))
-        _validate(config, parser)  # what this start changes (--n-envs, --update-threads, options) as well
+        _validate(config, parser)  # what this start changes (--n-envs, --update-threads, --eval-workers, options)
         return config, run, True
     algo = args.algo or "ppo"
     given = {}

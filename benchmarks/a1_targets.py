@@ -36,13 +36,18 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the sibling tables this one reuses
 
-import numpy as np  # noqa: E402
-from grid_targets import case_row  # noqa: E402
-from terrain_targets import course_row  # noqa: E402
+import numpy as np
+from grid_targets import case_row
+from terrain_targets import course_row
 
-from evaluation.replay import LoadedPolicy, evaluate_episodes, planar_policy, replay_config  # noqa: E402
-from utils.config import RunFolderError, check_run_folder  # noqa: E402
-from utils.workers import worker_map  # noqa: E402
+from evaluation.replay import (
+    LoadedPolicy,
+    evaluate_episodes,
+    planar_policy,
+    replay_config,
+)
+from utils.config import RunFolderError, check_run_folder
+from utils.workers import worker_map
 
 FLAT_COMMANDS = ((1.5, 0, 0), (1.0, 0, 0), (0.5, 0, 0), (0.5, 0.3, 0), (0.5, -0.3, 0), (0.8, 0, 0.6), (0.8, 0, -0.6),
                  (1.0, -0.3, 0.5), (1.0, 0.3, -0.5), (-0.5, 0, 0), (0, 0.5, 0), (0, -0.5, 0), (0, 0, 1), (0, 0, -1),

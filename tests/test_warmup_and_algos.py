@@ -147,7 +147,8 @@ def test_update_threads_give_the_update_its_threads_and_the_collection_its_own(t
 
 def test_a_resume_takes_update_threads_and_records_them(tmp_path, capsys):
     """``run_sb3.py --resume RUN --update-threads 2`` continues the run with the update on two
-    threads and writes that into its config.yaml; a negative count is refused with one line."""
+    threads and writes that into its config.yaml, and ``--eval-workers 2`` its evaluation on two
+    processes; a negative count is refused with one line."""
     import yaml
 
     import run_sb3
@@ -161,3 +162,8 @@ def test_a_resume_takes_update_threads_and_records_them(tmp_path, capsys):
     with pytest.raises(SystemExit) as refused:
         run_sb3.main(["--resume", str(run), "--timesteps", "64", "--update-threads", "-1", "--no-progress"])
     assert refused.value.code == 2 and "update_threads" in capsys.readouterr().err
+    assert run_sb3.main(["--resume", str(run), "--timesteps", "64", "--eval-workers", "2", "--no-progress"]) == 0
+    assert yaml.safe_load((run / "config.yaml").read_text())["training"]["eval_workers"] == 2
+    with pytest.raises(SystemExit) as refused:
+        run_sb3.main(["--resume", str(run), "--timesteps", "64", "--eval-workers", "-2", "--no-progress"])
+    assert refused.value.code == 2 and "eval_workers" in capsys.readouterr().err

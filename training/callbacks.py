@@ -13,6 +13,7 @@ from tqdm import tqdm
 
 from env.curriculum import level_histogram
 from evaluation.rollouts import policy_episode
+from training.eval_pool import observation_statistics
 
 
 class ProgressBar(BaseCallback):
@@ -59,13 +60,17 @@ class PeriodicEvaluation(BaseCallback):
     ``<run>/best/``. ``metric`` ranks evaluations: ``return`` (mean return) or ``success``
     (success rate, mean return breaking ties). :meth:`restore` continues a resumed run's
     curve and best score instead of overwriting them. ``every_calls`` 0: never (``eval_freq: 0``).
+    ``pool`` (:class:`training.eval_pool.EvalPool`, ``training.eval_workers``): the episodes on its
+    worker processes instead of ``env``.
     """
 
-    def __init__(self, env, run: Path, every_calls: int, episodes: int, seed: int, metric: str = "return"):
+    def __init__(self, env, run: Path, every_calls: int, episodes: int, seed: int, metric: str = "return",
+                 pool=None):
         super().__init__()
         if metric not in ("return", "success"):
             raise ValueError(f"eval metric must be 'return' or 'success', got {metric!r}")
         self.env, self.run, self.every_calls, self.episodes, self.seed = env, Path(run), every_calls, episodes, seed
+        self.pool = pool
         self.metric = metric
         self.evaluations_timesteps: list[int] = []
         self.evaluations_results: list[list[float]] = []
@@ -115,7 +120,11 @@ class PeriodicEvaluation(BaseCallback):
                 obs = vecnorm.normalize_obs(obs[None, :])[0]
             return self.model.predict(obs, deterministic=True)[0]
 
-        outcomes = [policy_episode(self.env, act, self.seed + k, record=False) for k in range(self.episodes)]
+        seeds = [self.seed + k for k in range(self.episodes)]
+        if self.pool is not None:
+            outcomes = self.pool.episodes(self.model.policy, observation_statistics(vecnorm), seeds)
+        else:
+            outcomes = [policy_episode(self.env, act, seed, record=False) for seed in seeds]
         returns = [float(o["return"]) for o in outcomes]
         successes = [bool(o["is_success"]) for o in outcomes]
         self.evaluations_timesteps.append(int(self.num_timesteps))

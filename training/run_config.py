@@ -49,7 +49,9 @@ class TrainingConfig:
     update_threads: torch's threads during the update only (0: ``torch_threads``), the collection
     keeping ``torch_threads`` (:class:`training.callbacks.UpdateThreads`); checkpoint_freq, eval_freq: env steps between
     checkpoints and between evaluations of ``eval_episodes`` episodes on a separate env with the
-    ``eval_env`` settings over the run's, ranked by ``eval_metric`` (``eval_freq: 0``: none); symmetry: PPO's
+    ``eval_env`` settings over the run's, ranked by ``eval_metric`` (``eval_freq: 0``: none), played in
+    the main process or, with ``eval_workers`` >= 2, split over that many processes
+    (:class:`training.eval_pool.EvalPool`); symmetry: PPO's
     mirror-symmetry term (:class:`training.auxiliary_ppo.SymmetryConfig`); critic_warmup_steps: env
     steps the actor is held while the critic fits; randomization_ramp_steps: env steps over which
     the env's randomisation grows linearly from nominal to its configured ranges
@@ -69,6 +71,7 @@ class TrainingConfig:
     eval_freq: int = 50_000
     eval_episodes: int = 4
     eval_metric: str = "return"
+    eval_workers: int = 0
     eval_env: dict = field(default_factory=dict)
     symmetry: SymmetryConfig | None = None
     critic_warmup_steps: int = 0
@@ -81,7 +84,7 @@ class TrainingConfig:
         t = _known(section, cls, "training")
         for key, low in (("timesteps", 1), ("n_envs", 1), ("torch_threads", 1), ("checkpoint_freq", 1),
                          ("eval_freq", 0), ("eval_episodes", 1), ("critic_warmup_steps", 0), ("seed", 0),
-                         ("randomization_ramp_steps", 0), ("workers", 0), ("update_threads", 0)):
+                         ("randomization_ramp_steps", 0), ("workers", 0), ("update_threads", 0), ("eval_workers", 0)):
             _count(t, key, low)
         if t.get("critic_warmup_steps") is None:
             t.pop("critic_warmup_steps", None)

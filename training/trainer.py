@@ -39,6 +39,7 @@ from training.callbacks import (
     load_levels,
     save_model_and_statistics,
 )
+from training.eval_pool import EvalPool
 from training.run_config import NormalizeConfig, TrainingConfig
 from training.vec_envs import WorkerVecEnv
 from training.warm_start import (
@@ -108,7 +109,9 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     venv = model.get_env()
     if symmetry is not None:
         model.set_symmetry(*symmetry.mirrors, symmetry.config.weight, symmetry.straight_index)
-    evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum)
+    pool = EvalPool(make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None), t.eval_workers) \
+        if t.eval_workers >= 2 and t.eval_freq else None
+    evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum, pool)
     grid_rows = GridRowLog(run / "grid_rows.yaml") if _rows_per_kind(config) else None
     callbacks += [grid_rows] if grid_rows is not None else []
     callbacks += [c(evaluation) for c in extra_callbacks]
@@ -123,7 +126,8 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     # an ignored SIGINT, and ``kill -INT`` must still stop it cleanly.
     previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
-        status, trained, elapsed = _learn(model, callbacks, t.timesteps, resuming, run, (venv, eval_env))
+        status, trained, elapsed = _learn(model, callbacks, t.timesteps, resuming, run,
+                                          (venv, eval_env) + ((pool,) if pool is not None else ()))
         _log_start(run, starts, status, trained, model.num_timesteps, elapsed, curriculum, curriculum_log, grid_rows)
     finally:
         for sig, handler in previous.items():
@@ -244,13 +248,13 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
     return model, None
 
 
-def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum):
+def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum, pool=None):
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
     log, the critic warm-up and the randomisation ramp."""
     every = max(1, t.eval_freq // t.n_envs) if t.eval_freq else 0
     evaluation = PeriodicEvaluation(eval_env, run, every, t.eval_episodes,
-                                    t.seed + 10_000, metric=t.eval_metric)
+                                    t.seed + 10_000, metric=t.eval_metric, pool=pool)
     if resuming:
         evaluation.restore(up_to_steps=checkpoint_steps)
     callbacks = [StopOnRequest(), AtomicCheckpoint(run / "checkpoints", max(1, t.checkpoint_freq // t.n_envs)),
