@@ -476,7 +476,9 @@ class QuadrupedGymEnv(gym.Env):
     def set_command(self, command) -> None:
         """Set the velocity task's command from now on: a forward speed (m/s), or with a planar
         command (``TaskConfig.planar``) also (vx m/s, vy m/s, ω_z rad/s); a number there means
-        (number, 0, 0). Held until the next reset (or ``command_resample_s``)."""
+        (number, 0, 0). Held until the next reset: a command set by hand (``--command``, a
+        reset's ``options["command"]``, teleop, a scripted drive) is not resampled at
+        ``command_resample_s``, which draws the commands of training and of random drives."""
         values = np.atleast_1d(np.asarray(command, dtype=float))
         task = self.config.task
         if values.shape not in ((1,), (3,)):
@@ -491,6 +493,7 @@ class QuadrupedGymEnv(gym.Env):
         if self._planar:
             self._command = np.concatenate([values, np.zeros(3 - values.size)])
             self._heading_target = None  # a command set by hand is exactly that command
+            self._next_resample_s = np.inf
         else:
             self._command = float(values[0])
 

@@ -63,6 +63,34 @@ def test_the_heading_modes_yaw_rate_is_the_gain_times_the_simulated_trunks_headi
         env.close()
 
 
+def test_a_command_set_by_hand_holds_where_drawn_ones_are_resampled():
+    """With ``command_resample_s`` 0.5 s, the drawn commands change during 3 s; a command given
+    at the reset (``load_sb3.py --command``) or set later holds to the end of the episode."""
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity",
+                          task_options={"command_vx_m_s": (-0.5, 1.5), "command_vy_m_s": (-0.5, 0.5),
+                                        "command_yaw_rad_s": (-1.0, 1.0), "command_resample_s": 0.5})
+    try:
+        def commands(steps: int) -> set:
+            seen = set()
+            for _ in range(steps):
+                env.step(np.zeros(env.action_space.shape))
+                seen.add(tuple(env.command))
+            return seen
+
+        env.reset(seed=0)
+        assert len(commands(300)) >= 5
+        env.reset(seed=0, options={"command": [0.8, 0.0, 0.2]})
+        assert commands(300) == {(0.8, 0.0, 0.2)}
+        env.reset(seed=1)
+        commands(30)
+        env.set_command([0.0, 0.3, 0.0])
+        assert commands(270) == {(0.0, 0.3, 0.0)}
+        env.reset(seed=2)
+        assert len(commands(300)) >= 5  # the next episode draws again
+    finally:
+        env.close()
+
+
 def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
     """The models/a1 recipe's last stage's env has no geometry helper (no heading assist, edge
     distances, terrain-aware swing); models/terrain's has them; a noisy heightmap differs from the
