@@ -11,6 +11,10 @@ goal evaluation's ``abs(speed - 1.0)``::
     python benchmarks/training_cost.py --modes CPG PD CARTESIAN_PD --budget 1000000
     python benchmarks/training_cost.py --modes CPG --config my_env.yaml --label variant
     python benchmarks/training_cost.py --algo sac --modes CPG --seed 0 --eval-every 10000 --label sac
+
+Each trains in its config's process layout (``training.n_envs``, ``vec``, ``workers``,
+``torch_threads``, ``update_threads``), so ``--config configs/robot/fast_training.yaml`` times
+``models/a1``'s settings (2 ms physics, two workers, the update on both cores) on the same goal.
 """
 
 from __future__ import annotations
@@ -27,9 +31,12 @@ from pathlib import Path
 import numpy as np
 import torch
 from matplotlib.figure import Figure
-from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+from stable_baselines3.common.vec_env import VecNormalize
 
+from training.callbacks import UpdateThreads
+from training.run_config import TrainingConfig
+from training.trainer import vec_env
 from utils.config import (
     ALGOS,
     OFF_POLICY,
@@ -89,20 +96,31 @@ def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: 
     config = compose(algo, extra, {
         "env": {"motor_control_mode": mode, "task_options": {"command_m_s": COMMAND_M_S, "command_ramp_s": 0.0}},
     })
-    n_envs = int(n_envs or config["training"]["n_envs"])
+    if n_envs:
+        config["training"]["n_envs"] = int(n_envs)
+    t = TrainingConfig.from_dict(config["training"])
     norm = config.get("normalize", {})
-    venv = VecNormalize(DummyVecEnv([make_env_fn(config, i, seed, None) for i in range(n_envs)]),
+    venv = VecNormalize(vec_env([make_env_fn(config, i, seed, None) for i in range(t.n_envs)], t),
                         norm_obs=norm.get("norm_obs", True), norm_reward=norm.get("norm_reward", True),
                         gamma=config["hyperparams"]["gamma"])
     hp = dict(config["hyperparams"])
     hp.pop("policy")
+    torch.set_num_threads(t.torch_threads)
     model = algorithm_class(algo)("MlpPolicy", venv, seed=seed, device="cpu", **hp)
     callback = GoalEvaluation(config, every, episodes, seed)
+    callbacks = [callback]
+    if t.update_threads and t.update_threads != t.torch_threads:
+        callbacks.append(UpdateThreads(t.update_threads, t.torch_threads))
     start = time.time()
-    model.learn(budget, callback=callback)
+    try:
+        model.learn(budget, callback=CallbackList(callbacks))
+    finally:
+        venv.close()
+    layout = {"n_envs": t.n_envs, "vec": type(venv.venv).__name__, "workers": t.workers,
+              "torch_threads": t.torch_threads, "update_threads": t.update_threads or t.torch_threads}
     return {"mode": mode, "algo": algo, "env": config["env"], "hyperparams": config["hyperparams"],
             "budget_steps": budget, "goal": callback.goal, "curve": callback.curve,
-            "wall_minutes": (time.time() - start) / 60, "seed": seed, "n_envs": n_envs}
+            "wall_minutes": (time.time() - start) / 60, "seed": seed, "n_envs": t.n_envs, "layout": layout}
 
 
 def plot(out: Path) -> None:
@@ -147,7 +165,6 @@ def main() -> None:
         parser.error(str(err))
     if extra.get("algo", args.algo) != args.algo:
         parser.error(f"--config {args.config} is for {extra['algo']}, not --algo {args.algo}")
-    torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     for mode in args.modes:
         result = train(mode, args.budget, args.eval_every, args.eval_episodes, args.seed, args.n_envs, extra, args.algo)

@@ -98,6 +98,16 @@ def test_training_cost_ppo_and_sac(tmp_path, run_script):
     assert len(ppo["curve"]) >= 1 and len(sac["curve"]) >= 1
     assert all("tracking_error_m_s" in p for p in sac["curve"])
     assert (tmp_path / "learning_curves.png").stat().st_size > 1000
+    assert ppo["layout"] == {"n_envs": 2, "vec": "DummyVecEnv", "workers": 0, "torch_threads": 1, "update_threads": 1}
+    layout = tmp_path / "layout.yaml"  # models/a1's layout (configs/robot/fast_training.yaml), at a tiny size
+    layout.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100, "time_step": 0.002, "action_repeat": 5},
+                                      "hyperparams": {"n_steps": 64, "batch_size": 64},
+                                      "training": {"vec": "subproc", "workers": 1, "update_threads": 2}}))
+    run_script("benchmarks/training_cost.py", "--modes", "CPG", "--budget", 256, "--eval-every", 128,
+               "--eval-episodes", 1, "--n-envs", 2, "--config", layout, "--label", "fast", "--out", tmp_path)
+    fast = json.loads((tmp_path / "CPG-fast.json").read_text())
+    assert fast["layout"] == {"n_envs": 2, "vec": "WorkerVecEnv", "workers": 1, "torch_threads": 1, "update_threads": 2}
+    assert fast["env"]["time_step"] == 0.002 and fast["curve"]
 
 
 def test_offpolicy_throughput(tmp_path, run_script):
