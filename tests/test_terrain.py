@@ -113,10 +113,10 @@ def test_impossible_parameters(options, message):
 
 
 def test_flat_ground_has_no_sides_to_walk_off(client):
-    """Flat ground reaches far to both sides (a drifting policy must not fall off a 3 m strip);
-    the courses keep their ``course_width_m``."""
+    """Flat ground reaches far to both sides (a drifting policy must not fall off a 3 m strip) and
+    behind the start (a planar command walks backwards); the courses keep their ``course_width_m``."""
     build_terrain(client, TerrainConfig(name="flat").sample(np.random.default_rng(0)), np.random.default_rng(0))
-    for x, y in ((3.0, 0.0), (10.0, 20.0), (10.0, -20.0), (30.0, 35.0)):
+    for x, y in ((3.0, 0.0), (10.0, 20.0), (10.0, -20.0), (30.0, 35.0), (-8.0, 0.0), (-35.0, -30.0)):
         hit = pb.rayTest([x, y, 1.0], [x, y, -3.0], physicsClientId=client)[0]
         assert hit[0] >= 0 and abs(hit[3][2]) < 1e-6, (x, y)
     pb.resetSimulation(physicsClientId=client)

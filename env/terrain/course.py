@@ -56,6 +56,9 @@ FLAT_WIDTH_M = 2 * RUN_OUT_M
 """Width of the ``flat`` ground: the courses are ``course_width_m`` wide, but flat ground has no
 sides to walk off (a policy drifting 1.5 m sideways in 10 s on slippery ground must not fall
 off a 3 m strip)."""
+FLAT_BEHIND_START_M = RUN_OUT_M
+"""Flat ground behind the start of the ``flat`` course: a planar command walks backwards too
+(``models/a1`` at −0.6 m/s passed the courses' 5 m in 8 s and fell off the edge)."""
 
 Number = float | int | tuple
 
@@ -387,7 +390,7 @@ def build_course_world(instance: TerrainInstance, rng: np.random.Generator) -> W
     joins between them, the finish platform and the run-out; the robot stands on z = 0 at x = 0."""
     builder = _CourseBuilder(instance)
     if instance.name == "flat":
-        builder.box(-BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0, width=FLAT_WIDTH_M)
+        builder.box(-FLAT_BEHIND_START_M, instance.course_length_m() + RUN_OUT_M, 0.0, width=FLAT_WIDTH_M)
         return builder.finish()
     spans = instance.section_spans()
     builder.box(-BEHIND_START_M, instance.start_length_m, 0.0)
