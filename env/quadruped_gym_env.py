@@ -309,6 +309,7 @@ class QuadrupedGymEnv(gym.Env):
         self._randomization_scale = 1.0
         self._command = cfg.task.planar_ranges()[:, 0] if self._planar else cfg.task.command_range()[0]
         self._next_resample_s = np.inf
+        self._heights_now = None  # this control step's ground heights, read at once (_prefetch_heights)
         self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._needs_foot_edges = "foot_edge" in self._task.weights
         self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
@@ -754,7 +755,41 @@ class QuadrupedGymEnv(gym.Env):
 
     def _level_pitch(self, state: RobotState) -> float:
         """The pitch of a trunk level with the ground's mean slope under it, along its heading."""
+        heights = self._prefetched("pitch")
+        if heights is not None:
+            return self._terrain.instance.level_pitch_from(heights, self._terrain.world.floor_z_m)
         return self._terrain.instance.level_pitch_rad(state.base_position, state.base_rpy[2], self._terrain.world)
+
+    def _prefetch_heights(self) -> None:
+        """On a tile world, this control step's ground queries from the world description in one
+        :meth:`World.height_at` call (its cost is mostly per call): the level pitch's probes and,
+        with ``heightmap_source: world``, the heightmap's and the feet's samples; each consumer
+        then reads its part (:meth:`_prefetched`), the heights exactly its own query's."""
+        state = self._state
+        self._heights_now = (state, {})
+        if not isinstance(self._terrain.instance, TileTerrainInstance):
+            return
+        parts = {"pitch": TileTerrainInstance.level_pitch_points(state.base_position, state.base_rpy[2])}
+        if self.config.observation.heightmap_source == "world":
+            if self._grid is not None:
+                parts["heightmap"] = self._heightmap_points()
+            if self._foot_pattern is not None:
+                parts["feet"] = self._foot_points()
+        heights = self._terrain.world.height_at(np.concatenate(list(parts.values())))
+        bounds = np.cumsum([0] + [len(p) for p in parts.values()])
+        self._heights_now = (state, {name: heights[a:b].copy()
+                                     for name, a, b in zip(parts, bounds[:-1], bounds[1:], strict=True)})
+
+    def _prefetched(self, name: str) -> np.ndarray | None:
+        """The heights :meth:`_prefetch_heights` read for ``name`` for the current state, read at the
+        first query of each state (after the task's foot velocities: the engine's link reads keep
+        their order) and again once the state is read anew (a step, the robot moved by hand);
+        None off a tile world or for a sample the heightmap's rays read instead."""
+        now = self._heights_now
+        if now is None or now[0] is not self._state:
+            self._prefetch_heights()
+            now = self._heights_now
+        return None if now is None else now[1].get(name)
 
     def _foot_edge_distance(self) -> np.ndarray:
         """Per foot, the distance (m) to the terrain's nearest edge (inf: none; no feet read without edges)."""
@@ -861,24 +896,36 @@ class QuadrupedGymEnv(gym.Env):
 
     def heightmap(self) -> np.ndarray:
         """Terrain heights (m) relative to the trunk at the grid points, yaw-aligned."""
-        pos, yaw = self._state.base_position, self._state.base_rpy[2]
-        c, s = np.cos(yaw), np.sin(yaw)
-        xy = pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
-        heights = self._sensed_heights(xy, pos[2] + 1.0)
+        pos = self._state.base_position
+        heights = self._prefetched("heightmap")
+        if heights is None:
+            heights = self._sensed_heights(self._heightmap_points(), pos[2] + 1.0)
         clip = self.config.observation.heightmap_clip_m
         return np.minimum(np.maximum(heights - pos[2], -clip), clip)  # np.clip without its call overhead
+
+    def _heightmap_points(self) -> np.ndarray:
+        """The heightmap's grid points in the world (n, 2), turned with the trunk's yaw."""
+        pos, yaw = self._state.base_position, self._state.base_rpy[2]
+        c, s = np.cos(yaw), np.sin(yaw)
+        return pos[:2] + self._grid @ np.array([[c, s], [-s, c]])
 
     def foot_heights(self) -> np.ndarray:
         """Per foot (leg-major, 4 × P), the terrain heights (m) relative to the foot at its
         sample pattern (``ObservationConfig.foot_pattern``), yaw-aligned."""
-        feet, yaw = self.feet_world(), self._state.base_rpy[2]
-        c, s = np.cos(yaw), np.sin(yaw)
-        offsets = self._foot_pattern @ np.array([[c, s], [-s, c]])
-        xy = (feet[:, None, :2] + offsets[None]).reshape(-1, 2)
-        heights = self._sensed_heights(xy, float(feet[:, 2].max()) + 1.0)
+        feet = self.feet_world()
+        heights = self._prefetched("feet")
+        if heights is None:
+            heights = self._sensed_heights(self._foot_points(), float(feet[:, 2].max()) + 1.0)
         clip = self.config.observation.heightmap_clip_m
         relative = heights.reshape(4, -1) - feet[:, 2:3]
         return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)
+
+    def _foot_points(self) -> np.ndarray:
+        """The feet's sample points in the world (4 P, 2), leg-major, the pattern turned with the trunk's yaw."""
+        feet, yaw = self.feet_world(), self._state.base_rpy[2]
+        c, s = np.cos(yaw), np.sin(yaw)
+        offsets = self._foot_pattern @ np.array([[c, s], [-s, c]])
+        return (feet[:, None, :2] + offsets[None]).reshape(-1, 2)
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance

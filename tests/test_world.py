@@ -350,6 +350,44 @@ def test_the_height_samples_around_the_feet_are_the_ground_under_them_relative_t
         QuadrupedGymEnv(observation_options={"foot_heights_rings_m": [0.1], "foot_heights_ring_points": 0})
 
 
+def test_a_steps_ground_queries_read_at_once_are_each_consumers_own():
+    """On a grid, the level pitch's probes, the heightmap and the feet's samples are read from the
+    world description in one query a step: each equals its own query of the same points, step
+    after step, and a robot moved by hand is seen where it now stands."""
+    from env.quadruped_gym_env import QuadrupedGymEnv
+
+    env = QuadrupedGymEnv(motor_control_mode="CPG", terrain="grid", observation="heightmap",
+                          terrain_options={"rows": 2, "kinds": ["pyramid_stairs", "rough", "stepping_stones"]},
+                          observation_options={"heightmap_source": "world", "foot_heights_rings_m": [0.06, 0.12]})
+    try:
+        env.reset(seed=4)
+        world, instance, rng = env.terrain.world, env.terrain.instance, np.random.default_rng(0)
+
+        def own_queries():
+            s = env.state
+            clip = env.config.observation.heightmap_clip_m
+            heightmap = np.clip(world.height_at(env._heightmap_points()) - s.base_position[2], -clip, clip)
+            feet = env.feet_world()
+            relative = world.height_at(env._foot_points()).reshape(4, -1) - feet[:, 2:3]
+            pitch = instance.level_pitch_rad(s.base_position, s.base_rpy[2], world)
+            return heightmap, np.clip(relative, -clip, clip).reshape(-1), pitch
+
+        for _ in range(40):
+            env.step(rng.uniform(-0.5, 0.5, env.action_space.shape))
+            heightmap, feet, pitch = own_queries()
+            assert env._level_pitch(env.state) == pitch
+            np.testing.assert_array_equal(env.heightmap(), heightmap)
+            np.testing.assert_array_equal(env.foot_heights(), feet)
+        before = env.heightmap()
+        env.robot.reset(base_position=env.state.base_position + np.array([1.3, -0.7, 0.2]))
+        env.sync_state()
+        moved, _, _ = own_queries()
+        np.testing.assert_array_equal(env.heightmap(), moved)
+        assert not np.array_equal(moved, before)
+    finally:
+        env.close()
+
+
 def test_the_grid_curriculum_moves_rows_by_the_distance_walked_and_monitors_log_them(tmp_path):
     """An env on a 4-row grid: a robot that stands still while commanded 1 m/s is demoted, one
     put 5 m from its spawn (more than half a tile) is promoted; the training's Monitor CSV logs the

@@ -276,12 +276,22 @@ class TileTerrainInstance:
         """The pitch (rad, nose down positive) of a trunk at ``xy`` heading ``yaw_rad`` that is level
         with the ground: the least-squares rise of the ground over ±0.3 m along the heading, from the
         world description, pits and gaps left out (a gap is no slope, as on a course)."""
+        return self.level_pitch_from(world.height_at(self.level_pitch_points(xy, yaw_rad)), world.floor_z_m)
+
+    @staticmethod
+    def level_pitch_points(xy, yaw_rad: float) -> np.ndarray:
+        """Where :meth:`level_pitch_rad` probes the ground (7, 2): ±0.3 m along the heading."""
         s = LEVEL_PITCH_OFFSETS_M
         points = np.empty((len(s), 2))
         points[:, 0] = xy[0] + s * math.cos(yaw_rad)
         points[:, 1] = xy[1] + s * math.sin(yaw_rad)
-        heights = world.height_at(points)
-        solid = heights > world.floor_z_m + 0.05
+        return points
+
+    @staticmethod
+    def level_pitch_from(heights: np.ndarray, floor_z_m: float) -> float:
+        """:meth:`level_pitch_rad` from the ground heights at its probes."""
+        s = LEVEL_PITCH_OFFSETS_M
+        solid = heights > floor_z_m + 0.05
         if solid.all():  # the offsets are centred: the slope is Σ s h / Σ s²
             return -math.atan(float(s @ heights) * LEVEL_PITCH_INV_SS)
         if solid.sum() < 2 or np.ptp(s[solid]) < LEVEL_PITCH_PROBE_M:
