@@ -95,3 +95,4 @@ stages:
           kinds: [flat, rough, pyramid_slopes, pyramid_stairs, discrete_obstacles, stepping_stones, gap, wave]
           proportions: [1, 1, 1, 3, 1, 2, 2, 1]
           columns: 12
+      training: {eval_workers: 2}  # the periodic evaluation on both cores (from its second start)

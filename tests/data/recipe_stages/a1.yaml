@@ -925,6 +925,7 @@
       eval_episodes: 8
       eval_freq: 100000
       eval_metric: return
+      eval_workers: 2
       n_envs: 8
       seed: 306
       symmetry:
