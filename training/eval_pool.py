@@ -15,7 +15,6 @@ reproducible.
 from __future__ import annotations
 
 import io
-import multiprocessing as mp
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -23,6 +22,7 @@ import torch
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper
 
 from evaluation.rollouts import policy_episode
+from training.vec_envs import start_workers, stop_workers
 
 OUTCOME_KEYS = ("return", "is_success", "length", "distance_m", "dt")
 """What the periodic evaluation keeps of each episode."""
@@ -70,17 +70,7 @@ class EvalPool:
     def __init__(self, env_fn: Callable, workers: int, start_method: str | None = None):
         if not (isinstance(workers, int) and workers >= 2):
             raise ValueError(f"an evaluation pool needs 2 or more workers, got {workers!r}")
-        if start_method is None:
-            start_method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
-        context = mp.get_context(start_method)
-        self.remotes, self.processes = [], []
-        for _ in range(workers):
-            remote, work_remote = context.Pipe()
-            process = context.Process(target=_serve, args=(work_remote, remote, CloudpickleWrapper(env_fn)), daemon=True)
-            process.start()
-            work_remote.close()
-            self.remotes.append(remote)
-            self.processes.append(process)
+        self.remotes, self.processes = start_workers(_serve, [env_fn] * workers, start_method)
         self.closed = False
 
     def episodes(self, policy, statistics: dict | None, seeds: Sequence[int]) -> list[dict]:
@@ -102,15 +92,9 @@ class EvalPool:
         return out
 
     def close(self) -> None:
-        if self.closed:
-            return
-        for remote in self.remotes:
-            remote.send(("close", None))
-        for process in self.processes:
-            process.join()
-        for remote in self.remotes:
-            remote.close()
-        self.closed = True
+        if not self.closed:
+            stop_workers(self.remotes, self.processes)
+            self.closed = True
 
 
 def observation_statistics(vecnorm) -> dict | None:

@@ -37,6 +37,35 @@ def _reset(env: gym.Env, seed, options) -> tuple:
     return env.reset(seed=seed, **({"options": options} if options else {}))
 
 
+def start_workers(target, payloads: list, start_method: str | None = None) -> tuple[list, list]:
+    """One daemon process per payload, running ``target(remote, parent_remote, payload)`` with the
+    payload cloudpickled (env factories need not be importable by name); (the parent's ends of
+    their pipes, the processes). forkserver where the platform has it: a worker starts from a
+    clean process, not a copy of a training's."""
+    if start_method is None:
+        start_method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
+    context = mp.get_context(start_method)
+    remotes, processes = [], []
+    for payload in payloads:
+        remote, work_remote = context.Pipe()
+        process = context.Process(target=target, args=(work_remote, remote, CloudpickleWrapper(payload)), daemon=True)
+        process.start()
+        work_remote.close()
+        remotes.append(remote)
+        processes.append(process)
+    return remotes, processes
+
+
+def stop_workers(remotes: list, processes: list) -> None:
+    """Ask every worker of :func:`start_workers` to ``close``, wait for it and close its pipe."""
+    for remote in remotes:
+        remote.send(("close", None))
+    for process in processes:
+        process.join()
+    for remote in remotes:
+        remote.close()
+
+
 def _serve(remote, parent_remote, env_fns: CloudpickleWrapper) -> None:
     """A worker: build its envs, then answer the parent's commands until ``close``."""
     parent_remote.close()
@@ -76,17 +105,8 @@ class WorkerVecEnv(VecEnv):
         bounds = np.cumsum([0] + [n // workers + (k < n % workers) for k in range(workers)])
         self._shares = [range(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
         self._worker_of = [(w, i - share.start) for w, share in enumerate(self._shares) for i in share]
-        if start_method is None:
-            start_method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
-        context = mp.get_context(start_method)
-        self.remotes, work_remotes = zip(*[context.Pipe() for _ in range(workers)], strict=True)
-        self.processes = []
-        for work_remote, remote, share in zip(work_remotes, self.remotes, self._shares, strict=True):
-            fns = CloudpickleWrapper([env_fns[i] for i in share])
-            process = context.Process(target=_serve, args=(work_remote, remote, fns), daemon=True)
-            process.start()
-            self.processes.append(process)
-            work_remote.close()
+        self.remotes, self.processes = start_workers(_serve, [[env_fns[i] for i in share] for share in self._shares],
+                                                     start_method)
         self.waiting = False
         self.closed = False
         observation_space, action_space = self._ask(0, "spaces", None)
@@ -142,12 +162,7 @@ class WorkerVecEnv(VecEnv):
         if self.waiting:
             for remote in self.remotes:
                 remote.recv()
-        for remote in self.remotes:
-            remote.send(("close", None))
-        for process in self.processes:
-            process.join()
-        for remote in self.remotes:
-            remote.close()
+        stop_workers(self.remotes, self.processes)
         self.closed = True
 
     def get_images(self) -> Sequence[np.ndarray | None]:
