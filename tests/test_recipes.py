@@ -199,6 +199,24 @@ def test_bad_recipes_exit_2_before_training(tmp_path, stages, extra, message, ca
     assert not (tmp_path / "out").exists()
 
 
+def test_a_stage_restarts_one_cpg_channels_noise(tmp_path):
+    """``reset_log_std: {omega: -0.4}``: the second stage starts from the first's weights with
+    omega's four actions at log std -0.4 and mu's as the first stage left them, and says so in
+    its config."""
+    import torch
+    from stable_baselines3 import PPO
+
+    tiny = {"env": {"max_episode_steps": 50}, "training": {"n_envs": 2, "eval_freq": 0}}
+    stages = [_tiny_stage(steps=128, overrides=tiny, hp={"n_steps": 32, "batch_size": 64, "n_epochs": 1}),
+              {"name": "b", "seed": 1, "steps": 128, "reset_log_std": {"omega": -0.4}, "hp": {"learning_rate": 0.0}}]
+    out = tmp_path / "out"
+    assert run("run_sb3.py", "--recipe", _recipe(tmp_path, stages), "--out", out, "--no-progress").returncode == 0
+    first = PPO.load(out / "01-a" / "model.zip", device="cpu").policy.log_std.detach()
+    second = PPO.load(out / "02-b" / "model.zip", device="cpu").policy.log_std.detach()
+    assert torch.equal(second[:4], first[:4]) and torch.allclose(second[4:], torch.full((4,), -0.4))
+    assert load_yaml(out / "02-b" / "config.yaml")["training"]["init_from"]["log_std_init"] == {"omega": -0.4}
+
+
 def test_a_stage_writes_only_what_it_changes(tmp_path):
     """A stage without a config continues the config of the stage it starts from (its overrides and
     hp too, but not how that stage started: critic_warmup_steps, randomization_ramp_steps); ``stage:<name>`` takes an earlier
