@@ -1,6 +1,6 @@
 """``models/a1``'s target table in one command: every row of its issue, measured and checked.
 
-    python benchmarks/a1_targets.py --policy wip/a1_grid_hard --episodes 20 --seed 46400 --workers 2 \\
+    python benchmarks/a1_targets.py --policy runs/a1_grid_hard --episodes 20 --seed 46400 --workers 2 \\
         --out results/a1_targets
 
 Rows (:data:`ROWS`), each with its target:

@@ -1,6 +1,6 @@
 """The periodic evaluation's wall time in the main process against an evaluation pool, side by side.
 
-    python benchmarks/eval_pool_speed.py --run wip/a1_grid_hard --workers 2 --rounds 3 --out results/eval_pool.json
+    python benchmarks/eval_pool_speed.py --run runs/a1_grid_feet --workers 2 --rounds 3 --out results/eval_pool.json
 
 Plays a run's periodic evaluation (its ``eval_episodes`` seeds from ``training.seed + 10000``,
 deterministic actions, the run's statistics) alternately in this process, as
