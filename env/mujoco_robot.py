@@ -18,6 +18,8 @@ friction cone; what still differs is what ``benchmarks/sim2sim.py`` measures.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from env import a1, control
@@ -195,12 +197,13 @@ class MujocoQuadruped:
     def joint_states(self) -> tuple[np.ndarray, np.ndarray]:
         return np.array(self.data.qpos[self._qadr]), np.array(self.data.qvel[self._dadr])
 
-    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool]:
-        """Per-foot contact and normal force (N), trunk contact and any non-foot contact (self-contacts
-        ignored)."""
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool, bool]:
+        """Per-foot contact, normal force (N) and its horizontal part (N), trunk contact and any
+        non-foot contact (self-contacts ignored)."""
         mj, m, d = self._mj, self.model, self.data
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
         force = np.zeros(a1.NUM_LEGS)
+        force_xy = np.zeros(a1.NUM_LEGS)
         trunk = other = False
         for i in range(d.ncon):
             c = d.contact[i]
@@ -213,11 +216,13 @@ class MujocoQuadruped:
             if slot is not None:
                 mj.mj_contactForce(m, d, i, self._force)
                 contact[slot] = True
-                force[slot] += abs(self._force[0])
+                normal = abs(self._force[0])
+                force[slot] += normal
+                force_xy[slot] += normal * math.hypot(c.frame[0], c.frame[1])  # the frame's first axis: the normal
             else:
                 other = True
                 trunk = trunk or robot_geom in self._trunk_geoms
-        return contact, force, trunk, other
+        return contact, force, force_xy, trunk, other
 
     def foot_positions_world(self) -> np.ndarray:
         return np.array(self.data.xpos[self.foot_body_ids])
@@ -277,14 +282,15 @@ class MujocoQuadruped:
         else:
             ang = np.zeros(3)
             lin = np.zeros(3)
-        contact, force, trunk, other = self.contacts()
+        contact, force, force_xy, trunk, other = self.contacts()
         q, dq = self.joint_states()
         return RobotState(
             base_position=pos, base_orientation=orn, base_rpy=quaternion_xyzw_to_rpy(orn),
             base_linear_velocity=lin, base_angular_velocity=ang,
             base_linear_velocity_body=lin @ rot, base_angular_velocity_body=ang @ rot,
             joint_position=q, joint_velocity=dq, joint_torque=self._last_torque.copy(),
-            foot_contact=contact, foot_normal_force=force, trunk_contact=trunk, non_foot_contact=other,
+            foot_contact=contact, foot_normal_force=force, foot_normal_force_xy=force_xy, trunk_contact=trunk,
+            non_foot_contact=other,
         )
 
     def _run(self, n_rows: int, laws, limit: float) -> tuple[float, float]:

@@ -616,6 +616,8 @@ class QuadrupedGymEnv(gym.Env):
             command=command if self._planar else None,
             terrain_height_m=self._terrain_height(state.base_position),
             trunk_contact=state.trunk_contact,
+            foot_normal_force=state.foot_normal_force,
+            foot_normal_force_xy=state.foot_normal_force_xy,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
             lowest_foot_z_m=float(self.feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             rear_foot_x_m=float(self.feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,

@@ -13,6 +13,7 @@ centre of mass (they differ from the frame origin's by ω × 13 mm).
 from __future__ import annotations
 
 import hashlib
+import math
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -36,6 +37,9 @@ class RobotState:
     base_linear_velocity_body / base_angular_velocity_body: trunk frame, (3,).
     joint_position (rad), joint_velocity (rad/s), joint_torque (N·m, last applied): (12,).
     foot_contact: bool (4,); foot_normal_force: N (4,).
+    foot_normal_force_xy: the horizontal part of each foot's contact normal forces (N, (4,)):
+        near 0 on level ground, sin(slope) of ``foot_normal_force`` on a ramp, most of it when a
+        foot pushes against a riser or a box's side.
     trunk_contact: the trunk touches another body (a fall).
     non_foot_contact: any link but the feet (trunk, hips, thighs, calves) touches another body.
     """
@@ -52,6 +56,7 @@ class RobotState:
     joint_torque: np.ndarray
     foot_contact: np.ndarray
     foot_normal_force: np.ndarray
+    foot_normal_force_xy: np.ndarray
     trunk_contact: bool = False
     non_foot_contact: bool = False
 
@@ -267,13 +272,14 @@ class Quadruped:
         rot = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
         return np.array(com) - rot @ self._base_com_offset, np.array(orn)
 
-    def contacts(self) -> tuple[np.ndarray, np.ndarray, bool, bool]:
-        """Per-foot contact flag, summed foot normal force (N), whether the trunk touches
-        anything, and whether any non-foot link (trunk included) does.
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool, bool]:
+        """Per-foot contact flag, summed foot normal force (N) and its horizontal part (N),
+        whether the trunk touches anything, and whether any non-foot link (trunk included) does.
 
         One PyBullet contact query; self-contacts are ignored.
         """
         force = np.zeros(a1.NUM_LEGS)
+        force_xy = np.zeros(a1.NUM_LEGS)
         contact = np.zeros(a1.NUM_LEGS, dtype=bool)
         trunk = other = False
         for point in pb.getContactPoints(bodyA=self.uid, physicsClientId=self.client_id):
@@ -283,10 +289,11 @@ class Quadruped:
             if slot is not None:
                 contact[slot] = True
                 force[slot] += point[9]
+                force_xy[slot] += point[9] * math.hypot(point[7][0], point[7][1])
             else:
                 other = True
                 trunk = trunk or point[3] == -1
-        return contact, force, trunk, other
+        return contact, force, force_xy, trunk, other
 
     def foot_positions_world(self) -> np.ndarray:
         """World positions (m) of the four foot centres, (4, 3), from PyBullet's link states."""
@@ -308,7 +315,7 @@ class Quadruped:
         states = pb.getJointStates(self.uid, self.joint_ids, physicsClientId=cid)
         self._carried_states = states
         lin, ang = np.array(lin), np.array(ang)
-        contact, force, trunk, other = self.contacts()
+        contact, force, force_xy, trunk, other = self.contacts()
         return RobotState(
             base_position=np.array(com) - rot @ self._base_com_offset,
             base_orientation=np.array(orn),
@@ -324,6 +331,7 @@ class Quadruped:
             foot_normal_force=force,
             trunk_contact=trunk,
             non_foot_contact=other,
+            foot_normal_force_xy=force_xy,
         )
 
 

@@ -55,6 +55,10 @@ class StepInfo:
     command: np.ndarray | None = None
     """The planar command (vx m/s, vy m/s, ω_z rad/s) in effect; None: (command_m_s, 0, 0)."""
     trunk_contact: bool = False
+    foot_normal_force: np.ndarray | None = None
+    """Per foot, its contact normal force (N) and that force's horizontal part (N)
+    (:class:`env.robot.RobotState`); None: no contact read."""
+    foot_normal_force_xy: np.ndarray | None = None
     foot_edge_distance_m: np.ndarray | None = None
     """Per foot, its distance along x (m) to the nearest edge of the course
     (:meth:`env.terrain.TerrainInstance.edges_x`); filled only when a task weighs ``foot_edge``."""
@@ -191,6 +195,17 @@ def penalty_foot_edge(s: StepInfo, c: TaskConfig) -> float:
     return -float(np.count_nonzero(s.foot_contact & (s.foot_edge_distance_m < c.edge_margin_m)))
 
 
+def penalty_foot_stumble(s: StepInfo, c: TaskConfig) -> float:
+    """Feet pushing more sideways than down (count): a contact of at least
+    ``stumble_min_force_n`` whose normal force leans more than ``stumble_normal_tilt_rad`` from
+    vertical, a toe against a riser or a box's side (legged_gym's ``feet_stumble``). A swing
+    that clears the edge costs nothing; level ground and ramps up to that tilt cost nothing."""
+    if s.foot_normal_force is None:
+        return 0.0
+    leaning = s.foot_normal_force_xy > np.sin(c.stumble_normal_tilt_rad) * s.foot_normal_force
+    return -float(np.count_nonzero(leaning & (s.foot_normal_force >= c.stumble_min_force_n)))
+
+
 def penalty_termination(s: StepInfo, c: TaskConfig) -> float:
     """−1 on the step that ends in a fall, 0 otherwise (legged_gym's ``termination``): with
     γ = 0.99 at 100 Hz a fall otherwise costs only the ~1 s of reward the discount still sees."""
@@ -217,6 +232,7 @@ REWARD_TERMS = {
     "height": penalty_height,
     "foot_slip": penalty_foot_slip,
     "foot_edge": penalty_foot_edge,
+    "foot_stumble": penalty_foot_stumble,
     "termination": penalty_termination,
 }
 
@@ -281,6 +297,9 @@ class TaskConfig:
         a 30 cm gap needs a 0.34 m step, a ~2 m/s run, which the penalty makes a loss.
         Empty (default): the term applies everywhere.
     edge_margin_m: the ``foot_edge`` term counts feet in contact this close (m, along x) to an edge.
+    stumble_normal_tilt_rad / stumble_min_force_n: the ``foot_stumble`` term counts feet whose
+        contact normal force (at least this many N) leans more than this from vertical (rad; the
+        default 45°: steeper than any ramp of the grid or the courses).
     command_vx_m_s / command_vy_m_s / command_yaw_rad_s: velocity task: a planar command
         (forward m/s, sideways m/s + = left, yaw rate rad/s + = left), each a number or a
         (low, high) range sampled per episode; setting any of them turns the planar command
@@ -330,6 +349,8 @@ class TaskConfig:
     progress_target_m_s: float = 0.8
     overspeed_free_terrains: tuple = ()
     edge_margin_m: float = 0.04
+    stumble_normal_tilt_rad: float = 0.7853981633974483
+    stumble_min_force_n: float = 1.0
     extra_weights: dict = field(default_factory=dict)
     command_vx_m_s: float | tuple[float, float] | None = None
     command_vy_m_s: float | tuple[float, float] | None = None
@@ -377,6 +398,10 @@ class TaskConfig:
                              f"{', '.join(SECTION_NAMES)}")
         if not (np.isfinite(self.edge_margin_m) and self.edge_margin_m > 0):
             raise ValueError(f"edge_margin_m must be positive and finite, got {self.edge_margin_m}")
+        if not (0 < self.stumble_normal_tilt_rad < np.pi / 2 and np.isfinite(self.stumble_min_force_n)
+                and self.stumble_min_force_n >= 0):
+            raise ValueError(f"stumble_normal_tilt_rad must lie in (0, π/2) and stumble_min_force_n be >= 0, got "
+                             f"{self.stumble_normal_tilt_rad}, {self.stumble_min_force_n}")
         if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):
             raise ValueError(f"progress_target_m_s must be finite and within ±command_limit_m_s, got "
                              f"{self.progress_target_m_s}")

@@ -84,7 +84,9 @@ stages:
     # the kinds that lag get the training: 12 columns, three of pyramid stairs and two each of
     # stepping stones and gaps (58 % of the tiles, 38 % before), one of each other kind; and the
     # swing height, which PPO left at its 7 cm centre with its starting noise (std 0.2 of the
-    # action, 1.4 cm), explores again at std 0.5 (3.5 cm), the other channels keeping theirs
+    # action, 1.4 cm), explores again at std 0.5 (3.5 cm), the other channels keeping theirs;
+    # and a toe pushing against a riser or a box's side costs 0.1 a foot and step (foot_stumble):
+    # the feet stage's rear feet swung 6-8 cm high into the first 10 cm riser and stayed there
     seed: 306
     steps: 6000000
     start: previous
@@ -95,4 +97,5 @@ stages:
           kinds: [flat, rough, pyramid_slopes, pyramid_stairs, discrete_obstacles, stepping_stones, gap, wave]
           proportions: [1, 1, 1, 3, 1, 2, 2, 1]
           columns: 12
-      training: {eval_workers: 2}  # the periodic evaluation on both cores (from its second start)
+        task_options: {extra_weights: {foot_stumble: 0.1}}
+      training: {eval_workers: 2}  # the periodic evaluation on both cores

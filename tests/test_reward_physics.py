@@ -58,6 +58,19 @@ def _feet_in_contact(env) -> np.ndarray:
     return np.array([foot in links for foot in env.robot.foot_ids])
 
 
+def _stumbling_feet(env, c) -> int:
+    """Feet whose contact normal forces lean more than ``stumble_normal_tilt_rad`` from vertical,
+    from PyBullet's contact points (normal on the ground, normal force)."""
+    cid, uid = env.client_id, env.robot.uid
+    total, horizontal = np.zeros(4), np.zeros(4)
+    for point in pb.getContactPoints(bodyA=uid, physicsClientId=cid):
+        if point[2] != uid and point[3] in env.robot.foot_ids:
+            k = env.robot.foot_ids.index(point[3])
+            total[k] += point[9]
+            horizontal[k] += point[9] * np.linalg.norm(np.array(point[7])[:2])
+    return int(np.sum((horizontal > np.sin(c.stumble_normal_tilt_rad) * total) & (total >= c.stumble_min_force_n)))
+
+
 def _reference_terms(env, c, before: dict, action, previous_action, command, boxes) -> dict:
     """Each reward term from PyBullet's state after the step and ``before`` (the state before it);
     ``command`` a forward speed or the planar (vx, vy, ω_z)."""
@@ -98,6 +111,7 @@ def _reference_terms(env, c, before: dict, action, previous_action, command, box
         "height": -(pos[2] - _height_under(boxes, pos[0], pos[1]) - c.base_height_target_m) ** 2,
         "foot_slip": -np.sum(np.linalg.norm(foot_v, axis=1) * contact),
         "foot_edge": -float(np.count_nonzero(contact & near_edge)),
+        "foot_stumble": -float(_stumbling_feet(env, c)),
         "termination": -1.0 if _fallen(env, c, pos, roll, pitch, boxes) else 0.0,
     }
 
@@ -140,7 +154,7 @@ def test_joint_pd_episode_terms_match_pybullet():
         ref = _reference_terms(e, c, before, action, previous, 0.8, boxes)
         for name, value in info["reward_terms"].items():
             assert value == pytest.approx(ref[name], rel=1e-6, abs=1e-9), f"{name} at step {k}"
-            checked[name] += abs(ref[name]) > 1e-9 or name in ("foot_edge", "overspeed", "termination")
+            checked[name] += abs(ref[name]) > 1e-9 or name in ("foot_edge", "foot_stumble", "overspeed", "termination")
         assert reward == pytest.approx(sum(info["reward_terms"].values()), rel=1e-9, abs=1e-9)
         previous = action
         if terminated:
@@ -168,7 +182,7 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
     assert boxes, "the stairs course has no boxes"
     start_x = _base_frame(uid, cid)[0][0]
     previous = np.zeros(e.action_space.shape)
-    heights, edge_hits = [], 0
+    heights, edge_hits, stumbles = [], 0, 0
     for k in range(600):
         action = np.zeros(e.action_space.shape)
         before = {"pos": _base_frame(uid, cid)[0]}
@@ -187,12 +201,14 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
         pos = _base_frame(uid, cid)[0]
         heights.append(_height_under(boxes, pos[0], pos[1]))
         edge_hits += ref["foot_edge"] < 0
+        stumbles += ref["foot_stumble"] < 0
         previous = action
         if terminated:
             break
     assert _base_frame(uid, cid)[0][0] - start_x > 1.0
     assert max(heights) >= 0.06 - 1e-6, "the trunk never came over a step"
     assert edge_hits > 0, "no foot ever stood near an edge: the foot_edge term was not exercised"
+    assert stumbles > 0, "no toe ever met a riser: the foot_stumble term was not exercised"
     e.close()
 
 
@@ -272,3 +288,49 @@ def test_terrain_orientation_counts_the_tilt_against_the_slope_pybullet_holds_th
         assert terms["orientation"] < -0.1 and terms["terrain_orientation"] > -0.01
     finally:
         e.close()
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_the_feet_normal_forces_lean_as_far_as_the_ramp_they_stand_on(engine):
+    """The A1 standing (joint PD on its nominal pose) in either engine on the middle of a 15°
+    ramp and on the level start: a foot's normal force has a horizontal part of sin 15° of it on
+    the ramp (the ramp's own normal, from the course's geometry) and none on the level; the
+    stumble term stays silent on both, and counts the trot's toes against 10 cm risers."""
+    from env.mujoco_env import MujocoQuadrupedGymEnv
+
+    cls = QuadrupedGymEnv if engine == "pybullet" else MujocoQuadrupedGymEnv
+    options = {"weights": {"foot_stumble": 1.0, "alive": 0.05}}
+    slope = np.radians(15.0)
+    e = cls(motor_control_mode="PD", task="traverse", terrain="slopes", task_options=options,
+            terrain_options={"slope_deg": 15.0, "ramp_length_m": 3.0})
+    stumbles = 0
+    for x, lean_expected in ((0.0, 0.0), (1.5, np.sin(slope))):
+        e.reset(seed=3)
+        x_world = e.terrain.instance.start_length_m + x if x else 0.0
+        ground = np.tan(slope) * x if x else 0.0
+        pitch = -slope if x else 0.0  # nose up along a rising ramp: PyBullet's pitch is negative
+        e.robot.reset(base_position=np.array([x_world, 0.0, ground + 0.32]),
+                      base_orientation=np.array(pb.getQuaternionFromEuler([0.0, pitch, 0.0])))
+        leans = []
+        for k in range(200):
+            _, _, terminated, _, info = e.step(np.zeros(12))
+            assert not terminated, f"the standing robot fell at x = {x_world} m"
+            stumbles += -info["reward_terms"]["foot_stumble"]
+            s = e.state
+            if k >= 100:
+                assert s.foot_contact.all()
+                leans.append(s.foot_normal_force_xy / s.foot_normal_force)
+        np.testing.assert_allclose(np.array(leans), lean_expected, atol=2e-3)
+    e.close()
+    assert stumbles == 0
+
+    e = cls(motor_control_mode="CPG", task="traverse", terrain="stairs", task_options=options,
+            terrain_options={"stair_height": 0.1, "stair_depth": 0.3, "num_stairs": 3})
+    e.reset(seed=1)
+    for _ in range(500):
+        _, _, terminated, _, info = e.step(np.zeros(e.action_space.shape))
+        stumbles += -info["reward_terms"]["foot_stumble"]
+        if terminated:
+            break
+    e.close()
+    assert stumbles > 0, "the trot's 7 cm swing never met a 10 cm riser"

@@ -851,6 +851,7 @@
         - 1.2
         edge_share: 0.2
         extra_weights:
+          foot_stumble: 0.1
           orientation: 0.0
           terrain_orientation: 0.5
           yaw_tracking: 1.0
