@@ -74,7 +74,7 @@ stages:
     # slope along its heading, not against the horizon (a trunk level with a 25 deg pyramid or
     # a flight it climbs is not tilted)
     seed: 305
-    steps: 2033088  # stopped there: the stairs' rows stayed at 4-5 of 10, stones' and gaps' at 0-1
+    steps: 2036712  # stopped there: the stairs' rows stayed at 4-5 of 10, stones' and gaps' at 0-1
     start: previous
     overrides:
       env:

@@ -746,7 +746,7 @@
       symmetry:
         states: straight
         weight: 0.02
-      timesteps: 2033088
+      timesteps: 2036712
       torch_threads: 1
       update_threads: 2
       vec: subproc
