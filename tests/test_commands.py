@@ -127,6 +127,90 @@ def test_nothing_in_the_a1_stages_control_path_reads_the_true_geometry():
         QuadrupedGymEnv(observation_options={"heightmap_noise_m": -1.0})
 
 
+def _control_path_queries(monkeypatch, env, steps: int) -> set[str]:
+    """The geometry queries ``env`` makes while it plans its targets and runs its controller,
+    over ``steps`` control steps at zero action: every method of the world description and the
+    terrain instances, the physics back ends' ground queries and PyBullet's ray casts, recorded
+    by name when called from inside the control path (outside it, the observation, rewards and
+    curriculum may read them)."""
+    import inspect
+
+    import pybullet as pb
+
+    from env.mujoco_physics import MujocoPhysics
+    from env.pybullet_physics import PyBulletPhysics
+    from env.terrain import TerrainInstance, TileTerrainInstance, World
+
+    inside, queries = [False], set()
+
+    def spy(owner, name, original, wrap=lambda f: f):
+        def call(*args, **kwargs):
+            if inside[0]:
+                queries.add(f"{getattr(owner, '__name__', 'pybullet')}.{name}")
+            return original(*args, **kwargs)
+        monkeypatch.setattr(owner, name, wrap(call))
+
+    for owner in (World, TerrainInstance, TileTerrainInstance):
+        for name, member in vars(owner).items():
+            if isinstance(member, staticmethod):
+                spy(owner, name, member.__func__, staticmethod)
+            elif inspect.isfunction(member) and name != "__init__":
+                spy(owner, name, member)
+    for owner in (PyBulletPhysics, MujocoPhysics):
+        for name in ("terrain_height", "ground_heights"):
+            spy(owner, name, getattr(owner, name))
+    for name in ("rayTest", "rayTestBatch"):
+        spy(pb, name, getattr(pb, name))
+
+    def within(method):
+        def call(*args, **kwargs):
+            inside[0] = True
+            try:
+                return method(*args, **kwargs)
+            finally:
+                inside[0] = False
+        return call
+
+    base = env.unwrapped
+    base._plan, base._run_controller = within(base._plan), within(base._run_controller)
+    for seed in range(3):
+        env.reset(seed=seed)
+        for _ in range(steps):
+            _, _, terminated, truncated, _ = env.step(np.zeros(env.action_space.shape))
+            if terminated or truncated:
+                break
+    return queries
+
+
+def test_the_a1_stages_control_path_makes_no_geometry_query(monkeypatch):
+    """Measured, not declared: with every ground query spied on, the models/a1 recipe's last stage
+    plans and controls 3 episodes on stairs and stepping stones without one (its observation and
+    rewards still read the world); models/terrain's terrain-aware swing is caught doing it (ray
+    casts each step), so the spy sees what it is meant to. Helpers that read the geometry once per
+    world (the footholds' keep-out intervals) or none at all (the heading assist's course line)
+    are what the declared ``geometry_helpers`` check above covers."""
+    import yaml
+
+    from training.recipes import load_recipe, stage_config_of
+    from utils.config import make_env_fn
+
+    root = __import__("pathlib").Path(__file__).resolve().parent.parent
+    last = load_recipe(root / "recipes" / "a1.yaml").stages[-1].name
+    a1 = stage_config_of(f"recipes/a1.yaml:{last}")
+    a1["env"]["terrain_options"] = {"rows": 3, "kinds": ["pyramid_stairs", "stepping_stones"]}
+    terrain = yaml.safe_load((root / "models" / "terrain" / "config.yaml").read_text())
+    env = make_env_fn(a1, 0, 0, None)()
+    try:
+        assert _control_path_queries(monkeypatch, env, 150) == set()
+    finally:
+        env.close()
+    env = make_env_fn(terrain, 0, 0, None)()
+    try:
+        assert _control_path_queries(monkeypatch, env, 150)
+    finally:
+        env.close()
+
+
 @pytest.mark.slow
 def test_a_resampled_episodes_tracking_error_is_measured_against_each_command_in_force():
     """models/omni over 9 s with a new command every 3 s: the episode's error is the mean of its
