@@ -117,3 +117,25 @@ def test_offpolicy_throughput(tmp_path, run_script):
     assert [r["variant"] for r in rows] == ["sac-4env-utd0.25", "tqc-4env-utd0.25"]
     assert all(r["gradient_steps"] > 0 and r["utd"] == pytest.approx(0.25, abs=0.1) for r in rows)
     assert "gradient steps/s" in out
+
+
+def test_env_step_cost(tmp_path, run_script):
+    """Two checkouts (this one and a copy of its code) step a recipe stage's env, each in its own
+    process, and the table and JSON give both; a folder that is not the project, or this
+    checkout again, is refused."""
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(".git", ".venv", "runs", "results", "models", "wip",
+                                                              "docs", "tests", "*.pyc", "__pycache__"))
+    (copy / "models").symlink_to(ROOT / "models")  # the recipes' starting policies
+    out = run_script("benchmarks/env_step_cost.py", "recipes/a1.yaml:a1_grid_feet", "--checkout", copy,
+                     "--steps", 30, "--warmup", 5, "--rounds", 1, "--out", tmp_path / "cost.json")
+    record = json.loads((tmp_path / "cost.json").read_text())
+    assert set(record["us_per_step"]) == {str(ROOT), str(copy.resolve())}
+    assert all(len(v) == 1 and v[0] > 0 for v in record["us_per_step"].values())
+    assert "1.00x this checkout's" in out and str(copy.resolve()) in out
+    for bad in (tmp_path / "empty", ROOT):
+        with pytest.raises(SystemExit) as refused:
+            run_script("benchmarks/env_step_cost.py", "recipes/a1.yaml:a1_grid_feet", "--checkout", bad)
+        assert refused.value.code == 2
