@@ -142,6 +142,10 @@ def resolve(args, parser):
     if args.command is not None:
         if policy.config["env"].get("task") != "velocity":
             parser.error("--command applies to policies trained on the velocity task")
+        if planar and len(args.command) == 3 and not any("," in c for c in args.command):
+            vx, vy, wz = args.command
+            parser.error(f"--command {vx} {vy} {wz}: one planar command is VX,VY,WZ with commas "
+                         f"(--command {vx},{vy},{wz}); three forward speeds are {vx},0,0 {vy},0,0 {wz},0,0")
         try:
             args.command = [parse_command(c, planar) for c in args.command]
         except ValueError as err:

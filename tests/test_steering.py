@@ -486,7 +486,8 @@ def test_init_from_a_forward_speed_policy_into_planar_steering_then_scripted_rep
     for args, message in [((source, "--command", "1,0,0.2"), "forward speed only"),
                           ((tuned, "--teleop"), "--teleop needs --gui"),
                           ((source, "--command-schedule", schedule), "needs a planar-command policy"),
-                          ((tuned, "--command", "1,2"), "one finite number or three")]:
+                          ((tuned, "--command", "1,2"), "one finite number or three"),
+                          ((tuned, "--command", "0.5", "0", "0.3"), "--command 0.5,0,0.3")]:
         with pytest.raises(SystemExit) as bad:
             load_sb3.main([*map(str, args), "--episodes", "1", "--out", str(tmp_path / "bad")])
         assert bad.value.code == 2 and message in capsys.readouterr().err
