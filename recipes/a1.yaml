@@ -81,8 +81,10 @@ stages:
         observation_options: {foot_heights_rings_m: [0.06, 0.12], foot_heights_ring_points: 8}
         task_options: {extra_weights: {orientation: 0.0, terrain_orientation: 0.5}}
   - name: a1_grid_hard
-    # the kinds that lag get the training: 12 columns, three of pyramid stairs and two each of
-    # stepping stones and gaps (58 % of the tiles, 38 % before), one of each other kind; and the
+    # the kinds that lag get the training: 13 columns, three of pyramid stairs (two of them pits,
+    # which a robot spawned at the centre climbs out of: the raised pyramid has it walk down first,
+    # and climbing is what failed) and two each of stepping stones and gaps, one of each other
+    # kind, the pyramid slopes also as a pit; and the
     # swing height, which PPO left at its 7 cm centre with its starting noise (std 0.2 of the
     # action, 1.4 cm), explores again at std 0.5 (3.5 cm), the other channels keeping theirs;
     # and a toe pushing against a riser or a box's side costs 0.1 a foot and step (foot_stumble):
@@ -94,8 +96,9 @@ stages:
     overrides:
       env:
         terrain_options:
-          kinds: [flat, rough, pyramid_slopes, pyramid_stairs, discrete_obstacles, stepping_stones, gap, wave]
-          proportions: [1, 1, 1, 3, 1, 2, 2, 1]
-          columns: 12
+          kinds: [flat, rough, pyramid_slopes, pyramid_slopes_pit, pyramid_stairs, pyramid_stairs_pit,
+                  discrete_obstacles, stepping_stones, gap, wave]
+          proportions: [1, 1, 1, 1, 1, 2, 1, 2, 2, 1]
+          columns: 13
         task_options: {extra_weights: {foot_stumble: 0.1}}
       training: {eval_workers: 2}  # the periodic evaluation on both cores

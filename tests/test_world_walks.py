@@ -20,14 +20,21 @@ KINDS = [k for k in TILE_KINDS if k != "flat"]
 @pytest.mark.parametrize("kind", KINDS)
 def test_trot_walks_off_the_start_tile_without_a_fall(kind, simulator):
     """``trot-fast`` from the centre of a difficulty-0 tile: 6 s without a fall, more than half a
-    tile (4 m) from where it started, in the world the engine built itself."""
+    tile (4 m) from where it started, in the world the engine built itself; out of a pit, where
+    the open-loop trot stalls at the risers of 2 cm steps as it does on a stairs course, at least
+    4 cm up from the floor it settled on."""
     if simulator == "mujoco":
         pytest.importorskip("mujoco", reason='needs the mujoco extra: pip install -e ".[mujoco]"')
     config = RolloutConfig(duration_s=6.0, seed=0, simulator=simulator,
                            terrain=terrain_config(kind, {"difficulty": 0.0, "tiles_per_side": 3}))
     log = run_cpg_rollout(get_preset("trot-fast").params, config)
     assert not (log["fell_at"] == log["fell_at"]), f"fell at {log['fell_at']} s"
-    start, end = log["base_position"][0], log["base_position"][-1]
+    position = log["base_position"]
+    if kind.endswith("_pit"):
+        settled = position[: len(position) // 6, 2].min()  # the trunk's lowest in the first second
+        assert position[:, 2].max() - settled > 0.04
+        return
+    start, end = position[0], position[-1]
     assert ((end[:2] - start[:2]) ** 2).sum() ** 0.5 > 4.0
 
 

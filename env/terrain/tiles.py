@@ -16,6 +16,7 @@ back ends, the heightmap and the fall test take it from there.
 | ``rough`` | ``height_range_m`` 0.01 → 0.10 (uniform random heights, peak to peak), ``feature_size_m`` 0.2 |
 | ``pyramid_slopes`` | ``slope_deg`` 5 → 25, ``inverted`` (down into a pit), ``platform_m`` 1.5 |
 | ``pyramid_stairs`` | ``stair_height`` 0.02 → 0.15, ``stair_depth`` 0.30, ``inverted``, ``platform_m`` 1.5 |
+| ``pyramid_slopes_pit`` / ``pyramid_stairs_pit`` | the same, inverted by default: a robot spawned at the centre climbs out first |
 | ``discrete_obstacles`` | ``obstacle_height_m`` 0.02 → 0.10, ``num_obstacles`` 40, ``obstacle_size_m`` (0.3, 1.0) |
 | ``stepping_stones`` | ``stone_size_m`` 0.8 → 0.35, ``stone_gap_m`` 0.02 → 0.25 (a pit below) |
 | ``gap`` | ``gap_width`` 0.05 → 0.40 (a platform ringed by a gap), ``platform_m`` 2.0 |
@@ -38,6 +39,8 @@ TILE_COLOURS = {
     "rough": (0.60, 0.50, 0.38),
     "pyramid_slopes": (0.45, 0.75, 0.40),
     "pyramid_stairs": (0.90, 0.60, 0.25),
+    "pyramid_slopes_pit": (0.35, 0.62, 0.32),
+    "pyramid_stairs_pit": (0.80, 0.45, 0.20),
     "discrete_obstacles": (0.70, 0.45, 0.70),
     "stepping_stones": (0.35, 0.65, 0.70),
     "gap": (0.35, 0.55, 0.85),
@@ -291,6 +294,28 @@ class PyramidStairsTile(SubTerrain):
         b.edge_square(centre, top)
         b.geometry.spawn_z_m = (steps + 1) * rise
         return b.geometry
+
+
+@register_tile
+@dataclass(frozen=True)
+class PyramidSlopesPitTile(PyramidSlopesTile):
+    """Pyramid slopes down into a pit (``inverted`` by default): a robot spawned at the tile's
+    centre climbs before it descends, where the raised pyramid has it descend first. A grid
+    column of each trains both orders, as legged_gym's slopes up and down."""
+
+    inverted: bool = True
+    kind: ClassVar[str] = "pyramid_slopes_pit"
+
+
+@register_tile
+@dataclass(frozen=True)
+class PyramidStairsPitTile(PyramidStairsTile):
+    """Pyramid stairs down into a pit (``inverted`` by default): a robot spawned at the tile's
+    centre climbs the flights out before it walks down the next tile's, where the raised pyramid
+    has it descend first (legged_gym's stairs up and stairs down)."""
+
+    inverted: bool = True
+    kind: ClassVar[str] = "pyramid_stairs_pit"
 
 
 @register_tile

@@ -863,13 +863,15 @@
       terrain: grid
       terrain_options:
         border_m: 8.0
-        columns: 12
+        columns: 13
         curriculum: true
         kinds:
         - flat
         - rough
         - pyramid_slopes
+        - pyramid_slopes_pit
         - pyramid_stairs
+        - pyramid_stairs_pit
         - discrete_obstacles
         - stepping_stones
         - gap
@@ -878,7 +880,9 @@
         - 1
         - 1
         - 1
-        - 3
+        - 1
+        - 1
+        - 2
         - 1
         - 2
         - 2
