@@ -8,7 +8,7 @@ import pytest
 from env.pybullet_physics import build_world
 from env.terrain import TILE_KINDS, TileTerrainConfig, World, terrain_config, tile_config
 from env.terrain.edges import edges_along, segment_crossings
-from env.terrain.grid import next_row
+from env.terrain.grid import DEFAULT_GRID_KINDS, next_row
 
 mujoco_robot = pytest.importorskip("env.mujoco_robot", reason="needs the mujoco extra")
 
@@ -178,7 +178,7 @@ def test_difficulty_sets_parameters_between_easy_and_hard_and_explicit_values_wi
 @pytest.mark.parametrize("make, message", [
     (lambda: terrain_config("lava"), "unknown terrain 'lava'"),
     (lambda: terrain_config("grid", {"kinds": ["rough", "lava"]}), "unknown terrain kind 'lava'"),
-    (lambda: terrain_config("grid", {"proportions": [0] * len(TILE_KINDS)}), "positive sum"),
+    (lambda: terrain_config("grid", {"proportions": [0] * len(DEFAULT_GRID_KINDS)}), "positive sum"),
     (lambda: terrain_config("grid", {"kinds": ["rough"], "proportions": [1, 2]}), "one per kind"),
     (lambda: terrain_config("grid", {"rows": 40, "columns": 30}), "too large"),
     (lambda: terrain_config("grid", {"tile_size_m": -8}), "tile_size_m"),

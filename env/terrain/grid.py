@@ -42,6 +42,10 @@ LEVEL_PITCH_OFFSETS_M = np.linspace(-LEVEL_PITCH_PROBE_M, LEVEL_PITCH_PROBE_M, 7
 LEVEL_PITCH_INV_SS = 1.0 / float(LEVEL_PITCH_OFFSETS_M @ LEVEL_PITCH_OFFSETS_M)
 FLOOR_BELOW_LOWEST_M = 0.2
 """The pit floor lies 1 m down, or this far below the lowest ground of a deeper tile (an inverted pyramid)."""
+DEFAULT_GRID_KINDS = ("flat", "rough", "pyramid_slopes", "pyramid_stairs", "discrete_obstacles", "stepping_stones",
+                      "gap", "wave")
+"""The default grid's columns, one each: the kinds the grid runs of ``models/`` trained on (a kind
+registered later, the pits for one, joins a grid by name, so no default moves a shipped run)."""
 WORLD_FIELDS = ("tile_size_m", "tiles_per_side", "friction")
 """Options of ``terrain=KIND`` that shape the world; every other option is the kind's own."""
 
@@ -50,8 +54,9 @@ WORLD_FIELDS = ("tile_size_m", "tiles_per_side", "friction")
 class TileTerrainConfig:
     """A tile world: ``name`` is ``grid`` or a tile kind (module docstring for the layout).
 
-    kinds / proportions / columns: the grid's kinds, their shares of the columns (default equal;
-        every share >= 0, their sum > 0) and the number of columns (default one per kind).
+    kinds / proportions / columns: the grid's kinds (default :data:`DEFAULT_GRID_KINDS`), their
+        shares of the columns (default equal; every share >= 0, their sum > 0) and the number of
+        columns (default one per kind).
     rows: difficulty levels; difficulty_range: the difficulty of the first and last row.
     kind_options: per kind, its own options (``{pyramid_stairs: {stair_depth: 0.35}}``); on a
         fill, the kind's options (``difficulty``, ``height_range_m``, ...).
@@ -65,7 +70,7 @@ class TileTerrainConfig:
     """
 
     name: str = GRID_NAME
-    kinds: tuple = tuple(TILE_KINDS)
+    kinds: tuple = DEFAULT_GRID_KINDS
     proportions: tuple | None = None
     columns: int | None = None
     rows: int = 10
