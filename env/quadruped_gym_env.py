@@ -622,6 +622,7 @@ class QuadrupedGymEnv(gym.Env):
             lowest_foot_z_m=float(self.feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             rear_foot_x_m=float(self.feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
+            ground_top_m=self._ground_top(),
             terrain_section=self.section_under_trunk() if self._needs_section else None,
         )
 
@@ -761,6 +762,12 @@ class QuadrupedGymEnv(gym.Env):
         if heights is not None:
             return self._terrain.instance.level_pitch_from(heights, self._terrain.world.floor_z_m)
         return self._terrain.instance.level_pitch_rad(state.base_position, state.base_rpy[2], self._terrain.world)
+
+    def _ground_top(self) -> float:
+        """The highest ground (m) at the level pitch's probes on a tile world; 0 (a course's
+        platforms) elsewhere."""
+        heights = self._prefetched("pitch")
+        return 0.0 if heights is None else float(heights.max())
 
     def _prefetch_heights(self) -> None:
         """On a tile world, this control step's ground queries from the world description in one

@@ -31,6 +31,9 @@ import numpy as np
 from env.terrain import SECTION_NAMES
 
 TASK_NAMES = ("forward", "velocity", "traverse")
+FALL_BELOW_GROUND_M = 0.3
+"""A trunk this far below the highest ground beside it (:attr:`StepInfo.ground_top_m`) has fallen,
+whatever lies under it (a gap's pit floor a metre down)."""
 
 
 @dataclass
@@ -66,6 +69,11 @@ class StepInfo:
     rear_foot_x_m: float = 0.0
     """The rear-most foot's world x (m); filled only with ``success_rule: rear_foot``."""
     """The lowest foot's world z (m); filled only when the task sets ``fall_foot_depth_m``."""
+    ground_top_m: float = 0.0
+    """The highest ground (m) at the level pitch's probes (±0.3 m along the heading through the
+    trunk) on a tile world; 0 on a course, the level of its platforms: a trunk more than
+    :data:`FALL_BELOW_GROUND_M` below it is down a gap or off a stone, while one in an inverted
+    pyramid's pit, with the ground below it, stands."""
     terrain_pitch_rad: float = 0.0
     """The trunk pitch (rad, PyBullet's convention: nose up is negative) of a robot standing
     level on the ground under it, from the terrain's mean slope along the heading."""
@@ -600,15 +608,15 @@ class Task:
         return self._crossed_at_s is not None and self._elapsed_s - self._crossed_at_s >= self.config.finish_hold_s - 1e-9
 
     def fallen(self, s: StepInfo) -> bool:
-        """The one fall test: trunk too close to the terrain under it (or far below the start
-        level), tilted beyond ``fall_tilt_rad`` in roll or in pitch against the ground's mean
+        """The one fall test: trunk too close to the terrain under it (or more than
+        :data:`FALL_BELOW_GROUND_M` below the highest ground beside it, ``ground_top_m``), tilted beyond ``fall_tilt_rad`` in roll or in pitch against the ground's mean
         slope (a ramp or a flight of stairs), touching anything, or (``fall_foot_depth_m``)
         with a foot down a gap."""
         c = self.config
         roll, pitch = s.base_rpy[0], s.base_rpy[1]
         return bool(
             s.base_position[2] - s.terrain_height_m < c.fall_height_m
-            or s.base_position[2] < -0.3
+            or s.base_position[2] < s.ground_top_m - FALL_BELOW_GROUND_M
             or abs(roll) > c.fall_tilt_rad
             or abs(pitch - s.terrain_pitch_rad) > c.fall_tilt_rad
             or s.trunk_contact

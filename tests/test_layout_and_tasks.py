@@ -259,6 +259,33 @@ def test_a_trunk_pitched_along_a_ramp_has_not_fallen():
     e.close()
 
 
+@pytest.mark.parametrize("simulator", ["pybullet", "mujoco"])
+def test_a_robot_in_a_pit_stands_and_one_down_a_gap_has_fallen(simulator):
+    """The deepest pits of the grid (15 cm stairs, 25° slopes, their floors 1.2-1.7 m down, where
+    a robot spawned at the centre climbs out): 2 s standing on the floor, the trunk at its
+    standing height over it, and no fall; a trunk put 0.35 m down a 40 cm gap, the highest
+    ground beside it at 0, falls on its first step. (A fall test that took z < -0.3 m for a fall
+    ended every episode in a pit deeper than 0.6 m on its first step.)"""
+    for kind, options in (("pyramid_stairs_pit", {"difficulty": 1.0}), ("pyramid_slopes_pit", {"difficulty": 1.0})):
+        e = QuadrupedGymEnv(motor_control_mode="PD", terrain=kind, terrain_options=options, simulator=simulator)
+        e.reset(seed=0)
+        floor = float(e.terrain.world.height_at(np.zeros((1, 2)))[0])
+        assert floor < -1.2
+        for _ in range(200):
+            _, _, terminated, _, info = e.step(np.zeros(12))
+            assert not terminated, f"{kind}: a robot standing on its pit's floor was taken for fallen"
+        assert e.state.base_position[2] - floor == pytest.approx(0.27, abs=0.03)
+        e.close()
+    e = QuadrupedGymEnv(motor_control_mode="PD", terrain="gap", terrain_options={"difficulty": 1.0}, simulator=simulator)
+    e.reset(seed=0)
+    assert e.terrain.world.height_at(np.array([[1.2, 0.0]]))[0] < -0.9  # the gap ring, 1.0-1.4 m from the centre
+    e.robot.reset(base_position=np.array([1.2, 0.0, -0.35]))
+    e.sync_state()
+    _, _, terminated, _, info = e.step(np.zeros(12))
+    assert info["fell"] and terminated
+    e.close()
+
+
 @pytest.mark.parametrize("name, options", [
     ("gaps", {"gap_width": 0.15, "gap_spacing": 0.45, "num_gaps": 3}),
     ("stairs", {"stair_height": 0.08, "stair_depth": 0.27, "num_stairs": 3}),
