@@ -114,7 +114,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 6000000
+  timesteps: 750040
   n_envs: 8
   vec: subproc
   torch_threads: 1
@@ -133,6 +133,7 @@ training:
   init_from:
     run: runs/a1_grid_swing
     total_steps: 2177824
+  eval_workers: 2
 normalize:
   norm_obs: true
   norm_reward: true
