@@ -6,7 +6,8 @@
 # latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp; the
 # fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
-# foot and the tilt against the ground's slope. Still to come: the courses' gaps and stairs
+# foot and the tilt against the ground's slope; the sixth (in progress) weights the kinds that lag,
+# with pits to climb out of and a cost on toes against risers. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
