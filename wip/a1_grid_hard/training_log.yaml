@@ -15,3 +15,20 @@
     rough: 7.62
     stepping_stones: 0.75
     wave: 6.62
+- start: 1
+  status: interrupted
+  steps: 974856
+  total_steps: 5046288
+  wall_minutes: 19.1
+  steps_per_s: 850.7
+  grid_kind_row_means:
+    discrete_obstacles: 5.62
+    flat: 5.75
+    gap: 0.88
+    pyramid_slopes: 6.75
+    pyramid_slopes_pit: 2.38
+    pyramid_stairs: 4.75
+    pyramid_stairs_pit: 1.5
+    rough: 5.0
+    stepping_stones: 0.25
+    wave: 6.88
