@@ -181,7 +181,7 @@ class PyBulletPhysics:
 
     def foot_velocities_xy(self) -> np.ndarray:
         states = pb.getLinkStates(self.robot.uid, self.robot.foot_ids, computeLinkVelocity=1,
-                                  physicsClientId=self.client_id)
+                                  computeForwardKinematics=1, physicsClientId=self.client_id)
         return np.array([s[6][:2] for s in states])
 
     def render_frame(self, target, width: int, height: int) -> np.ndarray:

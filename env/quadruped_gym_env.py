@@ -29,6 +29,7 @@ from env.actions import ActionConfig, ActionMapper, MotorControlMode, Targets, c
 from env.observations import CPGBounds, ObservationConfig, build_layout
 from env.pybullet_physics import PyBulletPhysics
 from env.robot import RobotState
+from env.swing import swing_clearance_deficit, swing_path_points
 from env.symmetry import env_mirrors, turns_right
 from env.tasks import StepInfo, StepOutcome, Task, TaskConfig
 from env.terrain import (GRID_NAME, BuiltTerrain, TerrainConfig, TileTerrainConfig, TileTerrainInstance,
@@ -312,6 +313,7 @@ class QuadrupedGymEnv(gym.Env):
         self._heights_now = None  # this control step's ground heights, read at once (_prefetch_heights)
         self._needs_foot_velocity = "foot_slip" in self._task.weights
         self._needs_foot_edges = "foot_edge" in self._task.weights
+        self._needs_clearance = "foot_clearance" in self._task.weights
         self._needs_foot_z = self.config.task.fall_foot_depth_m is not None
         self._needs_section = bool(self.config.task.overspeed_free_terrains)
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
@@ -619,6 +621,7 @@ class QuadrupedGymEnv(gym.Env):
             foot_normal_force=state.foot_normal_force,
             foot_normal_force_xy=state.foot_normal_force_xy,
             foot_edge_distance_m=self._foot_edge_distance() if self._needs_foot_edges else None,
+            swing_clearance_deficit_m=self._swing_clearance_deficit(command) if self._needs_clearance else None,
             lowest_foot_z_m=float(self.feet_world()[:, 2].min()) if self._needs_foot_z else 0.0,
             rear_foot_x_m=float(self.feet_world()[:, 0].min()) if self._task.rear_foot else 0.0,
             terrain_pitch_rad=self._level_pitch(state),
@@ -702,6 +705,26 @@ class QuadrupedGymEnv(gym.Env):
         vx, vy = (float(command[0]), float(command[1])) if self._planar else (float(command), 0.0)
         c, s = np.cos(yaw), np.sin(yaw)
         return np.array([c * vx - s * vy, s * vx + c * vy]) * self.config.control_dt
+
+    def _swing_clearance_deficit(self, command) -> np.ndarray:
+        """Per foot, how far (m) its sole is below the true ground on its way ahead plus the
+        margin while it swings (the ``foot_clearance`` term): the way ahead is the commanded
+        travel's direction in the world (the trunk's heading without a command; none for a
+        command to turn or stand), the swing the oscillator's swing half (no contact without
+        oscillators)."""
+        c = self.config.task
+        if self._use_command:
+            step = self._commanded_step_xy(command)
+            length = float(np.linalg.norm(step))
+            direction = step / length if length > 1e-9 else np.zeros(2)
+        else:
+            yaw = float(self._state.base_rpy[2])
+            direction = np.array([np.cos(yaw), np.sin(yaw)])
+        feet = self.feet_world()
+        ground = self._terrain.world.height_at(swing_path_points(feet[:, :2], direction, c.clearance_lookahead_m))
+        net = self._mapper.network
+        swinging = np.sin(net.theta) > 0 if net is not None else ~self._state.foot_contact
+        return swing_clearance_deficit(feet[:, 2] - a1.FOOT_RADIUS_M, ground, swinging, c.clearance_margin_m)
 
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command

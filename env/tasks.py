@@ -62,6 +62,10 @@ class StepInfo:
     """Per foot, its contact normal force (N) and that force's horizontal part (N)
     (:class:`env.robot.RobotState`); None: no contact read."""
     foot_normal_force_xy: np.ndarray | None = None
+    swing_clearance_deficit_m: np.ndarray | None = None
+    """Per foot, how far (m) its sole is below the highest ground on its way ahead plus
+    ``clearance_margin_m`` while it swings (:func:`env.swing.swing_clearance_deficit`); filled
+    only when a task weighs ``foot_clearance``."""
     foot_edge_distance_m: np.ndarray | None = None
     """Per foot, its distance along x (m) to the nearest edge of the course
     (:meth:`env.terrain.TerrainInstance.edges_x`); filled only when a task weighs ``foot_edge``."""
@@ -214,6 +218,17 @@ def penalty_foot_stumble(s: StepInfo, c: TaskConfig) -> float:
     return -float(np.count_nonzero(leaning & (s.foot_normal_force >= c.stumble_min_force_n)))
 
 
+def penalty_foot_clearance(s: StepInfo, c: TaskConfig) -> float:
+    """Σ over the swinging feet of how far (m) each sole is below the highest ground within
+    ``clearance_lookahead_m`` ahead of it along the commanded travel, plus ``clearance_margin_m``:
+    a riser ahead costs from the moment the foot lifts off below its top, while a higher swing
+    still can help, rather than only once the toe hits it (``foot_stumble``). It reads the true
+    ground, for the reward only."""
+    if s.swing_clearance_deficit_m is None:
+        return 0.0
+    return -float(np.sum(s.swing_clearance_deficit_m))
+
+
 def penalty_termination(s: StepInfo, c: TaskConfig) -> float:
     """−1 on the step that ends in a fall, 0 otherwise (legged_gym's ``termination``): with
     γ = 0.99 at 100 Hz a fall otherwise costs only the ~1 s of reward the discount still sees."""
@@ -241,6 +256,7 @@ REWARD_TERMS = {
     "foot_slip": penalty_foot_slip,
     "foot_edge": penalty_foot_edge,
     "foot_stumble": penalty_foot_stumble,
+    "foot_clearance": penalty_foot_clearance,
     "termination": penalty_termination,
 }
 
@@ -308,6 +324,11 @@ class TaskConfig:
     stumble_normal_tilt_rad / stumble_min_force_n: the ``foot_stumble`` term counts feet whose
         contact normal force (at least this many N) leans more than this from vertical (rad; the
         default 45°: steeper than any ramp of the grid or the courses).
+    clearance_margin_m / clearance_lookahead_m: the ``foot_clearance`` term wants a swinging
+        foot's sole this far (m) above the highest ground from under it to this far (m) ahead of
+        it along the commanded travel (the trunk's heading without a command). A foot swings
+        while its oscillator is in its swing half (CPG mode) or, without oscillators, while it
+        has no contact.
     command_vx_m_s / command_vy_m_s / command_yaw_rad_s: velocity task: a planar command
         (forward m/s, sideways m/s + = left, yaw rate rad/s + = left), each a number or a
         (low, high) range sampled per episode; setting any of them turns the planar command
@@ -359,6 +380,8 @@ class TaskConfig:
     edge_margin_m: float = 0.04
     stumble_normal_tilt_rad: float = 0.7853981633974483
     stumble_min_force_n: float = 1.0
+    clearance_margin_m: float = 0.03
+    clearance_lookahead_m: float = 0.1
     extra_weights: dict = field(default_factory=dict)
     command_vx_m_s: float | tuple[float, float] | None = None
     command_vy_m_s: float | tuple[float, float] | None = None
@@ -410,6 +433,10 @@ class TaskConfig:
                 and self.stumble_min_force_n >= 0):
             raise ValueError(f"stumble_normal_tilt_rad must lie in (0, π/2) and stumble_min_force_n be >= 0, got "
                              f"{self.stumble_normal_tilt_rad}, {self.stumble_min_force_n}")
+        if not (np.isfinite(self.clearance_margin_m) and 0 <= self.clearance_margin_m <= 0.2
+                and np.isfinite(self.clearance_lookahead_m) and 0 <= self.clearance_lookahead_m <= 1.0):
+            raise ValueError(f"clearance_margin_m must lie in [0, 0.2] m and clearance_lookahead_m in [0, 1] m, got "
+                             f"{self.clearance_margin_m}, {self.clearance_lookahead_m}")
         if not (np.isfinite(self.progress_target_m_s) and abs(self.progress_target_m_s) <= self.command_limit_m_s):
             raise ValueError(f"progress_target_m_s must be finite and within ±command_limit_m_s, got "
                              f"{self.progress_target_m_s}")

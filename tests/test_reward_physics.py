@@ -12,7 +12,8 @@ bodies' bounding boxes, never from the env's state record:
   base frame's pose (the COM pose less the inertial offset PyBullet holds);
 - height above the terrain under the trunk from the terrain boxes' AABBs;
 - foot slip from the feet's link velocities and ground contact points; foot edges from the
-  x-extents of the terrain boxes' tops.
+  x-extents of the terrain boxes' tops; foot clearance from the feet's link frames and PyBullet's
+  ray casts down onto the terrain at the points ahead of each foot.
 """
 
 from __future__ import annotations
@@ -21,6 +22,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
+from env.a1 import FOOT_RADIUS_M
+from env.pybullet_physics import TERRAIN_RAY_MASK
 from env.quadruped_gym_env import QuadrupedGymEnv
 from env.tasks import REWARD_TERMS
 
@@ -71,6 +74,33 @@ def _stumbling_feet(env, c) -> int:
     return int(np.sum((horizontal > np.sin(c.stumble_normal_tilt_rad) * total) & (total >= c.stumble_min_force_n)))
 
 
+def _clearance_deficits(env, c, yaw: float, contact: np.ndarray, shift_xy=(0.0, 0.0)) -> np.ndarray:
+    """Per foot, its sole's depth below the highest ground ray-cast from 4 points from under it to
+    ``clearance_lookahead_m`` ahead along the commanded travel (the heading without a command),
+    plus the margin, while it swings (its oscillator's swing half; no contact without one);
+    ``shift_xy`` (m) moves the rays, to bracket a point on a box's edge."""
+    cid = env.client_id
+    if c.name == "velocity":
+        command = np.atleast_1d(env.command_now()).astype(float)
+        travel = np.array([command[0], command[1] if command.size > 1 else 0.0])
+        travel = np.array([np.cos(yaw) * travel[0] - np.sin(yaw) * travel[1],
+                           np.sin(yaw) * travel[0] + np.cos(yaw) * travel[1]])
+        norm = np.linalg.norm(travel)
+        travel = travel / norm if norm > 1e-9 else np.zeros(2)
+    else:
+        travel = np.array([np.cos(yaw), np.sin(yaw)])
+    feet = np.array([f[4] for f in pb.getLinkStates(env.robot.uid, env.robot.foot_ids, computeForwardKinematics=1,
+                                                    physicsClientId=cid)])
+    reach = np.linspace(0.0, c.clearance_lookahead_m, 4)
+    points = [foot[:2] + d * travel + np.asarray(shift_xy) for foot in feet for d in reach]
+    hits = pb.rayTestBatch([[x, y, 3.0] for x, y in points], [[x, y, -3.0] for x, y in points],
+                           collisionFilterMask=TERRAIN_RAY_MASK, physicsClientId=cid)
+    ground = np.array([h[3][2] for h in hits]).reshape(4, 4).max(axis=1)
+    net = env.cpg_network
+    swinging = np.sin(net.theta) > 0 if net is not None else ~contact
+    return np.where(swinging, np.maximum(ground + c.clearance_margin_m - (feet[:, 2] - FOOT_RADIUS_M), 0.0), 0.0)
+
+
 def _reference_terms(env, c, before: dict, action, previous_action, command, boxes) -> dict:
     """Each reward term from PyBullet's state after the step and ``before`` (the state before it);
     ``command`` a forward speed or the planar (vx, vy, ω_z)."""
@@ -112,6 +142,7 @@ def _reference_terms(env, c, before: dict, action, previous_action, command, box
         "foot_slip": -np.sum(np.linalg.norm(foot_v, axis=1) * contact),
         "foot_edge": -float(np.count_nonzero(contact & near_edge)),
         "foot_stumble": -float(_stumbling_feet(env, c)),
+        "foot_clearance": -float(np.sum(_clearance_deficits(env, c, yaw, contact))),
         "termination": -1.0 if _fallen(env, c, pos, roll, pitch, boxes) else 0.0,
     }
 
@@ -182,7 +213,7 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
     assert boxes, "the stairs course has no boxes"
     start_x = _base_frame(uid, cid)[0][0]
     previous = np.zeros(e.action_space.shape)
-    heights, edge_hits, stumbles = [], 0, 0
+    heights, edge_hits, stumbles, short_swings = [], 0, 0, 0
     for k in range(600):
         action = np.zeros(e.action_space.shape)
         before = {"pos": _base_frame(uid, cid)[0]}
@@ -191,17 +222,21 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
         for name, value in info["reward_terms"].items():
             if name in ("energy", "torque", "velocity_tracking", "lin_vel_tracking", "yaw_tracking"):
                 continue
-            # The CPG env's observation reads link states with forward kinematics after the step,
-            # which refreshes PyBullet's cached link velocities: foot slip agrees to 1 %, not 1e-6.
             if name == "height":  # the env ray-casts the boxes: the same surface to 0.1 mm
                 assert np.sqrt(-value) == pytest.approx(np.sqrt(-ref[name]), abs=1e-4), f"height at step {k}"
                 continue
-            rel = 1e-2 if name == "foot_slip" else 1e-6
-            assert value == pytest.approx(ref[name], rel=rel, abs=1e-9), f"{name} at step {k}"
+            if name == "foot_clearance":  # rays 2 mm to each side bracket a point on a step's edge
+                contact, yaw = _feet_in_contact(e), pb.getEulerFromQuaternion(_base_frame(uid, cid)[4])[2]
+                bracket = [-np.sum(_clearance_deficits(e, c, yaw, contact, shift))
+                           for shift in ((0.0, 0.0), (0.002, 0.0), (-0.002, 0.0), (0.0, 0.002), (0.0, -0.002))]
+                assert min(bracket) - 4e-4 <= value <= max(bracket) + 4e-4, f"foot_clearance at step {k}"
+                continue
+            assert value == pytest.approx(ref[name], rel=1e-6, abs=1e-9), f"{name} at step {k}"
         pos = _base_frame(uid, cid)[0]
         heights.append(_height_under(boxes, pos[0], pos[1]))
         edge_hits += ref["foot_edge"] < 0
         stumbles += ref["foot_stumble"] < 0
+        short_swings += ref["foot_clearance"] < -0.05
         previous = action
         if terminated:
             break
@@ -209,6 +244,7 @@ def test_stairs_episode_height_and_foot_edge_terms_match_the_terrain_boxes():
     assert max(heights) >= 0.06 - 1e-6, "the trunk never came over a step"
     assert edge_hits > 0, "no foot ever stood near an edge: the foot_edge term was not exercised"
     assert stumbles > 0, "no toe ever met a riser: the foot_stumble term was not exercised"
+    assert short_swings > 0, "no swing ever passed 5 cm below a riser ahead: foot_clearance was not exercised"
     e.close()
 
 

@@ -3,6 +3,9 @@ env was restructured (one CPG planner, tasks owning termination, the observation
 
 ``tests/data/reward_reference.npz`` was recorded on the commit before that change from fresh
 envs; the same seeds and actions must give the same numbers (the physics is deterministic).
+The ``foot_slip`` term and the rewards were re-recorded once, every other term and observation
+checked unchanged: the feet's link velocities had been read against link frames left from the
+last forward-kinematics pass (up to 0.14 % off, and different by what ran before them).
 """
 
 from pathlib import Path
