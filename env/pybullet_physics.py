@@ -10,6 +10,9 @@ same surface. Terrain bodies are in collision group :data:`TERRAIN_COLLISION_GRO
 
 from __future__ import annotations
 
+import ctypes
+import sys
+
 import numpy as np
 import pybullet as pb
 
@@ -54,17 +57,42 @@ def build_world(client: int, instance, world: World) -> BuiltTerrain:
             _compound_body(client, built, boxes[k:k + MAX_COMPOUND_BOXES], instance.friction)
     for heightfield in world.heightfields:
         vertices, faces = heightfield.triangles()
-        vertices, indices = vertices.tolist(), faces.ravel().tolist()
-        shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=vertices, indices=indices, physicsClientId=client)
-        visual = pb.createVisualShape(pb.GEOM_MESH, vertices=vertices, indices=indices,
-                                      normals=heightfield.normals().tolist(), rgbaColor=list(heightfield.rgba),
-                                      physicsClientId=client)
+        vertices, indices, normals = vertices.tolist(), faces.ravel().tolist(), heightfield.normals().tolist()
+        with _references_returned(vertices, indices, normals):
+            shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=vertices, indices=indices, physicsClientId=client)
+            visual = pb.createVisualShape(pb.GEOM_MESH, vertices=vertices, indices=indices, normals=normals,
+                                          rgbaColor=list(heightfield.rgba), physicsClientId=client)
         body = pb.createMultiBody(0, shape, visual, [0.0, 0.0, 0.0], useMaximalCoordinates=maximal,
                                   physicsClientId=client)
         _register(client, built, body, instance.friction, maximal)
     if maximal:
         pb.performCollisionDetection(physicsClientId=client)  # static rigid bodies enter the broadphase (ray casts)
     return built
+
+
+class _references_returned:
+    """Gives back the references PyBullet's mesh calls keep to the Python lists they read.
+
+    pybullet 3.2.x's ``createCollisionShape`` / ``createVisualShape`` never release the sequences
+    they walk (the vertex list and each of its rows, the indices, the normals), though they copy
+    every number out: every triangle mesh a world was built with stayed in memory, about 170 MB a
+    training grid, so an evaluation that draws a new grid each episode grew by that much an
+    episode. On leaving, each list and row drops exactly the references gained inside the block
+    (none if a PyBullet release stops leaking); the lists must not be shared outside it."""
+
+    def __init__(self, *lists: list):
+        self._objects = [o for values in lists for o in (values, *(v for v in values if isinstance(v, list)))]
+
+    def _count(self, k: int) -> int:
+        return sys.getrefcount(self._objects[k])  # the same expression before and after: the same temporaries
+
+    def __enter__(self) -> None:
+        self._before = [self._count(k) for k in range(len(self._objects))]
+
+    def __exit__(self, *exc) -> None:
+        for k in range(len(self._objects)):
+            for _ in range(self._count(k) - self._before[k]):
+                ctypes.pythonapi.Py_DecRef(ctypes.py_object(self._objects[k]))
 
 
 def _box_body(client: int, built: BuiltTerrain, box, friction: float, maximal: bool) -> None:

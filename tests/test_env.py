@@ -1,5 +1,7 @@
 """The Gymnasium env: API conformance, reproducibility, bad input, rewards, bounds, termination."""
 
+import gc
+import tracemalloc
 import warnings
 from pathlib import Path
 
@@ -742,3 +744,27 @@ def test_scaled_randomization_draws_from_nominal_toward_the_full_ranges():
             assert pushes and all(spans.push_velocity_m_s[0] - 1e-9 <= p <= spans.push_velocity_m_s[1] + 1e-9
                                   for p in pushes)
     e.close()
+
+
+def test_rebuilding_a_world_of_meshes_keeps_none_of_them_in_memory():
+    """pybullet 3.2's mesh calls keep references to the Python lists they read; the back end gives
+    them back. Rebuilding a small grid of rough and wave tiles (6,724 mesh vertices) for three
+    exact resets grew Python's traced memory by 10 MB before; it must stay within 0.5 MB."""
+    env = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="grid", exact_reset=True,
+                          terrain_options={"rows": 2, "columns": 2, "kinds": ["rough", "wave"], "tile_size_m": 4.0,
+                                           "border_m": 1.0})
+    try:
+        env.reset(seed=0)
+        assert env.terrain.world.heightfields, "no mesh to leak: the test measures nothing"
+        tracemalloc.start()
+        env.reset(seed=1)
+        gc.collect()
+        first = tracemalloc.get_traced_memory()[0]
+        for seed in (2, 3, 4):
+            env.reset(seed=seed)
+        gc.collect()
+        growth = tracemalloc.get_traced_memory()[0] - first
+    finally:
+        tracemalloc.stop()
+        env.close()
+    assert growth < 0.5 * 2**20, f"three rebuilds kept {growth / 2**20:.1f} MB"
