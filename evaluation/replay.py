@@ -143,10 +143,15 @@ class LoadedPolicy:
             self.model = algorithm_class(self.config["algo"]).load(str(self.model_path), device="cpu")
         except Exception as err:  # a truncated or foreign zip fails in many ways inside SB3
             raise RunFolderError(f"cannot load {self.model_path}: {type(err).__name__}: {err}") from None
+        # The statistics load against the run's own env (its spaces), closed once loaded: a grid
+        # world left open is a gigabyte, and a benchmark loads a policy for each of its rows.
+        spaces = DummyVecEnv([make_env_fn(self.config, 0, 0, None)])
         try:
-            self.vecnorm = VecNormalize.load(str(self.stats_path), DummyVecEnv([make_env_fn(self.config, 0, 0, None)]))
+            self.vecnorm = VecNormalize.load(str(self.stats_path), spaces)
         except Exception as err:
             raise RunFolderError(f"cannot load {self.stats_path}: {type(err).__name__}: {err}") from None
+        finally:
+            spaces.close()
         self.vecnorm.training = False
         self.vecnorm.norm_reward = False
         self._mean, self._squashed = None, False

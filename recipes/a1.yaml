@@ -6,8 +6,9 @@
 # latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp; the
 # fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
-# foot and the tilt against the ground's slope; the sixth (in progress) weights the kinds that lag,
-# with pits to climb out of and a cost on toes against risers. Still to come: the courses' gaps and stairs
+# foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
+# climb out of and a cost on toes against risers; the seventh (in progress) charges swings below
+# the ground ahead. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
@@ -103,3 +104,15 @@ stages:
           columns: 13
         task_options: {extra_weights: {foot_stumble: 0.1}}
       training: {eval_workers: 2}  # the periodic evaluation on both cores
+  - name: a1_grid_climb
+    # the sixth stage's policy still swings its feet as high on stairs as on flat ground (front 8,
+    # rear 4-5 cm commanded against 10 cm risers) and stops at the first riser: a swinging sole
+    # below the true ground from under it to 10 cm ahead along the commanded travel, plus 3 cm,
+    # costs 2 a metre a foot and step (foot_clearance; the reward reads the world, the policy its
+    # heightmap and foot rings), from lift-off, while a higher swing can still help
+    seed: 307
+    steps: 3000000
+    start: previous
+    overrides:
+      env:
+        task_options: {extra_weights: {foot_clearance: 2.0}}

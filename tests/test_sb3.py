@@ -129,6 +129,8 @@ def test_reloaded_policy_acts_the_same(tmp_path):
     np.testing.assert_allclose(after, before, atol=1e-6)
     np.testing.assert_array_equal(loaded.vecnorm.obs_rms.mean, mean_before)
     np.testing.assert_allclose(loaded.vecnorm.obs_rms.mean, venv.obs_rms.mean)
+    stats_env = loaded.vecnorm.venv.envs[0].unwrapped  # built for the spaces only: a grid world is a gigabyte
+    assert stats_env.client_id is None, "the loaded policy holds a simulator open"
 
 
 def _ignore_sigint():

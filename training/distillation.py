@@ -277,7 +277,11 @@ def _load_state(state_dir: Path, source: Path, config: dict):
         folder = state_dir
     model = PPO.load(str(folder / "model.zip"), device="cpu")
     # A venv of the student's env, so the statistics pickle again as VecNormalize writes them.
-    vecnorm = VecNormalize.load(str(folder / "vecnormalize.pkl"), DummyVecEnv([make_env_fn(config, 0, 0, None)]))
+    spaces = DummyVecEnv([make_env_fn(config, 0, 0, None)])
+    try:
+        vecnorm = VecNormalize.load(str(folder / "vecnormalize.pkl"), spaces)
+    finally:
+        spaces.close()  # the spaces are checked; the env itself is not stepped
     vecnorm.training = False
     return state, model, vecnorm
 
