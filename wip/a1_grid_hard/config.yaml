@@ -138,7 +138,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 1928568
+  timesteps: 953712
   n_envs: 8
   vec: subproc
   torch_threads: 1

@@ -32,3 +32,20 @@
     rough: 5.0
     stepping_stones: 0.25
     wave: 6.88
+- start: 2
+  status: finished
+  steps: 954368
+  total_steps: 6000656
+  wall_minutes: 19.42
+  steps_per_s: 819.2
+  grid_kind_row_means:
+    discrete_obstacles: 5.62
+    flat: 6.75
+    gap: 0.38
+    pyramid_slopes: 4.62
+    pyramid_slopes_pit: 3.12
+    pyramid_stairs: 4.5
+    pyramid_stairs_pit: 1.25
+    rough: 6.5
+    stepping_stones: 0.75
+    wave: 5.38
