@@ -255,6 +255,22 @@ class ActionConfig:
                  + ("frequency",) * (self.cpg_frequency_scale_max > 0))
         return (("mu", "omega") if self.cpg_action == "modulate" else ("stride_scale",)) + extra
 
+    def channel_scales(self) -> dict[str, tuple[float, float]]:
+        """The CPG channels whose value is an affine map of the action, as ``name -> (offset,
+        gain)``: value = offset + gain · a, in the channel's unit (m, rad); what carries a policy
+        over to a config with another range (:mod:`training.warm_start`)."""
+        scales = {}
+        if self.cpg_clearance_range_m is not None:
+            lo, hi = self.cpg_clearance_range_m
+            scales["clearance"] = (0.5 * (lo + hi), 0.5 * (hi - lo))
+        if self.cpg_foot_x_offset_m > 0:
+            scales["foot_x_offset"] = (0.0, float(self.cpg_foot_x_offset_m))
+        if self.cpg_foot_z_offset_m > 0:
+            scales["foot_z_offset"] = (0.0, float(self.cpg_foot_z_offset_m))
+        if self.cpg_steering:
+            scales["step_direction"] = (0.0, float(self.cpg_steering_max_rad))
+        return scales
+
     def action_size(self, mode: "MotorControlMode") -> int:
         return 4 * len(self.cpg_channels()) if mode is MotorControlMode.CPG else ACTION_SIZES[mode]
 
@@ -358,8 +374,7 @@ class ActionMapper:
         self._direction_slice = _group(channels, "step_direction")
         self._frequency_slice = _group(channels, "frequency")
         if config.cpg_clearance_range_m is not None:
-            c_lo, c_hi = config.cpg_clearance_range_m
-            self._clearance_offset, self._clearance_gain = 0.5 * (c_lo + c_hi), 0.5 * (c_hi - c_lo)
+            self._clearance_offset, self._clearance_gain = config.channel_scales()["clearance"]
         self._planar = config.cpg.y_offset_m == 0.0 and self._direction_slice is None
         self._stride_centres = stride_centres_m(config.cpg)
         self._steering_cache = None  # (command, its steering prior)

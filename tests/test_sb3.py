@@ -2,6 +2,7 @@
 
 import copy
 import json
+import pickle
 import signal
 import subprocess
 import sys
@@ -578,3 +579,64 @@ def test_key_values_read_exponent_numbers_as_numbers():
     out = parse_key_values(["learning_rate=2e-4", "n=1E3", "gap=0.1,3e-1", "name=e5", "flag=true", "x=1.5"], "--hp")
     assert out == {"learning_rate": 2e-4, "n": 1000.0, "gap": (0.1, 0.3), "name": "e5", "flag": True, "x": 1.5}
     assert isinstance(out["learning_rate"], float)
+
+
+@pytest.mark.slow
+def test_init_from_a_narrower_swing_height_range_commands_the_same_swings(tmp_path):
+    """A CPG policy trained with swing heights of 0-14 cm starts a config of 0-20 cm (and foot
+    height shifts of ±8 cm, ±10 cm here): its actions are rescaled, so on the same states (the
+    fed-back previous actions on the new scale) it commands the same swing heights and shifts in
+    metres, with its noise scaled alike; the other channels act as before."""
+    import torch
+    from conftest import run_main
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from training.warm_start import load_statistics, load_weights, warm_start_maps
+    from utils.config import make_env_fn
+
+    narrow = yaml.safe_load(tiny_config(tmp_path, "ppo").read_text())
+    narrow["env"].update(motor_control_mode="CPG", action_options={"cpg_clearance_range_m": [0.0, 0.14],
+                                                                    "cpg_foot_z_offset_m": 0.08})
+    (tmp_path / "narrow.yaml").write_text(yaml.safe_dump(narrow))
+    assert run_main("run_sb3.py", "--config", tmp_path / "narrow.yaml", "--timesteps", 128, "--out",
+                    tmp_path / "source", "--no-progress").returncode == 0
+    narrow = yaml.safe_load((tmp_path / "source" / "config.yaml").read_text())  # as the run saved it
+    wide = copy.deepcopy(narrow)
+    wide["env"]["action_options"].update(cpg_clearance_range_m=[0.0, 0.2], cpg_foot_z_offset_m=0.1)
+    maps = warm_start_maps(tmp_path / "source", wide)
+    assert maps.rescaled == ("clearance", "foot_z_offset")
+    venv = DummyVecEnv([make_env_fn(wide, 0, 0, None)])
+    stats = load_statistics(tmp_path / "source" / "vecnormalize.pkl", venv, 0.99, maps)
+    hp = {k: v for k, v in wide["hyperparams"].items() if k != "policy"}
+    model = PPO("MlpPolicy", stats, device="cpu", **hp)
+    load_weights(model, tmp_path / "source" / "model.zip", PPO, "cpu", maps)
+    source = PPO.load(tmp_path / "source" / "model.zip", device="cpu")
+    source_stats = pickle.loads((tmp_path / "source" / "vecnormalize.pkl").read_bytes())
+    channels = venv.envs[0].unwrapped.config.action.cpg_channels()
+    clearance = slice(4 * channels.index("clearance"), 4 * channels.index("clearance") + 4)
+    z_shift = slice(4 * channels.index("foot_z_offset"), 4 * channels.index("foot_z_offset") + 4)
+    previous = venv.envs[0].unwrapped.observation_layout["previous_action"]
+
+    rng = np.random.default_rng(3)
+    raw = np.stack([make_env_fn(narrow, 0, s, None)().reset(seed=s)[0] for s in range(3)])
+    raw[:, previous] = rng.uniform(-0.9, 0.9, (3, previous.stop - previous.start))
+    here = raw.copy()
+    block = here[:, previous]  # the previous actions on the new scale: 0.07 + 0.07 a = 0.1 + 0.1 b; 0.08 a = 0.1 b
+    block[:, clearance] = 0.7 * raw[:, previous][:, clearance] - 0.3
+    block[:, z_shift] = 0.8 * raw[:, previous][:, z_shift]
+    here[:, previous] = block
+    with torch.no_grad():
+        mean_source = source.policy.get_distribution(
+            source.policy.obs_to_tensor(source_stats.normalize_obs(raw))[0]).distribution.mean.numpy()
+        mean_here = model.policy.get_distribution(
+            model.policy.obs_to_tensor(stats.normalize_obs(here))[0]).distribution.mean.numpy()
+    np.testing.assert_allclose(0.1 + 0.1 * mean_here[:, clearance], 0.07 + 0.07 * mean_source[:, clearance], atol=1e-5)
+    np.testing.assert_allclose(0.1 * mean_here[:, z_shift], 0.08 * mean_source[:, z_shift], atol=1e-5)
+    others = np.ones(mean_here.shape[1], bool)
+    others[clearance] = others[z_shift] = False
+    np.testing.assert_allclose(mean_here[:, others], mean_source[:, others], atol=1e-5)
+    std_source, std_here = source.policy.log_std.exp().detach().numpy(), model.policy.log_std.exp().detach().numpy()
+    np.testing.assert_allclose(std_here[clearance], 0.7 * std_source[clearance], rtol=1e-5)
+    np.testing.assert_allclose(std_here[z_shift], 0.8 * std_source[z_shift], rtol=1e-5)
+    venv.close()

@@ -228,6 +228,9 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
         if not maps.identity:
             print(f"--init-from {init['run']}: {maps.added_inputs} observation entries and {maps.added_actions} "
                   "actions are new, their weights start at 0")
+        if maps.rescaled:
+            print(f"--init-from {init['run']}: the channels {', '.join(maps.rescaled)} change range here; the policy's "
+                  "outputs and statistics are rescaled to command what the source's did")
     else:
         venv = VecNormalize(venv, norm_obs=normalize.norm_obs, norm_reward=normalize.norm_reward,
                             clip_obs=normalize.clip_obs, gamma=gamma)

@@ -11,6 +11,14 @@ layer (their mean at 0, the channel's neutral value; PPO's noise on them at this
 a use for them; the new inputs' normalisation starts from their bounds (mean at the
 centre, standard deviation a quarter of the width) while the source's running statistics
 keep everything else.
+
+A carried CPG channel whose range differs here (``cpg_clearance_range_m`` widened, another
+``cpg_foot_z_offset_m``; :meth:`env.actions.ActionConfig.channel_scales`) is rescaled so that
+it still commands the same swing height or shift: with value = offset + gain · a in both
+configs, a' = α·a + β (α = gain_source / gain_here, β = (offset_source − offset_here) / gain_here)
+on the policy's mean output (its rows and bias), its noise (log_std + log α) and the statistics
+of the ``previous_action`` entries that feed it back (mean α·m + β, variance α²·v), so every
+normalised input, and so every action, is the source's.
 """
 
 from __future__ import annotations
@@ -40,14 +48,17 @@ class SpaceLayout:
     high: np.ndarray
     channels: tuple[str, ...]
     action_size: int
+    scales: tuple = ()
+    """Per channel, its (offset, gain) (:meth:`env.actions.ActionConfig.channel_scales`) or None."""
 
     @classmethod
     def of_env(cls, env) -> "SpaceLayout":
         base = env.unwrapped
         layout = base._layout
         channels = base.config.action.cpg_channels() if base.config.motor_control_mode.value == "CPG" else ()
+        scales = base.config.action.channel_scales()
         return cls(tuple((g.name, g.size) for g in layout.groups), layout.low.copy(), layout.high.copy(),
-                   tuple(channels), int(env.action_space.shape[0]))
+                   tuple(channels), int(env.action_space.shape[0]), tuple(scales.get(c) for c in channels))
 
     @classmethod
     def of_config(cls, config: dict) -> "SpaceLayout":
@@ -66,12 +77,19 @@ class EntryMaps:
     act: np.ndarray
     n_source_obs: int
     n_source_act: int
+    act_scale: np.ndarray | None = None
+    """Per target action, α of its rescaling a' = α·a + β (None: every α 1, β 0)."""
+    act_shift: np.ndarray | None = None
+    obs_action: np.ndarray | None = None
+    """Per target observation entry, the target action a ``previous_action`` entry holds (−1: none)."""
+    rescaled: tuple[str, ...] = ()
+    """The channels rescaled, by name."""
 
     @property
     def identity(self) -> bool:
         return (len(self.obs) == self.n_source_obs and len(self.act) == self.n_source_act
                 and np.array_equal(self.obs, np.arange(self.n_source_obs))
-                and np.array_equal(self.act, np.arange(self.n_source_act)))
+                and np.array_equal(self.act, np.arange(self.n_source_act)) and not self.rescaled)
 
     @property
     def added_inputs(self) -> int:
@@ -98,10 +116,29 @@ def action_map(source: SpaceLayout, target: SpaceLayout) -> np.ndarray:
     return np.array(out)
 
 
+def channel_rescaling(source: SpaceLayout, target: SpaceLayout) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """Per target action, (α, β) carrying a source channel's action to the one that commands the
+    same value here (1, 0 for a channel whose scale is unchanged, new or not affine), and the
+    rescaled channels' names."""
+    scale, shift, names = np.ones(target.action_size), np.zeros(target.action_size), []
+    source_scales = dict(zip(source.channels, source.scales or (None,) * len(source.channels)))
+    for k, (name, here) in enumerate(zip(target.channels, target.scales or (None,) * len(target.channels))):
+        there = source_scales.get(name)
+        if here is None or there is None or np.allclose(here, there, rtol=0, atol=1e-12):
+            continue
+        if not here[1] > 0:
+            raise WarmStartError(f"action channel {name!r}: a range of zero width cannot carry the source's")
+        scale[4 * k:4 * k + 4] = there[1] / here[1]
+        shift[4 * k:4 * k + 4] = (there[0] - here[0]) / here[1]
+        names.append(name)
+    return scale, shift, tuple(names)
+
+
 def entry_maps(source: SpaceLayout, target: SpaceLayout) -> EntryMaps:
     """How the target's observation and action entries come from the source's; WarmStartError
     when the target drops a source group or channel or changes a carried entry's bounds."""
     act = action_map(source, target)
+    scale, shift, rescaled = channel_rescaling(source, target)
     src_start, start = {}, 0
     for name, size in source.groups:
         src_start[name] = (start, size)
@@ -110,9 +147,10 @@ def entry_maps(source: SpaceLayout, target: SpaceLayout) -> EntryMaps:
     dropped = [name for name, _ in source.groups if name not in target_names]
     if dropped:
         raise WarmStartError(f"this config's observations lack the source's groups {dropped}")
-    obs = []
+    obs, obs_action = [], []
     for name, size in target.groups:
         first, src_size = src_start.get(name, (0, 0))
+        obs_action.extend(range(size) if name == "previous_action" else [-1] * size)
         if name not in src_start:
             obs.extend([-1] * size)
         elif name == "previous_action":
@@ -127,7 +165,31 @@ def entry_maps(source: SpaceLayout, target: SpaceLayout) -> EntryMaps:
     if not (np.allclose(source.low[obs[kept]], target.low[kept]) and np.allclose(source.high[obs[kept]],
                                                                                  target.high[kept])):
         raise WarmStartError("observations carried over from the source have other bounds here")
+    if rescaled:
+        return EntryMaps(obs, act, len(source.low), source.action_size, scale, shift, np.array(obs_action), rescaled)
     return EntryMaps(obs, act, len(source.low), source.action_size)
+
+
+OUTPUT_KEYS = ("action_net.weight", "action_net.bias", "log_std")
+"""The state-dict entries of an SB3 actor's action mean (rows, bias) and its noise."""
+
+
+def rescale_outputs(state: dict, maps: EntryMaps) -> dict:
+    """``state`` (the target's, remapped) with each rescaled action's mean α·a + β and its noise
+    ×α (:func:`channel_rescaling`)."""
+    if not maps.rescaled:
+        return state
+    missing = [k for k in OUTPUT_KEYS if k not in state]
+    if missing:
+        raise WarmStartError(f"the channels {list(maps.rescaled)} change range, and this network has no {missing} "
+                             "to rescale")
+    alpha = torch.as_tensor(maps.act_scale, dtype=state["action_net.bias"].dtype)
+    beta = torch.as_tensor(maps.act_shift, dtype=alpha.dtype)
+    out = dict(state)
+    out["action_net.weight"] = state["action_net.weight"] * alpha[:, None]
+    out["action_net.bias"] = state["action_net.bias"] * alpha + beta
+    out["log_std"] = state["log_std"] + torch.log(alpha)
+    return out
 
 
 def _axis_map(src: int, dst: int, maps: EntryMaps) -> np.ndarray | None:
@@ -222,6 +284,10 @@ def load_statistics(path: Path, venv, gamma: float, maps: EntryMaps | None = Non
     mean, var = (low + high) / 2.0, ((high - low) / 4.0) ** 2
     mean[keep] = saved.obs_rms.mean[maps.obs[keep]]
     var[keep] = saved.obs_rms.var[maps.obs[keep]]
+    if maps.rescaled:  # a previous action fed back on its new scale normalises to the same input
+        fed = np.nonzero(keep & (maps.obs_action >= 0))[0]
+        alpha, beta = maps.act_scale[maps.obs_action[fed]], maps.act_shift[maps.obs_action[fed]]
+        mean[fed], var[fed] = alpha * mean[fed] + beta, alpha ** 2 * var[fed]
     out.obs_rms.mean, out.obs_rms.var = mean.astype(np.float64), var.astype(np.float64)
     out.obs_rms.count = saved.obs_rms.count
     out.ret_rms = saved.ret_rms
@@ -240,7 +306,8 @@ def load_weights(model, path: Path, algo_cls, device: str, maps: EntryMaps | Non
     if source.observation_space.shape[0] != maps.n_source_obs or source.action_space.shape[0] != maps.n_source_act:
         raise WarmStartError(f"{path}: spaces {source.observation_space.shape}, {source.action_space.shape} are not "
                              f"the source config's ({maps.n_source_obs},), ({maps.n_source_act},)")
-    model.policy.load_state_dict(remap_state(source.policy.state_dict(), model.policy.state_dict(), maps))
+    model.policy.load_state_dict(rescale_outputs(remap_state(source.policy.state_dict(), model.policy.state_dict(), maps),
+                                                 maps))
 
 
 def action_channels(venv) -> tuple[str, ...]:
