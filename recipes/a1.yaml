@@ -7,8 +7,8 @@
 # fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
 # foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
-# climb out of and a cost on toes against risers; the seventh (in progress) charges swings below
-# the ground ahead. Still to come: the courses' gaps and stairs
+# climb out of and a cost on toes against risers; the seventh charges swings below the ground
+# ahead; the eighth (in progress) lets the swings rise to 20 cm. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
@@ -116,3 +116,14 @@ stages:
     overrides:
       env:
         task_options: {extra_weights: {foot_clearance: 2.0}}
+  - name: a1_grid_reach
+    # the rear feet swing lower than the front ones for the same command (the zero-action trot at
+    # the 14 cm top: front 12, rear 10 cm), so a 10 cm riser is at their limit and a 15 cm one past
+    # it: swing heights of 0 to 20 cm, the policy carried over commanding the swings it did
+    # (--init-from rescales the channel)
+    seed: 308
+    steps: 3000000
+    start: previous
+    overrides:
+      env:
+        action_options: {cpg_clearance_range_m: [0.0, 0.2]}
