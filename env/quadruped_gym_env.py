@@ -712,7 +712,18 @@ class QuadrupedGymEnv(gym.Env):
         travel's direction in the world (the trunk's heading without a command; none for a
         command to turn or stand), the swing the oscillator's swing half (no contact without
         oscillators)."""
-        c = self.config.task
+        ground = self._prefetched("clearance")
+        if ground is None:
+            ground = self._terrain.world.height_at(self._clearance_points(command))
+        net = self._mapper.network
+        swinging = np.sin(net.theta) > 0 if net is not None else ~self._state.foot_contact
+        feet = self.feet_world()
+        return swing_clearance_deficit(feet[:, 2] - a1.FOOT_RADIUS_M, ground, swinging,
+                                       self.config.task.clearance_margin_m)
+
+    def _clearance_points(self, command) -> np.ndarray:
+        """The ``foot_clearance`` term's ground samples: from each foot to the lookahead along the
+        commanded travel (:func:`env.swing.swing_path_points`)."""
         if self._use_command:
             step = self._commanded_step_xy(command)
             length = float(np.linalg.norm(step))
@@ -720,11 +731,7 @@ class QuadrupedGymEnv(gym.Env):
         else:
             yaw = float(self._state.base_rpy[2])
             direction = np.array([np.cos(yaw), np.sin(yaw)])
-        feet = self.feet_world()
-        ground = self._terrain.world.height_at(swing_path_points(feet[:, :2], direction, c.clearance_lookahead_m))
-        net = self._mapper.network
-        swinging = np.sin(net.theta) > 0 if net is not None else ~self._state.foot_contact
-        return swing_clearance_deficit(feet[:, 2] - a1.FOOT_RADIUS_M, ground, swinging, c.clearance_margin_m)
+        return swing_path_points(self.feet_world()[:, :2], direction, self.config.task.clearance_lookahead_m)
 
     def _command_info(self):
         return self._command.tolist() if self._planar else self._command
@@ -794,8 +801,9 @@ class QuadrupedGymEnv(gym.Env):
 
     def _prefetch_heights(self) -> None:
         """On a tile world, this control step's ground queries from the world description in one
-        :meth:`World.height_at` call (its cost is mostly per call): the level pitch's probes and,
-        with ``heightmap_source: world``, the heightmap's and the feet's samples; each consumer
+        :meth:`World.height_at` call (its cost is mostly per call): the level pitch's probes, the
+        ``foot_clearance`` term's samples and, with ``heightmap_source: world``, the heightmap's and
+        the feet's samples; each consumer
         then reads its part (:meth:`_prefetched`), the heights exactly its own query's."""
         state = self._state
         self._heights_now = (state, {})
@@ -807,6 +815,8 @@ class QuadrupedGymEnv(gym.Env):
                 parts["heightmap"] = self._heightmap_points()
             if self._foot_pattern is not None:
                 parts["feet"] = self._foot_points()
+        if self._needs_clearance:
+            parts["clearance"] = self._clearance_points(self.command_now())
         heights = self._terrain.world.height_at(np.concatenate(list(parts.values())))
         bounds = np.cumsum([0] + [len(p) for p in parts.values()])
         self._heights_now = (state, {name: heights[a:b].copy()

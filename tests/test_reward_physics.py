@@ -370,3 +370,27 @@ def test_the_feet_normal_forces_lean_as_far_as_the_ramp_they_stand_on(engine):
             break
     e.close()
     assert stumbles > 0, "the trot's 7 cm swing never met a 10 cm riser"
+
+
+def test_foot_clearance_on_a_tile_world_matches_ray_casts():
+    """In a pyramid-stairs pit (a tile, where the term's samples join the step's one merged ground
+    query) the trot's foot_clearance term against PyBullet's ray casts, rays 2 mm to each side bracketing
+    a sample on a step's edge, with swings short of the steps ahead at many steps."""
+    e = QuadrupedGymEnv(motor_control_mode="CPG", task="velocity", terrain="pyramid_stairs_pit",
+                        action_options={"cpg": {"coupling_strength": 4.0}},
+                        task_options={"command_m_s": 0.8, "weights": {"foot_clearance": 1.0}})
+    e.reset(seed=2)
+    uid, cid, c = e.robot.uid, e.client_id, e.config.task
+    short = 0
+    for k in range(250):
+        _, _, terminated, _, info = e.step(np.zeros(e.action_space.shape))
+        contact, yaw = _feet_in_contact(e), pb.getEulerFromQuaternion(_base_frame(uid, cid)[4])[2]
+        bracket = [-np.sum(_clearance_deficits(e, c, yaw, contact, shift))
+                   for shift in ((0.0, 0.0), (0.002, 0.0), (-0.002, 0.0), (0.0, 0.002), (0.0, -0.002))]
+        value = info["reward_terms"]["foot_clearance"]
+        assert min(bracket) - 4e-4 <= value <= max(bracket) + 4e-4, f"foot_clearance at step {k}"
+        short += value < -0.05
+        if terminated:
+            break
+    e.close()
+    assert short > 10, "the trot never swung 5 cm short of a step ahead: the term was not exercised"
