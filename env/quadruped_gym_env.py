@@ -1028,6 +1028,12 @@ class QuadrupedGymEnv(gym.Env):
         command turns right) and the next action is mirrored back before it acts."""
         return self._mirrored
 
+    @property
+    def applied_action(self) -> np.ndarray:
+        """The last step's action as the env took it: checked, and mirrored back to the real
+        world when the policy acted in the mirror world (before any action latency)."""
+        return self._previous_action.copy()
+
     def action_term(self, name: str):
         """The action term ``name`` (:mod:`env.action_terms`) this env runs."""
         for term in self._action_terms:

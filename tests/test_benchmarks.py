@@ -139,3 +139,12 @@ def test_env_step_cost(tmp_path, run_script):
         with pytest.raises(SystemExit) as refused:
             run_script("benchmarks/env_step_cost.py", "recipes/a1.yaml:a1_grid_feet", "--checkout", bad)
         assert refused.value.code == 2
+
+
+def test_swing_heights(tmp_path, run_script):
+    out = run_script("benchmarks/swing_heights.py", "--policy", "models/omni", "--course", "flat", "--seed", 40000,
+                     "--episodes", 1, "--vx", 0.5, "--out", tmp_path)
+    row = json.loads((tmp_path / "swing_heights.json").read_text())["episodes"][0]
+    assert not row["fell"] and row["trunk_x_m"] > 2.0  # walked its 10 s
+    assert all(0.01 < a < 0.2 for a in row["apex_m"]) and row["commanded_m"] is None  # omni has no swing channel
+    assert "| 40000 |" in out
