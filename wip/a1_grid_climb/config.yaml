@@ -27,6 +27,8 @@ env:
       yaw_tracking: 1.0
       orientation: 0.0
       terrain_orientation: 0.5
+      foot_stumble: 0.1
+      foot_clearance: 2.0
   action_options:
     cpg:
       coupling_strength: 4.0
@@ -51,6 +53,29 @@ env:
     border_m: 8.0
     curriculum: true
     rows_per_kind: true
+    kinds:
+    - flat
+    - rough
+    - pyramid_slopes
+    - pyramid_slopes_pit
+    - pyramid_stairs
+    - pyramid_stairs_pit
+    - discrete_obstacles
+    - stepping_stones
+    - gap
+    - wave
+    proportions:
+    - 1
+    - 1
+    - 1
+    - 1
+    - 1
+    - 2
+    - 1
+    - 2
+    - 2
+    - 1
+    columns: 13
   observation: heightmap
   max_episode_steps: 2000
   observation_options:
@@ -114,7 +139,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 750040
+  timesteps: 3000000
   n_envs: 8
   vec: subproc
   torch_threads: 1
@@ -124,16 +149,16 @@ training:
   eval_episodes: 8
   eval_metric: return
   eval_env: {}
-  seed: 305
+  seed: 307
   symmetry:
     states: straight
     weight: 0.02
   workers: 2
   update_threads: 2
-  init_from:
-    run: runs/a1_grid_swing
-    total_steps: 2177824
   eval_workers: 2
+  init_from:
+    run: runs/a1_grid_hard
+    total_steps: 6000656
 normalize:
   norm_obs: true
   norm_reward: true
