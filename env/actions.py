@@ -135,6 +135,12 @@ class ActionConfig:
         terrain trot), not a faster run: a 20 cm gap needs 1.3-1.6 m/s at the fixed 6.4 Hz
         cadence, and the slower swing is one the PD-driven leg follows. In [0, 2]; 0: off.
     cpg_cadence_min: the lowest cadence factor of that coupling, in (0, 1].
+    cpg_attitude_compensation: CPG mode, the share k in [0, 1] of the trunk's measured roll and
+        pitch (the state's, as an IMU gives them) that the foot targets are turned back by: each
+        foot's target from its hip is taken in a frame tilted by k · (roll, pitch) from the trunk's
+        (:func:`env.kinematics.levelled_feet`), so a trunk pitched up on a riser does not lift its
+        front feet with it and push its rear feet forward under its centre of mass. 0: the trunk
+        frame (off); 1: level with gravity. Proprioception only: no terrain is read.
     swing_terrain_lift_max_m: CPG mode, > 0 raises each swing over the ground ahead
         (:mod:`env.swing`): at lift-off, by the rise of the terrain between the foot and its
         predicted touchdown above the terrain under it, at most this (m). 0: off.
@@ -171,6 +177,7 @@ class ActionConfig:
     cpg_cadence_stride_exponent: float = 0.0
     cpg_cadence_min: float = 0.5
     swing_terrain_lift_max_m: float = 0.0
+    cpg_attitude_compensation: float = 0.0
 
     def __post_init__(self) -> None:
         if isinstance(self.cpg, dict):
@@ -239,6 +246,9 @@ class ActionConfig:
                              "(modulate sets omega itself)")
         if not (np.isfinite(self.swing_terrain_lift_max_m) and 0 <= self.swing_terrain_lift_max_m <= 0.2):
             raise ValueError(f"swing_terrain_lift_max_m must lie in [0, 0.2] m (0: off), got {self.swing_terrain_lift_max_m}")
+        if not (np.isfinite(self.cpg_attitude_compensation) and 0 <= self.cpg_attitude_compensation <= 1):
+            raise ValueError(f"cpg_attitude_compensation must lie in [0, 1] (0: the trunk frame, 1: level), "
+                             f"got {self.cpg_attitude_compensation}")
         if self.cpg_clearance_range_m is not None:
             lo, hi = (float(v) for v in self.cpg_clearance_range_m)
             if not (0 <= lo <= hi <= 0.2):
@@ -443,14 +453,16 @@ class ActionMapper:
 
     def targets(self, action: np.ndarray, extra_x_shift_m: np.ndarray | None = None,
                 step_factor: np.ndarray | None = None, direction_offset_rad: np.ndarray | None = None,
-                extra_y_shift_m: np.ndarray | None = None, extra_z_shift_m: np.ndarray | None = None) -> Targets:
+                extra_y_shift_m: np.ndarray | None = None, extra_z_shift_m: np.ndarray | None = None,
+                attitude_rp_rad=None) -> Targets:
         """The targets of one control step for a validated action; CPG mode adds
         ``extra_x_shift_m`` (4,) per leg to the stride-centre shift (foothold adaptation,
         foot-placement feedback), ``extra_y_shift_m`` (4,) sideways (foot-placement feedback; it
         needs the step-direction channel), ``extra_z_shift_m`` (4,) to the foot height (the terrain swing),
         multiplies the stride scales by ``step_factor`` (4,) (heading assist, the steering
         prior's stride ratios) and adds ``direction_offset_rad`` (4,) to the step directions
-        (the steering prior's ψ_c)."""
+        (the steering prior's ψ_c); with ``cpg_attitude_compensation`` its share of the trunk's
+        ``attitude_rp_rad`` (roll, pitch) turns the foot targets back toward level."""
         if self.mode is MotorControlMode.PD:
             q = np.clip(a1.NOMINAL_Q_RAD + action * self._joint_range, _LOWER, _UPPER)
             return Targets([q.tolist()] * self.substeps)
@@ -460,7 +472,16 @@ class ActionMapper:
             return Targets([q.tolist()] * self.substeps, np.broadcast_to(p, (self.substeps, 4, 3)), True)
         x, z, y = self._cpg_feet(action, extra_x_shift_m, step_factor, direction_offset_rad, extra_y_shift_m,
                                  extra_z_shift_m)
-        if self._planar:
+        share = self.config.cpg_attitude_compensation
+        if share > 0:
+            if attitude_rp_rad is None:
+                raise ValueError("cpg_attitude_compensation turns the foot targets by the trunk's attitude: "
+                                 "pass attitude_rp_rad (roll, pitch)")
+            roll, pitch = (share * float(a) for a in attitude_rp_rad)
+            feet = kinematics.levelled_feet(np.stack([x, np.broadcast_to(y, x.shape), z], axis=-1), roll, pitch)
+            x, y, z = feet[..., 0], feet[..., 1], feet[..., 2]
+            q = kinematics.inverse_kinematics_unchecked(feet.reshape(-1, 3), self._sides, clamp=True)
+        elif self._planar:
             # Feet stay in their hips' sagittal planes: the closed-form planar IK is exact.
             q = kinematics.sagittal_inverse_kinematics(x, z)
         else:

@@ -250,3 +250,12 @@ def quaternion_xyzw_to_matrix(q) -> np.ndarray:
 def yaw_quaternion_xyzw(yaw_rad: float) -> np.ndarray:
     """The quaternion (x, y, z, w) of a turn by ``yaw_rad`` about the vertical."""
     return np.array([0.0, 0.0, np.sin(yaw_rad / 2), np.cos(yaw_rad / 2)])
+
+
+def levelled_feet(feet_m: np.ndarray, roll_rad: float, pitch_rad: float) -> np.ndarray:
+    """Foot positions (..., 3) given from each hip in a frame that turns with the trunk's yaw but
+    not its roll or pitch, expressed in the leg frames of a trunk at ``roll_rad``, ``pitch_rad``
+    (PyBullet's and MuJoCo's Z-Y-X Euler angles): ``(R_y(pitch) R_x(roll))ᵀ p``. A target below
+    the hip in the level frame stays below it along gravity however the trunk tilts."""
+    tilt = _rot_y(float(pitch_rad)) @ _rot_x(float(roll_rad))
+    return np.asarray(feet_m, dtype=float) @ tilt

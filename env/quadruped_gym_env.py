@@ -591,8 +591,9 @@ class QuadrupedGymEnv(gym.Env):
         plan = PlanInputs(applied)
         for term in self._action_terms:
             term.apply(self, plan)
+        attitude = self._state.base_rpy[:2] if self.config.action.cpg_attitude_compensation > 0 else None
         return self._mapper.targets(applied, plan.x_shift_m, plan.step_factor, plan.direction_offset_rad,
-                                    plan.y_shift_m, plan.lift_m)
+                                    plan.y_shift_m, plan.lift_m, attitude)
 
     def _task_inputs(self, previous: RobotState, action: np.ndarray, energy: float, torque_sq: float) -> StepInfo:
         """What the task's reward terms and fall test read after the physics step."""

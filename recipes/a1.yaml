@@ -8,7 +8,7 @@
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
 # foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
 # climb out of and a cost on toes against risers; the seventh charges swings below the ground
-# ahead; the eighth (in progress) lets the swings rise to 20 cm. Still to come: the courses' gaps and stairs
+# ahead; the eighth (in progress) lets the swings rise to 20 cm and levels the feet by half the trunk's tilt. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
@@ -120,10 +120,14 @@ stages:
     # the rear feet swing lower than the front ones for the same command (the zero-action trot at
     # the 14 cm top: front 12, rear 10 cm), so a 10 cm riser is at their limit and a 15 cm one past
     # it: swing heights of 0 to 20 cm, the policy carried over commanding the swings it did
-    # (--init-from rescales the channel)
+    # (--init-from rescales the channel); and the foot targets turned back by half the trunk's
+    # measured roll and pitch: the seventh stage's policy pitched up at the first riser, its
+    # trunk-frame legs throwing the front feet up and the rear ones forward, and fell in 8 of 8
+    # episodes before x = 2.1 m on the 10 cm stair course; with this alone, untrained, 3 of 8
+    # walked the 10 s and every one passed x = 2.2 m (selection seeds 46400-46407)
     seed: 308
     steps: 3000000
     start: previous
     overrides:
       env:
-        action_options: {cpg_clearance_range_m: [0.0, 0.2]}
+        action_options: {cpg_clearance_range_m: [0.0, 0.2], cpg_attitude_compensation: 0.5}

@@ -1147,6 +1147,7 @@
         cpg:
           coupling_strength: 4.0
           y_offset_m: 0.06
+        cpg_attitude_compensation: 0.5
         cpg_clearance_range_m:
         - 0.0
         - 0.2
