@@ -8,7 +8,8 @@
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
 # foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
 # climb out of and a cost on toes against risers; the seventh charges swings below the ground
-# ahead; the eighth (in progress) lets the swings rise to 20 cm and levels the feet by half the trunk's tilt. Still to come: the courses' gaps and stairs
+# ahead; the eighth lets the swings rise to 20 cm and levels the feet by half the trunk's tilt; the ninth (in progress) gives each
+# foot a stride-centre shift and charges feet standing on edges. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
@@ -131,3 +132,18 @@ stages:
     overrides:
       env:
         action_options: {cpg_clearance_range_m: [0.0, 0.2], cpg_attitude_compensation: 0.5}
+  - name: a1_grid_place
+    # gaps and stepping stones stay at their first rows (the eighth stage's 15 cm gaps: the rear
+    # feet drop into the gap behind a front pair that crossed): where a foot lands is the skill, and
+    # the policy could choose it only through the stride's length. A per-leg stride-centre shift of
+    # +-7 cm (cpg_foot_x_offset_m, models/terrain's; its weights start at 0, so the stage starts as
+    # the eighth ended, exploring it at std 0.5, 3.5 cm) and models/terrain's cost on a foot standing
+    # within 4 cm of an edge (foot_edge 0.3; on tiles the distance to the nearest edge in the plane)
+    seed: 309
+    steps: 3000000
+    start: previous
+    reset_log_std: {foot_x_offset: -0.7}
+    overrides:
+      env:
+        action_options: {cpg_foot_x_offset_m: 0.07}
+        task_options: {extra_weights: {foot_edge: 0.3}}
