@@ -838,6 +838,9 @@ class QuadrupedGymEnv(gym.Env):
         """Per foot, the distance (m) to the terrain's nearest edge (inf: none; no feet read without edges)."""
         if not len(self._terrain.world.edges_xy):
             return np.full(4, np.inf)
+        if isinstance(self._terrain.instance, TileTerrainInstance):  # the term asks only for feet within its margin
+            return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world,
+                                                             self.config.task.edge_margin_m)
         return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world)
 
     def _landing_points(self) -> np.ndarray:

@@ -118,6 +118,44 @@ def test_height_queries_near_each_other_see_every_shape_a_full_scan_sees():
     assert 20 < refreshes < 340  # the neighbourhood was reused and refreshed
 
 
+def test_edge_distances_within_a_reach_are_a_full_scans_near_each_other_and_far_apart():
+    """``World.edge_distance(xy, within_m)`` measures only the edges in a window kept between
+    queries: over a walk of four feet across a grid of stones and gaps (hundreds of edges, the
+    window refreshed many times) and jumps far apart, it gives exactly a scan of every segment
+    cut at ``within_m``, and many feet lie within it; a reach beyond the window is refused."""
+    config = TileTerrainConfig(name="grid", rows=2, tile_size_m=4.0, border_m=1.0,
+                               kinds=("stepping_stones", "gap", "pyramid_stairs"))
+    world = config.sample(None).world(np.random.default_rng(3))
+    edges = world.edges_xy
+    assert len(edges) > 200
+
+    def scan(xy, within):
+        a, b = edges[:, 0], edges[:, 1]
+        out = []
+        for p in xy:
+            t = np.clip(((p - a) * (b - a)).sum(1) / np.maximum(((b - a) ** 2).sum(1), 1e-12), 0, 1)
+            d = np.linalg.norm(p - (a + t[:, None] * (b - a)), axis=1).min()
+            out.append(d if d <= within else np.inf)
+        return np.array(out)
+
+    x0, x1, y0, y1 = world.extent()
+    rng = np.random.default_rng(6)
+    walk = np.column_stack([np.linspace(x0, x1, 250), np.linspace(y0, y1, 250) + rng.normal(0, 0.5, 250)])
+    near, refreshes, last = 0, 0, None
+    for centre in [*walk, *rng.uniform((x0, y0), (x1, y1), (30, 2))]:
+        feet = centre + rng.uniform(-0.25, 0.25, (4, 2))
+        for within in (0.04, 0.3):
+            got = world.edge_distance(feet, within)
+            np.testing.assert_allclose(got, scan(feet, within), rtol=0, atol=1e-12)
+        near += int(np.isfinite(got).sum())
+        refreshes += world._edge_window is not last
+        last = world._edge_window
+    assert near > 200 and 10 < refreshes < 280
+    np.testing.assert_allclose(world.edge_distance(walk[:5]), [scan(p[None], np.inf)[0] for p in walk[:5]], atol=1e-12)
+    with pytest.raises(ValueError, match="within_m must lie in"):
+        world.edge_distance(walk[:2], 2.0)
+
+
 def test_level_pitch_on_tiles_is_the_slope_pybullet_rays_find_along_the_heading():
     """The fall test's ground pitch on a pyramid-slopes tile, at 20 random places and headings on
     its faces: the least-squares slope of PyBullet ray-cast heights over ±0.3 m along the heading."""

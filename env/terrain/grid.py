@@ -322,9 +322,10 @@ class TileTerrainInstance:
         gaps = np.stack([t[:-1], t[1:]], axis=1)[pits]
         return keep_out_intervals(t, gaps, margin_m)
 
-    def foot_edge_distance(self, feet: np.ndarray, world: World) -> np.ndarray:
-        """Per foot, the distance in the ground plane (m) to the nearest edge (inf: none)."""
-        return world.edge_distance(feet[:, :2])
+    def foot_edge_distance(self, feet: np.ndarray, world: World, within_m: float | None = None) -> np.ndarray:
+        """Per foot, the distance in the ground plane (m) to the nearest edge (inf: none, or
+        farther than ``within_m``: :meth:`World.edge_distance`)."""
+        return world.edge_distance(feet[:, :2], within_m)
 
     def edges_ahead_behind(self, points: np.ndarray, yaw_rad: float, range_m: float, world: World) -> np.ndarray:
         """Per point, the distance along the heading to the next edge ahead, then from the last behind."""

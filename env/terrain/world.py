@@ -206,16 +206,42 @@ class World:
         prints = self._index()["prints"]
         return float(prints[:, 0].min()), float(prints[:, 1].max()), float(prints[:, 2].min()), float(prints[:, 3].max())
 
-    def edge_distance(self, xy: np.ndarray) -> np.ndarray:
-        """Distance (m) in the ground plane from each point ``xy`` (n, 2) to its nearest edge (inf: none)."""
+    def edge_distance(self, xy: np.ndarray, within_m: float | None = None) -> np.ndarray:
+        """Distance (m) in the ground plane from each point ``xy`` (n, 2) to its nearest edge (inf:
+        none). With ``within_m`` (at most :data:`NEAR_WINDOW_M`), a distance beyond it comes back
+        as inf, and only the edges near the points are measured (a window around the query kept
+        while queries stay inside it, as :meth:`height_at` keeps its shapes): a grid has thousands
+        of edges, a reward asking whether a foot stands on one needs the few near it."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
         if not len(self.edges_xy):
             return np.full(len(xy), np.inf)
-        a, b = self.edges_xy[:, 0], self.edges_xy[:, 1]
-        ab = b - a
-        t = np.einsum("pek,ek->pe", xy[:, None, :] - a[None], ab) / np.maximum(np.einsum("ek,ek->e", ab, ab), 1e-12)
-        closest = a[None] + np.clip(t, 0.0, 1.0)[..., None] * ab[None]
-        return np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
+        if within_m is None:
+            return _segment_distance(xy, self.edges_xy)
+        if not (0 <= within_m <= NEAR_WINDOW_M):
+            raise ValueError(f"within_m must lie in [0, {NEAR_WINDOW_M}] m, got {within_m}")
+        x0, y0 = xy.min(axis=0) - within_m
+        x1, y1 = xy.max(axis=0) + within_m
+        window = getattr(self, "_edge_window", None)
+        if window is None or window[1] is not self.edges_xy or not (
+                window[0][0] <= x0 and x1 <= window[0][1] and window[0][2] <= y0 and y1 <= window[0][3]):
+            bounds = (x0 - NEAR_WINDOW_M, x1 + NEAR_WINDOW_M, y0 - NEAR_WINDOW_M, y1 + NEAR_WINDOW_M)
+            lo, hi = self.edges_xy.min(axis=1), self.edges_xy.max(axis=1)
+            keep = (lo[:, 0] <= bounds[1]) & (hi[:, 0] >= bounds[0]) & (lo[:, 1] <= bounds[3]) & (hi[:, 1] >= bounds[2])
+            self._edge_window = window = (bounds, self.edges_xy, self.edges_xy[keep])
+        near = window[2]
+        if not len(near):
+            return np.full(len(xy), np.inf)
+        distance = _segment_distance(xy, near)
+        return np.where(distance <= within_m, distance, np.inf)
+
+
+def _segment_distance(xy: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """Per point (n, 2), the distance (m) to the nearest of the segments ``edges`` (E, 2, 2)."""
+    a, b = edges[:, 0], edges[:, 1]
+    ab = b - a
+    t = np.einsum("pek,ek->pe", xy[:, None, :] - a[None], ab) / np.maximum(np.einsum("ek,ek->e", ab, ab), 1e-12)
+    closest = a[None] + np.clip(t, 0.0, 1.0)[..., None] * ab[None]
+    return np.linalg.norm(xy[:, None, :] - closest, axis=2).min(axis=1)
 
 
 def shade(rgb, i: int) -> tuple[float, float, float, float]:
