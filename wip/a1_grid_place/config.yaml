@@ -142,7 +142,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 3000000
+  timesteps: 2523088
   n_envs: 8
   vec: subproc
   torch_threads: 1

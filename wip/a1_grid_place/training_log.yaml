@@ -15,3 +15,20 @@
     rough: 3.12
     stepping_stones: 0.5
     wave: 2.88
+- start: 1
+  status: interrupted
+  steps: 213000
+  total_steps: 689912
+  wall_minutes: 18.2
+  steps_per_s: 195.0
+  grid_kind_row_means:
+    discrete_obstacles: 2.0
+    flat: 3.62
+    gap: 0.38
+    pyramid_slopes: 4.0
+    pyramid_slopes_pit: 2.38
+    pyramid_stairs: 4.0
+    pyramid_stairs_pit: 3.0
+    rough: 3.75
+    stepping_stones: 0.25
+    wave: 3.5
