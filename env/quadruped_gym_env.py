@@ -835,13 +835,12 @@ class QuadrupedGymEnv(gym.Env):
         return None if now is None else now[1].get(name)
 
     def _foot_edge_distance(self) -> np.ndarray:
-        """Per foot, the distance (m) to the terrain's nearest edge (inf: none; no feet read without edges)."""
+        """Per foot, the distance (m) to the terrain's nearest edge, for the ``foot_edge`` term (inf:
+        none, or farther than its margin, the only distances it asks about; no feet read without edges)."""
         if not len(self._terrain.world.edges_xy):
             return np.full(4, np.inf)
-        if isinstance(self._terrain.instance, TileTerrainInstance):  # the term asks only for feet within its margin
-            return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world,
-                                                             self.config.task.edge_margin_m)
-        return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world)
+        return self._terrain.instance.foot_edge_distance(self.feet_world(), self._terrain.world,
+                                                         self.config.task.edge_margin_m)
 
     def _landing_points(self) -> np.ndarray:
         """The feet's predicted touchdown points, (4, 2) world m (a course needs their x alone)."""

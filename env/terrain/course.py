@@ -368,12 +368,14 @@ class TerrainInstance:
             return 0.0
         return -float(np.arctan(np.tan(slope) * np.cos(yaw_rad)))
 
-    def foot_edge_distance(self, feet: np.ndarray, world=None) -> np.ndarray:
-        """Per foot (rows of ``feet``, world m), the distance along x to the nearest edge (inf: none)."""
+    def foot_edge_distance(self, feet: np.ndarray, world=None, within_m: float | None = None) -> np.ndarray:
+        """Per foot (rows of ``feet``, world m), the distance along x to the nearest edge (inf: none,
+        or farther than ``within_m``)."""
         edges = self.edges_x()
         if edges.size == 0:
             return np.full(len(feet), np.inf)
-        return np.abs(feet[:, 0][:, None] - edges[None, :]).min(axis=1)
+        distance = np.abs(feet[:, 0][:, None] - edges[None, :]).min(axis=1)
+        return distance if within_m is None else np.where(distance <= within_m, distance, np.inf)
 
     def edges_ahead_behind(self, points: np.ndarray, yaw_rad: float, range_m: float, world=None) -> np.ndarray:
         """Per point, the distance along the course (x, m) to the next edge ahead, then from the last
