@@ -43,6 +43,7 @@ from terrain_targets import course_row
 from evaluation.replay import (
     LoadedPolicy,
     evaluate_episodes,
+    fall_summary,
     planar_policy,
     replay_config,
 )
@@ -88,7 +89,8 @@ def flat_command_row(job) -> dict:
     worst = np.nanmax(errors, axis=0) if np.isfinite(errors).any() else np.full(3, np.nan)
     falls = int(sum(e["fell"] for e in episodes))
     met = bool(falls == 0 and np.all(np.isfinite(worst)) and np.all(worst <= np.array(FLAT_BANDS)))
-    return {"command": list(command), "episodes": len(episodes), "falls": falls, "worst_error": worst.tolist(),
+    return {"command": list(command), "episodes": len(episodes), "falls": falls, "falls_by": fall_summary(episodes),
+            "worst_error": worst.tolist(),
             "mean_error": np.nanmean(errors, axis=0).tolist(), "met": met}
 
 
@@ -111,7 +113,23 @@ def judged(label: str, how: str, spec, target: str, measured: dict) -> dict:
     else:
         met = measured["successes"] >= least * measured["episodes"]
     return {"row": label, "target": target, "successes": measured["successes"], "episodes": measured["episodes"],
-            "falls": measured["falls"], "met": bool(met), "measured": measured}
+            "falls": measured["falls"], "falls_by": measured["falls_by"], "met": bool(met), "measured": measured}
+
+
+def _merged_falls(summaries: list[dict]) -> dict:
+    """:func:`evaluation.replay.fall_summary` counts of several rows added up."""
+    merged = {"causes": {}, "sections": {}}
+    for summary in summaries:
+        for key, counts in summary.items():
+            for name, n in counts.items():
+                merged[key][name] = merged[key].get(name, 0) + n
+    return {key: dict(sorted(counts.items())) for key, counts in merged.items()}
+
+
+def falls_text(falls: int, by: dict) -> str:
+    """``7 falls (pitch 5, roll 3)``: a row's falls and the fall test's causes that held at them."""
+    causes = ", ".join(f"{name} {n}" for name, n in sorted(by["causes"].items(), key=lambda kv: (-kv[1], kv[0])))
+    return f"{falls} falls" + (f" ({causes})" if causes else "")
 
 
 def main(argv=None) -> int:
@@ -146,7 +164,8 @@ def main(argv=None) -> int:
         if how == "flat":
             passed = sum(c["met"] for c in flat)
             table.append({"row": label, "target": target, "successes": passed, "episodes": len(flat),
-                          "falls": sum(c["falls"] for c in flat), "met": passed == len(flat),
+                          "falls": sum(c["falls"] for c in flat), "falls_by": _merged_falls([c["falls_by"] for c in flat]),
+                          "met": passed == len(flat),
                           "measured": {"commands": flat, "bands": FLAT_BANDS, "episode_seconds": FLAT_SECONDS}})
         else:
             table.append(judged(label, how, spec, target, results[measured.index((label, how, spec, target))]))
@@ -157,7 +176,7 @@ def main(argv=None) -> int:
     print("| row | target | measured | met |\n|---|---|---|---|")
     for r in table:
         unit = "commands" if r["row"] == "flat" else "episodes"
-        print(f"| {r['row']} | {r['target']} | {r['successes']}/{r['episodes']} {unit}, {r['falls']} falls | "
+        print(f"| {r['row']} | {r['target']} | {r['successes']}/{r['episodes']} {unit}, {falls_text(r['falls'], r['falls_by'])} | "
               f"{'yes' if r['met'] else 'no'} |")
     print(f"wrote {args.out}/a1_targets.json")
     return 0

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.stats import wilson_interval
-from evaluation.replay import LoadedPolicy, episode_outcomes, planar_policy, replay_config
+from evaluation.replay import LoadedPolicy, episode_outcomes, fall_summary, planar_policy, replay_config
 from utils.config import RunFolderError, check_run_folders, deep_merge
 from utils.workers import worker_map
 
@@ -85,7 +85,7 @@ def case_row(job) -> dict:
     errors = np.array([r.get("planar_error", [np.nan] * 3) for r in rows], dtype=float)
     return {"policy": run, "case": case, "episodes": len(rows), "successes": int(successes),
             "success_rate": successes / len(rows), "ci95_low": lo, "ci95_high": hi,
-            "falls": int(sum(r["fell"] for r in rows)),
+            "falls": int(sum(r["fell"] for r in rows)), "falls_by": fall_summary(rows),
             "error_mean": [float(v) for v in np.nanmean(errors, axis=0)] if np.isfinite(errors).any() else None,
             "seeds": [seeds[0], seeds[-1]], "episode_seconds": seconds, "simulator": simulator, "band_m_s": band}
 

@@ -37,7 +37,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import numpy as np
 
 from analysis.stats import wilson_interval  # noqa: E402
-from evaluation.replay import LoadedPolicy, evaluate_episodes, heading_command, planar_policy, replay_config
+from evaluation.replay import (LoadedPolicy, evaluate_episodes, fall_summary, heading_command, planar_policy,  # noqa: E402
+                               replay_config)
 from utils.config import RunFolderError, check_run_folders  # noqa: E402
 from utils.workers import worker_map  # noqa: E402
 
@@ -79,7 +80,8 @@ def course_row(job) -> dict:
     speeds = [e["forward_speed_m_s"] for e in episodes]
     return {"policy": run, "course": course, "episodes": len(episodes), "successes": successes,
             "success_rate": successes / len(episodes), "ci95_low": lo, "ci95_high": hi,
-            "falls": int(sum(e["fell"] for e in episodes)), "speed_mean_m_s": float(np.nanmean(speeds)),
+            "falls": int(sum(e["fell"] for e in episodes)), "falls_by": fall_summary(episodes),
+            "speed_mean_m_s": float(np.nanmean(speeds)),
             "seeds": [seeds[0], seeds[-1]], "start_noise": start_noise, "success_rule": success_rule,
             **({"command": [vx, 0.0], "heading_rad": 0.0} if planar_policy(policy.config) else {})}
 

@@ -672,6 +672,8 @@ class QuadrupedGymEnv(gym.Env):
             "reward_terms": outcome.terms,
             "reward_weights": dict(self._task.weights),
             "fell": outcome.fell,
+            "fall_causes": list(outcome.fall_causes),
+            **({"fall_section": self.section_under_trunk()} if outcome.fell else {}),
             "is_success": outcome.success,
             "reached_finish": outcome.reached_finish,
             "base_position": state.base_position.copy(),

@@ -34,6 +34,8 @@ TASK_NAMES = ("forward", "velocity", "traverse")
 FALL_BELOW_GROUND_M = 0.3
 """A trunk this far below the highest ground beside it (:attr:`StepInfo.ground_top_m`) has fallen,
 whatever lies under it (a gap's pit floor a metre down)."""
+FALL_CAUSES = ("low", "below_ground", "roll", "pitch", "trunk_contact", "foot_in_gap")
+"""The fall test's conditions by name (:meth:`Task.fall_causes`), as an episode's fall reports them."""
 
 
 @dataclass
@@ -592,7 +594,8 @@ def compute_reward(weights: dict, s: StepInfo, config: TaskConfig) -> tuple[floa
 
 @dataclass(frozen=True)
 class StepOutcome:
-    """What the task makes of one control step."""
+    """What the task makes of one control step (``fall_causes``: the fall test's conditions that
+    hold, :meth:`Task.fall_causes`)."""
 
     reward: float
     terms: dict
@@ -600,6 +603,7 @@ class StepOutcome:
     reached_finish: bool
     success: bool
     terminated: bool
+    fall_causes: tuple = ()
 
 
 class Task:
@@ -635,23 +639,31 @@ class Task:
         return self._crossed_at_s is not None and self._elapsed_s - self._crossed_at_s >= self.config.finish_hold_s - 1e-9
 
     def fallen(self, s: StepInfo) -> bool:
-        """The one fall test: trunk too close to the terrain under it (or more than
-        :data:`FALL_BELOW_GROUND_M` below the highest ground beside it, ``ground_top_m``), tilted beyond ``fall_tilt_rad`` in roll or in pitch against the ground's mean
-        slope (a ramp or a flight of stairs), touching anything, or (``fall_foot_depth_m``)
-        with a foot down a gap."""
+        """The one fall test: any of :meth:`fall_causes`."""
+        return bool(self.fall_causes(s))
+
+    def fall_causes(self, s: StepInfo) -> tuple[str, ...]:
+        """Which conditions of the fall test hold (:data:`FALL_CAUSES`, in that order; empty when
+        standing): trunk too close to the terrain under it (``low``) or more than
+        :data:`FALL_BELOW_GROUND_M` below the highest ground beside it (``below_ground``), tilted
+        beyond ``fall_tilt_rad`` in roll (``roll``) or in pitch against the ground's mean slope, a
+        ramp or a flight of stairs (``pitch``), touching anything (``trunk_contact``), or
+        (``fall_foot_depth_m``) with a foot down a gap (``foot_in_gap``)."""
         c = self.config
         roll, pitch = s.base_rpy[0], s.base_rpy[1]
-        return bool(
-            s.base_position[2] - s.terrain_height_m < c.fall_height_m
-            or s.base_position[2] < s.ground_top_m - FALL_BELOW_GROUND_M
-            or abs(roll) > c.fall_tilt_rad
-            or abs(pitch - s.terrain_pitch_rad) > c.fall_tilt_rad
-            or s.trunk_contact
-            or (c.fall_foot_depth_m is not None and s.lowest_foot_z_m < -c.fall_foot_depth_m)
+        held = (
+            s.base_position[2] - s.terrain_height_m < c.fall_height_m,
+            s.base_position[2] < s.ground_top_m - FALL_BELOW_GROUND_M,
+            abs(roll) > c.fall_tilt_rad,
+            abs(pitch - s.terrain_pitch_rad) > c.fall_tilt_rad,
+            bool(s.trunk_contact),
+            c.fall_foot_depth_m is not None and s.lowest_foot_z_m < -c.fall_foot_depth_m,
         )
+        return tuple(name for name, h in zip(FALL_CAUSES, held) if h)
 
     def step(self, s: StepInfo) -> StepOutcome:
-        fell = self.fallen(s)
+        causes = self.fall_causes(s)
+        fell = bool(causes)
         s.fell = fell
         reward, terms = compute_reward(self.weights, s, self.config)
         self._fell = self._fell or fell
@@ -662,7 +674,7 @@ class Task:
         traverse = self.config.name == "traverse"
         if first_arrival and traverse:
             reward += self.config.success_bonus
-        return StepOutcome(reward, terms, fell, self._reached, self.success, fell or (reached and traverse))
+        return StepOutcome(reward, terms, fell, self._reached, self.success, fell or (reached and traverse), causes)
 
     @property
     def success(self) -> bool:

@@ -208,12 +208,26 @@ def evaluate_episodes(policy: LoadedPolicy, config: dict, seeds: list[int], comm
                 "episode": k, "seed": seed, "return": float(log["return"]), "length": int(log["length"]),
                 "fell": log["fell"], "success": log["is_success"], "reached_finish": log["reached_finish"],
                 "command": log["command"], "distance_m": log["distance_m"], "terrain_instance": log["terrain"],
-                "randomization": log["randomization"], "pushes": log["pushes"], **metrics, **planar_errors(log),
+                "randomization": log["randomization"], "pushes": log["pushes"], "fall": log["fall"], **metrics,
+                **planar_errors(log),
             })
             first = first or log
     finally:
         env.close()
     return rows, first
+
+
+def fall_summary(rows: list[dict]) -> dict:
+    """The falls of episode rows (their ``fall`` records) counted by the fall test's cause and by
+    the section under the trunk: ``{"causes": {cause: n}, "sections": {section: n}}``, a fall
+    counted once under every cause that held at it."""
+    causes, sections = {}, {}
+    for fall in (r["fall"] for r in rows if r.get("fall")):
+        for cause in fall["causes"]:
+            causes[cause] = causes.get(cause, 0) + 1
+        section = str(fall["section"])
+        sections[section] = sections.get(section, 0) + 1
+    return {"causes": dict(sorted(causes.items())), "sections": dict(sorted(sections.items()))}
 
 
 def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None) -> list[dict]:
@@ -232,7 +246,7 @@ def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], comma
             tracking = planar_score(planar["planar_error"]) if planar else abs(log["settled_speed_m_s"] - log["command"])
             rows.append({"seed": seed, "success": log["is_success"], "fell": log["fell"], "return": float(log["return"]),
                          "distance_m": log["distance_m"], "length": int(log["length"]), "command": log["command"],
-                         "tracking_error_m_s": tracking, **planar})
+                         "tracking_error_m_s": tracking, "fall": log["fall"], **planar})
     finally:
         env.close()
     return rows

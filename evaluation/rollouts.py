@@ -165,6 +165,16 @@ def _simulate(env: QuadrupedGymEnv, config: RolloutConfig, frame_callback) -> di
     return out
 
 
+def _fall_record(base, info: dict, t: float) -> dict | None:
+    """Where and why an episode fell (its last step's ``info``), None if it did not."""
+    if not info.get("fell", False):
+        return None
+    s = base.state
+    return {"causes": list(info["fall_causes"]), "section": info.get("fall_section"),
+            "position_m": [float(v) for v in s.base_position], "rpy_rad": [float(v) for v in s.base_rpy],
+            "time_s": float(t)}
+
+
 def _steering(env: QuadrupedGymEnv, config: RolloutConfig) -> tuple[np.ndarray | None, np.ndarray]:
     """The steering channel's actions (4,) and the stride scales (4,) of a steered gait
     (:func:`cpg.steering.leg_strides` at the gait's nominal speed), or (None, ones)."""
@@ -271,7 +281,9 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
     ``distance_m``, ``settled_speed_m_s`` (forward base displacement / time after the first
     ``settle_s``, as :func:`analysis.gait_analysis.locomotion_metrics` measures it; NaN for an
     episode that ends sooner), the episode's ``terrain`` instance, the ``randomization`` drawn
-    at its reset and its ``pushes`` (time s, Δv_x, Δv_y m/s).
+    at its reset, its ``pushes`` (time s, Δv_x, Δv_y m/s) and its ``fall``: None, or at the fall
+    the fall test's ``causes`` (:data:`env.tasks.FALL_CAUSES`), the ``section`` under the trunk (a
+    course's section, a tile's kind), the trunk's ``position_m`` and ``rpy_rad`` and ``time_s``.
 
     With a planar command (``TaskConfig.planar``) ``command`` is (vx, vy, ω_z) and the result
     adds ``settled_velocity`` (the mean body-frame vx, vy and yaw rate after ``settle_s``) and,
@@ -330,7 +342,7 @@ def policy_episode(env, act, seed: int | None, command=None, frame_callback=None
                 "settled_speed_m_s": float("nan") if settled_x is None or steps == settle_steps else
                 (float(base.state.base_position[0]) - settled_x) / ((steps - settle_steps) * dt),
                 "terrain": reset_info["terrain"], "dt": dt, "randomization": base.applied_randomization,
-                "pushes": pushes})
+                "pushes": pushes, "fall": _fall_record(base, info, steps * dt)})
     if planar:
         out.update(_planar_tracking(np.array(body), settle_steps - 1, schedule, dt))
         if schedule is None and len(drawn) > 1 and not all(np.array_equal(d, drawn[0]) for d in drawn):

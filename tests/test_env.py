@@ -242,6 +242,7 @@ def test_fall_terminates_and_traverse_success_terminates():
     e.robot.reset(base_orientation=pb.getQuaternionFromEuler([1.2, 0, 0]))
     _, _, terminated, _, info = e.step(np.zeros(12))
     assert terminated and info["fell"] and not info["is_success"]
+    assert "roll" in info["fall_causes"] and info["fall_section"] is None  # flat ground has no sections
     t = QuadrupedGymEnv(task="traverse", terrain="gaps", terrain_options={"num_gaps": 1})
     _, reset_info = t.reset(seed=0)
     finish = reset_info["finish_x"]
@@ -249,12 +250,37 @@ def test_fall_terminates_and_traverse_success_terminates():
     t.sync_state()
     _, reward, terminated, _, info = t.step(np.zeros(12))
     assert terminated and info["is_success"] and not info["fell"]
+    assert info["fall_causes"] == [] and "fall_section" not in info
     # The finishing step pays the weighted terms plus the success bonus, once.
     weighted = sum(info["reward_weights"][k] * v for k, v in info["reward_terms"].items())
     assert t.config.task.success_bonus > 0
     assert reward == pytest.approx(weighted + t.config.task.success_bonus, abs=1e-9)
     e.close()
     t.close()
+
+
+def test_an_episode_reports_why_and_where_it_fell_as_pybullet_shows_it():
+    """Joint targets that throw the trunk over: the episode's fall record names the pitch, and its
+    trunk pose and time are PyBullet's at the last step."""
+    from evaluation.rollouts import policy_episode
+
+    e = gym.wrappers.TimeLimit(QuadrupedGymEnv(motor_control_mode="PD"), 300)
+    base = e.unwrapped
+    out = policy_episode(e, lambda obs: np.tile([1.0, -1.0, 1.0], 4), 0, record=False)
+    fall = out["fall"]
+    com, orientation = pb.getBasePositionAndOrientation(base.robot.uid, physicsClientId=base.client_id)
+    com_offset = pb.getDynamicsInfo(base.robot.uid, -1, physicsClientId=base.client_id)[3]
+    turn = np.array(pb.getMatrixFromQuaternion(orientation)).reshape(3, 3)
+    position = np.array(com) - turn @ np.array(com_offset)  # the trunk frame's origin, not its centre of mass
+    pitch = pb.getEulerFromQuaternion(orientation)[1]
+    assert fall is not None and out["fell"] and out["length"] < 300
+    assert "pitch" in fall["causes"] and abs(pitch) > base.config.task.fall_tilt_rad
+    np.testing.assert_allclose(fall["position_m"], position, atol=1e-9)
+    assert fall["rpy_rad"][1] == pytest.approx(pitch, abs=1e-9)
+    assert fall["time_s"] == pytest.approx(out["length"] * base.config.control_dt)
+    standing = policy_episode(e, lambda obs: np.zeros(12), 0, record=False)
+    assert standing["fall"] is None and standing["length"] == 300
+    e.close()
 
 
 def test_standing_still_does_not_terminate():

@@ -6,7 +6,7 @@ import pytest
 
 from env.observations import ObservationConfig, build_layout, edge_distances
 from env.quadruped_gym_env import QuadrupedGymEnv
-from env.tasks import StepInfo, Task, TaskConfig
+from env.tasks import FALL_CAUSES, StepInfo, Task, TaskConfig
 
 
 @pytest.mark.parametrize("mode, task, observation", [("PD", "forward", "default"), ("CPG", "velocity", "heightmap"),
@@ -88,6 +88,29 @@ def test_the_task_owns_the_fall_test_and_success():
     assert flat.step(_info(base_position=np.array([30.0, 0.0, 0.3]))).success
 
 
+def test_the_fall_test_names_each_condition_that_holds():
+    task = Task(TaskConfig(name="traverse", fall_foot_depth_m=0.05))
+    task.reset(finish_x=3.0)
+    assert task.fall_causes(_info()) == ()
+    cases = {
+        "low": dict(base_position=np.array([0.0, 0.0, 0.35]), terrain_height_m=0.25),
+        "below_ground": dict(base_position=np.array([0.0, 0.0, -0.5]), terrain_height_m=-1.0, ground_top_m=0.0),
+        "roll": dict(base_rpy=np.array([-0.9, 0.0, 0.0])),
+        "pitch": dict(base_rpy=np.array([0.0, -0.9, 0.0])),
+        "trunk_contact": dict(trunk_contact=True),
+        "foot_in_gap": dict(lowest_foot_z_m=-0.06),
+    }
+    assert set(cases) == set(FALL_CAUSES)
+    for cause, kw in cases.items():
+        assert task.fall_causes(_info(**kw)) == (cause,), cause
+        assert task.fallen(_info(**kw))
+    # A trunk pitched along a 0.5 rad ramp is level with it; tilted both ways it names both, in order.
+    assert task.fall_causes(_info(base_rpy=np.array([0.0, -0.9, 0.0]), terrain_pitch_rad=-0.5)) == ()
+    both = task.step(_info(base_rpy=np.array([1.0, 1.0, 0.0]), trunk_contact=True))
+    assert both.fell and both.fall_causes == ("roll", "pitch", "trunk_contact")
+    assert task.step(_info()).fall_causes == ()
+
+
 def test_a_foot_down_a_gap_is_a_fall_only_when_asked_for():
     deep = Task(TaskConfig(name="traverse", fall_foot_depth_m=0.05))
     deep.reset(finish_x=3.0)
@@ -109,10 +132,12 @@ def test_a_foot_down_a_gap_is_a_fall_only_when_asked_for():
             _, _, terminated, _, info = e.step(np.zeros(12))
             if terminated:
                 break
-        outcomes[depth] = (terminated, info["fell"], e.robot.foot_positions_world()[:2, 2].min())
+        outcomes[depth] = (terminated, info["fell"], e.robot.foot_positions_world()[:2, 2].min(), info["fall_causes"],
+                           info.get("fall_section"))
         e.close()
-    terminated, fell, front_z = outcomes[0.05]
+    terminated, fell, front_z, causes, section = outcomes[0.05]
     assert terminated and fell and front_z < -0.05, outcomes
+    assert "foot_in_gap" in causes and section == "gaps", outcomes
     assert not outcomes[None][0], outcomes
 
 

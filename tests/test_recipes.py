@@ -627,7 +627,7 @@ def test_grid_targets_drive_a_planar_policy_on_hard_tiles_and_refuse_other_polic
 def test_a1_targets_measures_and_judges_every_row_it_is_given(tmp_path, run_script, capsys):
     """models/a1's table on models/omni (a flat-ground planar policy): a course, the pushes and a
     flat command, each judged against its target; a forward-speed policy is refused."""
-    from benchmarks.a1_targets import FLAT_BANDS, flat_command_row, judged
+    from benchmarks.a1_targets import FLAT_BANDS, falls_text, flat_command_row, judged
 
     with pytest.raises(SystemExit) as refused:
         run_script("benchmarks/a1_targets.py", "--policy", "models/flat", "--seed", 7000)
@@ -639,10 +639,15 @@ def test_a1_targets_measures_and_judges_every_row_it_is_given(tmp_path, run_scri
                                                                   ("reach: 40 cm gaps", 1)]
     gaps = table["rows"][1]
     assert gaps["measured"]["course"] == "gaps_40cm" and gaps["met"] == (gaps["successes"] >= 0.5)
+    for r in table["rows"]:  # every fall is counted under its section, and under at least one cause
+        assert sum(r["falls_by"]["sections"].values()) == r["falls"] <= sum(r["falls_by"]["causes"].values())
+        assert r["falls"] == 0 or r["falls_by"]["causes"]
     command = flat_command_row(("models/omni", (0.5, 0.0, 0.0), [7000]))
     assert command["episodes"] == 1 and len(command["worst_error"]) == 3
     assert command["met"] == (command["falls"] == 0 and all(e <= b for e, b in zip(command["worst_error"], FLAT_BANDS)))
-    row = {"successes": 4, "episodes": 5, "falls": 0}
+    row = {"successes": 4, "episodes": 5, "falls": 0, "falls_by": {"causes": {}, "sections": {}}}
+    assert falls_text(0, row["falls_by"]) == "0 falls"
+    assert falls_text(3, {"causes": {"roll": 1, "pitch": 3}, "sections": {"gaps": 3}}) == "3 falls (pitch 3, roll 1)"
     assert judged("r", "tile", ("c", 0.8), "", row)["met"] and not judged("r", "tile", ("c", 0.9), "", row)["met"]
     assert judged("r", "pushes", ("c", None), "", row)["met"] and not judged("r", "mujoco", ("c", None), "", row)["met"]
     assert not judged("r", "pushes", ("c", None), "", {**row, "falls": 1})["met"]
