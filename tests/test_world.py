@@ -94,6 +94,29 @@ def test_pyramid_slopes_have_their_angle():
         assert (grade > 0) != inverted  # up towards the centre, or down into the pit
 
 
+def test_a_kind_given_its_own_difficulty_ends_builds_its_rows_between_them():
+    """``ranges`` moves a kind's hard end past its default (slopes 5-32 deg instead of 5-25): the
+    grid's first and last rows of that column have the slopes PyBullet's rays find; other kinds
+    and an explicit parameter keep theirs, and a range outside what can be built is refused."""
+    config = TileTerrainConfig(name="grid", kinds=("pyramid_slopes", "flat"), rows=3, tile_size_m=8.0, border_m=1.0,
+                               kind_options={"pyramid_slopes": {"ranges": {"slope_deg": [5, 32]}}})
+    instance = config.sample(None)
+    world = instance.world(np.random.default_rng(0))
+    for row, slope in ((0, 5.0), (2, 32.0)):
+        centre = np.asarray(instance.tile_centre(row, 0))
+        x = centre[0] - np.linspace(3.0, 1.2, 40)
+        h = pybullet_heights(world, np.column_stack([x, np.full_like(x, centre[1] + 0.05)]))
+        assert np.degrees(np.arctan(np.polyfit(x, h, 1)[0])) == pytest.approx(slope, abs=0.3)
+    assert config.tile("pyramid_slopes", 1.0).resolved()["slope_deg"] == 32.0
+    assert TileTerrainConfig().tile("pyramid_slopes", 1.0).resolved()["slope_deg"] == 25.0
+    assert tile_config("pyramid_slopes", {"slope_deg": 12.0, "ranges": {"slope_deg": [5, 32]}}).at(1.0).resolved()[
+        "slope_deg"] == 12.0
+    for bad, words in (({"slope_deg": [5, 45]}, "buildable range"), ({"platform_m": [1, 2]}, "does not set"),
+                       ({"slope_deg": 30}, "two numbers")):
+        with pytest.raises(ValueError, match=words):
+            TileTerrainConfig(kind_options={"pyramid_slopes": {"ranges": bad}})
+
+
 def test_height_queries_near_each_other_see_every_shape_a_full_scan_sees():
     """``World.height_at`` keeps a neighbourhood of shapes between queries: a robot's walk of small
     queries across the whole grid (its window refreshed many times), and queries far apart, give

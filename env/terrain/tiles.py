@@ -2,7 +2,8 @@
 
 Each kind is a frozen dataclass of its own parameters (units in the names) plus a
 ``difficulty`` in [0, 1]. A parameter left at None takes its value from the difficulty, between
-the kind's easy and hard ends (``DIFFICULTY``); a parameter given explicitly overrides it; with
+the kind's easy and hard ends (``DIFFICULTY``, or the config's own ``ranges``); a parameter given
+explicitly overrides it; with
 no options at all a kind builds at difficulty 0.5. ``build`` makes the tile's boxes,
 heightfields and edges on a square of ``size_m`` whose corner is ``origin_xy``, with the tile's
 border at z = 0 so neighbouring tiles meet, and a spawn area at its centre.
@@ -88,6 +89,9 @@ class SubTerrain:
     """Base of every tile kind: the difficulty and the rules that turn it into parameters."""
 
     difficulty: float | None = None
+    ranges: tuple | dict | None = None
+    """Per parameter of :attr:`DIFFICULTY`, its own (easy, hard) ends (``{slope_deg: [5, 32]}``): a
+    grid whose top row is steeper than the kind's default, within :attr:`LIMITS`."""
     kind: ClassVar[str] = ""
     DIFFICULTY: ClassVar[dict[str, tuple[float, float]]] = {}
     """Parameter -> (easy, hard) value at difficulty 0 and 1."""
@@ -99,6 +103,7 @@ class SubTerrain:
             d = self.difficulty
             if not (isinstance(d, (int, float)) and np.isfinite(d) and 0.0 <= d <= 1.0):
                 raise ValueError(f"{self.kind}: difficulty must lie in [0, 1], got {d!r}")
+        object.__setattr__(self, "ranges", self._checked_ranges())
         for name, value in self.resolved().items():
             if name not in self.LIMITS:
                 continue
@@ -106,16 +111,39 @@ class SubTerrain:
             if not (isinstance(value, (int, float, np.floating)) and np.isfinite(value) and lo <= value <= hi):
                 raise ValueError(f"{self.kind}: {name}={value!r} is outside the buildable range [{lo}, {hi}]")
 
+    def _checked_ranges(self) -> tuple:
+        """:attr:`ranges` as sorted ``(parameter, (easy, hard))`` pairs (hashable, like the rest of
+        the config), each parameter one the difficulty sets and both ends buildable."""
+        if self.ranges is None:
+            return ()
+        items = self.ranges.items() if isinstance(self.ranges, dict) else self.ranges
+        out = {}
+        for name, ends in items:
+            if name not in self.DIFFICULTY:
+                raise ValueError(f"{self.kind}: ranges names {name!r}, which the difficulty does not set; "
+                                 f"it sets: {', '.join(self.DIFFICULTY) or 'nothing'}")
+            try:
+                easy, hard = (float(v) for v in ends)
+            except (TypeError, ValueError):
+                raise ValueError(f"{self.kind}: ranges {name} must be two numbers (easy, hard), got {ends!r}") from None
+            lo, hi = self.LIMITS.get(name, (-np.inf, np.inf))
+            if not all(np.isfinite(v) and lo <= v <= hi for v in (easy, hard)):
+                raise ValueError(f"{self.kind}: ranges {name}={list(ends)!r} leaves the buildable range [{lo}, {hi}]")
+            out[name] = (easy, hard)
+        return tuple(sorted(out.items()))
+
     def resolved(self) -> dict:
-        """Every parameter's value: as given, else set by the difficulty (default 0.5)."""
+        """Every parameter's value: as given, else set by the difficulty (default 0.5) between
+        its ends (:attr:`ranges`, else :attr:`DIFFICULTY`)."""
         d = DEFAULT_DIFFICULTY if self.difficulty is None else float(self.difficulty)
+        ends = {**self.DIFFICULTY, **dict(self.ranges)}
         out = {}
         for f in dataclasses.fields(self):
-            if f.name == "difficulty":
+            if f.name in ("difficulty", "ranges"):
                 continue
             value = getattr(self, f.name)
-            if value is None and f.name in self.DIFFICULTY:
-                easy, hard = self.DIFFICULTY[f.name]
+            if value is None and f.name in ends:
+                easy, hard = ends[f.name]
                 value = easy + d * (hard - easy)
             out[f.name] = value
         return out
