@@ -31,7 +31,7 @@ from env.terrain import TERRAIN_NAMES
 from training import recipes
 from training.recipes import check_hyperparams
 from training.run_config import NormalizeConfig, TrainingConfig
-from training.trainer import SpaceMismatch, train
+from training.trainer import SpaceMismatch, carried_grid_rows, train
 from utils.config import (
     ALGOS,
     RunFolderError,
@@ -270,6 +270,11 @@ def resolve(args, parser) -> tuple[dict, Path, bool]:
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         out = Path("runs") / f"{stamp}-{algo}-{config['env']['motor_control_mode']}"
     _validate(config, parser)
+    if config["training"].get("carry_grid_rows"):
+        try:
+            carried_grid_rows(config, TrainingConfig.from_dict(config["training"]), 1)
+        except ValueError as err:
+            parser.error(str(err))
     return config, out, False
 
 

@@ -593,3 +593,51 @@ def test_rows_per_kind_are_logged_and_a_resumed_training_starts_every_kind_where
     finally:
         env.close()
     assert run_sb3.main(["--resume", str(run), "--timesteps", "128", "--no-progress"]) == 0
+
+
+def test_a_fine_tuning_with_carry_grid_rows_starts_where_its_source_ended(tmp_path):
+    """``training.carry_grid_rows``: a new run started from a grid run (more envs, one more kind,
+    fewer rows) holds the source's rows per kind before its first step, cycled over its envs,
+    clipped to its grid, a new kind on row 0; without the option it starts in the lower half;
+    without a source or its rows it is refused before anything is written."""
+    import yaml
+
+    import run_sb3
+    from training.run_config import TrainingConfig
+    from training.trainer import _training_envs, carried_grid_rows
+
+    source = tmp_path / "source"
+    source.mkdir()
+    saved = [{"flat": 7, "rough": 2}, {"flat": 5, "rough": 0}]
+    (source / "grid_rows.yaml").write_text(yaml.safe_dump({"steps": 100, "kind_rows": saved}))
+    env = {"motor_control_mode": "CPG", "task": "velocity", "terrain": "grid", "max_episode_steps": 20,
+           "terrain_options": {"rows": 6, "kinds": ["flat", "rough", "wave"], "rows_per_kind": True,
+                               "start_row_max": 0}}
+    training = {"n_envs": 3, "carry_grid_rows": True, "init_from": {"run": str(source), "total_steps": 100}}
+    config = {"env": env, "training": training}
+    t = TrainingConfig.from_dict(training)
+    expected = [{"flat": 5, "rough": 2, "wave": 0}, {"flat": 5, "rough": 0, "wave": 0}, {"flat": 5, "rough": 2, "wave": 0}]
+    assert carried_grid_rows(config, t, 3) == expected
+    venv = _training_envs(config, t, tmp_path / "run", False, 0, None, carried_grid_rows(config, t, 3))
+    try:
+        assert venv.get_attr("kind_rows") == expected
+    finally:
+        venv.close()
+    fresh = _training_envs(config, TrainingConfig.from_dict({"n_envs": 3}), tmp_path / "fresh", False, 0, None)
+    try:  # start_row_max 0: without the option every kind starts on row 0
+        assert all(set(rows.values()) == {0} for rows in fresh.get_attr("kind_rows"))
+    finally:
+        fresh.close()
+    (source / "grid_rows.yaml").unlink()
+    with pytest.raises(ValueError, match="does not exist"):
+        carried_grid_rows(config, t, 3)
+    with pytest.raises(ValueError, match="--init-from"):
+        carried_grid_rows(config, TrainingConfig.from_dict({"carry_grid_rows": True}), 3)
+    with pytest.raises(ValueError, match="true or false"):
+        TrainingConfig.from_dict({"carry_grid_rows": "yes"})
+    cfg = tmp_path / "carry.yaml"
+    cfg.write_text(yaml.safe_dump({"env": env, "training": {"n_envs": 1, "carry_grid_rows": True}}))
+    with pytest.raises(SystemExit) as refused:
+        run_sb3.main(["--config", str(cfg), "--timesteps", "64", "--out", str(tmp_path / "refused"), "--no-progress"])
+    assert refused.value.code == 2
+    assert not (tmp_path / "refused" / "config.yaml").exists()

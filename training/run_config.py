@@ -56,7 +56,10 @@ class TrainingConfig:
     steps the actor is held while the critic fits; randomization_ramp_steps: env steps over which
     the env's randomisation grows linearly from nominal to its configured ranges
     (:meth:`env.quadruped_gym_env.RandomizationConfig.scaled`; 0: full from the start); init_from: where a fine-tuning started
-    (``run``, ``total_steps``, optionally ``log_std_init``), filled in by ``--init-from``.
+    (``run``, ``total_steps``, optionally ``log_std_init``), filled in by ``--init-from``;
+    carry_grid_rows: a fine-tuning on a grid with ``rows_per_kind`` starts each env on the rows per kind
+    where the ``init_from`` run's envs ended (its ``grid_rows.yaml``, cycled over the env count),
+    not in the grid's lower half, so a new stage does not spend its first steps climbing back.
     """
 
     timesteps: int = 1_000_000
@@ -77,6 +80,7 @@ class TrainingConfig:
     critic_warmup_steps: int = 0
     randomization_ramp_steps: int = 0
     init_from: dict | None = None
+    carry_grid_rows: bool = False
 
     @classmethod
     def from_dict(cls, section) -> "TrainingConfig":
@@ -111,6 +115,8 @@ class TrainingConfig:
         init = t.get("init_from")
         if init is not None and not (isinstance(init, dict) and init.get("run")):
             raise ValueError(f"training.init_from must be a mapping with the source run, got {init!r}")
+        if not isinstance(t.get("carry_grid_rows", False), bool):
+            raise ValueError(f"training.carry_grid_rows must be true or false, got {t['carry_grid_rows']!r}")
         return cls(**t)
 
 

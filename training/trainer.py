@@ -22,6 +22,7 @@ from stable_baselines3.common.callbacks import CallbackList
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
 from env.curriculum import level_histogram
+from env.terrain import GRID_NAME, terrain_config
 from env.symmetry import env_mirrors
 from training.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
 from training.callbacks import (
@@ -91,13 +92,14 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     t = TrainingConfig.from_dict(config["training"])
     normalize = NormalizeConfig.from_dict(config.get("normalize"))
     torch.set_num_threads(t.torch_threads)
+    carried = carried_grid_rows(config, t, t.n_envs) if t.carry_grid_rows and not resuming else None
     starts = _record_start(run, config, command_line)
     curriculum = curriculum_config(config)
     randomization = config["env"].get("randomization")
     if t.randomization_ramp_steps and not (randomization is True or (isinstance(randomization, dict)
                                                                       and randomization.get("enabled", True))):
         raise ValueError("training.randomization_ramp_steps needs env.randomization enabled")
-    venv = _training_envs(config, t, run, resuming, starts, curriculum)
+    venv = _training_envs(config, t, run, resuming, starts, curriculum, carried)
     eval_env = make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None)()
     try:
         algo_cls, symmetry = _algorithm(config["algo"], t, eval_env)
@@ -145,19 +147,38 @@ def _record_start(run: Path, config: dict, command_line: str) -> int:
     return starts
 
 
-def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, starts: int, curriculum):
+def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, starts: int, curriculum,
+                   carried: list | None = None):
     """The ``n_envs`` monitored training envs under ``training.vec`` (and ``workers``), each resumed on the
-    curriculum level (or grid row) it ended on, seeded apart per start."""
+    curriculum level (or grid row) it ended on, or started on the ``carried`` rows, seeded apart per start."""
     n_envs = t.n_envs
     levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
     if resuming and not curriculum and config["env"].get("terrain") == "grid":
         # the grid's own row curriculum picks up where it was: every kind's row, or the last episode's
         levels = (load_kind_rows(run / "grid_rows.yaml", n_envs) if _rows_per_kind(config) else None) \
             or load_grid_rows(run / "monitor", n_envs)
+    elif carried is not None:
+        levels = carried
     seed = t.seed + 1000 * starts
     fns = [make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
                        curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)]
     return vec_env(fns, t)
+
+
+def carried_grid_rows(config: dict, t: TrainingConfig, n_envs: int) -> list[dict]:
+    """``training.carry_grid_rows``: per env, the rows per kind where the ``init_from`` run's envs
+    ended (cycled over ``n_envs``), each within this grid's rows; a kind the source did not train
+    on starts on row 0. ValueError without a source run or its rows."""
+    if t.init_from is None or not _rows_per_kind(config):
+        raise ValueError("training.carry_grid_rows starts a fine-tuning (--init-from) on a grid with "
+                         "terrain_options rows_per_kind: true where its source ended")
+    source = Path(t.init_from["run"]) / "grid_rows.yaml"
+    rows = load_kind_rows(source, n_envs)
+    if rows is None:
+        raise ValueError(f"training.carry_grid_rows: {source} does not exist (the source run kept no rows per kind)")
+    grid = terrain_config(GRID_NAME, config["env"].get("terrain_options"))
+    kinds = sorted(set(grid.column_kinds()))
+    return [{kind: min(max(int(env_rows.get(kind, 0)), 0), grid.rows - 1) for kind in kinds} for env_rows in rows]
 
 
 def _rows_per_kind(config: dict) -> bool:
