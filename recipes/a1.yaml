@@ -147,3 +147,21 @@ stages:
       env:
         action_options: {cpg_foot_x_offset_m: 0.07}
         task_options: {extra_weights: {foot_edge: 0.3}}
+  - name: a1_grid_steep
+    # the ninth stage's falls on the courses (selection seeds 46400+): on 20 and 30 deg ramps the
+    # trunk turns off its heading while it climbs and rolls over (every fall a roll), and the grid
+    # never built a slope past 25 deg: the slopes' columns now rise to 32 deg at their top row. The
+    # batch of each update comes from 32 envs of 128 steps instead of 8 of 512 (the same 4,096
+    # samples, four times the tiles and episodes in each), and every env starts on the rows where
+    # the ninth stage's envs ended instead of climbing back from the lower half
+    seed: 310
+    steps: 3000000
+    start: previous
+    hp: {n_steps: 128}
+    overrides:
+      env:
+        terrain_options:
+          kind_options:
+            pyramid_slopes: {ranges: {slope_deg: [5.0, 32.0]}}
+            pyramid_slopes_pit: {ranges: {slope_deg: [5.0, 32.0]}}
+      training: {n_envs: 32, carry_grid_rows: true}
