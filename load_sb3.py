@@ -32,6 +32,7 @@ from env.tasks import TaskConfig
 from evaluation.replay import (
     LoadedPolicy,
     evaluate_episodes,
+    falls_text,
     jsonable,
     parse_command,
     planar_policy,
@@ -266,7 +267,7 @@ def main(argv=None) -> int:
         f" (command {summary['command']})" if isinstance(summary["command"], float) or
         (planar and not isinstance(summary["command"][0], list)) else " (several commands)")
     print(f"{run}: {summary['episodes']} episodes, return {summary['return_mean']:.1f} ± {summary['return_std']:.1f}, "
-          f"speed {summary['forward_speed_mean']:.3f} m/s{command_text}, falls {summary['falls']}, "
+          f"speed {summary['forward_speed_mean']:.3f} m/s{command_text}, {falls_text(summary['falls'], summary['falls_by'])}, "
           f"success {summary['success_rate']:.2f}, CoT {summary['cost_of_transport_mean']:.2f}")
     if planar:
         print("  " + _planar_text(summary))

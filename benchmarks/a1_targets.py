@@ -44,6 +44,7 @@ from evaluation.replay import (
     LoadedPolicy,
     evaluate_episodes,
     fall_summary,
+    falls_text,
     planar_policy,
     replay_config,
 )
@@ -125,11 +126,6 @@ def _merged_falls(summaries: list[dict]) -> dict:
                 merged[key][name] = merged[key].get(name, 0) + n
     return {key: dict(sorted(counts.items())) for key, counts in merged.items()}
 
-
-def falls_text(falls: int, by: dict) -> str:
-    """``7 falls (pitch 5, roll 3)``: a row's falls and the fall test's causes that held at them."""
-    causes = ", ".join(f"{name} {n}" for name, n in sorted(by["causes"].items(), key=lambda kv: (-kv[1], kv[0])))
-    return f"{falls} falls" + (f" ({causes})" if causes else "")
 
 
 def main(argv=None) -> int:

@@ -230,6 +230,13 @@ def fall_summary(rows: list[dict]) -> dict:
     return {"causes": dict(sorted(causes.items())), "sections": dict(sorted(sections.items()))}
 
 
+def falls_text(falls: int, by: dict) -> str:
+    """``7 falls (pitch 5, roll 3)``: a count of falls and the fall test's causes that held at them
+    (:func:`fall_summary`), the most frequent first."""
+    causes = ", ".join(f"{name} {n}" for name, n in sorted(by["causes"].items(), key=lambda kv: (-kv[1], kv[0])))
+    return f"{falls} falls" + (f" ({causes})" if causes else "")
+
+
 def episode_outcomes(policy: LoadedPolicy, config: dict, seeds: list[int], commands: list | None = None) -> list[dict]:
     """Seeded episodes without the gait log (checkpoint selection): success, fall, return,
     distance, length, command and tracking error (``|settled speed − command|``, NaN without a
@@ -317,6 +324,7 @@ def summarise(episodes: list[dict], config: dict, run: Path, model_path: Path, d
         "forward_speed_std": float(np.std(speeds)),
         "distance_mean": mean("distance_m"),
         "falls": int(sum(e["fell"] for e in episodes)),
+        "falls_by": fall_summary(episodes),
         "success_rate": float(np.mean([e["success"] for e in episodes])),
         "success_definition": ("non-flat terrain: the trunk passed the finish line (finish_margin_m beyond the "
                                "finish platform's start) without a fall in the episode; flat: no fall"),

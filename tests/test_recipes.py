@@ -627,7 +627,8 @@ def test_grid_targets_drive_a_planar_policy_on_hard_tiles_and_refuse_other_polic
 def test_a1_targets_measures_and_judges_every_row_it_is_given(tmp_path, run_script, capsys):
     """models/a1's table on models/omni (a flat-ground planar policy): a course, the pushes and a
     flat command, each judged against its target; a forward-speed policy is refused."""
-    from benchmarks.a1_targets import FLAT_BANDS, falls_text, flat_command_row, judged
+    from benchmarks.a1_targets import FLAT_BANDS, flat_command_row, judged
+    from evaluation.replay import falls_text
 
     with pytest.raises(SystemExit) as refused:
         run_script("benchmarks/a1_targets.py", "--policy", "models/flat", "--seed", 7000)
