@@ -142,7 +142,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 2523088
+  timesteps: 2310088
   n_envs: 8
   vec: subproc
   torch_threads: 1

@@ -32,3 +32,20 @@
     rough: 3.75
     stepping_stones: 0.25
     wave: 3.5
+- start: 2
+  status: finished
+  steps: 2310144
+  total_steps: 3000056
+  wall_minutes: 82.65
+  steps_per_s: 465.8
+  grid_kind_row_means:
+    discrete_obstacles: 5.75
+    flat: 5.88
+    gap: 0.38
+    pyramid_slopes: 6.88
+    pyramid_slopes_pit: 3.88
+    pyramid_stairs: 3.88
+    pyramid_stairs_pit: 3.25
+    rough: 7.25
+    stepping_stones: 0.38
+    wave: 7.12
