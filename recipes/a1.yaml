@@ -148,9 +148,10 @@ stages:
         action_options: {cpg_foot_x_offset_m: 0.07}
         task_options: {extra_weights: {foot_edge: 0.3}}
   - name: a1_grid_steep
-    # the ninth stage's falls on the courses (selection seeds 46400+): on 20 and 30 deg ramps the
-    # trunk turns off its heading while it climbs and rolls over (every fall a roll), and the grid
-    # never built a slope past 25 deg: the slopes' columns now rise to 32 deg at their top row. The
+    # the eighth and ninth stages' falls on the courses (selection seeds 46400+): on 20 and 30 deg
+    # ramps the trunk turns off its heading while it climbs and rolls over (the ninth: 8 of 8 falls
+    # on 30 deg ramps a roll), and the grid never built a slope past 25 deg: the slopes' columns
+    # now rise to 32 deg at their top row. The
     # batch of each update comes from 32 envs of 128 steps instead of 8 of 512 (the same 4,096
     # samples, four times the tiles and episodes in each), and every env starts on the rows where
     # the ninth stage's envs ended instead of climbing back from the lower half
