@@ -8,8 +8,9 @@
 # height channels) and the curriculum a row per kind; the fifth the height samples around each
 # foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
 # climb out of and a cost on toes against risers; the seventh charges swings below the ground
-# ahead; the eighth lets the swings rise to 20 cm and levels the feet by half the trunk's tilt; the ninth (in progress) gives each
-# foot a stride-centre shift and charges feet standing on edges. Still to come: the courses' gaps and stairs
+# ahead; the eighth lets the swings rise to 20 cm and levels the feet by half the trunk's tilt; the ninth gives each
+# foot a stride-centre shift and charges feet standing on edges; the tenth (in progress) builds slopes to 32 deg and
+# draws each update from 32 envs. Still to come: the courses' gaps and stairs
 # (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
 # this policy's actions directly).
 name: a1
