@@ -153,7 +153,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 3000000
+  timesteps: 1418528
   n_envs: 32
   vec: subproc
   torch_threads: 1

@@ -1,63 +1,63 @@
 kind_rows:
 - discrete_obstacles: 5
   flat: 8
-  gap: 1
+  gap: 2
   pyramid_slopes: 8
   pyramid_slopes_pit: 3
   pyramid_stairs: 5
-  pyramid_stairs_pit: 5
+  pyramid_stairs_pit: 4
   rough: 8
-  stepping_stones: 0
+  stepping_stones: 1
   wave: 5
 - discrete_obstacles: 5
-  flat: 8
-  gap: 1
-  pyramid_slopes: 6
+  flat: 7
+  gap: 0
+  pyramid_slopes: 5
   pyramid_slopes_pit: 4
   pyramid_stairs: 2
-  pyramid_stairs_pit: 5
-  rough: 9
-  stepping_stones: 0
+  pyramid_stairs_pit: 4
+  rough: 6
+  stepping_stones: 1
   wave: 8
 - discrete_obstacles: 8
   flat: 9
-  gap: 1
+  gap: 0
   pyramid_slopes: 6
   pyramid_slopes_pit: 3
   pyramid_stairs: 5
-  pyramid_stairs_pit: 3
-  rough: 9
-  stepping_stones: 0
+  pyramid_stairs_pit: 2
+  rough: 0
+  stepping_stones: 1
   wave: 9
 - discrete_obstacles: 8
   flat: 7
-  gap: 1
-  pyramid_slopes: 2
+  gap: 2
+  pyramid_slopes: 3
   pyramid_slopes_pit: 5
   pyramid_stairs: 7
   pyramid_stairs_pit: 3
-  rough: 9
+  rough: 6
   stepping_stones: 0
-  wave: 8
-- discrete_obstacles: 7
+  wave: 7
+- discrete_obstacles: 6
   flat: 9
-  gap: 1
+  gap: 2
   pyramid_slopes: 4
   pyramid_slopes_pit: 3
   pyramid_stairs: 3
   pyramid_stairs_pit: 4
-  rough: 7
+  rough: 6
   stepping_stones: 0
-  wave: 7
-- discrete_obstacles: 5
+  wave: 6
+- discrete_obstacles: 4
   flat: 6
-  gap: 0
+  gap: 1
   pyramid_slopes: 9
   pyramid_slopes_pit: 4
   pyramid_stairs: 4
   pyramid_stairs_pit: 3
   rough: 8
-  stepping_stones: 1
+  stepping_stones: 0
   wave: 7
 - discrete_obstacles: 1
   flat: 7
@@ -67,75 +67,75 @@ kind_rows:
   pyramid_stairs: 4
   pyramid_stairs_pit: 4
   rough: 5
-  stepping_stones: 1
-  wave: 7
+  stepping_stones: 2
+  wave: 6
+- discrete_obstacles: 7
+  flat: 6
+  gap: 0
+  pyramid_slopes: 7
+  pyramid_slopes_pit: 3
+  pyramid_stairs: 3
+  pyramid_stairs_pit: 2
+  rough: 9
+  stepping_stones: 0
+  wave: 6
 - discrete_obstacles: 7
   flat: 5
   gap: 0
   pyramid_slopes: 8
-  pyramid_slopes_pit: 3
-  pyramid_stairs: 3
-  pyramid_stairs_pit: 2
-  rough: 8
-  stepping_stones: 0
-  wave: 6
-- discrete_obstacles: 7
-  flat: 4
-  gap: 0
-  pyramid_slopes: 7
   pyramid_slopes_pit: 1
   pyramid_stairs: 5
   pyramid_stairs_pit: 2
   rough: 9
-  stepping_stones: 0
+  stepping_stones: 1
   wave: 6
 - discrete_obstacles: 6
-  flat: 5
-  gap: 0
-  pyramid_slopes: 6
+  flat: 6
+  gap: 1
+  pyramid_slopes: 5
   pyramid_slopes_pit: 5
-  pyramid_stairs: 2
+  pyramid_stairs: 3
   pyramid_stairs_pit: 2
   rough: 9
-  stepping_stones: 1
+  stepping_stones: 0
   wave: 8
 - discrete_obstacles: 8
-  flat: 7
-  gap: 0
+  flat: 8
+  gap: 1
   pyramid_slopes: 6
   pyramid_slopes_pit: 4
   pyramid_stairs: 5
   pyramid_stairs_pit: 3
   rough: 7
-  stepping_stones: 0
+  stepping_stones: 1
   wave: 9
 - discrete_obstacles: 5
-  flat: 5
+  flat: 7
   gap: 0
   pyramid_slopes: 2
   pyramid_slopes_pit: 5
   pyramid_stairs: 6
   pyramid_stairs_pit: 3
-  rough: 7
-  stepping_stones: 0
-  wave: 8
+  rough: 8
+  stepping_stones: 1
+  wave: 9
 - discrete_obstacles: 7
-  flat: 7
-  gap: 2
-  pyramid_slopes: 7
-  pyramid_slopes_pit: 2
-  pyramid_stairs: 3
+  flat: 8
+  gap: 1
+  pyramid_slopes: 6
+  pyramid_slopes_pit: 3
+  pyramid_stairs: 2
   pyramid_stairs_pit: 5
-  rough: 7
+  rough: 8
   stepping_stones: 0
-  wave: 6
+  wave: 4
 - discrete_obstacles: 7
   flat: 1
   gap: 0
   pyramid_slopes: 7
   pyramid_slopes_pit: 4
-  pyramid_stairs: 3
-  pyramid_stairs_pit: 5
+  pyramid_stairs: 2
+  pyramid_stairs_pit: 3
   rough: 8
   stepping_stones: 1
   wave: 7
@@ -143,34 +143,34 @@ kind_rows:
   flat: 9
   gap: 0
   pyramid_slopes: 7
-  pyramid_slopes_pit: 3
+  pyramid_slopes_pit: 2
   pyramid_stairs: 5
   pyramid_stairs_pit: 2
   rough: 9
   stepping_stones: 0
-  wave: 7
+  wave: 8
 - discrete_obstacles: 8
-  flat: 7
+  flat: 8
   gap: 0
   pyramid_slopes: 6
   pyramid_slopes_pit: 3
   pyramid_stairs: 3
-  pyramid_stairs_pit: 0
+  pyramid_stairs_pit: 2
   rough: 3
   stepping_stones: 0
   wave: 6
-- discrete_obstacles: 5
-  flat: 6
+- discrete_obstacles: 6
+  flat: 8
   gap: 0
   pyramid_slopes: 7
   pyramid_slopes_pit: 3
   pyramid_stairs: 5
-  pyramid_stairs_pit: 3
+  pyramid_stairs_pit: 4
   rough: 7
   stepping_stones: 0
   wave: 7
-- discrete_obstacles: 6
-  flat: 7
+- discrete_obstacles: 5
+  flat: 8
   gap: 0
   pyramid_slopes: 6
   pyramid_slopes_pit: 4
@@ -179,98 +179,98 @@ kind_rows:
   rough: 6
   stepping_stones: 0
   wave: 7
-- discrete_obstacles: 8
-  flat: 4
+- discrete_obstacles: 9
+  flat: 5
   gap: 0
-  pyramid_slopes: 5
+  pyramid_slopes: 6
   pyramid_slopes_pit: 2
   pyramid_stairs: 3
-  pyramid_stairs_pit: 2
-  rough: 6
-  stepping_stones: 0
-  wave: 8
-- discrete_obstacles: 4
-  flat: 6
-  gap: 1
-  pyramid_slopes: 1
-  pyramid_slopes_pit: 4
-  pyramid_stairs: 4
   pyramid_stairs_pit: 3
   rough: 6
   stepping_stones: 0
+  wave: 7
+- discrete_obstacles: 4
+  flat: 6
+  gap: 0
+  pyramid_slopes: 1
+  pyramid_slopes_pit: 3
+  pyramid_stairs: 5
+  pyramid_stairs_pit: 4
+  rough: 6
+  stepping_stones: 0
   wave: 8
-- discrete_obstacles: 7
+- discrete_obstacles: 8
   flat: 1
   gap: 0
-  pyramid_slopes: 4
+  pyramid_slopes: 5
   pyramid_slopes_pit: 3
   pyramid_stairs: 4
   pyramid_stairs_pit: 3
   rough: 7
-  stepping_stones: 1
-  wave: 6
-- discrete_obstacles: 6
+  stepping_stones: 0
+  wave: 8
+- discrete_obstacles: 5
   flat: 7
   gap: 0
   pyramid_slopes: 8
-  pyramid_slopes_pit: 3
-  pyramid_stairs: 2
+  pyramid_slopes_pit: 1
+  pyramid_stairs: 3
   pyramid_stairs_pit: 2
   rough: 7
-  stepping_stones: 0
+  stepping_stones: 1
   wave: 7
 - discrete_obstacles: 5
   flat: 8
   gap: 0
-  pyramid_slopes: 8
+  pyramid_slopes: 7
   pyramid_slopes_pit: 3
   pyramid_stairs: 6
-  pyramid_stairs_pit: 1
-  rough: 8
-  stepping_stones: 1
+  pyramid_stairs_pit: 2
+  rough: 9
+  stepping_stones: 0
   wave: 5
 - discrete_obstacles: 8
-  flat: 9
-  gap: 1
-  pyramid_slopes: 5
+  flat: 3
+  gap: 0
+  pyramid_slopes: 6
   pyramid_slopes_pit: 3
   pyramid_stairs: 3
-  pyramid_stairs_pit: 2
+  pyramid_stairs_pit: 1
   rough: 7
   stepping_stones: 0
-  wave: 7
+  wave: 8
 - discrete_obstacles: 3
   flat: 8
   gap: 1
   pyramid_slopes: 7
   pyramid_slopes_pit: 3
   pyramid_stairs: 5
-  pyramid_stairs_pit: 4
+  pyramid_stairs_pit: 5
   rough: 8
-  stepping_stones: 1
-  wave: 8
-- discrete_obstacles: 8
-  flat: 5
+  stepping_stones: 0
+  wave: 9
+- discrete_obstacles: 7
+  flat: 7
   gap: 1
   pyramid_slopes: 4
   pyramid_slopes_pit: 4
-  pyramid_stairs: 5
-  pyramid_stairs_pit: 4
+  pyramid_stairs: 4
+  pyramid_stairs_pit: 3
   rough: 9
-  stepping_stones: 0
+  stepping_stones: 1
   wave: 7
-- discrete_obstacles: 9
+- discrete_obstacles: 1
   flat: 5
   gap: 0
   pyramid_slopes: 7
   pyramid_slopes_pit: 3
   pyramid_stairs: 4
-  pyramid_stairs_pit: 3
+  pyramid_stairs_pit: 4
   rough: 2
   stepping_stones: 0
-  wave: 9
+  wave: 8
 - discrete_obstacles: 7
-  flat: 6
+  flat: 9
   gap: 1
   pyramid_slopes: 3
   pyramid_slopes_pit: 4
@@ -280,17 +280,17 @@ kind_rows:
   stepping_stones: 0
   wave: 8
 - discrete_obstacles: 8
-  flat: 8
-  gap: 0
+  flat: 7
+  gap: 1
   pyramid_slopes: 6
   pyramid_slopes_pit: 4
   pyramid_stairs: 5
-  pyramid_stairs_pit: 2
-  rough: 7
+  pyramid_stairs_pit: 3
+  rough: 8
   stepping_stones: 0
   wave: 7
 - discrete_obstacles: 5
-  flat: 4
+  flat: 5
   gap: 0
   pyramid_slopes: 6
   pyramid_slopes_pit: 4
@@ -298,25 +298,25 @@ kind_rows:
   pyramid_stairs_pit: 5
   rough: 9
   stepping_stones: 0
-  wave: 6
-- discrete_obstacles: 3
-  flat: 9
-  gap: 1
+  wave: 5
+- discrete_obstacles: 4
+  flat: 4
+  gap: 0
   pyramid_slopes: 6
-  pyramid_slopes_pit: 2
+  pyramid_slopes_pit: 1
   pyramid_stairs: 5
   pyramid_stairs_pit: 4
   rough: 1
   stepping_stones: 0
   wave: 7
-- discrete_obstacles: 5
+- discrete_obstacles: 6
   flat: 4
-  gap: 0
+  gap: 1
   pyramid_slopes: 7
   pyramid_slopes_pit: 3
-  pyramid_stairs: 3
+  pyramid_stairs: 4
   pyramid_stairs_pit: 3
   rough: 6
   stepping_stones: 0
-  wave: 7
-steps: 1581056
+  wave: 8
+steps: 1958304
