@@ -127,7 +127,6 @@ def _merged_falls(summaries: list[dict]) -> dict:
     return {key: dict(sorted(counts.items())) for key, counts in merged.items()}
 
 
-
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--policy", required=True, help="a planar-command policy's run folder")
