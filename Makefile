@@ -29,7 +29,7 @@ sim2sim: $(STAMP)
 	MPLBACKEND=Agg $(PY) benchmarks/sim2sim.py --preset trot trot-fast --episodes 5 --duration 10 --out results/sim2sim_cpg
 
 # One 960 x 540 frame of each shipped policy on its own course (the README's pictures).
-FRAMES := flat:6000:3 flat_sac:6000:3 slopes:50001:2.5 stairs:50001:4 gaps:50001:3 terrain:50003:9 omni:7000:4
+FRAMES := flat:6000:3 flat_sac:6000:3 slopes:50001:2.5 stairs:50001:4 gaps:50001:3 terrain:50003:9 omni:7000:4 a1:51005:4
 frames: $(STAMP)
 	mkdir -p docs/frames
 	for spec in $(FRAMES); do \
@@ -59,6 +59,13 @@ heldout: $(STAMP)
 	  cp results/heldout/$$m/eval.json models/$$m/; done
 	$(PY) load_sb3.py models/omni --episodes 10 --seed 51000 --command $(OMNI_COMMANDS) --out results/heldout/omni
 	cp results/heldout/omni/eval.json models/omni/
+	$(PY) benchmarks/a1_targets.py --policy models/a1 --episodes 20 --flat-episodes 10 --seed 51000 --out results/heldout/a1
+	cp results/heldout/a1/a1_targets.json models/a1/eval.json
+	$(PY) benchmarks/a1_targets.py --policy models/omni --episodes 20 --flat-episodes 10 --seed 51000 --out results/heldout/a1_omni
+	cp results/heldout/a1_omni/a1_targets.json models/a1/baseline_omni.json
+	$(PY) benchmarks/terrain_targets.py --policy models/terrain --courses mixed gaps_30cm stairs_15cm slopes_30deg \
+	  stairs_20cm gaps_40cm --episodes 20 --seed 51000 --out results/heldout/a1_terrain
+	cp results/heldout/a1_terrain/targets.json models/a1/baseline_terrain.json
 
 # The README's figures and tables from the shipped models (after `make heldout` when a model changed).
 figures: frames

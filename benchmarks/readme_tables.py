@@ -134,9 +134,73 @@ def omni_table() -> str:
     return "\n".join(lines) + f"\n\nHeld-out seeds {seeds[0]}–{seeds[-1]} per command; {_noise(data)}.\n"
 
 
+def falls_by_cause(row: dict) -> str:
+    """A row's falls by the fall test's cause, most frequent first: ``roll 12, pitch 3``, or ``none``."""
+    causes = sorted(row.get("falls_by", {}).get("causes", {}).items(), key=lambda kv: (-kv[1], kv[0]))
+    return ", ".join(f"{name} {n}" for name, n in causes) or "none"
+
+
+def _a1_result(row: dict) -> str:
+    return f"{row['successes']}/{row['episodes']}" + (" commands" if row["row"] == "flat" else "")
+
+
+def a1_table() -> str:
+    """``models/a1``'s held-out target table from its ``eval.json`` (``benchmarks/a1_targets.py``)."""
+    data = load("models/a1/eval.json")
+    lines = ["| case | target | result | 95 % interval | falls by cause | met |", "|---|---|---|---|---|---|"]
+    for r in data["rows"]:
+        span = "–" if r["row"] == "flat" else interval(r["successes"], r["episodes"])
+        lines.append(f"| {r['row']} | {r['target']} | {_a1_result(r)} | {span} | {falls_by_cause(r)} | "
+                     f"{'yes' if r['met'] else 'no'} |")
+    met = sum(r["met"] for r in data["rows"])
+    seed = data["seed"]
+    return ("\n".join(lines) + f"\n\nHeld-out seeds {seed}–{seed + data['episodes'] - 1}, {data['episodes']} episodes a "
+            f"row ({data['flat_episodes']} per flat command); {met} of {len(data['rows'])} rows met.\n")
+
+
+def a1_baselines_table() -> str:
+    """``models/a1`` beside ``models/omni`` (the same table, ``baseline_omni.json``) and ``models/terrain``
+    (its courses, ``baseline_terrain.json``) on the same seeds: who succeeds most on each row."""
+    a1 = load("models/a1/eval.json")
+    omni = {r["row"]: r for r in load("models/a1/baseline_omni.json")["rows"]}
+    terrain = {r["course"]: r for r in load("models/a1/baseline_terrain.json")["rows"]}
+    lines = ["| case | `models/a1` | `models/omni` | `models/terrain` | most successes |", "|---|---|---|---|---|"]
+    for r in a1["rows"]:
+        cells = {"models/a1": r, "models/omni": omni.get(r["row"])}
+        course = r["measured"].get("course") if r["row"] != "flat" else None
+        if course is not None and course in terrain:
+            cells["models/terrain"] = terrain[course]
+        text = {name: (_a1_result({**c, "row": r["row"]}) if c is not None else "–") for name, c in cells.items()}
+        own_ground = r["measured"].get("case") == "grid_push_1m_s"  # pushed on each policy's own training terrain
+        if own_ground:
+            text["models/omni"] += " (on flat ground)"
+            del cells["models/omni"]
+        rates = {name: c["successes"] / c["episodes"] for name, c in cells.items() if c is not None}
+        best = max(rates.values())
+        leaders = [f"`{name}`" for name, rate in rates.items() if rate == best]
+        ranked = ("–" if len(rates) < 2 else " and ".join(leaders) if best > 0 else "none")
+        lines.append(f"| {r['row']} | {text['models/a1']} | {text['models/omni']} | {text.get('models/terrain', '–')} | "
+                     f"{ranked} |")
+    seed = a1["seed"]
+    return ("\n".join(lines) + f"\n\nSeeds {seed}–{seed + a1['episodes'] - 1} for every policy (held out); "
+            "`models/terrain` takes no planar command, so only its courses are measured, with its own forward "
+            "command and its heading assist. The pushes are on each policy's own training terrain: the grid for "
+            "`models/a1`, flat ground for `models/omni` (not the same case, so not ranked).\n")
+
+
 def shipped_table() -> str:
     """README's table of shipped policies: each one's held-out headline, from its JSON."""
     lines = ["| policy | held-out result | 95 % interval | measured on |", "|---|---|---|---|"]
+    data = load("models/a1/eval.json")
+    rows = {r["row"]: r for r in data["rows"]}
+    met = [r["row"] for r in data["rows"] if r["met"]]
+    headline = rows["mixed course"]
+    results = "; ".join(f"{name} {_a1_result(rows[name])}" for name in
+                        ("flat", "mixed course", "15 cm stairs, up and down", "tile: rough 8 cm", "tile: obstacles 10 cm",
+                         "tile: 25° pyramid slopes", "MuJoCo: flat"))
+    lines.append(f"| `models/a1` | {len(met)} of {len(rows)} target rows met; {results} | mixed course "
+                 f"{interval(headline['successes'], headline['episodes'])} | courses, grid tiles and MuJoCo, "
+                 "training start noise, strict rule |")
     for model in ("flat_nominal", "flat", "flat_sac", "omni"):
         data = load(f"models/{model}/eval.json")
         n, falls = data["episodes"], data["falls"]
@@ -215,6 +279,7 @@ def renderers() -> dict:
     out.update({f"heldout/{m}": (lambda m=m: course_table(m)) for m in COURSE_MODELS})
     out.update({f"heldout/{m}": (lambda m=m: speed_table(m)) for m in SPEED_MODELS})
     out["lineage/terrain"] = lambda: lineage_table("terrain")
+    out.update({"heldout/a1": a1_table, "baselines/a1": a1_baselines_table, "lineage/a1": lambda: lineage_table("a1")})
     return out
 
 

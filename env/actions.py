@@ -495,6 +495,14 @@ class ActionMapper:
         time (s) until then, from the network's state and the last control step's channels,
         or those of ``action`` with its stride scales times ``step_factor`` (the frequencies
         as commanded, without the coupling's pull; a prediction)."""
+        xy, t_td = self.touchdowns_xy(action, step_factor, direction_offset_rad)
+        return xy[:, 0], t_td
+
+    def touchdowns_xy(self, action: np.ndarray | None = None, step_factor: np.ndarray | None = None,
+                      direction_offset_rad: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`touchdowns` with the foot's y too: (4, 2) leg-frame (x, y) (m) at the next
+        touchdown, the stride along its step direction about the stride centre (the hip's lateral
+        foot position), and the time (s) until then."""
         net, p = self.planner.network, self.config.cpg
         if action is None:
             step_scale, x_shift, omega, direction, frequency = self._last_channels
@@ -504,7 +512,9 @@ class ActionMapper:
             if step_factor is not None:
                 step_scale = np.asarray(step_scale) * np.asarray(step_factor)
             frequency = self._frequency_scale(action) * self._cadence(step_scale)
-        x_td = p.d_step_m * np.asarray(step_scale) * net.r * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
+        stride = p.d_step_m * np.asarray(step_scale) * net.r
+        x_td = stride * np.cos(direction) + p.x_offset_m + np.asarray(x_shift)
+        y_td = stride * np.sin(direction) + self.planner.foot_y
         if omega is None:
             w_swing = p.omega_swing_rad_s * np.broadcast_to(frequency, (4,))
             w_stance = p.omega_stance_rad_s * np.broadcast_to(frequency, (4,))
@@ -513,7 +523,7 @@ class ActionMapper:
         theta = np.mod(net.theta, 2 * np.pi)
         in_swing = theta < np.pi
         t_td = np.where(in_swing, (np.pi - theta) / w_swing, (2 * np.pi - theta) / w_stance + np.pi / w_swing)
-        return x_td, t_td
+        return np.column_stack([np.broadcast_to(x_td, (4,)), np.broadcast_to(y_td, (4,))]), t_td
 
     def _cpg_feet(self, action: np.ndarray, extra_x_shift_m=None, step_factor=None, direction_offset_rad=None,
                   extra_y_shift_m=None, extra_z_shift_m=None) -> tuple:

@@ -18,6 +18,12 @@ to step on, finer than the trunk's grid (the height samples around each foot of 
 perceptive policy, Miki et al., Science Robotics 2022). They come from the same source and
 carry the same noise as the heightmap.
 
+``landing_heights`` (CPG mode) appends, per foot, the heights of the same source relative to the
+foot at where it is predicted to touch down next (``landing_edges``' point, in both ground axes on
+a tile world) and on rings of ``landing_heights_rings_m`` around it: whether the next foothold is a
+step up, a step down or a gap, read from the perceived terrain at a point the robot's own state
+and CPG give (no edge or label of the true geometry).
+
 ``foot_edges`` (an option of either preset) appends, per foot, the distance along the
 course (x, m) to the next edge ahead and from the last edge behind (a gap's rims, a
 step's nosing; clipped to ``edge_range_m``): the exact version of what the heightmap
@@ -72,6 +78,8 @@ class ObservationConfig:
         step, from the env's seeded generator (a perceived heightmap, not the true one).
     foot_heights_rings_m / foot_heights_ring_points: the rings (radii, m; empty: off) of the
         height samples around each foot and the points on each ring (module docstring).
+    landing_heights / landing_heights_rings_m: the height samples at each foot's predicted
+        touchdown point and on these rings around it (``foot_heights_ring_points`` each; CPG mode).
     """
 
     preset: str = "default"
@@ -89,12 +97,17 @@ class ObservationConfig:
     heightmap_noise_m: float = 0.0
     foot_heights_rings_m: tuple[float, ...] = ()
     foot_heights_ring_points: int = 8
+    landing_heights: bool = False
+    landing_heights_rings_m: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
-        rings = tuple(float(r) for r in self.foot_heights_rings_m)
-        if not all(np.isfinite(r) and 0 < r <= 0.5 for r in rings):
-            raise ValueError(f"foot_heights_rings_m must be radii in (0, 0.5] m, got {self.foot_heights_rings_m}")
-        object.__setattr__(self, "foot_heights_rings_m", rings)
+        for name in ("foot_heights_rings_m", "landing_heights_rings_m"):
+            rings = tuple(float(r) for r in getattr(self, name))
+            if not all(np.isfinite(r) and 0 < r <= 0.5 for r in rings):
+                raise ValueError(f"{name} must be radii in (0, 0.5] m, got {getattr(self, name)}")
+            object.__setattr__(self, name, rings)
+        if self.landing_heights_rings_m and not self.landing_heights:
+            raise ValueError("landing_heights_rings_m needs landing_heights: true")
         n = self.foot_heights_ring_points
         if not (isinstance(n, (int, np.integer)) and 1 <= n <= 32):
             raise ValueError(f"foot_heights_ring_points must be an integer in 1 … 32, got {n!r}")
@@ -110,15 +123,23 @@ class ObservationConfig:
         if not (np.isfinite(self.noise_std) and self.noise_std >= 0):
             raise ValueError(f"noise_std must be non-negative, got {self.noise_std}")
 
+    def _pattern(self, rings: tuple[float, ...]) -> np.ndarray:
+        """(P, 2) offsets (m, yaw frame): the centre, then each ring's points counter-clockwise from straight ahead."""
+        angles = 2 * np.pi * np.arange(self.foot_heights_ring_points) / self.foot_heights_ring_points
+        ring = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        return np.concatenate([np.zeros((1, 2))] + [r * ring for r in rings])
+
     @property
     def foot_pattern(self) -> np.ndarray:
         """(P, 2) offsets (m, yaw frame) of the height samples around one foot: the foot's own
         point, then each ring's points counter-clockwise from straight ahead (empty when off)."""
-        if not self.foot_heights_rings_m:
-            return np.zeros((0, 2))
-        angles = 2 * np.pi * np.arange(self.foot_heights_ring_points) / self.foot_heights_ring_points
-        ring = np.stack([np.cos(angles), np.sin(angles)], axis=1)
-        return np.concatenate([np.zeros((1, 2))] + [r * ring for r in self.foot_heights_rings_m])
+        return self._pattern(self.foot_heights_rings_m) if self.foot_heights_rings_m else np.zeros((0, 2))
+
+    @property
+    def landing_pattern(self) -> np.ndarray:
+        """(P, 2) offsets (m, yaw frame) of the height samples around one foot's predicted
+        touchdown point (empty when ``landing_heights`` is off)."""
+        return self._pattern(self.landing_heights_rings_m) if self.landing_heights else np.zeros((0, 2))
 
     @property
     def grid_points(self) -> np.ndarray:
@@ -201,6 +222,10 @@ def build_layout(config: ObservationConfig, action_size: int, cpg=None, command_
         groups.append(_group("heightmap", len(config.grid_points), config.heightmap_clip_m, 0.01))
     if config.foot_heights_rings_m:
         groups.append(_group("foot_heights", 4 * len(config.foot_pattern), config.heightmap_clip_m, 0.01))
+    if config.landing_heights:
+        if cpg is None:
+            raise ValueError("the landing_heights observation needs motor_control_mode CPG")
+        groups.append(_group("landing_heights", 4 * len(config.landing_pattern), config.heightmap_clip_m, 0.01))
     if config.foot_edges:
         groups.append(_group("foot_edges", 8, config.edge_range_m, 0.01, low=0.0))
     if config.landing_edges:

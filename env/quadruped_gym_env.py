@@ -318,6 +318,7 @@ class QuadrupedGymEnv(gym.Env):
         self._needs_section = bool(self.config.task.overspeed_free_terrains)
         self._grid = cfg.observation.grid_points if cfg.observation.preset == "heightmap" else None
         self._foot_pattern = cfg.observation.foot_pattern if cfg.observation.foot_heights_rings_m else None
+        self._landing_pattern = cfg.observation.landing_pattern if cfg.observation.landing_heights else None
         self._targets: Targets | None = None
         self._randomization: dict = {}
         self._drawn_randomization = self.config.randomization
@@ -818,6 +819,8 @@ class QuadrupedGymEnv(gym.Env):
                 parts["heightmap"] = self._heightmap_points()
             if self._foot_pattern is not None:
                 parts["feet"] = self._foot_points()
+            if self._landing_pattern is not None:
+                parts["landing"] = self._landing_height_points()
         if self._needs_clearance:
             parts["clearance"] = self._clearance_points(self.command_now())
         heights = self._terrain.world.height_at(np.concatenate(list(parts.values())))
@@ -879,13 +882,16 @@ class QuadrupedGymEnv(gym.Env):
     def predicted_touchdown_xy(self, action: np.ndarray | None = None, step_factor: np.ndarray | None = None,
                                direction_offset_rad: np.ndarray | None = None) -> np.ndarray:
         """CPG mode: world (x, y) (m), (4, 2), where each foot is predicted to touch down next, as
-        :meth:`predicted_touchdown_x` in both ground axes."""
+        :meth:`predicted_touchdown_x` in both ground axes: the hip, plus the trunk's planar velocity
+        times the time to touchdown, plus the foot's leg-frame (x, y) at touchdown (its stride along
+        its step direction, its lateral offset from the hip) turned with the trunk's heading."""
         s = self._state
-        x_leg, t_td = self._mapper.touchdowns(action, step_factor, direction_offset_rad)
+        leg_xy, t_td = self._mapper.touchdowns_xy(action, step_factor, direction_offset_rad)
         yaw = s.base_rpy[2]
         c, si = np.cos(yaw), np.sin(yaw)
-        hip = s.base_position[:2] + a1.HIP_OFFSETS_M[:, :2] @ np.array([[c, si], [-si, c]])
-        return hip + s.base_linear_velocity[:2] * np.asarray(t_td)[:, None] + np.outer(x_leg, [c, si])
+        turn = np.array([[c, si], [-si, c]])
+        hip = s.base_position[:2] + a1.HIP_OFFSETS_M[:, :2] @ turn
+        return hip + s.base_linear_velocity[:2] * np.asarray(t_td)[:, None] + leg_xy @ turn
 
     def _foot_velocity_xy(self) -> np.ndarray:
         return self._physics.foot_velocities_xy()
@@ -908,6 +914,8 @@ class QuadrupedGymEnv(gym.Env):
             values["heightmap"] = self._perceived(self.heightmap())
         if self._foot_pattern is not None:
             values["foot_heights"] = self._perceived(self.foot_heights())
+        if self._landing_pattern is not None:
+            values["landing_heights"] = self._perceived(self.landing_heights())
         if self.config.observation.foot_edges:
             values["foot_edges"] = self._edges_ahead_behind(self.feet_world())
         if self.config.observation.landing_edges:
@@ -969,10 +977,31 @@ class QuadrupedGymEnv(gym.Env):
 
     def _foot_points(self) -> np.ndarray:
         """The feet's sample points in the world (4 P, 2), leg-major, the pattern turned with the trunk's yaw."""
-        feet, yaw = self.feet_world(), self._state.base_rpy[2]
+        return self._pattern_points(self.feet_world()[:, :2], self._foot_pattern)
+
+    def _pattern_points(self, centres_xy: np.ndarray, pattern: np.ndarray) -> np.ndarray:
+        """``pattern`` (P, 2; yaw frame) turned with the trunk's yaw around each of the 4 ``centres_xy``:
+        (4 P, 2) world points, leg-major."""
+        yaw = self._state.base_rpy[2]
         c, s = np.cos(yaw), np.sin(yaw)
-        offsets = self._foot_pattern @ np.array([[c, s], [-s, c]])
-        return (feet[:, None, :2] + offsets[None]).reshape(-1, 2)
+        offsets = pattern @ np.array([[c, s], [-s, c]])
+        return (centres_xy[:, None, :] + offsets[None]).reshape(-1, 2)
+
+    def landing_heights(self) -> np.ndarray:
+        """Per foot (leg-major, 4 × P), the terrain heights (m) relative to the foot at the
+        ``landing_pattern`` around its predicted next touchdown point, yaw-aligned."""
+        feet = self.feet_world()
+        heights = self._prefetched("landing")
+        if heights is None:
+            heights = self._sensed_heights(self._landing_height_points(), float(feet[:, 2].max()) + 1.0)
+        clip = self.config.observation.heightmap_clip_m
+        relative = heights.reshape(4, -1) - feet[:, 2:3]
+        return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)
+
+    def _landing_height_points(self) -> np.ndarray:
+        """The ``landing_heights`` sample points in the world (4 P, 2), leg-major: the pattern
+        around each foot's predicted touchdown (both ground axes, whatever the terrain)."""
+        return self._pattern_points(self.predicted_touchdown_xy(), self._landing_pattern)
 
     def _reset_info(self) -> dict:
         inst = self._terrain.instance

@@ -145,8 +145,8 @@ def foot_heights_mirror(pattern: np.ndarray) -> SignedPermutation:
 
 
 def observation_mirror(slices: dict[str, slice], action: SignedPermutation,
-                       grid_points: np.ndarray | None = None, foot_pattern: np.ndarray | None = None
-                       ) -> SignedPermutation:
+                       grid_points: np.ndarray | None = None, foot_pattern: np.ndarray | None = None,
+                       landing_pattern: np.ndarray | None = None) -> SignedPermutation:
     """The mirror of an observation laid out as ``slices`` (group name -> slice, in order, as
     ``env.observation_layout``), with ``action`` the action mirror (for ``previous_action``)."""
     rules = {
@@ -179,6 +179,10 @@ def observation_mirror(slices: dict[str, slice], action: SignedPermutation,
             if foot_pattern is None:
                 raise ValueError("the foot heights' mirror needs their sample pattern")
             rule = foot_heights_mirror(foot_pattern)
+        elif name == "landing_heights":
+            if landing_pattern is None:
+                raise ValueError("the landing heights' mirror needs their sample pattern")
+            rule = foot_heights_mirror(landing_pattern)
         elif name in rules:
             rule = rules[name]
         else:
@@ -205,4 +209,4 @@ def env_mirrors(env) -> tuple[SignedPermutation, SignedPermutation]:
     channels = cfg.action.cpg_channels() if str(mode.value) == "CPG" else ()
     action = action_mirror(mode.value, channels, cfg.action.cpg.gait)
     return observation_mirror(env.observation_layout, action, cfg.observation.grid_points,
-                              cfg.observation.foot_pattern), action
+                              cfg.observation.foot_pattern, cfg.observation.landing_pattern), action

@@ -1,20 +1,23 @@
-# models/a1 (in progress): one CPG-mode policy driven by planar commands across the terrain grid,
-# with what a robot could have in its observation (proprioception, the command, the CPG state, a
-# noisy 11 x 7 heightmap in its yaw frame) and no helper reading the true geometry in the control
-# path. The first stage puts models/omni's planar-command policy on the grid; the second trains it
-# under the randomisation the A1 must survive (friction, payload, motor strength, pushes, motor
-# latency) in 20 s episodes, all at once; the third brings that randomisation in by a ramp; the
-# fourth gives the policy its feet's swing height and stance height (the CPG's clearance and foot
-# height channels) and the curriculum a row per kind; the fifth the height samples around each
-# foot and the tilt against the ground's slope; the sixth weights the kinds that lag, with pits to
-# climb out of and a cost on toes against risers; the seventh charges swings below the ground
-# ahead; the eighth lets the swings rise to 20 cm and levels the feet by half the trunk's tilt; the ninth gives each
-# foot a stride-centre shift and charges feet standing on edges; the tenth (in progress) builds slopes to 32 deg and
-# draws each update from 32 envs. Still to come: the courses' gaps and stairs
-# (models/terrain acts in another action space, stride scales on a fixed trot, so it cannot label
-# this policy's actions directly).
+# models/a1: one CPG-mode policy driven by planar commands across the terrain grid, with what a
+# robot could have in its observation (proprioception, the command, the CPG state, a noisy 11 x 7
+# heightmap in its yaw frame and height samples around each foot) and no helper reading the true
+# geometry in the control path. The first stage puts models/omni's planar-command policy on the
+# grid; the second trains it under the randomisation the A1 must survive (friction, payload, motor
+# strength, pushes, motor latency) in 20 s episodes, all at once; the third brings that
+# randomisation in by a ramp; the fourth gives the policy its feet's swing height and stance height
+# (the CPG's clearance and foot height channels) and the curriculum a row per kind; the fifth the
+# height samples around each foot and the tilt against the ground's slope; the sixth weights the
+# kinds that lag, with pits to climb out of and a cost on toes against risers; the seventh charges
+# swings below the ground ahead; the eighth lets the swings rise to 20 cm and levels the feet by
+# half the trunk's tilt; the ninth gives each foot a stride-centre shift and charges feet standing
+# on edges: its final model is models/a1. Trained after it: the tenth (slopes to 32 deg, 32 envs,
+# not kept: fewer successes on the selection seeds) and the eleventh (in progress), the ninth's
+# config with the terrain heights where each foot is predicted to land. Not reached: the courses'
+# gaps and stairs (models/terrain acts in another action space, stride scales on a fixed trot, so
+# it cannot label this policy's actions directly).
 name: a1
-description: Planar commands across the terrain grid, from models/omni (in progress; not shipped yet).
+description: Planar commands across the terrain grid, from models/omni.
+shipped: models/a1
 stages:
   - name: a1_grid
     # models/omni's last stage as it trained, onto the grid: the 2 ms physics step, the grid and its
@@ -148,6 +151,7 @@ stages:
       env:
         action_options: {cpg_foot_x_offset_m: 0.07}
         task_options: {extra_weights: {foot_edge: 0.3}}
+    shipped: models/a1
   - name: a1_grid_steep
     # the eighth and ninth stages' falls on the courses (selection seeds 46400+): on 20 and 30 deg
     # ramps the trunk turns off its heading while it climbs and rolls over (the ninth: 8 of 8 falls
@@ -167,3 +171,22 @@ stages:
             pyramid_slopes: {ranges: {slope_deg: [5.0, 32.0]}}
             pyramid_slopes_pit: {ranges: {slope_deg: [5.0, 32.0]}}
       training: {n_envs: 32, carry_grid_rows: true}
+    note: >-
+      not kept: on the selection seeds (46400+, 8 episodes a row, 2 a flat command) 41 successes
+      against the ninth stage's 45 (flat 11/15 against 13/15, 25 deg pyramids 1/8 against 3/8,
+      MuJoCo flat and rough 3 cm 7/8 each against 8/8), every course row 0/8 in both
+  - name: a1_grid_land
+    # where a foot lands decides a gap or a riser, and the policy saw the ground only around where
+    # each foot is now: the terrain heights at each foot's predicted next touchdown (the CPG's
+    # stride along its step direction, the trunk's velocity times the time to touchdown) and on a
+    # 6 cm ring of 8 around it, relative to the foot (landing_heights; the same perceived source
+    # and noise as the heightmap, no edge or label), 36 new inputs that start at zero weight. The
+    # ninth stage's config otherwise; every env starts on the rows where the ninth's ended
+    config: stage:a1_grid_place
+    seed: 311
+    steps: 3000000
+    start: stage:a1_grid_place
+    overrides:
+      env:
+        observation_options: {landing_heights: true, landing_heights_rings_m: [0.06]}
+      training: {carry_grid_rows: true}

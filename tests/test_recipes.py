@@ -16,7 +16,7 @@ from utils.config import ALGOS, checkpoints, load_config, load_yaml, newest_chec
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = {"flat_nominal": "flat_nominal", "flat": "flat", "slopes": "slopes", "stairs": "stairs", "gaps": "gaps",
-           "terrain": "terrain", "slopes_sac": "slopes_sac", "omni": "omni"}
+           "terrain": "terrain", "slopes_sac": "slopes_sac", "omni": "omni", "a1": "a1"}
 # Keys the algorithm defaults gained after a policy was trained, at values that change nothing.
 ADDED_SINCE = {"training.eval_env": {}, "training.eval_metric": "return"}
 
@@ -81,17 +81,18 @@ def test_every_config_resolves_and_builds_its_env(path):
 
 @pytest.mark.parametrize("name", sorted(SHIPPED))
 def test_each_shipped_policy_is_what_its_recipe_resolves_to_today(name):
-    """A shipped run folder's config.yaml is its recipe's last stage resolved now, but for where the
-    run started (init_from) and how many steps it was asked for (timesteps): the config rewrite
-    changed nothing silently."""
+    """A shipped run folder's config.yaml is the stage that made it (its recipe's last, or the one
+    naming the folder as its ``shipped``) resolved now, but for where the run started (init_from)
+    and how many steps it was asked for (timesteps): the config rewrite changed nothing silently."""
     recipe = recipes.load_recipe(ROOT / "recipes" / f"{name}.yaml")
     assert recipe.shipped == f"models/{SHIPPED[name]}"
+    made = max(k for k, s in enumerate(recipe.stages) if s.shipped == recipe.shipped)
     folder = ROOT / "models" / SHIPPED[name]
     saved = flat(load_yaml(folder / "config.yaml"))
-    # A last stage whose selection kept the model it started from ships the stage before it.
+    # A stage whose selection kept the model it started from ships the stage before it.
     selection = folder / "selection.json"
     kept_start = selection.is_file() and json.loads(selection.read_text())["chosen_steps"] == 0
-    now = flat(recipes.stage_configs(recipe.stages)[-2 if kept_start else -1])
+    now = flat(recipes.stage_configs(recipe.stages)[made - 1 if kept_start else made])
     for d in (saved, now):
         for key in [k for k in d if k.startswith("training.init_from") or k == "training.timesteps"]:
             del d[key]
@@ -276,6 +277,17 @@ def test_from_stage_starts_from_the_shipped_model_of_the_stage_before():
     assert "skipped (--from-stage)" in result.stdout
     assert ("gaps_stairs: configs/cpg/trot_stride.yaml + configs/task/traverse.yaml + configs/observation/feet_lines.yaml"
             " + configs/terrain/gaps.yaml, seed 71, 2,317,968 steps, init-from models/stairs") in result.stdout
+
+
+def test_a_stage_after_the_shipped_one_follows_it(tmp_path):
+    """A recipe whose second stage names the recipe's shipped folder: that stage made it and the
+    third, trained after it, has no shipped folder; without that name the last stage made it."""
+    stages = [_tiny_stage(), _tiny_stage(name="b", start="previous", shipped="models/x"),
+              _tiny_stage(name="c", start="previous")]
+    recipe = recipes.load_recipe(_recipe(tmp_path, stages, shipped="models/x"))
+    assert [s.shipped for s in recipe.stages] == [None, "models/x", None] and recipe.shipped == "models/x"
+    recipe = recipes.load_recipe(_recipe(tmp_path, stages, shipped="models/y"))
+    assert [s.shipped for s in recipe.stages] == [None, "models/x", "models/y"]
 
 
 def _replays(folder: Path, tmp_path: Path):

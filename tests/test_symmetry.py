@@ -179,6 +179,26 @@ def test_the_height_samples_around_the_feet_mirror_on_a_mixed_course():
         env.close()
 
 
+def test_the_landing_heights_mirror_on_a_mixed_course():
+    """The same twins with the height samples at each foot's predicted touchdown and on a ring
+    around it: the twin's samples are the mirror of the original's."""
+    rng = np.random.default_rng(2)
+    actions = rng.uniform(-0.4, 0.4, (100, 16))
+    landing = {"observation_options": {"landing_heights": True, "landing_heights_rings_m": [0.08],
+                                       "foot_heights_ring_points": 6}}
+    errors, y = _twin_errors("recipes/terrain.yaml:distill", 0.8, lambda k: actions[k], changes=landing)
+    assert y < 0.01 and errors["landing_heights"] < 0.02, (y, errors)
+    env = _env("recipes/terrain.yaml:distill", **landing)
+    try:
+        m_obs, _ = env_mirrors(env)
+        group = env.observation_layout["landing_heights"]
+        assert group.stop - group.start == 4 * 7
+        within = m_obs.index[group][:7] - group.start
+        assert (within - 7).tolist() == [0, 1, 6, 5, 4, 3, 2]
+    finally:
+        env.close()
+
+
 # ------------------------------------------------------------- the PPO term
 def _model(config: dict, weight: float, seed: int = 0):
     import torch

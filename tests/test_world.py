@@ -1,6 +1,8 @@
 """The 2-D world: every tile kind's geometry against its parameters and against both engines' own
 ray casts, the grid's layout, and bad options refused with one clear line."""
 
+from pathlib import Path
+
 import numpy as np
 import pybullet as pb
 import pytest
@@ -641,3 +643,64 @@ def test_a_fine_tuning_with_carry_grid_rows_starts_where_its_source_ended(tmp_pa
         run_sb3.main(["--config", str(cfg), "--timesteps", "64", "--out", str(tmp_path / "refused"), "--no-progress"])
     assert refused.value.code == 2
     assert not (tmp_path / "refused" / "config.yaml").exists()
+
+
+def test_the_landing_heights_are_the_ground_where_each_foot_then_lands():
+    """``landing_heights``: the models/a1 recipe's last stage walking 6 cm pyramid stairs at 0.6 m/s
+    (zero action: its steering prior's trot), two episodes. Two control steps before each swing's
+    planned touchdown (θ = π) the group's centre sample, plus the foot's height, is the ground the
+    engine then puts the foot on (its sphere's bottom at its first contact) within 2 cm at 90 % of
+    the touchdowns, the touchdown point within 6 cm of the prediction's at the median; that holds
+    where the foot steps onto another level than the one under it when predicted. The group's
+    rings are refused without it, and the group outside CPG mode."""
+    from env.a1 import FOOT_RADIUS_M
+    from env.quadruped_gym_env import QuadrupedGymEnv
+    from training.recipes import load_recipe, stage_config_of
+    from utils.config import make_env_fn
+
+    last = load_recipe(Path(__file__).resolve().parent.parent / "recipes" / "a1.yaml").stages[-1].name
+    config = stage_config_of(f"recipes/a1.yaml:{last}")
+    env_config = config["env"]
+    env_config.update(terrain="pyramid_stairs", terrain_options={"tiles_per_side": 1, "stair_height": 0.06},
+                      randomization={"enabled": False})
+    env_config["task_options"].update(command_vx_m_s=0.6, command_vy_m_s=0.0, command_yaw_rad_s=0.0)
+    env_config["observation_options"].update(landing_heights=True, landing_heights_rings_m=[0.05], noise_std=0.0)
+    env = make_env_fn(config, 0, 0, None)()
+    base = env.unwrapped
+    z_errors, xy_errors, level_changes = [], [], []
+    try:
+        for seed in (0, 1):
+            obs, _ = env.reset(seed=seed)
+            assert obs[base.observation_layout["landing_heights"]].shape == (4 * 9,)
+            log = {key: [] for key in ("ground", "under", "contact", "feet", "touchdown", "theta")}
+            for _ in range(400):
+                env.step(np.zeros(env.action_space.shape))
+                feet = base.feet_world()
+                log["ground"].append(base.landing_heights().reshape(4, 9)[:, 0] + feet[:, 2])
+                log["under"].append(base.terrain.world.height_at(feet[:, :2]))
+                log["contact"].append(base.state.foot_contact > 0.5)
+                log["feet"].append(feet.copy())
+                log["touchdown"].append(base.predicted_touchdown_xy())
+                log["theta"].append(np.mod(base.action_mapper.planner.network.theta, 2 * np.pi))
+            ground, under, contact, feet, touchdown, theta = (np.array(log[k]) for k in log)
+            for t in range(3, len(theta) - 10):
+                for leg in np.flatnonzero((theta[t - 1] < np.pi) & (theta[t] >= np.pi)):
+                    hits = np.flatnonzero(contact[t - 2:t + 10, leg])
+                    if not len(hits):
+                        continue
+                    land = t - 2 + hits[0]
+                    landed = feet[land, leg, 2] - FOOT_RADIUS_M
+                    z_errors.append(abs(ground[t - 2, leg] - landed))
+                    xy_errors.append(np.linalg.norm(feet[land, leg, :2] - touchdown[t - 2, leg]))
+                    if abs(under[t - 2, leg] - landed) > 0.04:
+                        level_changes.append(z_errors[-1])
+    finally:
+        env.close()
+    assert len(z_errors) > 60 and len(level_changes) >= 3, (len(z_errors), len(level_changes))
+    assert np.mean(np.array(z_errors) < 0.02) > 0.9, np.round(z_errors, 3)
+    assert np.median(xy_errors) < 0.06, np.round(xy_errors, 3)
+    assert max(level_changes) < 0.02, np.round(level_changes, 3)
+    with pytest.raises(ValueError, match="landing_heights_rings_m needs"):
+        QuadrupedGymEnv(motor_control_mode="CPG", observation_options={"landing_heights_rings_m": [0.05]})
+    with pytest.raises(ValueError, match="needs motor_control_mode CPG"):
+        QuadrupedGymEnv(motor_control_mode="PD", observation_options={"landing_heights": True})

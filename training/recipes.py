@@ -9,8 +9,9 @@ finished training stage whose ``steps`` were raised since trains on to them and 
 ``DIR/lineage.json`` records per stage the resolved config and its hash, the git commit,
 where it started, its steps, wall time and steps/s per start, and the selection scores.
 
-Recipe keys: ``name``, ``description``, ``shipped`` (the folder the recipe's final policy
-was shipped as), ``after`` (another recipe whose stages come first, e.g. gaps after
+Recipe keys: ``name``, ``description``, ``shipped`` (the folder the recipe's policy was
+shipped as: its last stage's output, unless an earlier stage names that folder as its own
+``shipped``, so stages trained after the shipped one can follow it), ``after`` (another recipe whose stages come first, e.g. gaps after
 stairs), ``stages``. Stage keys (:data:`STAGE_KEYS`):
 
 - ``name``; ``config``: what the stage trains with before its own changes, one of
@@ -162,7 +163,7 @@ def load_recipe(path: Path, _chain: tuple = ()) -> Recipe:
         if stage.start.startswith("stage:") and stage.start[len("stage:"):] not in names[:k]:
             raise RecipeError(f"{path}: stage {stage.name!r} starts from {stage.start}, not an earlier stage")
     shipped = data.get("shipped")
-    if shipped and stages[-1].shipped is None:
+    if shipped and stages[-1].shipped is None and all(s.shipped != shipped for s in stages):
         stages[-1] = dataclasses.replace(stages[-1], shipped=shipped)
     return Recipe(str(data.get("name") or path.stem), path, tuple(stages), str(data.get("description") or ""),
                   shipped)
@@ -456,8 +457,13 @@ class Plan:
                              + (f", {len(s.commands)} fixed commands in turn" if s.commands else ""))
             if stage.note:
                 lines.append(f"      note: {stage.note}")
-        lines.append(f"  final: {self.out / 'final'}" + (f" (shipped as {self.recipe.shipped})"
-                                                         if self.recipe.shipped else ""))
+        shipped = self.recipe.shipped
+        maker = next((st.name for st in self.recipe.stages if shipped and st.shipped == shipped), None)
+        if shipped and maker != self.recipe.stages[-1].name:
+            note = f" ({shipped} is the output of stage {maker}; the stages after it were trained after it shipped)"
+        else:
+            note = f" (shipped as {shipped})" if shipped else ""
+        lines.append(f"  final: {self.out / 'final'}" + note)
         return "\n".join(lines)
 
     def resolved(self) -> list[dict]:
