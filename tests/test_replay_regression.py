@@ -1,7 +1,8 @@
 """Every shipped policy replays one seeded episode exactly as before the terrain and physics
 refactors: ``tests/data/replay_baseline.json`` holds what the code before them produced (same
 seed, same settings), recorded on an AVX2 machine with ``utils/reproducibility.py``'s cap, under
-the replay protocol of the time (mild start noise, the trunk success rule)."""
+the replay protocol of the time (mild start noise, the trunk success rule); a policy shipped after
+them (``models/a1``, on its training grid) holds the episode it replayed when it shipped."""
 
 import json
 from pathlib import Path
