@@ -191,7 +191,7 @@ stages:
         observation_options: {landing_heights: true, landing_heights_rings_m: [0.06]}
       training: {carry_grid_rows: true}
     note: >-
-      in progress (wip/a1_grid_land): at 2,225,344 of its 3,000,000 steps, on the selection seeds
+      trained (wip/a1_grid_land, 3,003,584 steps, 133.7 min), its end not yet selected; at 2,225,344 steps, on the selection seeds
       (46400+, 8 episodes a row, 2 a flat command) 45 successes over the sixteen rows after flat,
       the ninth stage's 45, flat 12/15 against 13/15, rows met 2 against 4; its rows did not move
-      (gaps 0.38 to 0.5, stones 0.38 to 0.12 of 9)
+      (gaps 0.38 to 0.75, stones 0.38 to 0.12 of 9 at the end)

@@ -145,7 +145,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 3000000
+  timesteps: 774656
   n_envs: 8
   vec: subproc
   torch_threads: 1
