@@ -191,7 +191,8 @@ stages:
         observation_options: {landing_heights: true, landing_heights_rings_m: [0.06]}
       training: {carry_grid_rows: true}
     note: >-
-      trained (wip/a1_grid_land, 3,003,584 steps, 133.7 min), its end not yet selected; at 2,225,344 steps, on the selection seeds
-      (46400+, 8 episodes a row, 2 a flat command) 45 successes over the sixteen rows after flat,
-      the ninth stage's 45, flat 12/15 against 13/15, rows met 2 against 4; its rows did not move
-      (gaps 0.38 to 0.75, stones 0.38 to 0.12 of 9 at the end)
+      not kept: 3,003,584 steps, 133.7 min, two starts; on the selection seeds (46400+, 8 episodes
+      a row, 2 a flat command) at its end 43 successes over the sixteen rows after flat against the
+      ninth stage's 45 (25 deg pyramids 2/8 against 3/8, MuJoCo 10 deg 6/8 against 8/8), flat 12/15
+      against 13/15, rows met 1 against 4; at 2,225,344 steps 45 against 45; its gap and stone rows
+      did not move (0.38 to 0.75, 0.38 to 0.12 of 9); its folder is at commit 0c09b91
