@@ -967,10 +967,15 @@ class QuadrupedGymEnv(gym.Env):
     def foot_heights(self) -> np.ndarray:
         """Per foot (leg-major, 4 × P), the terrain heights (m) relative to the foot at its
         sample pattern (``ObservationConfig.foot_pattern``), yaw-aligned."""
+        return self._heights_around_feet("feet", self._foot_points)
+
+    def _heights_around_feet(self, part: str, points) -> np.ndarray:
+        """The prefetched ``part`` (or the heights sensed at ``points()``) relative to each foot's
+        height, clipped to the heightmap's clip: (4 P,) leg-major."""
         feet = self.feet_world()
-        heights = self._prefetched("feet")
+        heights = self._prefetched(part)
         if heights is None:
-            heights = self._sensed_heights(self._foot_points(), float(feet[:, 2].max()) + 1.0)
+            heights = self._sensed_heights(points(), float(feet[:, 2].max()) + 1.0)
         clip = self.config.observation.heightmap_clip_m
         relative = heights.reshape(4, -1) - feet[:, 2:3]
         return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)
@@ -990,13 +995,7 @@ class QuadrupedGymEnv(gym.Env):
     def landing_heights(self) -> np.ndarray:
         """Per foot (leg-major, 4 × P), the terrain heights (m) relative to the foot at the
         ``landing_pattern`` around its predicted next touchdown point, yaw-aligned."""
-        feet = self.feet_world()
-        heights = self._prefetched("landing")
-        if heights is None:
-            heights = self._sensed_heights(self._landing_height_points(), float(feet[:, 2].max()) + 1.0)
-        clip = self.config.observation.heightmap_clip_m
-        relative = heights.reshape(4, -1) - feet[:, 2:3]
-        return np.minimum(np.maximum(relative, -clip), clip).reshape(-1)
+        return self._heights_around_feet("landing", self._landing_height_points)
 
     def _landing_height_points(self) -> np.ndarray:
         """The ``landing_heights`` sample points in the world (4 P, 2), leg-major: the pattern
