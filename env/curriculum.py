@@ -291,9 +291,14 @@ class CurriculumWrapper(gym.Wrapper):
         obs, reward, terminated, truncated, info = self.env.step(action)
         info["terrain_level"] = _summary(self._level)
         if terminated or truncated:
-            command = float(info["command"]) if self._uses_command else None
+            command = _forward_command(info["command"]) if self._uses_command else None
             self._outcome = (bool(info["is_success"]), float(info["distance"]), command)
         return obs, reward, terminated, truncated, info
+
+
+def _forward_command(command) -> float:
+    """The commanded speed along the course (m/s): a forward-speed command, or a planar command's vx."""
+    return float(command) if np.ndim(command) == 0 else float(np.asarray(command, dtype=float)[0])
 
 
 def _summary(level: int | dict) -> int:

@@ -10,9 +10,10 @@
 # kinds that lag, with pits to climb out of and a cost on toes against risers; the seventh charges
 # swings below the ground ahead; the eighth lets the swings rise to 20 cm and levels the feet by
 # half the trunk's tilt; the ninth gives each foot a stride-centre shift and charges feet standing
-# on edges: its final model is models/a1. Trained after it: the tenth (slopes to 32 deg, 32 envs,
-# not kept: fewer successes on the selection seeds) and the eleventh (in progress), the ninth's
-# config with the terrain heights where each foot is predicted to land. Not reached: the courses'
+# on edges: its final model is models/a1. Trained after it: the tenth (slopes to 32 deg, 32 envs)
+# and the eleventh (the terrain heights where each foot is predicted to land), neither kept (fewer
+# successes on the selection seeds), and the twelfth (in progress), the ninth's grid on six envs
+# and models/terrain's mixed course with its section curriculum on two. Not reached: the courses'
 # gaps and stairs (models/terrain acts in another action space, stride scales on a fixed trot, so
 # it cannot label this policy's actions directly).
 name: a1
@@ -196,3 +197,35 @@ stages:
       ninth stage's 45 (25 deg pyramids 2/8 against 3/8, MuJoCo 10 deg 6/8 against 8/8), flat 12/15
       against 13/15, rows met 1 against 4; at 2,225,344 steps 45 against 45; its gap and stone rows
       did not move (0.38 to 0.75, 0.38 to 0.12 of 9); its folder is at commit 0c09b91
+  - name: a1_grid_course
+    # every course row of the held-out table is 0/20 while the tiles of the same heights are not:
+    # the grid never asks for a straight crossing of a 20-35 cm gap, a flight of 4 steps or a
+    # ramp past ~13 deg (the slope pits' rows stall at 3.4-4.0), and a course is crossed on a
+    # heading the policy must hold itself. Two of the eight envs (training.env_groups) run
+    # models/terrain's mixed course (gaps, stairs up and down, ramps in a random order) with its
+    # per-section curriculum (13 levels: gaps 5-35 cm, steps 2-18 cm, ramps 5-35 deg), driven by
+    # the heading command a course replay gives (vx 0.5-1.2 m/s, vy 0, heading 0: the policy turns
+    # itself back, the env does not steer); the other six keep the ninth stage's grid, starting
+    # where its envs ended
+    config: stage:a1_grid_place
+    seed: 312
+    steps: 3000000
+    start: stage:a1_grid_place
+    overrides:
+      training:
+        carry_grid_rows: true
+        env_groups:
+          - envs: 2
+            env:
+              terrain: mixed
+              terrain_options: {sections: [gaps, stairs, slopes], section_order: random, num_gaps: 4,
+                                gap_spacing: [0.3, 0.8], num_stairs: 4, stair_depth: [0.22, 0.35],
+                                ramp_length_m: 2.0, join_length_m: [0.6, 1.2]}
+              task_options: {command_vx_m_s: [0.5, 1.2], command_vy_m_s: 0.0, command_heading_rad: 0.0,
+                             command_yaw_rad_s: [-1.0, 1.0], zero_command_share: 0.0, edge_share: 0.0,
+                             walk_turn_share: 0.0, single_axis_share: 0.0}
+            curriculum:
+              parameter: difficulty
+              num_levels: 13
+              per_section: true
+              ranges: {gap_width: [0.05, 0.35], slope_deg: [5.0, 35.0], stair_height: [0.02, 0.18]}

@@ -131,6 +131,24 @@ def test_real_env_gets_the_level_terrain():
     wrapper.close()
 
 
+def test_a_planar_command_driven_robot_is_demoted_by_its_forward_command():
+    """A planar-command (vx, vy, yaw rate) policy on a course under a curriculum: its episode's
+    commanded distance is vx times the episode's length, so a robot that stands is demoted."""
+    env = gym.wrappers.TimeLimit(QuadrupedGymEnv(
+        motor_control_mode="CPG", task="velocity", terrain="gaps",
+        task_options={"command_vx_m_s": 0.8, "command_vy_m_s": 0.0, "command_yaw_rad_s": 0.0}), 30)
+    wrapper = CurriculumWrapper(env, GAPS, 0.3, seed=0, level=3)
+    wrapper.reset(seed=0)
+    done = False
+    while not done:
+        _, _, terminated, truncated, info = wrapper.step(np.full(env.action_space.shape, -1.0))
+        done = terminated or truncated
+    assert list(info["command"]) == pytest.approx([0.8, 0.0, 0.0]) and info["distance"] < 0.1
+    _, info = wrapper.reset()
+    assert info["terrain_level"] == 2
+    wrapper.close()
+
+
 def test_curriculum_yaml_round_trip(tmp_path):
     from training.callbacks import load_levels, save_levels
 

@@ -645,6 +645,86 @@ def test_a_fine_tuning_with_carry_grid_rows_starts_where_its_source_ended(tmp_pa
     assert not (tmp_path / "refused" / "config.yaml").exists()
 
 
+def test_env_groups_train_a_share_of_the_envs_on_a_course_beside_the_grid(tmp_path):
+    """``training.env_groups``: the last envs of a run step a course with the heading command while
+    the first keep the grid and the rows carried from the source run; the grid's row log reads the
+    grid's envs only, a group's own curriculum logs and resumes its envs' section levels, and a
+    training with a group runs and resumes; a group that would leave no
+    env to the run's own settings, that is not {envs, env}, or that observes other inputs is refused
+    with one line."""
+    import yaml
+
+    import run_sb3
+    from training.callbacks import load_kind_rows
+    from training.run_config import TrainingConfig, check_one_curriculum
+    from training.trainer import _run_curriculum, _training_envs, carried_grid_rows
+    from utils.config import load_yaml
+
+    source = tmp_path / "source"
+    source.mkdir()
+    (source / "grid_rows.yaml").write_text(yaml.safe_dump({"steps": 1, "kind_rows": [{"flat": 3, "rough": 1}]}))
+    env = {"motor_control_mode": "CPG", "task": "velocity", "terrain": "grid", "max_episode_steps": 20,
+           "task_options": {"command_vx_m_s": [-0.5, 1.0], "command_vy_m_s": [-0.3, 0.3],
+                            "command_yaw_rad_s": [-1.0, 1.0]},
+           "terrain_options": {"rows": 4, "kinds": ["flat", "rough"], "rows_per_kind": True, "start_row_max": 0}}
+    course = {"terrain": "stairs", "terrain_options": {"num_stairs": 2, "stair_height": 0.05},
+              "task_options": {"command_vx_m_s": [0.5, 1.0], "command_vy_m_s": 0.0, "command_heading_rad": 0.0}}
+    training = {"n_envs": 3, "env_groups": [{"envs": 1, "env": course}], "carry_grid_rows": True,
+                "init_from": {"run": str(source), "total_steps": 1}}
+    config = {"env": env, "training": training}
+    t = TrainingConfig.from_dict(training)
+    assert t.own_envs == 2
+    venv = _training_envs(config, t, tmp_path / "run", False, 0, None, carried_grid_rows(config, t, t.own_envs))
+    try:
+        built = venv.env_method("get_wrapper_attr", "config")
+        assert [c.terrain.name for c in built] == ["grid", "grid", "stairs"]
+        assert built[2].task.heading_mode and built[2].task.command_vy_m_s == 0.0
+        assert tuple(built[0].task.command_vy_m_s) == (-0.3, 0.3)
+        assert venv.get_attr("kind_rows", [0, 1]) == [{"flat": 3, "rough": 1}] * 2
+        assert venv.get_attr("kind_rows", [2]) == [{}]
+    finally:
+        venv.close()
+    for bad, match in (([{"envs": 3, "env": course}], "at least one"), ([{"envs": 1}], "envs .a count., env"),
+                       ([{"envs": 0, "env": course}], "integer >= 1"), ({"envs": 1}, "must be a list"),
+                       ([{"envs": 1, "env": {"max_episode_steps": 5}}], "max_episode_steps")):
+        with pytest.raises(ValueError, match=match):
+            TrainingConfig.from_dict({"n_envs": 3, "env_groups": bad})
+    other = {"n_envs": 2, "env_groups": [{"envs": 1, "env": {"observation": "heightmap"}}]}
+    with pytest.raises(ValueError, match="observation_space"):
+        _training_envs({"env": env, "training": other}, TrainingConfig.from_dict(other), tmp_path / "other", False, 0,
+                       None)
+    sections = {"parameter": "difficulty", "per_section": True, "num_levels": 4, "start_level_max": 3,
+                "ranges": {"gap_width": [0.05, 0.3], "stair_height": [0.02, 0.15]}}
+    mixed = {"terrain": "mixed", "terrain_options": {"sections": ["gaps", "stairs"]},
+             "task_options": course["task_options"]}
+    with pytest.raises(ValueError, match="at most one curriculum"):
+        check_one_curriculum({"env": env, "curriculum": sections}, TrainingConfig.from_dict(
+            {"n_envs": 2, "env_groups": [{"envs": 1, "env": mixed, "curriculum": sections}]}))
+    with pytest.raises(ValueError, match="curriculum"):
+        TrainingConfig.from_dict({"n_envs": 2, "env_groups": [{"envs": 1, "env": mixed, "curriculum": {"x": 1}}]})
+    cfg = tmp_path / "groups.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "env": env, "training": {"n_envs": 2, "checkpoint_freq": 128, "eval_freq": 10_000, "eval_episodes": 1,
+                                 "env_groups": [{"envs": 1, "env": mixed, "curriculum": sections}]},
+        "hyperparams": {"n_steps": 64, "batch_size": 64, "n_epochs": 1, "policy_kwargs": {"net_arch": [16]}}}))
+    run = tmp_path / "run2"
+    assert run_sb3.main(["--config", str(cfg), "--timesteps", "128", "--out", str(run), "--seed", "3",
+                         "--no-progress"]) == 0
+    assert len(load_kind_rows(run / "grid_rows.yaml", 1)) == 1
+    assert len(yaml.safe_load((run / "grid_rows.yaml").read_text())["kind_rows"]) == 1
+    levels = yaml.safe_load((run / "curriculum.yaml").read_text())
+    assert len(levels["levels"]) == 1 and sorted(levels["section_levels"][0]) == ["gaps", "stairs"]
+    config = load_yaml(run / "config.yaml")
+    venv = _training_envs(config, TrainingConfig.from_dict(config["training"]), run, True, 1,
+                          _run_curriculum(config, TrainingConfig.from_dict(config["training"])))
+    try:  # a resumed start: the course env on its saved section levels, the grid env on its rows
+        assert venv.get_attr("section_levels", [1]) == levels["section_levels"]
+        assert venv.get_attr("kind_rows", [0]) == yaml.safe_load((run / "grid_rows.yaml").read_text())["kind_rows"]
+    finally:
+        venv.close()
+    assert run_sb3.main(["--resume", str(run), "--timesteps", "64", "--no-progress"]) == 0
+
+
 def test_the_landing_heights_are_the_ground_where_each_foot_then_lands():
     """``landing_heights``: the models/a1 recipe's last stage walking 6 cm pyramid stairs at 0.6 m/s
     (zero action: its steering prior's trot), two episodes. Two control steps before each swing's

@@ -153,11 +153,13 @@ class PeriodicEvaluation(BaseCallback):
 class CurriculumLog(BaseCallback):
     """After every rollout: the curriculum's level distribution to TensorBoard and to
     ``<run>/curriculum.yaml`` (the per-env levels that ``--resume`` restarts from; with
-    per-section levels, each env's level per kind of section as well)."""
+    per-section levels, each env's level per kind of section as well); ``indices``: the envs the
+    curriculum drives (None: all; an env group's, ``training.env_groups``)."""
 
-    def __init__(self, path: Path, num_levels: int, per_section: bool = False):
+    def __init__(self, path: Path, num_levels: int, per_section: bool = False, indices: list[int] | None = None):
         super().__init__()
         self.path = Path(path)
+        self.indices = indices
         self.num_levels = num_levels
         self.per_section = per_section
         self.levels: list[int] = []
@@ -167,14 +169,14 @@ class CurriculumLog(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
-        self.levels = [int(v) for v in self.training_env.get_attr("level")]
+        self.levels = [int(v) for v in self.training_env.get_attr("level", self.indices)]
         counts = level_histogram(self.levels, self.num_levels)
         self.logger.record("curriculum/level_mean", float(np.mean(self.levels)))
         self.logger.record("curriculum/level_max", int(max(self.levels)))
         for level, count in enumerate(counts):
             self.logger.record(f"curriculum/fraction_level_{level:02d}", count / len(self.levels))
         if self.per_section:
-            self.section_levels = [dict(v) for v in self.training_env.get_attr("section_levels")]
+            self.section_levels = [dict(v) for v in self.training_env.get_attr("section_levels", self.indices)]
             for kind in self.section_levels[0]:
                 self.logger.record(f"curriculum/{kind}_level_mean", float(np.mean([v[kind] for v in self.section_levels])))
         save_levels(self.path, self.levels, self.model.num_timesteps, self.section_levels or None)
@@ -229,18 +231,21 @@ def load_grid_rows(monitor_dir: Path, n_envs: int) -> list | None:
 class GridRowLog(BaseCallback):
     """After every rollout on a grid with ``rows_per_kind``: each kind's mean row over the envs to
     TensorBoard (``grid/<kind>_row_mean``) and every env's rows to ``<run>/grid_rows.yaml``, which
-    ``--resume`` restarts them from."""
+    ``--resume`` restarts them from; ``envs``: how many of the first envs are on the grid (the
+    others, ``training.env_groups``, may not be; None: all)."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, envs: int | None = None):
         super().__init__()
         self.path = Path(path)
+        self.envs = envs
         self.means: dict[str, float] = {}
 
     def _on_step(self) -> bool:
         return True
 
     def _on_rollout_end(self) -> None:
-        rows = [{k: int(v) for k, v in r.items()} for r in self.training_env.get_attr("kind_rows")]
+        indices = None if self.envs is None else list(range(self.envs))
+        rows = [{k: int(v) for k, v in r.items()} for r in self.training_env.get_attr("kind_rows", indices)]
         if not all(rows):
             return  # before every env's first reset
         self.means = {kind: float(np.mean([r[kind] for r in rows])) for kind in rows[0]}

@@ -13,6 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields
 
 from training.auxiliary_ppo import SymmetryConfig
+from env.curriculum import CurriculumConfig
+from utils.config import deep_merge
 
 VEC_ENVS = ("dummy", "subproc")
 EVAL_METRICS = ("return", "success")
@@ -59,7 +61,12 @@ class TrainingConfig:
     (``run``, ``total_steps``, optionally ``log_std_init``), filled in by ``--init-from``;
     carry_grid_rows: a fine-tuning on a grid with ``rows_per_kind`` starts each env on the rows per kind
     where the ``init_from`` run's envs ended (its ``grid_rows.yaml``, cycled over the env count),
-    not in the grid's lower half, so a new stage does not spend its first steps climbing back.
+    not in the grid's lower half, so a new stage does not spend its first steps climbing back;
+    env_groups: envs that train on other settings beside the run's own (:func:`group_env`), each a
+    mapping of ``envs`` (how many; they are the last of the ``n_envs``), ``env`` (settings over
+    the run's ``env``) and optionally its own ``curriculum``, e.g. a share of the envs on a course
+    beside a grid. The run's own envs (at least one) keep its ``env``, which the evaluation, the
+    grid's rows and the replay read.
     """
 
     timesteps: int = 1_000_000
@@ -81,6 +88,24 @@ class TrainingConfig:
     randomization_ramp_steps: int = 0
     init_from: dict | None = None
     carry_grid_rows: bool = False
+    env_groups: tuple = ()
+
+    @property
+    def own_envs(self) -> int:
+        """How many of the ``n_envs`` run on the run's own ``env`` (the first ones)."""
+        return self.n_envs - sum(g["envs"] for g in self.env_groups)
+
+    def env_group_of(self) -> list[dict | None]:
+        """Per env, its group (None: the run's own settings)."""
+        out: list[dict | None] = [None] * self.own_envs
+        for g in self.env_groups:
+            out += [g] * g["envs"]
+        return out
+
+    def curriculum_envs(self, config: dict) -> list[int]:
+        """The envs a ``curriculum:`` section drives: the run's own with the run's section, or a group's with its own."""
+        own = bool(config.get("curriculum"))
+        return [i for i, g in enumerate(self.env_group_of()) if (g["curriculum"] is not None if g else own)]
 
     @classmethod
     def from_dict(cls, section) -> "TrainingConfig":
@@ -117,7 +142,68 @@ class TrainingConfig:
             raise ValueError(f"training.init_from must be a mapping with the source run, got {init!r}")
         if not isinstance(t.get("carry_grid_rows", False), bool):
             raise ValueError(f"training.carry_grid_rows must be true or false, got {t['carry_grid_rows']!r}")
+        t["env_groups"] = _env_groups(t.get("env_groups"), t.get("n_envs", cls.n_envs))
         return cls(**t)
+
+
+def _env_groups(groups, n_envs: int) -> tuple:
+    """``training.env_groups`` checked: a list of ``{envs: N, env: {...}}`` (and optionally a
+    ``curriculum:`` section of the group's own) leaving at least one of the ``n_envs`` to the
+    run's own ``env``."""
+    if groups is None:
+        return ()
+    if not isinstance(groups, (list, tuple)):
+        raise ValueError(f"training.env_groups must be a list of {{envs: N, env: {{...}}}}, got {groups!r}")
+    checked = []
+    for i, g in enumerate(groups):
+        if not isinstance(g, dict) or not {"env", "envs"} <= set(g) <= {"env", "envs", "curriculum"}:
+            raise ValueError(f"training.env_groups[{i}] must be a mapping of envs (a count), env (settings) and "
+                             f"optionally curriculum, got {g!r}")
+        envs = g["envs"]
+        if isinstance(envs, bool) or not isinstance(envs, int) or envs < 1:
+            raise ValueError(f"training.env_groups[{i}].envs must be an integer >= 1, got {envs!r}")
+        if not isinstance(g["env"], dict) or not g["env"]:
+            raise ValueError(f"training.env_groups[{i}].env must be a non-empty mapping of env settings, got {g['env']!r}")
+        if "max_episode_steps" in g["env"]:
+            raise ValueError(f"training.env_groups[{i}].env: max_episode_steps is the run's (every env's episodes "
+                             "end at the same length)")
+        curriculum = g.get("curriculum")
+        if curriculum is not None:
+            try:
+                CurriculumConfig.from_dict(curriculum)
+            except (TypeError, ValueError) as err:
+                raise ValueError(f"training.env_groups[{i}].curriculum: {err}") from None
+        checked.append({"envs": envs, "env": dict(g["env"]), "curriculum": None if curriculum is None else dict(curriculum)})
+    if sum(g["envs"] for g in checked) >= n_envs:
+        raise ValueError(f"training.env_groups take {sum(g['envs'] for g in checked)} of the {n_envs} envs; at least "
+                         "one must run the run's own env")
+    return tuple(checked)
+
+
+def check_one_curriculum(config: dict, t: TrainingConfig) -> None:
+    """ValueError unless at most one ``curriculum:`` section drives the run's envs (the run's own or
+    one group's): one curriculum log, ``curriculum.yaml``, keeps their levels."""
+    sections = int(bool(config.get("curriculum"))) + sum(g["curriculum"] is not None for g in t.env_groups)
+    if sections > 1:
+        raise ValueError("at most one curriculum: section drives a run's envs (the run's own or one env group's)")
+
+
+def group_env(config: dict, group: dict | None) -> dict:
+    """The run config an env of ``group`` steps: the group's ``env`` deep-merged over the run's,
+    except that a group naming its own ``terrain`` replaces the run's ``terrain_options`` whole
+    (a course's options mean nothing to a grid), and the group's own ``curriculum`` (or none)
+    instead of the run's. ``None``: the run's own config."""
+    if group is None:
+        return config
+    settings = group["env"]
+    env = dict(config["env"])
+    if "terrain" in settings:
+        env.pop("terrain_options", None)
+    out = {**config, "env": deep_merge(env, settings)}
+    out.pop("curriculum", None)
+    if group["curriculum"] is not None:
+        out["curriculum"] = dict(group["curriculum"])
+    return out
 
 
 @dataclass(frozen=True)

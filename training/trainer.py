@@ -21,7 +21,7 @@ import yaml
 from stable_baselines3.common.callbacks import CallbackList
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
-from env.curriculum import level_histogram
+from env.curriculum import CurriculumConfig, level_histogram
 from env.terrain import GRID_NAME, terrain_config
 from env.symmetry import env_mirrors
 from training.auxiliary_ppo import AuxiliaryPPO, SymmetryConfig
@@ -41,7 +41,7 @@ from training.callbacks import (
     save_model_and_statistics,
 )
 from training.eval_pool import EvalPool
-from training.run_config import NormalizeConfig, TrainingConfig
+from training.run_config import NormalizeConfig, TrainingConfig, check_one_curriculum, group_env
 from training.vec_envs import WorkerVecEnv
 from training.warm_start import (
     action_channels,
@@ -92,9 +92,10 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     t = TrainingConfig.from_dict(config["training"])
     normalize = NormalizeConfig.from_dict(config.get("normalize"))
     torch.set_num_threads(t.torch_threads)
-    carried = carried_grid_rows(config, t, t.n_envs) if t.carry_grid_rows and not resuming else None
+    check_one_curriculum(config, t)
+    carried = carried_grid_rows(config, t, t.own_envs) if t.carry_grid_rows and not resuming else None
     starts = _record_start(run, config, command_line)
-    curriculum = curriculum_config(config)
+    curriculum = _run_curriculum(config, t)
     randomization = config["env"].get("randomization")
     if t.randomization_ramp_steps and not (randomization is True or (isinstance(randomization, dict)
                                                                       and randomization.get("enabled", True))):
@@ -113,8 +114,9 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
         model.set_symmetry(*symmetry.mirrors, symmetry.config.weight, symmetry.straight_index)
     pool = EvalPool(make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None), t.eval_workers) \
         if t.eval_workers >= 2 and t.eval_freq else None
-    evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum, pool)
-    grid_rows = GridRowLog(run / "grid_rows.yaml") if _rows_per_kind(config) else None
+    evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum, pool,
+                                                       t.curriculum_envs(config) if t.env_groups else None)
+    grid_rows = GridRowLog(run / "grid_rows.yaml", t.own_envs) if _rows_per_kind(config) else None
     callbacks += [grid_rows] if grid_rows is not None else []
     callbacks += [c(evaluation) for c in extra_callbacks]
     if progress:
@@ -147,22 +149,54 @@ def _record_start(run: Path, config: dict, command_line: str) -> int:
     return starts
 
 
+def _run_curriculum(config: dict, t: TrainingConfig):
+    """The :class:`env.curriculum.CurriculumConfig` driving some of the run's envs (its own or an env
+    group's: :func:`training.run_config.check_one_curriculum` allows one), or None."""
+    own = curriculum_config(config)
+    if own is not None:
+        return own
+    sections = [g["curriculum"] for g in t.env_groups if g["curriculum"] is not None]
+    return CurriculumConfig.from_dict(sections[0]) if sections else None
+
+
 def _training_envs(config: dict, t: TrainingConfig, run: Path, resuming: bool, starts: int, curriculum,
                    carried: list | None = None):
     """The ``n_envs`` monitored training envs under ``training.vec`` (and ``workers``), each resumed on the
-    curriculum level (or grid row) it ended on, or started on the ``carried`` rows, seeded apart per start."""
-    n_envs = t.n_envs
-    levels = load_levels(run / "curriculum.yaml", n_envs) if resuming and curriculum else None
-    if resuming and not curriculum and config["env"].get("terrain") == "grid":
+    curriculum level (or grid row) it ended on, or started on the ``carried`` rows, seeded apart per start;
+    the last ones on their ``env_groups`` settings (the grid's rows are the run's own envs')."""
+    own, groups = t.own_envs, t.env_group_of()
+    levels: list = [None] * t.n_envs
+    driven = t.curriculum_envs(config)
+    saved = load_levels(run / "curriculum.yaml", len(driven)) if resuming and curriculum and driven else None
+    for k, i in enumerate(driven if saved else []):
+        levels[i] = saved[k]
+    rows = None
+    if resuming and not config.get("curriculum") and config["env"].get("terrain") == "grid":
         # the grid's own row curriculum picks up where it was: every kind's row, or the last episode's
-        levels = (load_kind_rows(run / "grid_rows.yaml", n_envs) if _rows_per_kind(config) else None) \
-            or load_grid_rows(run / "monitor", n_envs)
+        rows = (load_kind_rows(run / "grid_rows.yaml", own) if _rows_per_kind(config) else None) \
+            or load_grid_rows(run / "monitor", own)
     elif carried is not None:
-        levels = carried
+        rows = carried
+    for i in range(own if rows else 0):
+        levels[i] = rows[i]
     seed = t.seed + 1000 * starts
-    fns = [make_env_fn(config, i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
-                       curriculum_level=None if levels is None else levels[i]) for i in range(n_envs)]
-    return vec_env(fns, t)
+    fns = [make_env_fn(group_env(config, group), i, seed, run / "monitor", prefix=f"start{starts}-", curriculum=True,
+                       curriculum_level=levels[i]) for i, group in enumerate(groups)]
+    venv = vec_env(fns, t)
+    if t.env_groups:
+        _check_group_spaces(venv, t)
+    return venv
+
+
+def _check_group_spaces(venv, t: TrainingConfig) -> None:
+    """ValueError (the envs closed) when a group's envs observe or act in other spaces than the run's own."""
+    for attr in ("observation_space", "action_space"):
+        spaces = venv.get_attr(attr)
+        for i in range(t.own_envs, t.n_envs):
+            if spaces[i] != spaces[0]:
+                venv.close()
+                raise ValueError(f"training.env_groups: env {i}'s {attr} {spaces[i]} is not the run's own "
+                                 f"{spaces[0]} (a group must keep the observation and the action mode)")
 
 
 def carried_grid_rows(config: dict, t: TrainingConfig, n_envs: int) -> list[dict]:
@@ -272,10 +306,11 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
     return model, None
 
 
-def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum, pool=None):
+def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum, pool=None,
+               curriculum_envs: list[int] | None = None):
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
-    log, the critic warm-up and the randomisation ramp."""
+    log (of ``curriculum_envs``, None: every env), the critic warm-up and the randomisation ramp."""
     every = max(1, t.eval_freq // t.n_envs) if t.eval_freq else 0
     evaluation = PeriodicEvaluation(eval_env, run, every, t.eval_episodes,
                                     t.seed + 10_000, metric=t.eval_metric, pool=pool)
@@ -285,7 +320,8 @@ def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoin
                  evaluation]
     curriculum_log = None
     if curriculum is not None:
-        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section)
+        curriculum_log = CurriculumLog(run / "curriculum.yaml", curriculum.num_levels, curriculum.per_section,
+                                       curriculum_envs)
         callbacks.append(curriculum_log)
     if t.critic_warmup_steps:
         callbacks.append(CriticWarmup(t.critic_warmup_steps))
