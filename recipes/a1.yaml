@@ -12,8 +12,9 @@
 # half the trunk's tilt; the ninth gives each foot a stride-centre shift and charges feet standing
 # on edges: its final model is models/a1. Trained after it: the tenth (slopes to 32 deg, 32 envs)
 # and the eleventh (the terrain heights where each foot is predicted to land), neither kept (fewer
-# successes on the selection seeds), and the twelfth (in progress), the ninth's grid on six envs
-# and models/terrain's mixed course with its section curriculum on two. Not reached: the courses'
+# successes on the selection seeds); the twelfth, the ninth's grid on six envs and models/terrain's
+# mixed course with its section curriculum on two (not kept: a tie on the selection seeds), and the
+# thirteenth (in progress) from it, with half the envs on the course. Not reached: the courses'
 # gaps and stairs (models/terrain acts in another action space, stride scales on a fixed trot, so
 # it cannot label this policy's actions directly).
 name: a1
@@ -216,6 +217,41 @@ stages:
         carry_grid_rows: true
         env_groups:
           - envs: 2
+            env:
+              terrain: mixed
+              terrain_options: {sections: [gaps, stairs, slopes], section_order: random, num_gaps: 4,
+                                gap_spacing: [0.3, 0.8], num_stairs: 4, stair_depth: [0.22, 0.35],
+                                ramp_length_m: 2.0, join_length_m: [0.6, 1.2]}
+              task_options: {command_vx_m_s: [0.5, 1.2], command_vy_m_s: 0.0, command_heading_rad: 0.0,
+                             command_yaw_rad_s: [-1.0, 1.0], zero_command_share: 0.0, edge_share: 0.0,
+                             walk_turn_share: 0.0, single_axis_share: 0.0}
+            curriculum:
+              parameter: difficulty
+              num_levels: 13
+              per_section: true
+              ranges: {gap_width: [0.05, 0.35], slope_deg: [5.0, 35.0], stair_height: [0.02, 0.18]}
+    note: >-
+      not kept: 3,001,656 steps, 134.0 min, three starts; on the selection seeds (46400+ and 46500+,
+      8 episodes a row each, 2 a flat command) 114 successes over both tables (flat commands met
+      included) at 2,151,736 steps and 112 at its end, against the ninth stage's 112: no candidate
+      ahead by more than the swing of one checkpoint to the next; every course, stair-tile and
+      stone row 0/8 in all three (but 1/8 on raised stairs at its end). On the easier courses
+      (46400+, 8 episodes) its end crosses 20 deg ramps 8/8 (the ninth 0/8) and 10 cm stairs 8/8
+      (8/8), 20 cm gaps 0/8 (0/8); the thirteenth stage starts from it
+  - name: a1_grid_course_half
+    # the twelfth stage's course envs learnt what the grid never asked for (the 20 deg ramp course
+    # 0/8 -> 8/8 with the 10 cm stairs kept) while its section levels climbed slowly (ramps to
+    # 20-27.5 deg, steps to 7-11 cm, gaps 7.5-12.5 cm at its end): half of the eight envs on the
+    # course, the other half on the grid from the rows where the twelfth's grid envs ended
+    config: stage:a1_grid_course
+    seed: 313
+    steps: 3000000
+    start: previous
+    overrides:
+      training:
+        carry_grid_rows: true
+        env_groups:
+          - envs: 4
             env:
               terrain: mixed
               terrain_options: {sections: [gaps, stairs, slopes], section_order: random, num_gaps: 4,

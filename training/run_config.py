@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
 
-from training.auxiliary_ppo import SymmetryConfig
 from env.curriculum import CurriculumConfig
+from training.auxiliary_ppo import SymmetryConfig
 from utils.config import deep_merge
 
 VEC_ENVS = ("dummy", "subproc")

@@ -115,7 +115,7 @@ def train(config: dict, run: Path, resuming: bool, command_line: str = "", from_
     pool = EvalPool(make_env_fn(deep_merge(config, {"env": t.eval_env}), 0, t.seed + 10_000, None), t.eval_workers) \
         if t.eval_workers >= 2 and t.eval_freq else None
     evaluation, curriculum_log, callbacks = _callbacks(t, run, eval_env, resuming, checkpoint_steps, curriculum, pool,
-                                                       t.curriculum_envs(config) if t.env_groups else None)
+                                                       t.curriculum_envs(config))
     grid_rows = GridRowLog(run / "grid_rows.yaml", t.own_envs) if _rows_per_kind(config) else None
     callbacks += [grid_rows] if grid_rows is not None else []
     callbacks += [c(evaluation) for c in extra_callbacks]

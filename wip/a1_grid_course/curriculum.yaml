@@ -1,11 +1,11 @@
 levels:
-- 5
+- 4
 - 5
 section_levels:
 - gaps: 2
-  slopes: 8
-  stairs: 5
-- gaps: 4
-  slopes: 6
+  slopes: 5
   stairs: 7
-steps: 2581816
+- gaps: 3
+  slopes: 8
+  stairs: 4
+steps: 3001656

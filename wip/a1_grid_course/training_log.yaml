@@ -146,3 +146,77 @@
     rough: 5.0
     stepping_stones: 0.5
     wave: 6.5
+- start: 2
+  status: finished
+  steps: 417792
+  total_steps: 3001656
+  wall_minutes: 17.69
+  steps_per_s: 393.6
+  curriculum_levels:
+  - 0
+  - 0
+  - 0
+  - 0
+  - 1
+  - 1
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  - 0
+  curriculum_section_levels:
+    gaps:
+    - 0
+    - 0
+    - 1
+    - 1
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    slopes:
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+    - 1
+    - 0
+    - 0
+    - 1
+    - 0
+    - 0
+    - 0
+    - 0
+    stairs:
+    - 0
+    - 0
+    - 0
+    - 0
+    - 1
+    - 0
+    - 0
+    - 1
+    - 0
+    - 0
+    - 0
+    - 0
+    - 0
+  grid_kind_row_means:
+    discrete_obstacles: 6.17
+    flat: 6.0
+    gap: 0.5
+    pyramid_slopes: 6.5
+    pyramid_slopes_pit: 4.33
+    pyramid_stairs: 4.33
+    pyramid_stairs_pit: 3.33
+    rough: 4.5
+    stepping_stones: 0.67
+    wave: 7.67
