@@ -89,9 +89,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     r = p.add_argument_group("recipes (every stage of a shipped policy, resumable: the same command continues)")
     r.add_argument("--recipe", type=Path, help="recipes/<name>.yaml: train its stages in order into --out")
-    r.add_argument("--dry-run", action="store_true", help="with --recipe: print the resolved stages and exit")
+    r.add_argument("--dry-run", action="store_true",
+                   help="with --recipe: print the resolved stages, each stage's spaces checked against its start's, and exit")
     r.add_argument("--resolved", nargs="?", const="all", metavar="STAGE",
-                   help="with --recipe: print the full config every stage (or STAGE) trains with, as YAML, and exit")
+                   help="with --recipe: print the full config every stage (or STAGE) trains with, as YAML, and exit "
+                        "(no env is built: --dry-run checks the spaces)")
     r.add_argument("--budget-scale", type=float, default=1.0, metavar="F",
                    help="with --recipe: multiply every stage's steps (and its selection episodes) by F, e.g. "
                         "0.001 for a smoke test")
@@ -116,7 +118,7 @@ def run_recipe(args, parser) -> int:
         parser.error("--recipe needs --out DIR (the same DIR continues an interrupted recipe)")
     try:
         plan = recipes.plan(recipes.load_recipe(args.recipe), args.out or Path("runs") / args.recipe.stem,
-                            args.budget_scale, args.from_stage)
+                            args.budget_scale, args.from_stage, check_spaces=args.resolved is None)
     except (recipes.RecipeError, ValueError, TypeError) as err:
         parser.error(str(err))
     if args.resolved is not None:
