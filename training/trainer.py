@@ -306,11 +306,11 @@ def _model(config: dict, t: TrainingConfig, normalize: NormalizeConfig, run: Pat
     return model, None
 
 
-def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum, pool=None,
-               curriculum_envs: list[int] | None = None):
+def _callbacks(t: TrainingConfig, run: Path, eval_env, resuming: bool, checkpoint_steps, curriculum, pool,
+               curriculum_envs: list[int]):
     """(periodic evaluation, curriculum log or None, the callback list): the stop request first,
     then checkpoints, evaluation (the same seeds at every evaluation and start), the curriculum
-    log (of ``curriculum_envs``, None: every env), the critic warm-up and the randomisation ramp."""
+    log (of the envs ``curriculum_envs``), the critic warm-up and the randomisation ramp."""
     every = max(1, t.eval_freq // t.n_envs) if t.eval_freq else 0
     evaluation = PeriodicEvaluation(eval_env, run, every, t.eval_episodes,
                                     t.seed + 10_000, metric=t.eval_metric, pool=pool)
