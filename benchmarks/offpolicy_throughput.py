@@ -25,6 +25,7 @@ from pathlib import Path
 
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from utils.config import algorithm_class, compose, make_env_fn
@@ -73,6 +74,7 @@ def measure(name: str, steps: int, learning_starts: int, seed: int) -> dict:
     hp = dict(config["hyperparams"])
     hp.pop("policy")
     model = algorithm_class(algo)("MlpPolicy", venv, seed=seed, device="cpu", **hp)
+    model.set_logger(Logger(None, []))  # no SB3 log folder left in the temp dir
     timer = _Timer(learning_starts)
     model.learn(learning_starts + steps, callback=timer)
     elapsed = time.perf_counter() - timer.t0

@@ -32,6 +32,7 @@ import numpy as np
 import torch
 from matplotlib.figure import Figure
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import VecNormalize
 
 from training.callbacks import UpdateThreads
@@ -107,6 +108,7 @@ def train(mode: str, budget: int, every: int, episodes: int, seed: int, n_envs: 
     hp.pop("policy")
     torch.set_num_threads(t.torch_threads)
     model = algorithm_class(algo)("MlpPolicy", venv, seed=seed, device="cpu", **hp)
+    model.set_logger(Logger(None, []))  # no SB3 log folder left in the temp dir
     callback = GoalEvaluation(config, every, episodes, seed)
     callbacks = [callback]
     if t.update_threads and t.update_threads != t.torch_threads:

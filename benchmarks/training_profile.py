@@ -30,6 +30,7 @@ from pathlib import Path
 import pybullet as pb
 import torch
 from stable_baselines3 import PPO
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from env.mujoco_robot import MujocoQuadruped
@@ -113,6 +114,7 @@ def build(config: dict, seed: int) -> tuple[PPO, VecNormalize]:
                         clip_obs=norm.get("clip_obs", 10.0), gamma=hp.get("gamma", 0.99))
     policy = hp.pop("policy", "MlpPolicy")
     model = PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)
+    model.set_logger(Logger(None, []))  # no SB3 log folder left in the temp dir
     return model, venv
 
 

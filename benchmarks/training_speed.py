@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import torch
 from stable_baselines3 import PPO
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import VecNormalize
 
 from training.callbacks import UpdateThreads
@@ -66,7 +67,9 @@ def build(config: dict, hyperparams: dict, seed: int) -> PPO:
                         gamma=hyperparams.get("gamma", 0.99))
     hp = dict(hyperparams)
     policy = hp.pop("policy", "MlpPolicy")
-    return PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)
+    model = PPO(policy, venv, seed=seed, device="cpu", verbose=0, **hp)
+    model.set_logger(Logger(None, []))  # no SB3 log folder left in the temp dir
+    return model
 
 
 def timed_round(model: PPO, iterations: int, threads: int, update_threads: int = 0) -> float:

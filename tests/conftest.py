@@ -6,6 +6,7 @@ import utils.reproducibility  # noqa: F401  (before numpy: the recorded episodes
 # isort: split
 
 import importlib.util
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -15,6 +16,20 @@ import pytest
 import yaml
 
 from env.robot import make_world
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _sb3_log_folder(tmp_path_factory):
+    """SB3 makes an (empty) log folder in the system temp dir for every model trained without one
+    (the tests' direct ``model.learn`` calls): here it makes them under pytest's temp dir."""
+    folder = str(tmp_path_factory.mktemp("sb3_logs"))
+    previous = os.environ.get("SB3_LOGDIR")
+    os.environ["SB3_LOGDIR"] = folder
+    yield
+    if previous is None:
+        os.environ.pop("SB3_LOGDIR", None)
+    else:
+        os.environ["SB3_LOGDIR"] = previous
 
 
 @pytest.fixture
@@ -56,7 +71,6 @@ def run_main(script, *args, cwd=None) -> subprocess.CompletedProcess:
     (a subprocess costs seconds of imports). ``--workers`` must be 1 (see :func:`run_script`)."""
     import contextlib
     import io
-    import os
 
     module, args = _script(script, args)
     out, err = io.StringIO(), io.StringIO()

@@ -7,6 +7,7 @@ point is that the commands the docs show still run after a change.
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -82,7 +83,10 @@ def test_steering_probe(tmp_path, run_script):
 
 
 @pytest.mark.filterwarnings("ignore:You have specified a mini-batch size:UserWarning")  # a 1,024-step budget
-def test_training_cost_ppo_and_sac(tmp_path, run_script):
+def test_training_cost_ppo_and_sac(tmp_path, run_script, monkeypatch):
+    monkeypatch.delenv("SB3_LOGDIR")  # SB3's own fallback: a new folder in the temp dir per model
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "temp"))
+    (tmp_path / "temp").mkdir()
     short = tmp_path / "short.yaml"
     short.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100}, "hyperparams": {"n_steps": 128}}))
     run_script("benchmarks/training_cost.py", "--modes", "CPG", "PD", "--budget", 1024, "--eval-every", 512,
@@ -108,6 +112,7 @@ def test_training_cost_ppo_and_sac(tmp_path, run_script):
     fast = json.loads((tmp_path / "CPG-fast.json").read_text())
     assert fast["layout"] == {"n_envs": 2, "vec": "WorkerVecEnv", "workers": 1, "torch_threads": 1, "update_threads": 2}
     assert fast["env"]["time_step"] == 0.002 and fast["curve"]
+    assert not list((tmp_path / "temp").glob("SB3-*"))  # no SB3 log folder left behind
 
 
 def test_offpolicy_throughput(tmp_path, run_script):
