@@ -10,13 +10,14 @@
 # kinds that lag, with pits to climb out of and a cost on toes against risers; the seventh charges
 # swings below the ground ahead; the eighth lets the swings rise to 20 cm and levels the feet by
 # half the trunk's tilt; the ninth gives each foot a stride-centre shift and charges feet standing
-# on edges: its final model is models/a1. Trained after it: the tenth (slopes to 32 deg, 32 envs)
-# and the eleventh (the terrain heights where each foot is predicted to land), neither kept (fewer
-# successes on the selection seeds); the twelfth, the ninth's grid on six envs and models/terrain's
-# mixed course with its section curriculum on two (not kept: a tie on the selection seeds), and the
-# thirteenth (in progress) from it, with half the envs on the course. Not reached: the courses'
-# gaps and stairs (models/terrain acts in another action space, stride scales on a fixed trot, so
-# it cannot label this policy's actions directly).
+# on edges. The tenth (slopes to 32 deg, 32 envs) and the eleventh (the terrain heights where each
+# foot is predicted to land) were not kept (fewer successes on the selection seeds); the twelfth,
+# from the ninth, puts two of the eight envs on models/terrain's mixed course with its section
+# curriculum, the ninth's grid on six (a tie with the ninth on the selection seeds); the thirteenth,
+# from it, half the envs on the course: its final model is models/a1. The fourteenth (in progress)
+# ends a course episode when a foot is down a gap and runs two envs on gaps alone. Not reached: the
+# courses' gaps (models/terrain acts in another action space, stride scales on a fixed trot, so it
+# cannot label this policy's actions directly).
 name: a1
 description: Planar commands across the terrain grid, from models/omni.
 shipped: models/a1
@@ -153,7 +154,6 @@ stages:
       env:
         action_options: {cpg_foot_x_offset_m: 0.07}
         task_options: {extra_weights: {foot_edge: 0.3}}
-    shipped: models/a1
   - name: a1_grid_steep
     # the eighth and ninth stages' falls on the courses (selection seeds 46400+): on 20 and 30 deg
     # ramps the trunk turns off its heading while it climbs and rolls over (the ninth: 8 of 8 falls
@@ -265,3 +265,50 @@ stages:
               num_levels: 13
               per_section: true
               ranges: {gap_width: [0.05, 0.35], slope_deg: [5.0, 35.0], stair_height: [0.02, 0.18]}
+    note: >-
+      3,001,152 steps, 126.2 min, two starts; on the selection seeds (46400+ and 46500+, 8 episodes
+      a row each, 2 a flat command) at its end 59 and 59 successes (flat commands met included)
+      against the ninth stage's 58 and 54, rows met 5 and 4 against 4 and 3: 98 successes over the
+      rows after flat against 86 (15 cm stairs 4/8 on the second table, obstacles, pushes), flat
+      commands 10/15 on both against 13/15 (1.5 m/s 0.17 m/s short, the walk-and-turn pair 0.19 m/s
+      fast, the side steps 0.22 rad/s off the yaw rate)
+    shipped: models/a1
+  - name: a1_grid_gaps
+    # the thirteenth's course envs cross the course's stairs and ramps and then stay wedged at its
+    # first gap for the rest of the episode (selection seeds 46400-46402 at 1.95 M steps: to x =
+    # 11.8 m at 0.85 m/s, or 1.8 m when the gaps come first, there with the rear feet 15-22 cm down
+    # the 20 cm gap and the trunk pitched -0.6 rad, no fall to end it), so their gap levels stay at 1-3
+    # (7.5-12.5 cm). Here a foot 12 cm down a gap ends a course env's episode (models/terrain's
+    # fall_foot_depth_m: a new attempt instead of 20 s stuck), and two of the four course envs run
+    # six gaps alone, each 5-30 cm wide, drawn per episode (one curriculum drives a run's envs: the
+    # other two's)
+    config: stage:a1_grid_course_half
+    seed: 314
+    steps: 3000000
+    start: previous
+    overrides:
+      training:
+        carry_grid_rows: true
+        env_groups:
+          - envs: 2
+            env:
+              terrain: mixed
+              terrain_options: {sections: [gaps, stairs, slopes], section_order: random, num_gaps: 4,
+                                gap_spacing: [0.3, 0.8], num_stairs: 4, stair_depth: [0.22, 0.35],
+                                ramp_length_m: 2.0, join_length_m: [0.6, 1.2]}
+              task_options: {command_vx_m_s: [0.5, 1.2], command_vy_m_s: 0.0, command_heading_rad: 0.0,
+                             command_yaw_rad_s: [-1.0, 1.0], zero_command_share: 0.0, edge_share: 0.0,
+                             walk_turn_share: 0.0, single_axis_share: 0.0, fall_foot_depth_m: 0.12}
+            curriculum:
+              parameter: difficulty
+              num_levels: 13
+              per_section: true
+              ranges: {gap_width: [0.05, 0.35], slope_deg: [5.0, 35.0], stair_height: [0.02, 0.18]}
+          - envs: 2
+            env:
+              terrain: mixed
+              terrain_options: {sections: [gaps], num_gaps: 6, gap_width: [0.05, 0.3], gap_spacing: [0.3, 0.8],
+                                join_length_m: [0.6, 1.2]}
+              task_options: {command_vx_m_s: [0.5, 1.2], command_vy_m_s: 0.0, command_heading_rad: 0.0,
+                             command_yaw_rad_s: [-1.0, 1.0], zero_command_share: 0.0, edge_share: 0.0,
+                             walk_turn_share: 0.0, single_axis_share: 0.0, fall_foot_depth_m: 0.12}

@@ -142,7 +142,7 @@ replay:
     randomization:
       enabled: false
 training:
-  timesteps: 2310088
+  timesteps: 1047424
   n_envs: 8
   vec: subproc
   torch_threads: 1
@@ -152,16 +152,66 @@ training:
   eval_episodes: 8
   eval_metric: return
   eval_env: {}
-  seed: 309
+  seed: 313
   symmetry:
     states: straight
     weight: 0.02
   workers: 2
   update_threads: 2
   eval_workers: 2
+  carry_grid_rows: true
+  env_groups:
+  - envs: 4
+    env:
+      terrain: mixed
+      terrain_options:
+        sections:
+        - gaps
+        - stairs
+        - slopes
+        section_order: random
+        num_gaps: 4
+        gap_spacing:
+        - 0.3
+        - 0.8
+        num_stairs: 4
+        stair_depth:
+        - 0.22
+        - 0.35
+        ramp_length_m: 2.0
+        join_length_m:
+        - 0.6
+        - 1.2
+      task_options:
+        command_vx_m_s:
+        - 0.5
+        - 1.2
+        command_vy_m_s: 0.0
+        command_heading_rad: 0.0
+        command_yaw_rad_s:
+        - -1.0
+        - 1.0
+        zero_command_share: 0.0
+        edge_share: 0.0
+        walk_turn_share: 0.0
+        single_axis_share: 0.0
+    curriculum:
+      parameter: difficulty
+      num_levels: 13
+      per_section: true
+      ranges:
+        gap_width:
+        - 0.05
+        - 0.35
+        slope_deg:
+        - 5.0
+        - 35.0
+        stair_height:
+        - 0.02
+        - 0.18
   init_from:
-    run: runs/a1_grid_reach
-    total_steps: 3002368
+    run: wip/a1_grid_course
+    total_steps: 3001656
 normalize:
   norm_obs: true
   norm_reward: true
