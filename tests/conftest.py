@@ -7,8 +7,10 @@ import utils.reproducibility  # noqa: F401  (before numpy: the recorded episodes
 
 import importlib.util
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pybullet as pb
@@ -18,18 +20,12 @@ import yaml
 from env.robot import make_world
 
 
-@pytest.fixture(autouse=True, scope="session")
-def _sb3_log_folder(tmp_path_factory):
-    """SB3 makes an (empty) log folder in the system temp dir for every model trained without one
-    (the tests' direct ``model.learn`` calls): here it makes them under pytest's temp dir."""
-    folder = str(tmp_path_factory.mktemp("sb3_logs"))
-    previous = os.environ.get("SB3_LOGDIR")
+def pytest_configure(config):
+    """SB3 makes an empty log folder in the system temp dir for every model trained without one
+    (the tests' direct ``model.learn`` calls): here they all go to one folder, removed at the end."""
+    folder = tempfile.mkdtemp(prefix="sb3-logs-")
+    config.add_cleanup(lambda: shutil.rmtree(folder, ignore_errors=True))
     os.environ["SB3_LOGDIR"] = folder
-    yield
-    if previous is None:
-        os.environ.pop("SB3_LOGDIR", None)
-    else:
-        os.environ["SB3_LOGDIR"] = previous
 
 
 @pytest.fixture

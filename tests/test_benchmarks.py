@@ -7,7 +7,6 @@ point is that the commands the docs show still run after a change.
 from __future__ import annotations
 
 import json
-import tempfile
 from pathlib import Path
 
 import pytest
@@ -84,9 +83,15 @@ def test_steering_probe(tmp_path, run_script):
 
 @pytest.mark.filterwarnings("ignore:You have specified a mini-batch size:UserWarning")  # a 1,024-step budget
 def test_training_cost_ppo_and_sac(tmp_path, run_script, monkeypatch):
-    monkeypatch.delenv("SB3_LOGDIR")  # SB3's own fallback: a new folder in the temp dir per model
-    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "temp"))
-    (tmp_path / "temp").mkdir()
+    from stable_baselines3.common import utils as sb3_utils
+
+    fallbacks, configure = [], sb3_utils.configure_logger  # SB3's own set-up: a new temp folder per model
+
+    def spy(*args, **kwargs):
+        fallbacks.append(args)
+        return configure(*args, **kwargs)
+
+    monkeypatch.setattr(sb3_utils, "configure_logger", spy)
     short = tmp_path / "short.yaml"
     short.write_text(yaml.safe_dump({"env": {"max_episode_steps": 100}, "hyperparams": {"n_steps": 128}}))
     run_script("benchmarks/training_cost.py", "--modes", "CPG", "PD", "--budget", 1024, "--eval-every", 512,
@@ -112,7 +117,7 @@ def test_training_cost_ppo_and_sac(tmp_path, run_script, monkeypatch):
     fast = json.loads((tmp_path / "CPG-fast.json").read_text())
     assert fast["layout"] == {"n_envs": 2, "vec": "WorkerVecEnv", "workers": 1, "torch_threads": 1, "update_threads": 2}
     assert fast["env"]["time_step"] == 0.002 and fast["curve"]
-    assert not list((tmp_path / "temp").glob("SB3-*"))  # no SB3 log folder left behind
+    assert fallbacks == []  # the benchmark's own logger, no SB3 log folder left behind
 
 
 def test_offpolicy_throughput(tmp_path, run_script):

@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SOURCES = ["env", "cpg", "utils", "analysis", "evaluation", "training", "benchmarks", "tests", "run_cpg.py",
            "run_sb3.py", "load_sb3.py", "tune_sb3.py", "export_policy.py"]
 DECORATORS = ["@register_tile"]  # sub-terrain classes reach the grid through the registry
-NAMES = ["pytestmark"]  # pytest reads it
+NAMES = ["pytestmark", "pytest_configure"]  # pytest reads them
 
 
 def module_level_dead_code(paths, root: Path) -> list[str]:
